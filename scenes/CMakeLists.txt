@@ -3,6 +3,7 @@ find_package(ZLIB REQUIRED)
 find_package(TinyGLTF REQUIRED)
 add_library(psplat_scenes STATIC
   scene.cpp
+  ellipsoid.cpp
   json_fields.cpp
   scene_loader.cpp
   generators.cpp

@@ -63,6 +63,18 @@ void validateScene(const Scene& scene, const std::string& origin) {
   if (!(scene.kernel.radius > 0.0) || !std::isfinite(scene.kernel.radius))
     throw Error(at + "kernel.radius is " + std::to_string(scene.kernel.radius) +
                 "; it must be a positive finite number");
+  if (!scene.shapes.empty() && scene.shapes.size() != scene.splats.size())
+    throw Error(at + "has " + std::to_string(scene.shapes.size()) + " ellipsoid shapes for " +
+                std::to_string(scene.splats.size()) + " splats; there must be one per splat or none");
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const SplatShape& shape = scene.shapes[i];
+    for (int a = 0; a < 3; ++a) {
+      const float length = glm::length(shape.axes[a]);
+      if (!(shape.radii[a] > 0.0f) || !std::isfinite(shape.radii[a]) || !(std::abs(length - 1.0f) < 1e-3f))
+        throw Error(at + "splats[" + std::to_string(i) + "] has an ellipsoid whose axis " + std::to_string(a) +
+                    " is not a unit vector with a positive finite radius");
+    }
+  }
   for (std::size_t i = 0; i < scene.splats.size(); ++i) {
     const Splat& s = scene.splats[i];
     const std::string which = at + "splats[" + std::to_string(i) + "].";

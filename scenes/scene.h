@@ -57,6 +57,16 @@ struct Splat {
   glm::vec3 normal{0.0f};   // unit normal where the source has one (volumes, PLY); else zero
 };
 
+// An ellipsoidal kernel: its support (where the kernel is non-zero) is the ellipsoid
+//   { position + sum_i t_i * radii[i] * axes[i] : t_1^2 + t_2^2 + t_3^2 < 1 }.
+// For a Gaussian with covariance S the support is Mahalanobis distance 3, so radii are 3 sqrt of
+// S's eigenvalues and axes its eigenvectors; a sphere of radius r is any orthonormal axes with
+// radii (r, r, r). scenes/ellipsoid.h builds shapes from covariances, scales and rotations.
+struct SplatShape {
+  glm::vec3 axes[3]{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};  // unit and mutually orthogonal
+  glm::vec3 radii{1.0f};                              // support semi-axes, world units, > 0
+};
+
 struct Scene {
   std::string name;  // file name or built-in name, for messages and stats
   Camera camera;
@@ -64,6 +74,9 @@ struct Scene {
   double spacing = 1.0;  // sample spacing s of Eq. 3 (world units)
   Kernel kernel;
   std::vector<Splat> splats;
+  // Empty: every kernel is spherical (Splat::radius, or kernel.radius). Otherwise one shape per
+  // splat, and each splat's radius is its shape's largest semi-axis (its bounding sphere).
+  std::vector<SplatShape> shapes;
   // Render options a scene file may carry; command-line flags override them.
   AAMode aa = AAMode::Swan;
   Composite composite = Composite::Over;
