@@ -27,6 +27,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(scenes)
+add_subdirectory(core)
 add_subdirectory(hwmodel)
 if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(shaders)

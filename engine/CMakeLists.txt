@@ -15,7 +15,7 @@ add_library(psplat_engine STATIC
 )
 target_include_directories(psplat_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_engine
-  PUBLIC psplat_hwmodel psplat_scenes psplat_shaders Vulkan::Vulkan
+  PUBLIC psplat_core psplat_scenes psplat_shaders Vulkan::Vulkan
   PRIVATE PNG::PNG OpenEXR::OpenEXR)
 
 add_executable(psplat
@@ -27,4 +27,4 @@ add_executable(psplat
   cli/hw_command.cpp
   cli/flythrough_command.cpp
 )
-target_link_libraries(psplat PRIVATE psplat_engine)
+target_link_libraries(psplat PRIVATE psplat_engine psplat_hwmodel)

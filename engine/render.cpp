@@ -5,6 +5,7 @@ namespace psplat {
 RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options) {
   RenderSettings s;
   s.aa = options.aa.value_or(scene.aa);
+  s.footprint = options.footprint.value_or(scene.footprint);
   s.composite = options.composite.value_or(scene.composite);
   s.kernel = options.kernel.value_or(scene.kernel.type);
   s.lutEntries = options.lutEntries;

@@ -15,6 +15,7 @@ namespace psplat {
 struct RenderOptions {
   // Unset: the scene's own choice.
   std::optional<AAMode> aa;
+  std::optional<FootprintMode> footprint;
   std::optional<Composite> composite;
   std::optional<KernelType> kernel;
   TargetFormat format = TargetFormat::Rgba8;

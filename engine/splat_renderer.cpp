@@ -4,9 +4,9 @@
 #include <chrono>
 
 #include "engine/vk_check.h"
-#include "hwmodel/draw_list.h"
-#include "hwmodel/footprint.h"
-#include "hwmodel/primitive.h"
+#include "core/draw_order.h"
+#include "core/footprint.h"
+#include "core/primitive.h"
 #include "splat_frag_spv.h"
 #include "splat_vert_spv.h"
 
@@ -16,11 +16,12 @@ SplatRenderer::SplatRenderer(Context& ctx, VkFormat colorFormat) : ctx_(ctx), fo
   vert_ = createShaderModule(ctx_, psplat_splat_vert_spv, sizeof(psplat_splat_vert_spv));
   frag_ = createShaderModule(ctx_, psplat_splat_frag_spv, sizeof(psplat_splat_frag_spv));
 
-  VkDescriptorSetLayoutBinding bindings[2] = {
+  VkDescriptorSetLayoutBinding bindings[3] = {
       {PSPLAT_BINDING_SPLATS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-      {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+      {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
   VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  setInfo.bindingCount = 2;
+  setInfo.bindingCount = 3;
   setInfo.pBindings = bindings;
   PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_));
 
@@ -32,7 +33,7 @@ SplatRenderer::SplatRenderer(Context& ctx, VkFormat colorFormat) : ctx_(ctx), fo
   layoutInfo.pPushConstantRanges = &push;
   PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_));
 
-  VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
+  VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3};
   VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolInfo.maxSets = 1;
   poolInfo.poolSizeCount = 1;
@@ -50,6 +51,7 @@ SplatRenderer::~SplatRenderer() {
   vkDeviceWaitIdle(device);
   for (auto& [key, p] : pipelines_) vkDestroyPipeline(device, p, nullptr);
   destroyBuffer(ctx_, splats_);
+  destroyBuffer(ctx_, shapes_);
   destroyBuffer(ctx_, footprint_);
   vkDestroyDescriptorPool(device, pool_, nullptr);
   vkDestroyPipelineLayout(device, layout_, nullptr);
@@ -58,14 +60,24 @@ SplatRenderer::~SplatRenderer() {
   vkDestroyShaderModule(device, frag_, nullptr);
 }
 
-void SplatRenderer::ensureSplatCapacity(std::size_t count) {
+void SplatRenderer::ensureSplatCapacity(std::size_t count, bool shapes) {
   count = std::max<std::size_t>(count, 1);
-  if (count <= splatCapacity_) return;
+  // Spheres need no shapes, but the binding is always written: one record stands in.
+  const std::size_t shapeCount = shapes ? count : 1;
+  if (count <= splatCapacity_ && shapeCount <= shapeCapacity_) return;
   vkDeviceWaitIdle(ctx_.device());
-  destroyBuffer(ctx_, splats_);
-  const std::size_t capacity = std::max(count, splatCapacity_ * 3 / 2);
-  splats_ = createHostBuffer(ctx_, capacity * sizeof(gpu::GpuSplat), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "splat buffer");
-  splatCapacity_ = capacity;
+  if (count > splatCapacity_) {
+    destroyBuffer(ctx_, splats_);
+    const std::size_t capacity = std::max(count, splatCapacity_ * 3 / 2);
+    splats_ = createHostBuffer(ctx_, capacity * sizeof(gpu::GpuSplat), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "splat buffer");
+    splatCapacity_ = capacity;
+  }
+  if (shapeCount > shapeCapacity_) {
+    destroyBuffer(ctx_, shapes_);
+    const std::size_t capacity = std::max(shapeCount, shapeCapacity_ * 3 / 2);
+    shapes_ = createHostBuffer(ctx_, capacity * sizeof(gpu::GpuShape), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "shape buffer");
+    shapeCapacity_ = capacity;
+  }
   descriptorsDirty_ = true;
 }
 
@@ -88,31 +100,24 @@ FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& sett
   const auto start = std::chrono::steady_clock::now();
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
   settings_ = settings;
-  const hw::DrawOrder order =
-      hw::prepareDrawOrder(scene, settings.aa, settings.composite, settings.showK, ctx_.maxPointSize());
-  const View& view = order.view;
-  const double k = order.k;
+  const DrawOrder order = prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel},
+                                           settings.composite, settings.showK, ctx_.maxPointSize());
+  const View& view = order.frame.view;
+  ellipsoids_ = order.frame.ellipsoids;
 
-  ensureSplatCapacity(order.entries.size());
+  ensureSplatCapacity(order.entries.size(), ellipsoids_);
   ensureFootprintTables(settings.lutEntries);
   auto* out = static_cast<gpu::GpuSplat*>(splats_.mapped);
+  auto* shapes = static_cast<gpu::GpuShape*>(shapes_.mapped);
   runs_.clear();
   FrameStats stats;
   for (std::size_t n = 0; n < order.entries.size(); ++n) {
-    const hw::DrawOrderEntry& entry = order.entries[n];
-    const Splat& s = scene.splats[entry.index];
-    const glm::dvec3 rel = s.position - view.eye;
-    const float radius = s.radius > 0.0f ? s.radius : float(scene.kernel.radius);
-    glm::vec3 color = s.color;
-    float alpha = s.alpha;
-    if (entry.atK) {
-      // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
-      color = glm::vec3(settings.composite == Composite::Over ? 0.0f : 1.0f);
-      alpha = 1.0f;
-    }
-    out[n].relPosition = glm::vec4(glm::vec3(rel), radius);
-    out[n].colorAlpha = glm::vec4(color, alpha);
-    const std::uint32_t path = entry.path == hw::DrawPath::Point ? PSPLAT_PATH_POINT : PSPLAT_PATH_QUAD;
+    const DrawOrderEntry& entry = order.entries[n];
+    out[n] = gpuSplat(scene, entry.index, view);
+    if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
+      out[n].colorAlpha = glm::vec4(glm::vec3(settings.composite == Composite::Over ? 0.0f : 1.0f), 1.0f);
+    if (ellipsoids_) shapes[n] = gpuShape(scene, entry.index);
+    const std::uint32_t path = entry.path == DrawPath::Point ? PSPLAT_PATH_POINT : PSPLAT_PATH_QUAD;
     (path == PSPLAT_PATH_POINT ? stats.pointPath : stats.quadPath)++;
     if (!runs_.empty() && runs_.back().path == path)
       runs_.back().count++;
@@ -120,34 +125,32 @@ FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& sett
       runs_.push_back({path, std::uint32_t(n), 1});
   }
 
-  params_ = {};
-  params_.right = glm::vec4(glm::vec3(view.right), 0.0f);
-  params_.down = glm::vec4(glm::vec3(view.down), 0.0f);
-  params_.forward = glm::vec4(glm::vec3(view.forward), float(view.nearDepth));
-  params_.viewport = glm::vec4(float(view.width), float(view.height), float(view.focalPx), float(k));
-  params_.lut = glm::vec4(float(settings.lutEntries), 0.0f, 0.0f, 0.0f);
+  params_ = frameParams(order.frame, settings.lutEntries);
   extent_ = {scene.image.width, scene.image.height};
 
   stats.splatsInput = scene.splats.size();
   stats.splatsDrawn = order.entries.size();
-  stats.k = k;
+  stats.ellipsoids = ellipsoids_;
+  stats.k = order.frame.k;
   stats.focalPx = view.focalPx;
   stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }
 
 VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
+  const std::uint32_t shape = ellipsoids_ ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   const auto key = std::make_tuple(std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
-                                   std::uint32_t(settings_.composite), path);
+                                   std::uint32_t(settings_.footprint), std::uint32_t(settings_.composite), path, shape);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second;
 
-  const std::uint32_t spec[4] = {std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
-                                 PSPLAT_FOOTPRINT_PLANE, path};
-  const VkSpecializationMapEntry entries[4] = {{PSPLAT_SPEC_KERNEL, 0, 4},
+  const std::uint32_t spec[5] = {std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
+                                 std::uint32_t(settings_.footprint), path, shape};
+  const VkSpecializationMapEntry entries[5] = {{PSPLAT_SPEC_KERNEL, 0, 4},
                                                {PSPLAT_SPEC_AA, 4, 4},
                                                {PSPLAT_SPEC_FOOTPRINT, 8, 4},
-                                               {PSPLAT_SPEC_PATH, 12, 4}};
-  VkSpecializationInfo specInfo{4, entries, sizeof(spec), spec};
+                                               {PSPLAT_SPEC_PATH, 12, 4},
+                                               {PSPLAT_SPEC_SHAPE, 16, 4}};
+  VkSpecializationInfo specInfo{5, entries, sizeof(spec), spec};
   PipelineDesc desc;
   desc.layout = layout_;
   desc.vertex = vert_;
@@ -172,8 +175,9 @@ void SplatRenderer::recordDraws(VkCommandBuffer cmd) {
     // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
     VkDescriptorBufferInfo splatInfo{splats_.buffer, 0, VK_WHOLE_SIZE};
     VkDescriptorBufferInfo footprintInfo{footprint_.buffer, 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet writes[2] = {};
-    for (int i = 0; i < 2; ++i) {
+    VkDescriptorBufferInfo shapeInfo{shapes_.buffer, 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet writes[3] = {};
+    for (int i = 0; i < 3; ++i) {
       writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
       writes[i].dstSet = set_;
       writes[i].descriptorCount = 1;
@@ -183,7 +187,9 @@ void SplatRenderer::recordDraws(VkCommandBuffer cmd) {
     writes[0].pBufferInfo = &splatInfo;
     writes[1].dstBinding = PSPLAT_BINDING_FOOTPRINT;
     writes[1].pBufferInfo = &footprintInfo;
-    vkUpdateDescriptorSets(ctx_.device(), 2, writes, 0, nullptr);
+    writes[2].dstBinding = PSPLAT_BINDING_SHAPES;
+    writes[2].pBufferInfo = &shapeInfo;
+    vkUpdateDescriptorSets(ctx_.device(), 3, writes, 0, nullptr);
     descriptorsDirty_ = false;
   }
   VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};

@@ -11,14 +11,15 @@
 
 #include "engine/context.h"
 #include "engine/resources.h"
-#include "hwmodel/footprint.h"
+#include "core/footprint.h"
 #include "scenes/scene.h"
-#include "splat_shared.h"
+#include "core/splat_shared.h"
 
 namespace psplat {
 
 struct RenderSettings {
   AAMode aa = AAMode::Swan;
+  FootprintMode footprint = FootprintMode::Plane;
   KernelType kernel = KernelType::Gaussian;
   Composite composite = Composite::Over;
   int lutEntries = kDefaultLutEntries;  // footprint table entries per kernel
@@ -30,6 +31,7 @@ struct FrameStats {
   std::size_t splatsDrawn = 0;  // after culling
   std::size_t pointPath = 0;    // drawn as point sprites
   std::size_t quadPath = 0;     // drawn as quads (wider than the largest point, or centre off screen)
+  bool ellipsoids = false;      // the scene's kernels are ellipsoids
   double k = 0.0;               // Eq. 3, world units
   double focalPx = 0.0;         // D/p
   double prepareMs = 0.0;       // CPU: cull, sort, upload
@@ -61,7 +63,7 @@ class SplatRenderer {
     std::uint32_t path, first, count;
   };
   VkPipeline pipeline(std::uint32_t path);
-  void ensureSplatCapacity(std::size_t count);
+  void ensureSplatCapacity(std::size_t count, bool shapes);
   void ensureFootprintTables(int entries);
 
   Context& ctx_;
@@ -71,14 +73,16 @@ class SplatRenderer {
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   VkShaderModule vert_ = VK_NULL_HANDLE, frag_ = VK_NULL_HANDLE;
-  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>, VkPipeline> pipelines_;
-  Buffer splats_, footprint_;
-  std::size_t splatCapacity_ = 0;
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>, VkPipeline>
+      pipelines_;
+  Buffer splats_, shapes_, footprint_;
+  std::size_t splatCapacity_ = 0, shapeCapacity_ = 0;
   int lutEntries_ = 0;
   bool descriptorsDirty_ = true;
 
   // State of the last prepare().
   RenderSettings settings_;
+  bool ellipsoids_ = false;
   gpu::FrameParams params_{};
   VkExtent2D extent_{0, 0};
   std::vector<Run> runs_;

@@ -2,8 +2,6 @@
 find_package(OpenEXR REQUIRED)
 
 add_library(psplat_hwmodel STATIC
-  primitive.cpp
-  footprint.cpp
   number_format.cpp
   exact_sum.cpp
   blend_unit.cpp
@@ -13,7 +11,7 @@ add_library(psplat_hwmodel STATIC
   advisor.cpp
 )
 target_include_directories(psplat_hwmodel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psplat_hwmodel PUBLIC psplat_scenes Threads::Threads PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(psplat_hwmodel PUBLIC psplat_core psplat_scenes Threads::Threads PRIVATE OpenEXR::OpenEXR)
 # The splat and blend units model float32 GPU arithmetic operation by operation: no FMA.
 target_compile_options(psplat_hwmodel PRIVATE -ffp-contract=off)
 

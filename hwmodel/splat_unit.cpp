@@ -8,17 +8,10 @@
 #include <mutex>
 #include <thread>
 
-#include "hwmodel/footprint.h"
+#include "core/footprint.h"
 
 namespace psplat::hw {
 namespace {
-
-// GLSL dot(): x*x + y*y + z*z, left to right, each operation rounded (no FMA).
-float dot3(const glm::vec3& a, const glm::vec3& b) {
-  const float xx = a.x * b.x, yy = a.y * b.y, zz = a.z * b.z;
-  const float sum = xx + yy;
-  return sum + zz;
-}
 
 // The vertex stage's clip x or y (position / size * 2 - 1) and the rasterizer's viewport
 // transform back to window coordinates (ndc * size/2 + size/2), then snapped to the grid.
@@ -47,55 +40,50 @@ BlendOperator blendOperatorFor(Composite composite) {
   return composite == Composite::Over ? BlendOperator::OverPremultiplied : BlendOperator::Additive;
 }
 
-FrameConstants frameConstants(const DrawList& list) {
+FrameConstants frameConstants(const DrawList& list, int lutEntries) {
   FrameConstants f;
-  f.right = glm::vec3(list.view.right);
-  f.down = glm::vec3(list.view.down);
-  f.forward = glm::vec3(list.view.forward);
-  f.width = float(list.view.width);
-  f.height = float(list.view.height);
-  f.focal = float(list.view.focalPx);
-  f.k = float(list.k);
-  f.aa = list.aa;
+  f.params = frameParams(list.frame, lutEntries);
+  f.math = splatFrame32(f.params);
+  f.aa = std::uint32_t(list.frame.settings.aa);
+  f.mapping = std::uint32_t(list.frame.settings.footprint);
+  f.ellipsoids = list.frame.ellipsoids;
   return f;
 }
 
 VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, const SplatUnitConfig& config) {
   VertexOutput v;
-  const float depth = dot3(frame.forward, item.relF);
-  const float ex = dot3(frame.right, item.relF);
-  const float ey = dot3(frame.down, item.relF);
-  const float halfWidth = 0.5f * frame.width, halfHeight = 0.5f * frame.height;
-  const float px = frame.focal * ex, py = frame.focal * ey;
-  const float qx = px / depth, qy = py / depth;
-  v.centerX = halfWidth + qx;
-  v.centerY = halfHeight + qy;
-  const bool widened = frame.aa == AAMode::Swan && depth > frame.k;
-  const float rf = item.radiusF * frame.focal;
-  v.radius = rf / (widened ? frame.k : depth);  // Eq. 4
-  const float ratio = frame.k / depth;
-  float attenuation = widened ? ratio * ratio : 1.0f;  // Eq. 12
+  const glm::vec3 rel(item.splatF.relPosition);
+  if (frame.ellipsoids) {
+    const gpu::GpuShape& g = item.shapeF;
+    v.setup = f32::setupEllipsoid(rel, glm::vec3(g.axis[0]), glm::vec3(g.axis[1]), glm::vec3(g.axis[2]),
+                                  glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame.math, frame.aa, frame.mapping);
+  } else {
+    v.setup = f32::setupSphere(rel, item.splatF.relPosition.w, frame.math, frame.aa, frame.mapping);
+  }
+  float attenuation = v.setup.alphaScale;
   if (!(config.attenuationFormat == binary32Format()))
     attenuation = float(config.attenuationFormat.decode(config.attenuationFormat.encode(attenuation, config.rounding)));
-  v.colorAlpha = glm::vec4(glm::vec3(item.colorAlphaF), item.colorAlphaF.a * attenuation);
+  v.colorAlpha = glm::vec4(glm::vec3(item.splatF.colorAlpha), item.splatF.colorAlpha.a * attenuation);
 
   const int bits = config.subpixelBits;
+  const float cx = v.setup.center.x, cy = v.setup.center.y, cover = v.setup.cover;
+  const float width = frame.math.width, height = frame.math.height;
   if (item.path == DrawPath::Point) {
-    const float size = 2.0f * v.radius;
+    const float size = 2.0f * cover;
     const float clamped = std::clamp(size, 1.0f, float(config.maxPointSize));
     const std::int64_t s = snapToSubpixel(clamped, bits);
-    const std::int64_t cx = snappedWindowCoordinate(v.centerX, frame.width, bits);
-    const std::int64_t cy = snappedWindowCoordinate(v.centerY, frame.height, bits);
-    v.loX = 2 * cx - s, v.hiX = 2 * cx + s;
-    v.loY = 2 * cy - s, v.hiY = 2 * cy + s;
+    const std::int64_t sx = snappedWindowCoordinate(cx, width, bits);
+    const std::int64_t sy = snappedWindowCoordinate(cy, height, bits);
+    v.loX = 2 * sx - s, v.hiX = 2 * sx + s;
+    v.loY = 2 * sy - s, v.hiY = 2 * sy + s;
   } else {
-    // Two triangles over [c - R, c + R]^2: the top-left rule covers [lo, hi) on each axis.
-    const float x0 = v.centerX + -1.0f * v.radius, x1 = v.centerX + 1.0f * v.radius;
-    const float y0 = v.centerY + -1.0f * v.radius, y1 = v.centerY + 1.0f * v.radius;
-    v.loX = 2 * snappedWindowCoordinate(x0, frame.width, bits);
-    v.hiX = 2 * snappedWindowCoordinate(x1, frame.width, bits);
-    v.loY = 2 * snappedWindowCoordinate(y0, frame.height, bits);
-    v.hiY = 2 * snappedWindowCoordinate(y1, frame.height, bits);
+    // Two triangles over [c - cover, c + cover]^2: the top-left rule covers [lo, hi) on each axis.
+    const float x0 = cx + -1.0f * cover, x1 = cx + 1.0f * cover;
+    const float y0 = cy + -1.0f * cover, y1 = cy + 1.0f * cover;
+    v.loX = 2 * snappedWindowCoordinate(x0, width, bits);
+    v.hiX = 2 * snappedWindowCoordinate(x1, width, bits);
+    v.loY = 2 * snappedWindowCoordinate(y0, height, bits);
+    v.hiY = 2 * snappedWindowCoordinate(y1, height, bits);
   }
   return v;
 }
@@ -106,11 +94,11 @@ void coveredRange(std::int64_t lo, std::int64_t hi, int subpixelBits, std::int64
   last = ceilDiv(hi - unit, 2 * unit) - 1;
 }
 
-float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const std::vector<float>& table) {
-  const float ox = pixelX - v.centerX, oy = pixelY - v.centerY;
-  const float xx = ox * ox, yy = oy * oy;
-  const float distance = std::sqrt(xx + yy);
-  const float u = distance / v.radius;
+float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const FrameConstants& frame,
+                    const std::vector<float>& table) {
+  const glm::vec2 coordinate = footprintCoordinate32(frame.math, frame.ellipsoids, FootprintMode(frame.mapping),
+                                                     v.setup, {pixelX, pixelY});
+  const float u = coordinate.x;
   if (!(u < 1.0f)) return -1.0f;
   const std::uint32_t entries = std::uint32_t(table.size());
   const float x = u * float(entries - 1u);
@@ -119,17 +107,18 @@ float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const std
   const float a = table[i], b = table[i + 1];
   const float difference = b - a;
   const float step = difference * t;
-  const float value = a + step;
+  float value = a + step;
+  if (frame.ellipsoids) value = value * coordinate.y;  // the exact mapping's lambda_c / lambda_p
   return v.colorAlpha.a * value;
 }
 
 SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& config) {
   const BlendUnit blend(op, config.policy, config.formats, config.rounding, config.roundingGiven);
-  const std::uint32_t width = std::uint32_t(list.view.width), height = std::uint32_t(list.view.height);
+  const std::uint32_t width = std::uint32_t(list.frame.view.width), height = std::uint32_t(list.frame.view.height);
   SimulationResult result;
   result.width = width;
   result.height = height;
-  result.k = list.k;
+  result.k = list.frame.k;
   result.splatsDrawn = list.items.size();
 
   // Only the scene kernel's table, in double for the reference and rounded for the model.
@@ -145,7 +134,7 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
     for (int e = 0; e < c; ++e) {
       if (copyOf[e] != e || !(config.formats[c] == config.formats[e])) continue;
       const bool same = std::all_of(list.items.begin(), list.items.end(),
-                                    [&](const DrawItem& it) { return it.colorAlphaF[c] == it.colorAlphaF[e]; });
+                                    [&](const DrawItem& it) { return it.splatF.colorAlpha[c] == it.splatF.colorAlpha[e]; });
       if (same) {
         copyOf[c] = e;
         break;
@@ -157,7 +146,7 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
   result.channelsComputed = std::popcount(mask);
 
   // Vertex stage and binning into tiles.
-  const FrameConstants frame = frameConstants(list);
+  const FrameConstants frame = frameConstants(list, config.lutEntries);
   std::vector<VertexOutput> vertices(list.items.size());
   const int ts = config.tileSize;
   const std::uint32_t tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
@@ -175,7 +164,7 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
     }
     if (config.reference) {
       const glm::dvec2 c = item.projected.centerPx;
-      const double r = item.projected.radiusPx;
+      const double r = item.projected.coverPx;
       box.x0 = std::min(box.x0, std::int64_t(std::floor(c.x - r - 0.5))), box.x1 = std::max(box.x1, std::int64_t(std::ceil(c.x + r)));
       box.y0 = std::min(box.y0, std::int64_t(std::floor(c.y - r - 0.5))), box.y1 = std::max(box.y1, std::int64_t(std::ceil(c.y + r)));
     }
@@ -213,7 +202,7 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
         coveredRange(v.loY, v.hiY, config.subpixelBits, y0, y1);
         for (std::int64_t y = std::max(y0, ty0); y <= std::min(y1, ty1); ++y)
           for (std::int64_t x = std::max(x0, tx0); x <= std::min(x1, tx1); ++x) {
-            const float alpha = shadeFragment(v, float(x) + 0.5f, float(y) + 0.5f, tableF);
+            const float alpha = shadeFragment(v, float(x) + 0.5f, float(y) + 0.5f, frame, tableF);
             if (alpha < 0.0f) continue;
             ++mFragments;
             std::array<float, 4> src;
@@ -228,7 +217,7 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
       }
       if (config.reference) {
         const glm::dvec2 c = item.projected.centerPx;
-        const double r = item.projected.radiusPx;
+        const double r = item.projected.coverPx;
         const double a0 = item.alpha * item.projected.alphaScale;
         const std::int64_t x0 = std::max<std::int64_t>(tx0, std::int64_t(std::floor(c.x - r - 0.5)));
         const std::int64_t x1 = std::min<std::int64_t>(tx1, std::int64_t(std::ceil(c.x + r)));
@@ -236,11 +225,10 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
         const std::int64_t y1 = std::min<std::int64_t>(ty1, std::int64_t(std::ceil(c.y + r)));
         for (std::int64_t y = y0; y <= y1; ++y)
           for (std::int64_t x = x0; x <= x1; ++x) {
-            const double dx = x + 0.5 - c.x, dy = y + 0.5 - c.y;
-            const double u = std::sqrt(dx * dx + dy * dy) / r;
-            if (!(u < 1.0)) continue;
+            const glm::dvec2 coordinate = footprintCoordinate64(list.frame, item.projected.setup, {x + 0.5, y + 0.5});
+            if (!(coordinate.x < 1.0)) continue;
             ++rFragments;
-            const double alpha = a0 * sampleTable(tableD, u);
+            const double alpha = a0 * sampleTable(tableD, coordinate.x) * coordinate.y;
             double* d = &result.reference[(std::size_t(y) * width + std::size_t(x)) * 4];
             const double before[4] = {d[0], d[1], d[2], d[3]};
             const double da = d[3];
@@ -292,7 +280,7 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
     for (std::size_t n = 0; n < list.items.size(); ++n)
       if (contributed[n].load() == 2) {
         result.vanished.push_back(list.items[n].index);
-        result.vanishedDepthOverK.push_back(list.items[n].projected.depth / list.k);
+        result.vanishedDepthOverK.push_back(list.items[n].projected.depth / list.frame.k);
       }
   return result;
 }

@@ -41,23 +41,24 @@ struct SplatUnitConfig {
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
+// The frame as the GPU's stages see it: push constants and the float32 frame built from them.
+struct FrameConstants {
+  gpu::FrameParams params{};
+  f32::SplatFrame math;
+  std::uint32_t aa = 0, mapping = 0;
+  bool ellipsoids = false;
+};
+FrameConstants frameConstants(const DrawList& list, int lutEntries);
+
 // What the vertex stage hands the rasterizer and the fragment stage, in float32.
 struct VertexOutput {
-  float centerX = 0, centerY = 0;  // the fragment stage's centre (unsnapped)
-  float radius = 0;                // footprint radius, pixels
-  glm::vec4 colorAlpha{0.0f};      // straight colour; alpha after Eq. 12
+  f32::SplatSetup setup;       // core/splat_math.glsl's per-splat values (centre, radius, cover, ...)
+  glm::vec4 colorAlpha{0.0f};  // straight colour; alpha after Eq. 12 or the filter's compensation
   // Coverage in units of 2^-subpixelBits pixel: pixel i is covered when
   // lo <= (2i+1) * 2^(subpixelBits-1) * 2 < hi on each axis, all doubled so a point's half size
   // stays an integer. Empty when the splat is culled.
   std::int64_t loX = 0, hiX = 0, loY = 0, hiY = 0;
 };
-
-struct FrameConstants {
-  glm::vec3 right{1, 0, 0}, down{0, 1, 0}, forward{0, 0, 1};
-  float width = 1, height = 1, focal = 1, k = 1;
-  AAMode aa = AAMode::Swan;
-};
-FrameConstants frameConstants(const DrawList& list);
 
 VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, const SplatUnitConfig& config);
 
@@ -72,7 +73,8 @@ void coveredRange(std::int64_t lo, std::int64_t hi, int subpixelBits, std::int64
 
 // The fragment stage: alpha at a pixel centre, or a negative value when the fragment is
 // discarded (u >= 1). `table` holds the entries as float32 after rounding to the entry format.
-float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const std::vector<float>& table);
+float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const FrameConstants& frame,
+                    const std::vector<float>& table);
 
 struct SimulationResult {
   std::uint32_t width = 0, height = 0;

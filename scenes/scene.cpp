@@ -6,7 +6,23 @@
 namespace psplat {
 
 const char* toString(KernelType t) { return t == KernelType::Gaussian ? "gaussian" : "cubic"; }
-const char* toString(AAMode m) { return m == AAMode::None ? "none" : "swan"; }
+const char* toString(AAMode m) {
+  switch (m) {
+    case AAMode::None: return "none";
+    case AAMode::Swan: return "swan";
+    case AAMode::Ewa: return "ewa";
+    case AAMode::Mip: return "mip";
+  }
+  return "?";
+}
+const char* toString(FootprintMode m) {
+  switch (m) {
+    case FootprintMode::Plane: return "plane";
+    case FootprintMode::Ray: return "ray";
+    case FootprintMode::Exact: return "exact";
+  }
+  return "?";
+}
 const char* toString(Composite c) { return c == Composite::Over ? "over" : "xray"; }
 
 KernelType parseKernelType(const std::string& name, const std::string& what) {
@@ -17,7 +33,15 @@ KernelType parseKernelType(const std::string& name, const std::string& what) {
 AAMode parseAAMode(const std::string& name, const std::string& what) {
   if (name == "none") return AAMode::None;
   if (name == "swan") return AAMode::Swan;
-  throw Error(what + " is \"" + name + "\"; it must be none or swan");
+  if (name == "ewa") return AAMode::Ewa;
+  if (name == "mip") return AAMode::Mip;
+  throw Error(what + " is \"" + name + "\"; it must be none, swan, ewa or mip");
+}
+FootprintMode parseFootprintMode(const std::string& name, const std::string& what) {
+  if (name == "plane") return FootprintMode::Plane;
+  if (name == "ray") return FootprintMode::Ray;
+  if (name == "exact") return FootprintMode::Exact;
+  throw Error(what + " is \"" + name + "\"; it must be plane, ray or exact");
 }
 Composite parseComposite(const std::string& name, const std::string& what) {
   if (name == "over") return Composite::Over;

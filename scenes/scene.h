@@ -20,16 +20,20 @@ class Error : public std::runtime_error {
 };
 
 enum class KernelType : std::uint32_t { Gaussian = 0, Cubic = 1 };
-enum class AAMode : std::uint32_t { None = 0, Swan = 1 };
+// Anti-aliasing schemes and footprint mappings: core/splat_math.glsl defines each.
+enum class AAMode : std::uint32_t { None = 0, Swan = 1, Ewa = 2, Mip = 3 };
+enum class FootprintMode : std::uint32_t { Plane = 0, Ray = 1, Exact = 2 };
 enum class Composite : std::uint32_t { Over = 0, Xray = 1 };
 
 const char* toString(KernelType);
 const char* toString(AAMode);
 const char* toString(Composite);
+const char* toString(FootprintMode);
 // Parse a user-given name; throw Error naming `what` (e.g. "--kernel") and the value.
 KernelType parseKernelType(const std::string& name, const std::string& what);
 AAMode parseAAMode(const std::string& name, const std::string& what);
 Composite parseComposite(const std::string& name, const std::string& what);
+FootprintMode parseFootprintMode(const std::string& name, const std::string& what);
 
 struct Kernel {
   KernelType type = KernelType::Gaussian;
@@ -80,6 +84,7 @@ struct Scene {
   // Render options a scene file may carry; command-line flags override them.
   AAMode aa = AAMode::Swan;
   Composite composite = Composite::Over;
+  FootprintMode footprint = FootprintMode::Plane;
   // Sentences for the user about a scene that loaded but may not show what they expect (an
   // empty classification, a raised threshold). The program prints them; loading still succeeds.
   std::vector<std::string> warnings;

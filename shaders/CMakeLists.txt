@@ -2,7 +2,7 @@
 # engine as a uint32 array (generated header `<name>_spv.h`, array `psplat_<name>_spv`).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-set(PSPLAT_SHADER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/splat_shared.h)
+set(PSPLAT_SHADER_HEADERS ${PROJECT_SOURCE_DIR}/core/splat_shared.h ${PROJECT_SOURCE_DIR}/core/splat_math.glsl ${CMAKE_CURRENT_SOURCE_DIR}/splat_common.glsl)
 set(PSPLAT_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${PSPLAT_SHADER_OUT})
 
@@ -13,7 +13,7 @@ function(psplat_compile_shader source)
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 --quiet
-            --vn psplat_${var}_spv -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+            -I${PROJECT_SOURCE_DIR} --vn psplat_${var}_spv -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${PSPLAT_SHADER_HEADERS}
     COMMENT "glslangValidator ${name}"
     VERBATIM)
@@ -28,4 +28,4 @@ psplat_compile_shader(fill.frag)
 add_custom_target(psplat_shaders_spv DEPENDS ${PSPLAT_SPV_HEADERS})
 add_library(psplat_shaders INTERFACE)
 add_dependencies(psplat_shaders psplat_shaders_spv)
-target_include_directories(psplat_shaders INTERFACE ${PSPLAT_SHADER_OUT} ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(psplat_shaders INTERFACE ${PSPLAT_SHADER_OUT})

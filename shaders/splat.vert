@@ -1,46 +1,49 @@
 #version 450
 // The splat primitive of the paper's Section 7: a point sprite (or a quad, for splats wider
-// than the largest point) that scales itself by its eye-space depth.
+// than the largest point) that scales itself by its eye-space depth. The mathematics is
+// core/splat_math.glsl's; this stage reads the splat and hands its set-up to the rasterizer.
 #extension GL_GOOGLE_include_directive : require
-#include "splat_shared.h"
-
-layout(constant_id = PSPLAT_SPEC_AA) const uint kAA = PSPLAT_AA_SWAN;
-layout(constant_id = PSPLAT_SPEC_PATH) const uint kPath = PSPLAT_PATH_POINT;
+#include "splat_common.glsl"
 
 layout(std430, set = 0, binding = PSPLAT_BINDING_SPLATS) readonly buffer Splats { GpuSplat splats[]; };
-layout(push_constant) uniform Push { FrameParams frame; };
+layout(std430, set = 0, binding = PSPLAT_BINDING_SHAPES) readonly buffer Shapes { GpuShape shapes[]; };
 
 layout(location = 0) flat out vec2 outCenter;  // sub-pixel centre, framebuffer pixels
-layout(location = 1) flat out float outRadius; // footprint radius, pixels
-layout(location = 2) flat out vec4 outColor;   // straight colour, alpha after Eq. 12
+layout(location = 1) flat out float outRadius; // sphere: footprint radius, pixels
+layout(location = 2) flat out vec4 outColor;   // straight colour, alpha after Eq. 12 or the filter
+layout(location = 3) flat out vec4 outConic0;  // ellipsoid, plane/ray: t0, t1
+layout(location = 4) flat out vec3 outConic1;  // t2, 1/det
+layout(location = 5) flat out vec4 outWhite0;  // ellipsoid, exact: A w_c, d/f
+layout(location = 6) flat out vec4 outWhite1;  // A right, lambda_c
+layout(location = 7) flat out vec3 outWhite2;  // A down
 
 void main() {
   const uint index = kPath == PSPLAT_PATH_QUAD ? gl_InstanceIndex : gl_VertexIndex;
   const GpuSplat s = splats[index];
-  const vec3 rel = s.relPosition.xyz;
-  const float width = frame.viewport.x, height = frame.viewport.y;
-  const float focal = frame.viewport.z, k = frame.viewport.w;
+  const SplatFrame f = splatFrame();
+  SplatSetup setup;
+  if (kShape == PSPLAT_SHAPE_ELLIPSOID) {
+    const GpuShape g = shapes[index];
+    setup = setupEllipsoid(s.relPosition.xyz, g.axis[0].xyz, g.axis[1].xyz, g.axis[2].xyz,
+                           vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), f, kAA, kFootprint);
+  } else {
+    setup = setupSphere(s.relPosition.xyz, s.relPosition.w, f, kAA, kFootprint);
+  }
 
-  precise float depth = dot(frame.forward.xyz, rel);
-  precise float ex = dot(frame.right.xyz, rel);
-  precise float ey = dot(frame.down.xyz, rel);
-  precise vec2 center = vec2(0.5 * width + focal * ex / depth, 0.5 * height + focal * ey / depth);
-
-  const bool widened = kAA == PSPLAT_AA_SWAN && depth > k;
-  // Eq. 4: beyond k the kernel grows as d/k, so its screen radius stays at its value at k.
-  precise float radius = s.relPosition.w * focal / (widened ? k : depth);
-  // Eq. 12: and its energy is attenuated by (k/d)^2.
-  precise float ratio = k / depth;
-  precise float attenuation = widened ? ratio * ratio : 1.0;
-
-  vec2 position = center;
+  vec2 position = setup.center;
   if (kPath == PSPLAT_PATH_QUAD) {
     const vec2 corners[6] = vec2[6](vec2(-1, -1), vec2(1, -1), vec2(-1, 1), vec2(-1, 1), vec2(1, -1), vec2(1, 1));
-    position += corners[gl_VertexIndex] * radius;
+    position += corners[gl_VertexIndex] * setup.cover;
   }
-  gl_Position = vec4(position / vec2(width, height) * 2.0 - 1.0, 0.0, 1.0);
-  gl_PointSize = 2.0 * radius;
-  outCenter = center;
-  outRadius = radius;
-  outColor = vec4(s.colorAlpha.rgb, s.colorAlpha.a * attenuation);
+  gl_Position = vec4(position / vec2(f.width, f.height) * 2.0 - 1.0, 0.0, 1.0);
+  gl_PointSize = 2.0 * setup.cover;
+  outCenter = setup.center;
+  outRadius = setup.radius;
+  precise float alpha = s.colorAlpha.a * setup.alphaScale;
+  outColor = vec4(s.colorAlpha.rgb, alpha);
+  outConic0 = vec4(setup.t0, setup.t1);
+  outConic1 = vec3(setup.t2, setup.invDet);
+  outWhite0 = vec4(setup.awc, setup.depthOverFocal);
+  outWhite1 = vec4(setup.ar, setup.lambdaC);
+  outWhite2 = setup.ad;
 }

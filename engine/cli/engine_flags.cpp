@@ -8,6 +8,7 @@ namespace psplat::cli {
 RenderOptions renderOptionsFrom(const SceneFlags& flags, TargetFormat format) {
   RenderOptions options;
   options.aa = flags.aa;
+  options.footprint = flags.footprint;
   options.composite = flags.composite;
   options.kernel = flags.kernel;
   options.showK = flags.showK;

@@ -83,6 +83,7 @@ int runFlythrough(int argc, char** argv) {
       const nlohmann::json stats = {{"scene", scene.name}, {"device", result.device}, {"frames", path.frames},
                                     {"column", path.column}, {"row_begin", path.rowBegin}, {"row_end", path.rowEnd},
                                     {"aa", toString(resolveSettings(scene, options).aa)},
+                                    {"footprint", toString(resolveSettings(scene, options).footprint)},
                                     {"temporal_variation", result.temporalVariation}};
       writeTextFile(flags.stats, stats.dump(2) + "\n");
     }

@@ -168,6 +168,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       {"width", scene.image.width},
       {"height", scene.image.height},
       {"aa", toString(scene.aa)},
+      {"footprint", toString(scene.footprint)},
       {"kernel", toString(scene.kernel.type)},
       {"composite", toString(scene.composite)},
       {"operator", toString(op)},

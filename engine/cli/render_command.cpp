@@ -71,6 +71,7 @@ int runRender(int argc, char** argv) {
           {"spacing", scene.spacing},
           {"kernel_radius", scene.kernel.radius},
           {"aa", toString(result.settings.aa)},
+          {"footprint", toString(result.settings.footprint)},
           {"kernel", toString(result.settings.kernel)},
           {"composite", toString(result.settings.composite)},
           {"format", toString(options.format)},

@@ -62,6 +62,7 @@ bool parseSceneFlag(int argc, char** argv, int& i, SceneFlags& f) {
     if (arg == "-o" || arg == "--output") f.output = value();
     else if (arg == "--stats") f.stats = value();
     else if (arg == "--aa") f.aa = parseAAMode(value(), "--aa");
+    else if (arg == "--footprint") f.footprint = parseFootprintMode(value(), "--footprint");
     else if (arg == "--kernel") f.kernel = parseKernelType(value(), "--kernel");
     else if (arg == "--composite") f.composite = parseComposite(value(), "--composite");
     else if (arg == "--size") f.size = parseSize(value(), "--size");
@@ -91,7 +92,10 @@ bool parseSceneFlag(int argc, char** argv, int& i, SceneFlags& f) {
 const char* sceneFlagsHelp() {
   return "  SCENE                  a scene file (.json), a data file, or a built-in name (checkerboard)\n"
          "  -o, --output FILE      image to write\n"
-         "  --aa none|swan         standard splatting, or the paper's anti-aliasing (default: the scene's, swan)\n"
+         "  --aa none|swan|ewa|mip  standard splatting, the paper's anti-aliasing, EWA's or Mip-Splatting's\n"
+         "                         screen filter (default: the scene's, swan)\n"
+         "  --footprint plane|ray|exact  footprint parallel to the view plane, perpendicular to the\n"
+         "                         centre ray, or each pixel's exact line integral (default: the scene's, plane)\n"
          "  --kernel gaussian|cubic  reconstruction kernel (default: the scene's)\n"
          "  --composite over|xray  back-to-front 'over' or additive X-ray projection (default: the scene's, over)\n"
          "  --size WxH             image size in pixels\n"
@@ -108,6 +112,7 @@ Scene loadSceneWithFlags(const SceneFlags& f) {
   Scene scene = loadScene(f.scene);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "psplat: warning: %s\n", w.c_str());
   if (f.aa) scene.aa = *f.aa;
+  if (f.footprint) scene.footprint = *f.footprint;
   if (f.kernel) scene.kernel.type = *f.kernel;
   if (f.composite) scene.composite = *f.composite;
   if (f.size) scene.image = *f.size;

@@ -23,6 +23,7 @@ struct SceneFlags {
   std::string output;  // -o
   std::string stats;   // --stats FILE.json
   std::optional<AAMode> aa;
+  std::optional<FootprintMode> footprint;
   std::optional<KernelType> kernel;
   std::optional<Composite> composite;
   std::optional<ImageSize> size;

@@ -157,7 +157,9 @@ INSTANTIATE_TEST_SUITE_P(
     BadInputs, CliErrorTest,
     ::testing::Values(
         BadInput{"UnknownFlag", "checkerboard", "--frobnicate -o OUT.png", 2, "unknown option --frobnicate"},
-        BadInput{"BadAA", "checkerboard", "--aa fancy -o OUT.png", 2, "--aa is \"fancy\"; it must be none or swan"},
+        BadInput{"BadAA", "checkerboard", "--aa fancy -o OUT.png", 2, "--aa is \"fancy\"; it must be none, swan, ewa or mip"},
+        BadInput{"BadFootprint", "checkerboard", "--footprint oblique -o OUT.png", 2,
+                 "--footprint is \"oblique\"; it must be plane, ray or exact"},
         BadInput{"BadSize", "checkerboard", "--size 0x10 -o OUT.png", 2, "--size width is 0"},
         BadInput{"NoOutput", "checkerboard", "", 2, "no output file given"},
         BadInput{"MissingScene", "MISSING", "-o OUT.png", 1, "missing.json: no such scene file"},

@@ -28,10 +28,10 @@ Scene manySplats(std::size_t count) {
 
 TEST(DrawOrder, HoldsEveryVisibleSplatOnceBackToFrontWithTiesInInputOrder) {
   const Scene scene = manySplats(300000);  // several projection threads
-  const DrawOrder order = prepareDrawOrder(scene, AAMode::Swan, Composite::Over, false, 255.0);
+  const PrimitiveSettings settings{AAMode::Swan, FootprintMode::Plane, KernelType::Gaussian};
+  const DrawOrder order = prepareDrawOrder(scene, settings, Composite::Over, false, 255.0);
   std::size_t visible = 0;
-  for (const Splat& s : scene.splats)
-    visible += projectSplat(order.view, order.k, AAMode::Swan, s, scene.kernel.radius).visible ? 1 : 0;
+  for (std::size_t i = 0; i < scene.splats.size(); ++i) visible += projectSplat(order.frame, scene, i).visible ? 1 : 0;
   ASSERT_EQ(order.entries.size(), visible);
   ASSERT_GT(visible, 50000u);
   std::vector<bool> seen(scene.splats.size(), false);
@@ -39,7 +39,7 @@ TEST(DrawOrder, HoldsEveryVisibleSplatOnceBackToFrontWithTiesInInputOrder) {
     const DrawOrderEntry& e = order.entries[n];
     EXPECT_FALSE(seen[e.index]) << "splat " << e.index << " drawn twice";
     seen[e.index] = true;
-    EXPECT_EQ(e.depth, glm::dot(scene.splats[e.index].position - order.view.eye, order.view.forward));
+    EXPECT_EQ(e.depth, glm::dot(scene.splats[e.index].position - order.frame.view.eye, order.frame.view.forward));
     if (n > 0) {
       const DrawOrderEntry& prev = order.entries[n - 1];
       ASSERT_TRUE(prev.depth > e.depth || (prev.depth == e.depth && prev.index < e.index)) << "at " << n;
@@ -49,7 +49,8 @@ TEST(DrawOrder, HoldsEveryVisibleSplatOnceBackToFrontWithTiesInInputOrder) {
 
 TEST(DrawOrder, XrayKeepsInputOrderWithinEachPath) {
   const Scene scene = manySplats(120000);
-  const DrawOrder order = prepareDrawOrder(scene, AAMode::None, Composite::Xray, false, 255.0);
+  const DrawOrder order = prepareDrawOrder(scene, {AAMode::None, FootprintMode::Plane, KernelType::Gaussian}, Composite::Xray,
+                                           false, 255.0);
   for (std::size_t n = 1; n < order.entries.size(); ++n) {
     const DrawOrderEntry &prev = order.entries[n - 1], &e = order.entries[n];
     if (prev.path == e.path) ASSERT_LT(prev.index, e.index) << "at " << n;

@@ -95,6 +95,9 @@ Scene pileOnOnePixel(Composite composite, float alpha, int count) {
   s.position.y = 0.5 * 20.0 / (32.0 / std::tan(M_PI / 6.0));  // centre on pixel (31, 31)'s centre
   s.position.x = s.position.y;
   s.radius = 0.15f;  // 0.42 px: one fragment, at u = 0
+  // Beyond its own k (k_i = f s_i, s_i in proportion to its radius) swan would widen it; this
+  // test is about accumulation, so it draws the splats as they are.
+  scene.aa = AAMode::None;
   scene.splats.assign(std::size_t(count), s);
   return scene;
 }

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "hwmodel/footprint.h"
+#include "core/footprint.h"
 
 namespace psplat {
 namespace {

@@ -1,7 +1,7 @@
 // The paper's Section 4 formulas as the engine and the hardware model use them.
 #include <gtest/gtest.h>
 
-#include "hwmodel/primitive.h"
+#include "core/primitive.h"
 
 namespace psplat {
 namespace {
@@ -54,16 +54,25 @@ TEST(Attenuation, KeepsScreenEnergyOfAWidenedSplatEqualToTheUnwidenedOne) {
   }
 }
 
+// A scene of the given splats, seen from the origin down +z.
+Scene axisScene(std::vector<Splat> splats, double fov, ImageSize image, double nearDepth = 0.01) {
+  Scene scene;
+  scene.camera.eye = {0, 0, 0};
+  scene.camera.target = {0, 0, 1};
+  scene.camera.up = {0, 1, 0};
+  scene.camera.fovYDeg = fov;
+  scene.camera.nearDepth = nearDepth;
+  scene.image = image;
+  scene.kernel.radius = 1.0;
+  scene.splats = std::move(splats);
+  return scene;
+}
+
 TEST(ProjectSplat, PlacesTheCentreAtSubPixelPrecision) {
-  Camera camera;
-  camera.eye = {0, 0, 0};
-  camera.target = {0, 0, 1};
-  camera.up = {0, 1, 0};
-  camera.fovYDeg = 90.0;  // f = height / 2
-  const View view = makeView(camera, {100, 100});
   Splat s;
   s.position = {0.013, -0.0251, 10.0};  // +x world is image left when looking down +z with +y up
-  const ProjectedSplat p = projectSplat(view, kDistance(view.focalPx, 1.0), AAMode::Swan, s, 1.0);
+  const Scene scene = axisScene({s}, 90.0, {100, 100});  // f = height / 2
+  const ProjectedSplat p = projectSplat(makePrimitiveFrame(scene, {}), scene, 0);
   ASSERT_TRUE(p.visible);
   EXPECT_NEAR(p.depth, 10.0, 1e-12);
   EXPECT_NEAR(p.centerPx.x, 50.0 - 50.0 * 0.013 / 10.0, 1e-12);
@@ -71,21 +80,17 @@ TEST(ProjectSplat, PlacesTheCentreAtSubPixelPrecision) {
 }
 
 TEST(ProjectSplat, CullsSplatsBehindTheEyeAndOutsideTheFrustum) {
-  Camera camera;
-  camera.eye = {0, 0, 0};
-  camera.target = {0, 0, 1};
-  camera.nearDepth = 0.5;
-  const View view = makeView(camera, {64, 64});
-  const double k = kDistance(view.focalPx, 1.0);
   Splat behind, atNear, outside, inside;
   behind.position = {0, 0, -3};
   atNear.position = {0, 0, 0.5};
   outside.position = {100, 0, 5};
   inside.position = {0, 0, 5};
-  EXPECT_FALSE(projectSplat(view, k, AAMode::None, behind, 1.0).visible);
-  EXPECT_FALSE(projectSplat(view, k, AAMode::None, atNear, 1.0).visible);
-  EXPECT_FALSE(projectSplat(view, k, AAMode::None, outside, 1.0).visible);
-  EXPECT_TRUE(projectSplat(view, k, AAMode::None, inside, 1.0).visible);
+  const Scene scene = axisScene({behind, atNear, outside, inside}, 60.0, {64, 64}, 0.5);
+  const PrimitiveFrame frame = makePrimitiveFrame(scene, {AAMode::None, FootprintMode::Plane, KernelType::Gaussian});
+  EXPECT_FALSE(projectSplat(frame, scene, 0).visible);
+  EXPECT_FALSE(projectSplat(frame, scene, 1).visible);
+  EXPECT_FALSE(projectSplat(frame, scene, 2).visible);
+  EXPECT_TRUE(projectSplat(frame, scene, 3).visible);
 }
 
 TEST(MakeView, RefusesDegenerateCameras) {

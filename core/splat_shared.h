@@ -1,6 +1,6 @@
-// One header for GLSL and C++: the splat record the vertex stage reads, the per-frame
-// parameters, kernel / anti-aliasing / footprint-mode ids, and specialization-constant ids.
-// Both sides include this file so the layouts cannot drift.
+// One header for GLSL and C++: the splat records the vertex stage reads, the per-frame
+// parameters, kernel / anti-aliasing / footprint-mapping / shape ids, and specialization-constant
+// ids. Both sides include this file so the layouts cannot drift.
 #ifndef PSPLAT_SPLAT_SHARED_H
 #define PSPLAT_SPLAT_SHARED_H
 
@@ -18,19 +18,27 @@ using uint = std::uint32_t;
 #define PSPLAT_KERNEL_CUBIC 1
 #define PSPLAT_KERNEL_COUNT 2
 
-// Anti-aliasing schemes (specialization constant PSPLAT_SPEC_AA).
+// Anti-aliasing schemes (specialization constant PSPLAT_SPEC_AA); core/splat_math.glsl defines each.
 #define PSPLAT_AA_NONE 0  // standard splatting: world-size splats, no attenuation
 #define PSPLAT_AA_SWAN 1  // Swan et al.: constant screen size beyond k (Eq. 4), alpha * (k/d)^2 (Eq. 12)
+#define PSPLAT_AA_EWA 2   // Zwicker et al. 2001: footprint convolved with a unit-variance screen Gaussian
+#define PSPLAT_AA_MIP 3   // Yu et al. 2024 (Mip-Splatting's 2D filter): variance 0.1 px^2
 
 // Pixel -> footprint coordinate mappings (specialization constant PSPLAT_SPEC_FOOTPRINT).
-// Only `plane` exists now: the footprint is translated parallel to the view plane (Westover).
-#define PSPLAT_FOOTPRINT_PLANE 0
+#define PSPLAT_FOOTPRINT_PLANE 0  // footprint parallel to the view plane (Westover)
+#define PSPLAT_FOOTPRINT_RAY 1    // footprint perpendicular to the centre ray (the paper's condition 1)
+#define PSPLAT_FOOTPRINT_EXACT 2  // each pixel's own ray (condition 2): the exact line integral
+
+// Kernel shapes (specialization constant PSPLAT_SPEC_SHAPE).
+#define PSPLAT_SHAPE_SPHERE 0     // radius per splat
+#define PSPLAT_SHAPE_ELLIPSOID 1  // three axes and semi-axes per splat (binding PSPLAT_BINDING_SHAPES)
 
 // Specialization-constant ids.
 #define PSPLAT_SPEC_KERNEL 0
 #define PSPLAT_SPEC_AA 1
 #define PSPLAT_SPEC_FOOTPRINT 2
 #define PSPLAT_SPEC_PATH 3
+#define PSPLAT_SPEC_SHAPE 4
 
 // Draw paths (specialization constant PSPLAT_SPEC_PATH). A point sprite is one vertex; splats
 // wider than the device's largest point, or whose centre lies off screen (a point is clipped by
@@ -42,15 +50,22 @@ using uint = std::uint32_t;
 // unwritten binding even when the pipeline never reads it.
 #define PSPLAT_BINDING_SPLATS 0
 #define PSPLAT_BINDING_FOOTPRINT 1
+#define PSPLAT_BINDING_SHAPES 2
 
 // One splat as the vertex stage reads it (std430, 32 bytes).
 // relPosition.xyz: world position minus the eye, rounded to float32 on the CPU from float64, so
 // that scenes far from the origin keep their precision near the camera.
-// relPosition.w: world-space kernel radius r of this splat.
+// relPosition.w: world-space kernel radius r of this splat (for an ellipsoid: its largest semi-axis).
 // colorAlpha: straight (not premultiplied) colour and the splat's peak opacity.
 struct GpuSplat {
   vec4 relPosition;
   vec4 colorAlpha;
+};
+
+// An ellipsoidal kernel (std430, 48 bytes), at the same index as its GpuSplat: axis[i].xyz is
+// a unit axis, axis[i].w the support semi-axis along it (world units; 3 sigma for a Gaussian).
+struct GpuShape {
+  vec4 axis[3];
 };
 
 // Per-draw parameters (push constants, 96 bytes).
@@ -59,12 +74,14 @@ struct FrameParams {
   vec4 down;      // xyz: eye-space +y (image rows grow downward)
   vec4 forward;   // xyz: eye-space +z, the viewing direction; w: near-plane depth
   vec4 viewport;  // x: width px, y: height px, z: focal length in pixels (D/p), w: k (Eq. 3)
-  vec4 lut;       // x: entries per footprint table, yzw: 0
-  vec4 reserved;  // keeps the block a multiple of 16 bytes; zero
+  vec4 lut;       // x: entries per footprint table, y: the scene kernel's radius (k_i = k r_i / y),
+                  // z: the kernel's per-axis variance in units of its radius squared, w: 0
+  vec4 filterParams;  // x: the screen filter's variance in px^2 (ewa, mip), yzw: 0
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuSplat) == 32, "GpuSplat must match std430");
+static_assert(sizeof(GpuShape) == 48, "GpuShape must match std430");
 static_assert(sizeof(FrameParams) == 96, "FrameParams must match the push-constant block");
 }  // namespace psplat::gpu
 #endif

@@ -1,4 +1,4 @@
-#include "hwmodel/footprint.h"
+#include "core/footprint.h"
 
 #include <array>
 #include <cmath>
@@ -114,6 +114,21 @@ double kernelVolumeIntegral(KernelType type) {
     sum += gaussLegendre().integrate([&](double u) { return kernelValue(type, u) * u * u; },
                                      panel / 16.0, (panel + 1) / 16.0);
   return 4.0 * M_PI * sum;
+}
+
+double kernelAxisVariance(KernelType type) {
+  auto compute = [](KernelType t) {
+    double second = 0.0, fourth = 0.0;
+    for (int panel = 0; panel < 16; ++panel) {
+      second += gaussLegendre().integrate([&](double u) { return profile(t, u) * u * u; }, panel / 16.0, (panel + 1) / 16.0);
+      fourth += gaussLegendre().integrate([&](double u) { return profile(t, u) * u * u * u * u; }, panel / 16.0,
+                                          (panel + 1) / 16.0);
+    }
+    return fourth / (3.0 * second);
+  };
+  static const double gaussian = compute(KernelType::Gaussian);
+  static const double cubic = compute(KernelType::Cubic);
+  return type == KernelType::Gaussian ? gaussian : cubic;
 }
 
 std::vector<double> footprintTable(KernelType type, int entries) {

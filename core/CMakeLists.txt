@@ -1,0 +1,12 @@
+# The splat primitive's one definition: the view and Eq. 3, 4 and 12, the footprint mappings, AA
+# schemes and kernels (core/splat_math.glsl, shared with the shaders), the footprint tables and
+# the draw order. The engine, the hardware model and the reference all build on it. No Vulkan.
+add_library(psplat_core STATIC
+  primitive.cpp
+  footprint.cpp
+  draw_order.cpp
+)
+target_include_directories(psplat_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psplat_core PUBLIC psplat_scenes glm::glm Threads::Threads)
+# core/splat_math.glsl must compute in C++ what the GPU computes: no fused multiply-add.
+target_compile_options(psplat_core PUBLIC -ffp-contract=off)

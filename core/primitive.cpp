@@ -1,0 +1,182 @@
+#include "core/primitive.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/footprint.h"
+
+namespace psplat {
+
+View makeView(const Camera& camera, const ImageSize& image) {
+  View view;
+  const glm::dvec3 toTarget = camera.target - camera.eye;
+  if (glm::length(toTarget) <= 0.0)
+    throw Error("camera.eye and camera.target are the same point; the view direction is undefined");
+  view.forward = glm::normalize(toTarget);
+  glm::dvec3 right = glm::cross(view.forward, camera.up);
+  if (glm::length(right) <= 1e-12 * glm::length(camera.up) || glm::length(camera.up) <= 0.0)
+    throw Error("camera.up is zero or parallel to the view direction; choose an up vector across it");
+  view.right = glm::normalize(right);
+  view.down = glm::cross(view.forward, view.right);  // right-handed (right, down, forward)
+  if (!(camera.fovYDeg > 0.0 && camera.fovYDeg < 180.0))
+    throw Error("camera.fov_y_deg is " + std::to_string(camera.fovYDeg) +
+                "; it must lie strictly between 0 and 180 degrees");
+  view.eye = camera.eye;
+  view.width = image.width;
+  view.height = image.height;
+  view.focalPx = 0.5 * image.height / std::tan(0.5 * camera.fovYDeg * M_PI / 180.0);
+  view.nearDepth = camera.nearDepth;
+  return view;
+}
+
+double kDistance(double focalPx, double spacing) { return focalPx * spacing; }
+
+double filterVariance(AAMode aa) {
+  switch (aa) {
+    case AAMode::Ewa: return 1.0;
+    case AAMode::Mip: return 0.1;
+    default: return 0.0;
+  }
+}
+
+PrimitiveFrame makePrimitiveFrame(const Scene& scene, const PrimitiveSettings& settings) {
+  PrimitiveFrame frame;
+  frame.view = makeView(scene.camera, scene.image);
+  frame.settings = settings;
+  frame.spacing = scene.spacing;
+  frame.k = kDistance(frame.view.focalPx, scene.spacing);
+  frame.kernelRadius = scene.kernel.radius;
+  frame.ellipsoids = !scene.shapes.empty();
+  frame.math = splatFrame64(frame);
+  return frame;
+}
+
+gpu::FrameParams frameParams(const PrimitiveFrame& frame, int lutEntries) {
+  const View& view = frame.view;
+  gpu::FrameParams p{};
+  p.right = glm::vec4(glm::vec3(view.right), 0.0f);
+  p.down = glm::vec4(glm::vec3(view.down), 0.0f);
+  p.forward = glm::vec4(glm::vec3(view.forward), float(view.nearDepth));
+  p.viewport = glm::vec4(float(view.width), float(view.height), float(view.focalPx), float(frame.k));
+  p.lut = glm::vec4(float(lutEntries), float(frame.kernelRadius), float(kernelAxisVariance(frame.settings.kernel)), 0.0f);
+  p.filterParams = glm::vec4(float(filterVariance(frame.settings.aa)), 0.0f, 0.0f, 0.0f);
+  return p;
+}
+
+f32::SplatFrame splatFrame32(const gpu::FrameParams& p) {
+  f32::SplatFrame f;
+  f.right = glm::vec3(p.right);
+  f.down = glm::vec3(p.down);
+  f.forward = glm::vec3(p.forward);
+  f.width = p.viewport.x;
+  f.height = p.viewport.y;
+  f.focal = p.viewport.z;
+  f.k = p.viewport.w;
+  f.kernelRadius = p.lut.y;
+  f.unitVariance = p.lut.z;
+  f.filterVariance = p.filterParams.x;
+  return f;
+}
+
+f64::SplatFrame splatFrame64(const PrimitiveFrame& frame) {
+  f64::SplatFrame f;
+  f.right = frame.view.right;
+  f.down = frame.view.down;
+  f.forward = frame.view.forward;
+  f.width = frame.view.width;
+  f.height = frame.view.height;
+  f.focal = frame.view.focalPx;
+  f.k = frame.k;
+  f.kernelRadius = frame.kernelRadius;
+  f.unitVariance = kernelAxisVariance(frame.settings.kernel);
+  f.filterVariance = filterVariance(frame.settings.aa);
+  return f;
+}
+
+gpu::GpuSplat gpuSplat(const Scene& scene, std::size_t index, const View& view) {
+  const Splat& s = scene.splats[index];
+  const float radius = s.radius > 0.0f ? s.radius : float(scene.kernel.radius);
+  return {glm::vec4(glm::vec3(s.position - view.eye), radius), glm::vec4(s.color, s.alpha)};
+}
+
+gpu::GpuShape gpuShape(const Scene& scene, std::size_t index) {
+  const SplatShape& shape = scene.shapes[index];
+  gpu::GpuShape g;
+  for (int i = 0; i < 3; ++i) g.axis[i] = glm::vec4(shape.axes[i], shape.radii[i]);
+  return g;
+}
+
+namespace {
+f64::SplatFrame onAxisFrame(double focalPx, double k, AAMode aa) {
+  f64::SplatFrame f;
+  f.right = {1, 0, 0};
+  f.down = {0, 1, 0};
+  f.forward = {0, 0, 1};
+  f.width = f.height = 2.0;
+  f.focal = focalPx;
+  f.k = k;
+  f.kernelRadius = 1.0;
+  f.unitVariance = 1.0;
+  f.filterVariance = filterVariance(aa);
+  return f;
+}
+}  // namespace
+
+double screenRadius(double radiusWorld, double depth, double focalPx, double k, AAMode aa) {
+  // k belongs to the scene's kernel radius; this splat has that radius.
+  f64::SplatFrame f = onAxisFrame(focalPx, k, aa);
+  f.kernelRadius = radiusWorld;
+  return f64::setupSphere({0.0, 0.0, depth}, radiusWorld, f, std::uint32_t(aa), PSPLAT_FOOTPRINT_PLANE).radius;
+}
+
+double attenuation(double depth, double k, AAMode aa) {
+  const f64::SplatFrame f = onAxisFrame(1.0, k, aa);
+  return f64::setupSphere({0.0, 0.0, depth}, 1.0, f, std::uint32_t(aa), PSPLAT_FOOTPRINT_PLANE).alphaScale;
+}
+
+ProjectedSplat projectSplat(const PrimitiveFrame& frame, const Scene& scene, std::size_t index) {
+  ProjectedSplat out;
+  const View& view = frame.view;
+  const Splat& splat = scene.splats[index];
+  const glm::dvec3 rel = splat.position - view.eye;
+  out.depth = glm::dot(rel, view.forward);
+  if (!(out.depth > view.nearDepth)) return out;  // behind the eye or at the near plane
+  const f64::SplatFrame& f = frame.math;
+  const std::uint32_t aa = std::uint32_t(frame.settings.aa), mapping = std::uint32_t(frame.settings.footprint);
+  if (frame.ellipsoids) {
+    const SplatShape& shape = scene.shapes[index];
+    out.setup = f64::setupEllipsoid(rel, glm::dvec3(shape.axes[0]), glm::dvec3(shape.axes[1]), glm::dvec3(shape.axes[2]),
+                                    glm::dvec3(shape.radii), f, aa, mapping);
+  } else {
+    const double r = splat.radius > 0.0f ? double(splat.radius) : scene.kernel.radius;
+    out.setup = f64::setupSphere(rel, r, f, aa, mapping);
+  }
+  out.depth = out.setup.depth;
+  out.centerPx = out.setup.center;
+  out.radiusPx = out.setup.radius;
+  out.coverPx = out.setup.cover;
+  out.alphaScale = out.setup.alphaScale;
+  out.k = out.setup.k;
+  // A footprint reaches pixel centres within coverPx of its centre; keep one pixel of margin
+  // so that float32 differences on the GPU never lose a splat the CPU dropped.
+  const double reach = out.coverPx + 1.0;
+  out.visible = out.centerPx.x + reach > 0.0 && out.centerPx.x - reach < view.width &&
+                out.centerPx.y + reach > 0.0 && out.centerPx.y - reach < view.height;
+  return out;
+}
+
+glm::dvec2 footprintCoordinate64(const PrimitiveFrame& frame, const f64::SplatSetup& setup, glm::dvec2 pixel) {
+  const std::uint32_t mapping = std::uint32_t(frame.settings.footprint);
+  if (frame.ellipsoids) return f64::ellipsoidCoordinate(setup, pixel, frame.math, mapping);
+  return {f64::sphereCoordinate(setup, pixel, frame.math, mapping), 1.0};
+}
+
+glm::vec2 footprintCoordinate32(const f32::SplatFrame& frame, bool ellipsoids, FootprintMode mapping,
+                                const f32::SplatSetup& setup, glm::vec2 pixel) {
+  if (ellipsoids) return f32::ellipsoidCoordinate(setup, pixel, frame, std::uint32_t(mapping));
+  return {f32::sphereCoordinate(setup, pixel, frame, std::uint32_t(mapping)), 1.0f};
+}
+
+bool atKDistance(double depth, double k, double spacing) { return std::abs(depth - k) < 0.5 * spacing; }
+
+}  // namespace psplat

@@ -1,0 +1,310 @@
+// The splat primitive's mathematics, written once in the common subset of GLSL 4.50 and C++:
+// the per-splat set-up of the vertex stage (Eq. 3 per splat, Eq. 4 and Eq. 12, the EWA and Mip
+// filters, the sprite that covers the footprint) and the per-pixel footprint coordinate of the
+// fragment stage (the plane, ray and exact mappings, for spheres and ellipsoids).
+//
+// shaders/splat.vert and splat.frag include it as GLSL with real = float; core/splat_math.h
+// includes it twice into C++, with real = float for the hardware model (which must reproduce the
+// GPU bit for bit) and with real = double for the reference. The includer defines `real`,
+// `vec2`, `vec3`, `uint` and the qualifier `precise` (empty in C++), and makes sqrt, min, max and
+// abs visible, and PSPLAT_FN (`inline` in C++, empty in GLSL). Rules that keep the two
+// languages' float32 results identical: only + - * / and
+// sqrt (correctly rounded on both sides), no dot() or length() (their order of summation is the
+// implementation's), every intermediate `precise` (no fused multiply-add), constants written
+// real(x) with x exact in binary. docs/kernels.md derives every formula.
+
+// What one splat hands the rasterizer and the fragment stage.
+struct SplatSetup {
+  real depth;       // eye-space z of the centre
+  vec2 center;      // sub-pixel centre, pixels, origin upper left
+  real k;           // this splat's k (Eq. 3 with its own spacing)
+  real radius;      // sphere: screen radius R of the (widened) kernel in the plane mapping, px
+  real cover;       // half the side of the sprite that covers the whole footprint, px
+  real alphaScale;  // Eq. 12, or the EWA / Mip energy compensation
+  // Ellipsoid, plane and ray mappings: the support's screen conic, as the three projected
+  // semi-axes t_i (px) and 1 / det(sum t_i t_i^T).
+  vec2 t0;
+  vec2 t1;
+  vec2 t2;
+  real invDet;
+  // Ellipsoid, exact mapping: the whitened centre ray A w_c and whitened screen axes A right,
+  // A down (A maps the support onto the unit ball; w_c is the centre ray in pixel units),
+  // depth / focal, and the whitened length of the unit centre ray |A w_c| / |w_c|.
+  vec3 awc;
+  vec3 ar;
+  vec3 ad;
+  real depthOverFocal;
+  real lambdaC;
+};
+
+// The view and the frame's constants.
+struct SplatFrame {
+  vec3 right;
+  vec3 down;
+  vec3 forward;
+  real width;
+  real height;
+  real focal;         // D/p, pixels
+  real k;             // Eq. 3 for the scene's spacing
+  real kernelRadius;  // the scene kernel's radius: a splat of radius r has k_i = k r / kernelRadius
+  real unitVariance;  // the kernel's per-axis variance in units of its radius squared
+  real filterVariance;  // ewa / mip: the screen filter's variance, px^2
+};
+
+PSPLAT_FN SplatSetup emptySetup() {
+  SplatSetup s;
+  s.depth = real(0);
+  s.center = vec2(real(0), real(0));
+  s.k = real(0);
+  s.radius = real(0);
+  s.cover = real(0);
+  s.alphaScale = real(1);
+  s.t0 = vec2(real(0), real(0));
+  s.t1 = vec2(real(0), real(0));
+  s.t2 = vec2(real(0), real(0));
+  s.invDet = real(0);
+  s.awc = vec3(real(0), real(0), real(0));
+  s.ar = vec3(real(0), real(0), real(0));
+  s.ad = vec3(real(0), real(0), real(0));
+  s.depthOverFocal = real(0);
+  s.lambdaC = real(0);
+  return s;
+}
+
+PSPLAT_FN real dot3(vec3 a, vec3 b) {
+  precise real xx = a.x * b.x;
+  precise real yy = a.y * b.y;
+  precise real zz = a.z * b.z;
+  precise real sum = xx + yy;
+  precise real result = sum + zz;
+  return result;
+}
+
+PSPLAT_FN vec3 cross3(vec3 a, vec3 b) {
+  precise real x = a.y * b.z - a.z * b.y;
+  precise real y = a.z * b.x - a.x * b.z;
+  precise real z = a.x * b.y - a.y * b.x;
+  return vec3(x, y, z);
+}
+
+PSPLAT_FN real norm3(vec3 a) {
+  precise real xx = a.x * a.x;
+  precise real yy = a.y * a.y;
+  precise real zz = a.z * a.z;
+  precise real sum = xx + yy + zz;
+  return sqrt(sum);
+}
+
+// 2D cross product a.x b.y - a.y b.x.
+PSPLAT_FN real cross2(vec2 a, vec2 b) {
+  precise real p = a.x * b.y;
+  precise real q = a.y * b.x;
+  precise real r = p - q;
+  return r;
+}
+
+// Depth and sub-pixel centre (the paper's primitive centred at a sub-pixel position).
+PSPLAT_FN SplatSetup placeSplat(vec3 rel, SplatFrame f) {
+  SplatSetup s = emptySetup();
+  precise real depth = dot3(f.forward, rel);
+  precise real ex = dot3(f.right, rel);
+  precise real ey = dot3(f.down, rel);
+  precise real halfWidth = real(0.5) * f.width;
+  precise real halfHeight = real(0.5) * f.height;
+  precise real px = f.focal * ex;
+  precise real py = f.focal * ey;
+  precise real qx = px / depth;
+  precise real qy = py / depth;
+  s.depth = depth;
+  s.center = vec2(halfWidth + qx, halfHeight + qy);
+  return s;
+}
+
+// The sprite that covers a sphere of screen radius `radius` (plane mapping) in the ray and exact
+// mappings: its silhouette reaches radius / cos(phi + alpha) from the centre, phi the centre
+// ray's angle off the axis and sin(alpha) = radius / |w_c| its angular radius. Where the
+// silhouette approaches 90 degrees the sprite covers the whole image.
+PSPLAT_FN real sphereCover(vec2 center, real radius, SplatFrame f) {
+  precise real wcx = center.x - real(0.5) * f.width;
+  precise real wcy = center.y - real(0.5) * f.height;
+  precise real lateral2 = wcx * wcx + wcy * wcy;
+  precise real wc = sqrt(lateral2 + f.focal * f.focal);
+  precise real sinAlpha = radius / wc;
+  precise real cosPhi = f.focal / wc;
+  precise real sinPhi = sqrt(lateral2) / wc;
+  precise real cosAlpha = sqrt(max(real(1) - sinAlpha * sinAlpha, real(0)));
+  precise real cosSum = cosPhi * cosAlpha - sinPhi * sinAlpha;
+  precise real whole = real(2) * (f.width + f.height) + real(2) * sqrt(lateral2);
+  if (!(sinAlpha < real(1)) || !(cosSum > real(0.015625))) return whole;
+  precise real cover = radius / cosSum * real(1.00390625) + real(0.0625);
+  return min(cover, whole);
+}
+
+// A spherical kernel of world radius r (Eq. 3 per splat, Eq. 4, Eq. 12, EWA and Mip).
+PSPLAT_FN SplatSetup setupSphere(vec3 rel, real r, SplatFrame f, uint aa, uint mapping) {
+  SplatSetup s = placeSplat(rel, f);
+  precise real depth = s.depth;
+  // Eq. 3 with this splat's own spacing: k_i = f s_i, s_i in proportion to its radius.
+  precise real kRatio = r / f.kernelRadius;
+  precise real k = f.k * kRatio;
+  s.k = k;
+  precise real rf = r * f.focal;
+  if (aa == PSPLAT_AA_SWAN) {
+    const bool widened = depth > k;
+    // Eq. 4: beyond k the kernel grows as d/k, so its screen radius stays at its value at k.
+    s.radius = rf / (widened ? k : depth);
+    // Eq. 12: and its energy is attenuated by (k/d)^2.
+    precise real ratio = k / depth;
+    precise real attenuation = widened ? ratio * ratio : real(1);
+    s.alphaScale = attenuation;
+  } else if (aa == PSPLAT_AA_EWA || aa == PSPLAT_AA_MIP) {
+    // The footprint's per-axis variance R^2 v_u grows by the filter's variance: R'^2 = R^2 + v / v_u;
+    // the peak scales by R^2 / R'^2 so that the energy (alpha R^2) is kept.
+    precise real r0 = rf / depth;
+    precise real r02 = r0 * r0;
+    precise real grown = r02 + f.filterVariance / f.unitVariance;
+    s.radius = sqrt(grown);
+    s.alphaScale = r02 / grown;
+  } else {
+    s.radius = rf / depth;
+    s.alphaScale = real(1);
+  }
+  s.cover = mapping == PSPLAT_FOOTPRINT_PLANE ? s.radius : sphereCover(s.center, s.radius, f);
+  return s;
+}
+
+// Footprint coordinate u (1 at the support's edge) of a sphere at a pixel centre.
+//  plane: |p - c| / R, the distance in the plane through the centre parallel to the view plane.
+//  ray:   the distance in the plane through the centre perpendicular to the centre ray.
+//  exact: the distance from the centre to the pixel's own ray.
+// With w_c = (c - size/2, f) and d = p - c, both the latter are |w_c x (d, 0)| over a length,
+// computed from the small offset d so that nothing cancels for far or off-axis splats.
+PSPLAT_FN real sphereCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
+  precise vec2 offset = pixel - s.center;
+  if (mapping == PSPLAT_FOOTPRINT_PLANE) {
+    precise real distance = sqrt(offset.x * offset.x + offset.y * offset.y);
+    precise real u = distance / s.radius;
+    return u;
+  }
+  precise real wcx = s.center.x - real(0.5) * f.width;
+  precise real wcy = s.center.y - real(0.5) * f.height;
+  precise real crossz = (wcx * offset.y - wcy * offset.x) / f.focal;
+  precise real g = sqrt(offset.x * offset.x + offset.y * offset.y + crossz * crossz);
+  precise real wpx = pixel.x - real(0.5) * f.width;
+  precise real wpy = pixel.y - real(0.5) * f.height;
+  precise real f2 = f.focal * f.focal;
+  precise real stretch;
+  if (mapping == PSPLAT_FOOTPRINT_EXACT) {
+    // f / |w_p|: the cosine of the pixel ray's angle off the axis.
+    stretch = f.focal / sqrt(wpx * wpx + wpy * wpy + f2);
+  } else {
+    // f |w_c| / (w_p . w_c): the ray mapping is the exact one over cos(angle between the rays).
+    precise real along = wpx * wcx + wpy * wcy + f2;
+    if (!(along > real(0))) return real(2);
+    stretch = f.focal * sqrt(wcx * wcx + wcy * wcy + f2) / along;
+  }
+  precise real u = g * stretch / s.radius;
+  return u;
+}
+
+// Whitening of an ellipsoid: the support's axes a_i with semi-axes s_i map x to
+// ((a_0 . x) / s_0, (a_1 . x) / s_1, (a_2 . x) / s_2), the unit ball's frame.
+PSPLAT_FN vec3 whiten(vec3 x, vec3 a0, vec3 a1, vec3 a2, vec3 radii) {
+  return vec3(dot3(a0, x) / radii.x, dot3(a1, x) / radii.y, dot3(a2, x) / radii.z);
+}
+
+// An ellipsoidal kernel: axes a_i, support semi-axes s_i (world units).
+PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 radii, SplatFrame f, uint aa, uint mapping) {
+  SplatSetup s = placeSplat(rel, f);
+  precise real depth = s.depth;
+  // Eq. 3 per splat: the spacing the splat resolves is set by its smallest semi-axis.
+  precise real smallest = min(radii.x, min(radii.y, radii.z));
+  precise real kRatio = smallest / f.kernelRadius;
+  precise real k = f.k * kRatio;
+  s.k = k;
+  precise vec3 widenedRadii = radii;
+  // The energy the footprint deposits is proportional to sqrt(det Q) lambda_c: the support's
+  // volume over the whitened length of the centre ray (docs/kernels.md).
+  precise real wcx = s.center.x - real(0.5) * f.width;
+  precise real wcy = s.center.y - real(0.5) * f.height;
+  precise vec3 wc = f.right * wcx + f.down * wcy + f.forward * f.focal;
+  if (aa == PSPLAT_AA_SWAN) {
+    if (depth > k) {
+      precise real grow = depth / k;  // Eq. 4
+      widenedRadii = radii * grow;
+      precise real ratio = k / depth;
+      s.alphaScale = ratio * ratio;  // Eq. 12
+    }
+  } else if (aa == PSPLAT_AA_EWA || aa == PSPLAT_AA_MIP) {
+    // The screen filter's variance v px^2 is a world variance v (d/f)^2 at the splat's depth,
+    // added isotropically to the kernel's: s_i'^2 = s_i^2 + v (d/f)^2 / v_u, exact per axis.
+    precise real dof = depth / f.focal;
+    precise real added = f.filterVariance / f.unitVariance * dof * dof;
+    widenedRadii = vec3(sqrt(radii.x * radii.x + added), sqrt(radii.y * radii.y + added),
+                        sqrt(radii.z * radii.z + added));
+    precise vec3 before = whiten(wc, a0, a1, a2, radii);
+    precise vec3 after = whiten(wc, a0, a1, a2, widenedRadii);
+    precise real volumeRatio = (radii.x / widenedRadii.x) * (radii.y / widenedRadii.y) * (radii.z / widenedRadii.z);
+    s.alphaScale = volumeRatio * (norm3(before) / norm3(after));
+  }
+  precise real dof = depth / f.focal;
+  if (mapping == PSPLAT_FOOTPRINT_EXACT) {
+    s.awc = whiten(wc, a0, a1, a2, widenedRadii);
+    s.ar = whiten(f.right, a0, a1, a2, widenedRadii);
+    s.ad = whiten(f.down, a0, a1, a2, widenedRadii);
+    s.depthOverFocal = dof;
+    s.lambdaC = norm3(s.awc) / norm3(wc);
+    precise real bounding = max(widenedRadii.x, max(widenedRadii.y, widenedRadii.z));
+    s.radius = bounding / dof;
+    s.cover = sphereCover(s.center, s.radius, f);
+    return s;
+  }
+  // plane: J = (f/d) [right; down]; ray: EWA's local affine Jacobian of the perspective
+  // projection at the centre, J = (f/d) [right - (x/d) forward; down - (y/d) forward].
+  precise real tx = mapping == PSPLAT_FOOTPRINT_RAY ? wcx / f.focal : real(0);
+  precise real ty = mapping == PSPLAT_FOOTPRINT_RAY ? wcy / f.focal : real(0);
+  precise vec3 jx = (f.right - f.forward * tx) / dof;
+  precise vec3 jy = (f.down - f.forward * ty) / dof;
+  s.t0 = vec2(dot3(jx, a0), dot3(jy, a0)) * widenedRadii.x;
+  s.t1 = vec2(dot3(jx, a1), dot3(jy, a1)) * widenedRadii.y;
+  s.t2 = vec2(dot3(jx, a2), dot3(jy, a2)) * widenedRadii.z;
+  // det(sum t_i t_i^T) by Cauchy-Binet: a sum of squares, nothing cancels for thin footprints.
+  precise real c01 = cross2(s.t0, s.t1);
+  precise real c02 = cross2(s.t0, s.t2);
+  precise real c12 = cross2(s.t1, s.t2);
+  precise real det = c01 * c01 + c02 * c02 + c12 * c12;
+  s.invDet = real(1) / det;
+  // sqrt of the conic's trace bounds its largest semi-axis.
+  precise real trace = s.t0.x * s.t0.x + s.t0.y * s.t0.y + s.t1.x * s.t1.x + s.t1.y * s.t1.y + s.t2.x * s.t2.x +
+                       s.t2.y * s.t2.y;
+  s.radius = sqrt(trace);
+  precise real cover = s.radius * real(1.00390625) + real(0.0625);
+  s.cover = cover;
+  return s;
+}
+
+// Footprint coordinate u of an ellipsoid at a pixel centre, and the factor its value takes:
+// plane and ray: u^2 = d^T Sigma^-1 d = sum_i (t_i x d)^2 / det (Cauchy-Binet again), factor 1;
+// exact: u is the whitened distance from the centre to the pixel's ray, computed as
+// (d/f) |A w_c x A delta| / |A w_p| from the pixel's small offset delta (never as the difference
+// of two squared distances, which loses every digit for a thin kernel far from the eye), and the
+// factor is lambda_c / lambda_p, the ratio of the rays' whitened lengths.
+PSPLAT_FN vec2 ellipsoidCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
+  precise vec2 offset = pixel - s.center;
+  if (mapping != PSPLAT_FOOTPRINT_EXACT) {
+    precise real e0 = cross2(s.t0, offset);
+    precise real e1 = cross2(s.t1, offset);
+    precise real e2 = cross2(s.t2, offset);
+    precise real u2 = (e0 * e0 + e1 * e1 + e2 * e2) * s.invDet;
+    return vec2(sqrt(u2), real(1));
+  }
+  precise vec3 adelta = s.ar * offset.x + s.ad * offset.y;
+  precise vec3 awp = s.awc + adelta;
+  precise real awpLength = norm3(awp);
+  precise real u = s.depthOverFocal * norm3(cross3(s.awc, adelta)) / awpLength;
+  precise real wpx = pixel.x - real(0.5) * f.width;
+  precise real wpy = pixel.y - real(0.5) * f.height;
+  precise real wpLength = sqrt(wpx * wpx + wpy * wpy + f.focal * f.focal);
+  precise real lambdaP = awpLength / wpLength;
+  return vec2(u, s.lambdaC / lambdaP);
+}

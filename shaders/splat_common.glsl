@@ -1,0 +1,31 @@
+// What splat.vert and splat.frag share: the push constants, the specialization constants, and
+// core/splat_math.glsl in float32 (the one definition of the primitive's mathematics).
+#include "core/splat_shared.h"
+
+#define real float
+#define PSPLAT_FN
+layout(constant_id = PSPLAT_SPEC_KERNEL) const uint kKernel = PSPLAT_KERNEL_GAUSSIAN;
+layout(constant_id = PSPLAT_SPEC_AA) const uint kAA = PSPLAT_AA_SWAN;
+layout(constant_id = PSPLAT_SPEC_FOOTPRINT) const uint kFootprint = PSPLAT_FOOTPRINT_PLANE;
+layout(constant_id = PSPLAT_SPEC_PATH) const uint kPath = PSPLAT_PATH_POINT;
+layout(constant_id = PSPLAT_SPEC_SHAPE) const uint kShape = PSPLAT_SHAPE_SPHERE;
+
+layout(push_constant) uniform Push { FrameParams frame; };
+
+#include "core/splat_math.glsl"
+
+// The same construction as splatFrame32() in core/primitive.cpp.
+SplatFrame splatFrame() {
+  SplatFrame f;
+  f.right = frame.right.xyz;
+  f.down = frame.down.xyz;
+  f.forward = frame.forward.xyz;
+  f.width = frame.viewport.x;
+  f.height = frame.viewport.y;
+  f.focal = frame.viewport.z;
+  f.k = frame.viewport.w;
+  f.kernelRadius = frame.lut.y;
+  f.unitVariance = frame.lut.z;
+  f.filterVariance = frame.filterParams.x;
+  return f;
+}
