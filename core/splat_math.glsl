@@ -21,13 +21,13 @@ struct SplatSetup {
   real radius;      // sphere: screen radius R of the (widened) kernel in the plane mapping, px
   real cover;       // half the side of the sprite that covers the whole footprint, px
   real alphaScale;  // Eq. 12, or the EWA / Mip energy compensation
-  // Ellipsoid, plane and ray mappings: the support's screen conic, as the three projected
-  // semi-axes t_i (px) and 1 / det(sum t_i t_i^T).
+  // Ellipsoid, plane mapping: the support's screen conic, as the three projected semi-axes
+  // t_i (px) and 1 / det(sum t_i t_i^T).
   vec2 t0;
   vec2 t1;
   vec2 t2;
   real invDet;
-  // Ellipsoid, exact mapping: the whitened centre ray A w_c and whitened screen axes A right,
+  // Ellipsoid, ray and exact mappings: the whitened centre ray A w_c and whitened screen axes A right,
   // A down (A maps the support onto the unit ball; w_c is the centre ray in pixel units),
   // depth / focal, and the whitened length of the unit centre ray |A w_c| / |w_c|.
   vec3 awc;
@@ -248,7 +248,7 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
     s.alphaScale = volumeRatio * (norm3(before) / norm3(after));
   }
   precise real dof = depth / f.focal;
-  if (mapping == PSPLAT_FOOTPRINT_EXACT) {
+  if (mapping != PSPLAT_FOOTPRINT_PLANE) {
     s.awc = whiten(wc, a0, a1, a2, widenedRadii);
     s.ar = whiten(f.right, a0, a1, a2, widenedRadii);
     s.ad = whiten(f.down, a0, a1, a2, widenedRadii);
@@ -259,12 +259,10 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
     s.cover = sphereCover(s.center, s.radius, f);
     return s;
   }
-  // plane: J = (f/d) [right; down]; ray: EWA's local affine Jacobian of the perspective
-  // projection at the centre, J = (f/d) [right - (x/d) forward; down - (y/d) forward].
-  precise real tx = mapping == PSPLAT_FOOTPRINT_RAY ? wcx / f.focal : real(0);
-  precise real ty = mapping == PSPLAT_FOOTPRINT_RAY ? wcy / f.focal : real(0);
-  precise vec3 jx = (f.right - f.forward * tx) / dof;
-  precise vec3 jy = (f.down - f.forward * ty) / dof;
+  // plane: the support projected along the view direction onto the plane through the centre
+  // parallel to the view plane, in pixels: t_i = s_i (f/d) (right . a_i, down . a_i).
+  precise vec3 jx = f.right / dof;
+  precise vec3 jy = f.down / dof;
   s.t0 = vec2(dot3(jx, a0), dot3(jy, a0)) * widenedRadii.x;
   s.t1 = vec2(dot3(jx, a1), dot3(jy, a1)) * widenedRadii.y;
   s.t2 = vec2(dot3(jx, a2), dot3(jy, a2)) * widenedRadii.z;
@@ -283,15 +281,19 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
   return s;
 }
 
-// Footprint coordinate u of an ellipsoid at a pixel centre, and the factor its value takes:
-// plane and ray: u^2 = d^T Sigma^-1 d = sum_i (t_i x d)^2 / det (Cauchy-Binet again), factor 1;
-// exact: u is the whitened distance from the centre to the pixel's ray, computed as
-// (d/f) |A w_c x A delta| / |A w_p| from the pixel's small offset delta (never as the difference
-// of two squared distances, which loses every digit for a thin kernel far from the eye), and the
-// factor is lambda_c / lambda_p, the ratio of the rays' whitened lengths.
+// Footprint coordinate u of an ellipsoid at a pixel centre, and the factor its value takes.
+// plane: u^2 = d^T Sigma^-1 d = sum_i (t_i x d)^2 / det (Cauchy-Binet again), factor 1.
+// ray:   the support projected along the centre ray onto the plane through the centre
+//        perpendicular to it, where the pixel's ray meets that plane: with A the whitening and
+//        delta = right d.x + down d.y, u = (d/f) |w_c|^2 / (w_p . w_c) |A delta x A w_c| / |A w_c|,
+//        factor 1 (for a sphere this is sphereCoordinate's ray mapping).
+// exact: u is the whitened distance from the centre to the pixel's ray,
+//        (d/f) |A w_c x A delta| / |A w_p|, from the pixel's small offset delta (never as the
+//        difference of two squared distances, which loses every digit for a thin kernel far
+//        from the eye); the factor is lambda_c / lambda_p, the rays' whitened lengths' ratio.
 PSPLAT_FN vec2 ellipsoidCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
   precise vec2 offset = pixel - s.center;
-  if (mapping != PSPLAT_FOOTPRINT_EXACT) {
+  if (mapping == PSPLAT_FOOTPRINT_PLANE) {
     precise real e0 = cross2(s.t0, offset);
     precise real e1 = cross2(s.t1, offset);
     precise real e2 = cross2(s.t2, offset);
@@ -299,12 +301,24 @@ PSPLAT_FN vec2 ellipsoidCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint 
     return vec2(sqrt(u2), real(1));
   }
   precise vec3 adelta = s.ar * offset.x + s.ad * offset.y;
-  precise vec3 awp = s.awc + adelta;
-  precise real awpLength = norm3(awp);
-  precise real u = s.depthOverFocal * norm3(cross3(s.awc, adelta)) / awpLength;
+  precise real crossLength = norm3(cross3(s.awc, adelta));
   precise real wpx = pixel.x - real(0.5) * f.width;
   precise real wpy = pixel.y - real(0.5) * f.height;
-  precise real wpLength = sqrt(wpx * wpx + wpy * wpy + f.focal * f.focal);
+  precise real f2 = f.focal * f.focal;
+  if (mapping == PSPLAT_FOOTPRINT_RAY) {
+    precise real wcx = s.center.x - real(0.5) * f.width;
+    precise real wcy = s.center.y - real(0.5) * f.height;
+    precise real along = wpx * wcx + wpy * wcy + f2;
+    if (!(along > real(0))) return vec2(real(2), real(1));
+    precise real wcLength = sqrt(wcx * wcx + wcy * wcy + f2);
+    // |w_c|^2 / |A w_c| = |w_c| / lambda_c
+    precise real u = s.depthOverFocal * (wcLength / along) * crossLength / s.lambdaC;
+    return vec2(u, real(1));
+  }
+  precise vec3 awp = s.awc + adelta;
+  precise real awpLength = norm3(awp);
+  precise real u = s.depthOverFocal * crossLength / awpLength;
+  precise real wpLength = sqrt(wpx * wpx + wpy * wpy + f2);
   precise real lambdaP = awpLength / wpLength;
   return vec2(u, s.lambdaC / lambdaP);
 }

@@ -8,8 +8,8 @@
 
 #include "engine/context.h"
 #include "engine/render.h"
-#include "hwmodel/footprint.h"
-#include "hwmodel/primitive.h"
+#include "core/footprint.h"
+#include "core/primitive.h"
 
 namespace psplat::test {
 

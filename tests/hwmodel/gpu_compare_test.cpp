@@ -6,8 +6,11 @@
 
 #include <random>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "engine/render.h"
 #include "hwmodel/advisor.h"
+#include "scenes/ellipsoid.h"
 #include "scenes/scene_loader.h"
 
 namespace psplat::hw {
@@ -59,6 +62,7 @@ TargetComparison compare(const Scene& scene, const Case& c, ArithmeticPolicy pol
   const SimulationResult model = simulate(list, scene.kernel.type, blendOperatorFor(scene.composite), config);
   RenderOptions options;
   options.format = c.target;
+  options.footprint = scene.footprint;
   const RenderResult gpu = renderScene(context(), scene, options);
   EXPECT_TRUE(context().validationMessages().empty());
   return compareWithReadback(model, gpu.image.raw, int(bytesPerPixel(c.target) / 4), config.formats);
@@ -77,6 +81,40 @@ TEST_P(GpuCompare, RandomSplatsMatchEveryBit) {
         EXPECT_GT(quads, 50);  // both draw paths are compared
         const TargetComparison cmp = compare(scene, GetParam());
         EXPECT_EQ(cmp.mismatchedPixels, 0u) << scene.name << " " << toString(composite) << " " << toString(aa)
+                                             << ": first at pixel " << cmp.firstMismatch << ", max diff "
+                                             << cmp.maxLsbDiff;
+      }
+}
+
+// randomScene's splats as ellipsoids: random rotations, semi-axes from 0.01 to 1.5 times the
+// splat's radius (some a hundred times thinner than they are long).
+Scene randomEllipsoids(unsigned seed) {
+  Scene scene = randomScene(seed);
+  std::mt19937 random(seed + 100);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (Splat& s : scene.splats) {
+    const glm::dquat q(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
+    const double r = s.radius / 3.0;
+    const glm::dvec3 sigma(r * (unit(random) < 0.2 ? 0.01 : 0.3 + unit(random)), r * (0.3 + unit(random)), r * 1.5);
+    const SplatShape shape = *shapeFromScaleRotation(sigma, q, nullptr);
+    s.radius = float(largestRadius(shape));
+    scene.shapes.push_back(shape);
+  }
+  scene.name += "-ellipsoids";
+  return scene;
+}
+
+TEST_P(GpuCompare, EveryMappingAndSchemeMatchesEveryBitForSpheresAndEllipsoids) {
+  for (bool ellipsoids : {false, true})
+    for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact})
+      for (AAMode aa : {AAMode::None, AAMode::Swan, AAMode::Ewa, AAMode::Mip}) {
+        Scene scene = ellipsoids ? randomEllipsoids(4) : randomScene(4);
+        scene.splats.resize(500);
+        if (ellipsoids) scene.shapes.resize(500);
+        scene.aa = aa;
+        scene.footprint = mapping;
+        const TargetComparison cmp = compare(scene, GetParam());
+        EXPECT_EQ(cmp.mismatchedPixels, 0u) << scene.name << " " << toString(mapping) << " " << toString(aa)
                                              << ": first at pixel " << cmp.firstMismatch << ", max diff "
                                              << cmp.maxLsbDiff;
       }

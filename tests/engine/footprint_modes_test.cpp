@@ -1,0 +1,278 @@
+// The footprint mappings, ellipsoidal kernels and the EWA / Mip schemes, rendered on the device
+// and compared with independent float64 evaluations of their definitions (docs/kernels.md):
+// ray-plane intersections, distances to rays and the truncated Gaussian's line integral, none
+// of which uses core/splat_math.glsl. Validation layer on.
+#include <cmath>
+#include <random>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine_fixture.h"
+#include "scenes/ellipsoid.h"
+
+namespace psplat::test {
+namespace {
+
+constexpr double kOffAxisDeg = 30.0;
+
+// One splat 30 degrees off the axis, in the image's +x direction, 10 units from the eye, whose
+// plane-mapped footprint is 8 px in radius (128 x 128 at 90 degrees: f = 64 px).
+Scene offAxisScene(KernelType kernel) {
+  Scene scene = axisScene(128, 128);
+  const double phi = kOffAxisDeg * M_PI / 180.0, distance = 10.0;
+  Splat s;
+  s.position = {distance * std::sin(phi), 0.0, distance * std::cos(phi)};
+  s.alpha = 0.8f;
+  s.color = {1, 1, 1};
+  scene.kernel = {kernel, 8.0 * s.position.z / 64.0};
+  scene.splats = {s};
+  return scene;
+}
+
+// The pixel's ray through its centre, a unit vector in world space (axisScene: right = +x,
+// down = +y, forward = +z, f = height / 2).
+glm::dvec3 pixelRay(const Scene& scene, double x, double y) {
+  const double f = 0.5 * scene.image.height;
+  return glm::normalize(glm::dvec3(x + 0.5 - 0.5 * scene.image.width, y + 0.5 - 0.5 * scene.image.height, f));
+}
+
+// Distance b from the kernel centre c at which `mapping` evaluates the footprint for ray w.
+double mappedDistance(FootprintMode mapping, const glm::dvec3& c, const glm::dvec3& w) {
+  switch (mapping) {
+    case FootprintMode::Plane: {  // the plane through c parallel to the view plane (z = c.z)
+      const glm::dvec3 q = w * (c.z / w.z);
+      return glm::length(q - c);
+    }
+    case FootprintMode::Ray: {  // the plane through c perpendicular to the ray from the eye to c
+      const glm::dvec3 n = glm::normalize(c);
+      const double along = glm::dot(w, n);
+      if (along <= 0.0) return INFINITY;
+      const glm::dvec3 q = w * (glm::dot(c, n) / along);
+      return glm::length(q - c);
+    }
+    case FootprintMode::Exact:  // the distance from c to the pixel's ray
+      return glm::length(c - glm::dot(c, w) * w);
+  }
+  return INFINITY;
+}
+
+RenderOptions xray32(AAMode aa, FootprintMode mapping) {
+  RenderOptions options;
+  options.composite = Composite::Xray;
+  options.format = TargetFormat::Rgba32f;
+  options.aa = aa;
+  options.footprint = mapping;
+  return options;
+}
+
+class MappingTest : public RenderTest, public ::testing::WithParamInterface<std::tuple<FootprintMode, KernelType>> {};
+
+TEST_P(MappingTest, EveryPixelOfAnOffAxisSplatMatchesTheMappingsDefinition) {
+  const auto [mapping, kernel] = GetParam();
+  const Scene scene = offAxisScene(kernel);
+  const ImageData image = render(scene, xray32(AAMode::None, mapping)).image;
+  const glm::dvec3 c = scene.splats[0].position;
+  double worst = 0.0, total = 0.0, differsFromPlane = 0.0;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const glm::dvec3 w = pixelRay(scene, x, y);
+      const double u = mappedDistance(mapping, c, w) / scene.kernel.radius;
+      const double expected = u < 1.0 ? 0.8 * footprintValue(kernel, u) : 0.0;
+      const double uPlane = mappedDistance(FootprintMode::Plane, c, w) / scene.kernel.radius;
+      const double plane = uPlane < 1.0 ? 0.8 * footprintValue(kernel, uPlane) : 0.0;
+      worst = std::max(worst, std::abs(pixel(image, x, y, 3) - expected));
+      differsFromPlane = std::max(differsFromPlane, std::abs(expected - plane));
+      total += expected;
+    }
+  EXPECT_LT(worst, 1e-3) << toString(mapping);
+  EXPECT_GT(total, 20.0);  // the footprint is on the image (0.8 F R^2 = 35 for the Gaussian)
+  if (mapping != FootprintMode::Plane)
+    EXPECT_GT(differsFromPlane, 0.05) << "at 30 degrees the mapping must differ visibly from plane";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Mappings, MappingTest,
+    ::testing::Combine(::testing::Values(FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact),
+                       ::testing::Values(KernelType::Gaussian, KernelType::Cubic)),
+    [](const auto& info) {
+      return std::string(toString(std::get<0>(info.param))) + "_" + toString(std::get<1>(info.param));
+    });
+
+// The spread of alpha along the image row through the centre, and across it: second moments.
+struct Spread {
+  double radial = 0.0, tangential = 0.0;
+};
+Spread spread(const ImageData& image) {
+  double sum = 0.0, sx = 0.0, sy = 0.0;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const double a = pixel(image, x, y, 3);
+      sum += a, sx += a * (x + 0.5), sy += a * (y + 0.5);
+    }
+  const double cx = sx / sum, cy = sy / sum;
+  Spread s;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const double a = pixel(image, x, y, 3);
+      s.radial += a * (x + 0.5 - cx) * (x + 0.5 - cx) / sum;
+      s.tangential += a * (y + 0.5 - cy) * (y + 0.5 - cy) / sum;
+    }
+  s.radial = std::sqrt(s.radial), s.tangential = std::sqrt(s.tangential);
+  return s;
+}
+
+TEST_F(RenderTest, OffAxisTheTrueFootprintIsStretchedRadiallyByOneOverCosPhi) {
+  // The paper's Eq. 23-25: at 30 degrees a footprint turned to face its ray is 1/cos(30) =
+  // 1.155 times as wide radially as one kept parallel to the view plane; across, the same.
+  const Scene scene = offAxisScene(KernelType::Gaussian);
+  const Spread plane = spread(render(scene, xray32(AAMode::None, FootprintMode::Plane)).image);
+  const double expected = 1.0 / std::cos(kOffAxisDeg * M_PI / 180.0);
+  for (FootprintMode mapping : {FootprintMode::Ray, FootprintMode::Exact}) {
+    const Spread s = spread(render(scene, xray32(AAMode::None, mapping)).image);
+    EXPECT_NEAR(s.radial / plane.radial, expected, 0.01 * expected) << toString(mapping);
+    EXPECT_NEAR(s.tangential / plane.tangential, 1.0, 0.01) << toString(mapping);
+  }
+}
+
+// A scene of random splats in front of the camera whose footprints are at least 2.5 px in
+// radius in standard splatting, so that point sampling measures their energy well.
+Scene randomSplats(unsigned seed, bool ellipsoids) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene = axisScene(96, 96);  // f = 48, k = 48 (spacing 1)
+  scene.kernel.radius = 2.0;
+  for (int i = 0; i < 60; ++i) {
+    Splat s;
+    // Footprints stay inside the image (R <= 14 px, centres within 19 px of the middle), so
+    // that no scheme loses energy at the border.
+    s.radius = float(0.3 + 1.5 * unit(random));
+    const double z = 6.0 + (s.radius * 48.0 / 2.5 - 6.0) * unit(random);
+    s.position = {(2 * unit(random) - 1) * 0.4 * z, (2 * unit(random) - 1) * 0.4 * z, z};
+    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
+    s.alpha = float(0.2 + 0.6 * unit(random));
+    if (ellipsoids) {
+      const glm::dquat q = glm::normalize(glm::dquat(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5));
+      const glm::dvec3 sigma = glm::dvec3(s.radius / 3.0) * glm::dvec3(0.2 + unit(random), 0.2 + unit(random), 1.0);
+      const SplatShape shape = *shapeFromScaleRotation(sigma, q, nullptr);
+      s.radius = float(largestRadius(shape));
+      scene.shapes.push_back(shape);
+    }
+    scene.splats.push_back(s);
+  }
+  return scene;
+}
+
+class FilterEnergyTest : public RenderTest,
+                         public ::testing::WithParamInterface<std::tuple<AAMode, FootprintMode, bool, KernelType>> {};
+
+TEST_P(FilterEnergyTest, KeepsTheSummedAlphaOfStandardSplatting) {
+  const auto [aa, mapping, ellipsoids, kernel] = GetParam();
+  Scene scene = randomSplats(7, ellipsoids);
+  scene.kernel.type = kernel;
+  const double none = channelSum(render(scene, xray32(AAMode::None, mapping)).image, 3);
+  const double filtered = channelSum(render(scene, xray32(aa, mapping)).image, 3);
+  EXPECT_GT(none, 10.0);
+  EXPECT_NEAR(filtered / none, 1.0, 0.02) << toString(aa) << " " << toString(mapping);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Schemes, FilterEnergyTest,
+    ::testing::Combine(::testing::Values(AAMode::Ewa, AAMode::Mip),
+                       ::testing::Values(FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact),
+                       ::testing::Values(false, true), ::testing::Values(KernelType::Gaussian, KernelType::Cubic)),
+    [](const auto& info) {
+      return std::string(toString(std::get<0>(info.param))) + "_" + toString(std::get<1>(info.param)) +
+             (std::get<2>(info.param) ? "_ellipsoid_" : "_sphere_") + toString(std::get<3>(info.param));
+    });
+
+TEST_F(RenderTest, EwaKeepsTheAnalyticEnergyOfASubPixelSplat) {
+  // Standard splatting point-samples a 0.3 px footprint (it may hit no pixel centre at all);
+  // EWA widens it to sqrt(0.3^2 + 1 / v_u) px and keeps alpha F R^2 of the unwidened splat.
+  for (KernelType kernel : {KernelType::Gaussian, KernelType::Cubic})
+    for (double x : {0.0, 0.013, 0.031}) {
+      Scene scene = axisScene(64, 64);  // f = 32
+      scene.kernel = {kernel, 0.3 * 20.0 / 32.0};
+      Splat s;
+      s.position = {x, 0.021, 20.0};
+      s.alpha = 0.7f;
+      scene.splats = {s};
+      const double analytic = 0.7 * footprintEnergy(kernel) * 0.3 * 0.3;
+      const double ewa = channelSum(render(scene, xray32(AAMode::Ewa, FootprintMode::Exact)).image, 3);
+      EXPECT_NEAR(ewa / analytic, 1.0, 0.02) << toString(kernel) << " x = " << x;
+    }
+}
+
+TEST_F(RenderTest, EwaAndMipActBeforeKWhereSwanDoesNot) {
+  // A splat of 0.6 px radius well before k: swan draws it as none does; ewa and mip widen it.
+  Scene scene = axisScene(64, 64);  // k = 32
+  Splat s;
+  s.position = {0.1, 0.05, 10.0};
+  scene.kernel.radius = 0.2;  // R = 0.2 * 32 / 10 = 0.64 px; the splat takes the kernel's radius, so k_i = k
+  scene.splats = {s};
+  const ImageData none = render(scene, xray32(AAMode::None, FootprintMode::Plane)).image;
+  const ImageData swan = render(scene, xray32(AAMode::Swan, FootprintMode::Plane)).image;
+  EXPECT_EQ(none.raw, swan.raw);  // d = 10 < k = 32
+  for (AAMode aa : {AAMode::Ewa, AAMode::Mip}) {
+    const ImageData filtered = render(scene, xray32(aa, FootprintMode::Plane)).image;
+    std::size_t lit = 0, litNone = 0;
+    for (std::size_t i = 3; i < filtered.rgba.size(); i += 4) lit += filtered.rgba[i] > 0.0f, litNone += none.rgba[i] > 0.0f;
+    EXPECT_GT(lit, litNone) << toString(aa);
+  }
+}
+
+// The truncated 3D Gaussian's line integral along a ray from the eye (the origin) in direction
+// w (unit), in closed form: with S the covariance, lambda = |S^-1/2 w| and m the smallest
+// Mahalanobis distance along the ray, integral = exp(-m^2/2) sqrt(2 pi) erf(sqrt((9 - m^2)/2)) / lambda.
+double gaussianLineIntegral(const glm::dmat3& covariance, const glm::dvec3& centre, const glm::dvec3& w) {
+  const glm::dmat3 inverse = glm::inverse(covariance);
+  const double ww = glm::dot(w, inverse * w), cw = glm::dot(centre, inverse * w), cc = glm::dot(centre, inverse * centre);
+  const double m2 = std::max(cc - cw * cw / ww, 0.0);  // fine in double at these distances
+  if (m2 >= 9.0) return 0.0;
+  return std::exp(-0.5 * m2) * std::sqrt(2.0 * M_PI) * std::erf(std::sqrt(0.5 * (9.0 - m2))) / std::sqrt(ww);
+}
+
+TEST_F(RenderTest, AnEllipsoidalGaussianInExactModeIsItsClosedFormLineIntegralPerPixel) {
+  Scene scene = axisScene(128, 128);
+  Splat s;
+  s.position = {3.0, -1.5, 9.0};
+  s.alpha = 0.9f;
+  const glm::dquat rotation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1.0, 2.0, -0.5)));
+  const SplatShape shape = *shapeFromScaleRotation({0.15, 0.5, 1.2}, rotation, nullptr);
+  s.radius = float(largestRadius(shape));
+  scene.splats = {s};
+  scene.shapes = {shape};
+  const ImageData image = render(scene, xray32(AAMode::None, FootprintMode::Exact)).image;
+  const glm::dmat3 covariance = gaussianCovariance(shape);
+  const glm::dvec3 c = s.position;
+  const double centreIntegral = gaussianLineIntegral(covariance, c, glm::normalize(c));
+  double worst = 0.0, total = 0.0;
+  for (std::uint32_t y = 0; y < image.height; ++y)
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const double expected = 0.9 * gaussianLineIntegral(covariance, c, pixelRay(scene, x, y)) / centreIntegral;
+      worst = std::max(worst, std::abs(pixel(image, x, y, 3) - expected));
+      total += expected;
+    }
+  EXPECT_GT(total, 20.0);
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST_F(RenderTest, ASphericalShapeRendersTheImageOfTheSphericalKernel) {
+  // Every mapping defines the same footprint for a sphere and for a spherical ellipsoid; the
+  // two are computed differently (a radius, a whitening), so they agree to float32 rounding.
+  for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact})
+    for (AAMode aa : {AAMode::None, AAMode::Swan, AAMode::Ewa}) {
+      Scene spheres = randomSplats(3, false);
+      Scene shapes = spheres;
+      for (const Splat& s : shapes.splats) shapes.shapes.push_back(sphereShape(s.radius));
+      RenderOptions options = xray32(aa, mapping);
+      options.composite = Composite::Over;
+      const ImageData a = render(spheres, options).image, b = render(shapes, options).image;
+      double worst = 0.0;
+      for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, double(std::abs(a.rgba[i] - b.rgba[i])));
+      EXPECT_LT(worst, 1e-4) << toString(mapping) << " " << toString(aa);
+      EXPECT_GT(channelSum(a, 3), 10.0);
+    }
+}
+
+}  // namespace
+}  // namespace psplat::test
