@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace psplat {
@@ -21,8 +22,17 @@ std::string number(double v) {
   return s.str();
 }
 
+// A float, or infinity beyond float's range (a plain conversion of such a double is undefined).
+float toFloat(double v) {
+  return v <= double(std::numeric_limits<float>::max()) ? float(v) : std::numeric_limits<float>::infinity();
+}
+
 // Shape from a symmetric positive definite "support" matrix Q = M M^T (support x^T Q^-1 x < 1).
 std::optional<SplatShape> shapeFromSupport(const glm::dmat3& q, std::string* why) {
+  if (!finite(q)) {  // finite entries whose products (M M^T, or 9 S) overflow
+    if (why) *why = "is too large: its support overflows double precision";
+    return std::nullopt;
+  }
   glm::dmat3 vectors;
   glm::dvec3 values;
   symmetricEigen(q, vectors, values);
@@ -35,7 +45,7 @@ std::optional<SplatShape> shapeFromSupport(const glm::dmat3& q, std::string* why
   SplatShape shape;
   for (int i = 0; i < 3; ++i) {
     shape.axes[i] = glm::vec3(glm::normalize(vectors[i]));
-    shape.radii[i] = float(std::sqrt(values[i]));
+    shape.radii[i] = toFloat(std::sqrt(values[i]));
   }
   if (!(shape.radii[0] > 0.0f) || !std::isfinite(shape.radii[2])) {
     if (why) *why = "gives semi-axes outside float range";
@@ -47,9 +57,14 @@ std::optional<SplatShape> shapeFromSupport(const glm::dmat3& q, std::string* why
 }  // namespace
 
 void symmetricEigen(const glm::dmat3& m, glm::dmat3& vectors, glm::dvec3& values) {
+  // Scaled by its largest entry, so that the squares below neither overflow nor underflow.
+  double scale = 0.0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) scale = std::max(scale, std::abs(m[c][r]));
+  if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
   double a[3][3];
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) a[r][c] = 0.5 * (m[c][r] + m[r][c]);
+    for (int c = 0; c < 3; ++c) a[r][c] = 0.5 * (m[c][r] / scale + m[r][c] / scale);
   double v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   for (int sweep = 0; sweep < 50; ++sweep) {
     const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
@@ -81,7 +96,7 @@ void symmetricEigen(const glm::dmat3& m, glm::dmat3& vectors, glm::dvec3& values
   int order[3] = {0, 1, 2};
   std::sort(order, order + 3, [&](int i, int j) { return a[i][i] < a[j][j]; });
   for (int i = 0; i < 3; ++i) {
-    values[i] = a[order[i]][order[i]];
+    values[i] = a[order[i]][order[i]] * scale;
     vectors[i] = glm::dvec3(v[0][order[i]], v[1][order[i]], v[2][order[i]]);
   }
 }
@@ -110,18 +125,23 @@ std::optional<SplatShape> shapeFromScaleRotation(const glm::dvec3& sigma, const 
       if (why) *why = "scale " + std::to_string(i) + " is " + number(sigma[i]) + "; it must be finite and positive";
       return std::nullopt;
     }
-  const double norm = std::sqrt(rotation.w * rotation.w + rotation.x * rotation.x + rotation.y * rotation.y +
-                                rotation.z * rotation.z);
-  if (!std::isfinite(norm) || !(norm > 1e-12)) {
-    if (why) *why = "rotation quaternion is " + std::string(std::isfinite(norm) ? "zero" : "not finite") +
+  const bool finiteRotation = std::isfinite(rotation.w) && std::isfinite(rotation.x) && std::isfinite(rotation.y) &&
+                              std::isfinite(rotation.z);
+  // Scaled by its largest component first, so that a finite quaternion of huge or tiny
+  // components neither overflows nor underflows on the way to its norm.
+  const double largest = std::max({std::abs(rotation.w), std::abs(rotation.x), std::abs(rotation.y), std::abs(rotation.z)});
+  const glm::dquat scaled = finiteRotation && largest > 0.0 ? rotation / largest : rotation;
+  const double norm = std::sqrt(scaled.w * scaled.w + scaled.x * scaled.x + scaled.y * scaled.y + scaled.z * scaled.z);
+  if (!finiteRotation || !(largest > 1e-12)) {
+    if (why) *why = "rotation quaternion is " + std::string(finiteRotation ? "zero" : "not finite") +
                     "; it must be a finite, non-zero quaternion";
     return std::nullopt;
   }
-  const glm::dmat3 r = glm::mat3_cast(rotation / norm);
+  const glm::dmat3 r = glm::mat3_cast(scaled / norm);
   SplatShape shape;
   for (int i = 0; i < 3; ++i) {
     shape.axes[i] = glm::vec3(glm::normalize(r[i]));
-    shape.radii[i] = float(kGaussianSupportSigmas * sigma[i]);
+    shape.radii[i] = toFloat(kGaussianSupportSigmas * sigma[i]);
     if (!(shape.radii[i] > 0.0f) || !std::isfinite(shape.radii[i])) {
       if (why) *why = "scale " + std::to_string(i) + " is " + number(sigma[i]) + ", outside float range";
       return std::nullopt;
@@ -161,5 +181,20 @@ glm::dmat3 gaussianCovariance(const SplatShape& shape) {
 
 double largestRadius(const SplatShape& shape) { return std::max({shape.radii.x, shape.radii.y, shape.radii.z}); }
 double smallestRadius(const SplatShape& shape) { return std::min({shape.radii.x, shape.radii.y, shape.radii.z}); }
+
+void addSphereShapes(Scene& scene, std::size_t count) {
+  count = std::min(count, scene.splats.size());
+  if (scene.shapes.size() >= count) return;
+  scene.shapes.reserve(scene.splats.size());
+  for (std::size_t i = scene.shapes.size(); i < count; ++i) {
+    Splat& s = scene.splats[i];
+    if (!(s.radius > 0.0f)) s.radius = float(scene.kernel.radius);
+    scene.shapes.push_back(sphereShape(s.radius));
+  }
+}
+
+void completeShapes(Scene& scene) {
+  if (!scene.shapes.empty()) addSphereShapes(scene, scene.splats.size());
+}
 
 }  // namespace psplat

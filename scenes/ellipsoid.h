@@ -5,6 +5,7 @@
 // zero quaternion) by returning nullopt and a reason, so a loader can name file, record and field.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -45,5 +46,15 @@ glm::dmat3 gaussianCovariance(const SplatShape& shape);
 // Largest and smallest semi-axis.
 double largestRadius(const SplatShape& shape);
 double smallestRadius(const SplatShape& shape);
+
+// Keep Scene::shapes one per splat when shapes and spheres meet in one scene. Gives each splat
+// from scene.shapes.size() up to (not including) `count` a sphere of its own radius, or the scene
+// kernel's where that is 0, and stores that radius in the splat. Needs
+// scene.shapes.size() <= count <= scene.splats.size().
+void addSphereShapes(Scene& scene, std::size_t count);
+
+// When scene.shapes is not empty, addSphereShapes for every splat (for a loader that appended
+// spherical splats to a scene that has shapes); else nothing.
+void completeShapes(Scene& scene);
 
 }  // namespace psplat

@@ -1,11 +1,14 @@
 #include "scenes/scene_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "scenes/ellipsoid.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/sources.h"
@@ -32,22 +35,79 @@ void frameSplats(Scene& scene) {
 
 namespace {
 
+// A splat's "covariance": [xx, xy, xz, yy, yz, zz] or [[xx, xy, xz], [yx, yy, yz], [zx, zy, zz]].
+glm::dmat3 readCovariance(const JsonFields& f) {
+  const nlohmann::json& c = f.raw("covariance");
+  const char* form = "must be 6 numbers [xx, xy, xz, yy, yz, zz] or a 3 x 3 array of numbers";
+  auto number = [&](const nlohmann::json& v) {
+    if (!v.is_number()) f.fail("covariance", std::string(form) + ", got " + f.describe(c));
+    return v.get<double>();
+  };
+  glm::dmat3 m(0.0);
+  if (c.is_array() && c.size() == 6 && !c[0].is_array()) {
+    const int rows[6] = {0, 0, 0, 1, 1, 2}, cols[6] = {0, 1, 2, 1, 2, 2};
+    for (int n = 0; n < 6; ++n) m[cols[n]][rows[n]] = m[rows[n]][cols[n]] = number(c[std::size_t(n)]);
+  } else if (c.is_array() && c.size() == 3 && c[0].is_array()) {
+    for (std::size_t r = 0; r < 3; ++r) {
+      if (!c[r].is_array() || c[r].size() != 3) f.fail("covariance", std::string(form) + ", got " + f.describe(c));
+      for (std::size_t col = 0; col < 3; ++col) m[int(col)][int(r)] = number(c[r][col]);
+    }
+  } else {
+    f.fail("covariance", std::string(form) + ", got " + f.describe(c));
+  }
+  return m;
+}
+
 void readSplats(const JsonFields& root, Scene& scene) {
   const nlohmann::json& list = root.array("splats");
+  bool anyCovariance = false;
+  for (const nlohmann::json& entry : list) anyCovariance = anyCovariance || (entry.is_object() && entry.contains("covariance"));
+  // Once one splat has an ellipsoid every splat has a shape: the scene's earlier splats and the
+  // ones here without a covariance get spheres of their radius (the kernel's where none is given).
+  const bool shapes = anyCovariance || !scene.shapes.empty();
+  if (shapes) addSphereShapes(scene, scene.splats.size());
   scene.splats.reserve(scene.splats.size() + list.size());
+  if (shapes) scene.shapes.reserve(scene.splats.size() + list.size());
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string path = "splats[" + std::to_string(i) + "]";
     JsonFields f(list[i], root.origin(), path);
-    f.allowOnly({"position", "color", "alpha", "radius"});
+    f.allowOnly({"position", "color", "alpha", "radius", "covariance"});
     Splat s;
     s.position = f.vec3("position");
     s.color = glm::vec3(f.vec3("color", glm::dvec3(1.0)));
     const double alpha = f.number("alpha", 1.0);
     if (!(alpha >= 0.0 && alpha <= 1.0)) f.fail("alpha", "is " + std::to_string(alpha) + "; it must lie in [0, 1]");
     s.alpha = float(alpha);
+    if (f.has("radius") && f.has("covariance"))
+      f.fail("covariance", "is given together with radius; a splat's kernel takes one or the other");
     if (f.has("radius")) s.radius = float(f.positive("radius", 1.0));
+    if (f.has("covariance")) {
+      std::string why;
+      const std::optional<SplatShape> shape = shapeFromCovariance(readCovariance(f), &why);
+      if (!shape) f.fail("covariance", why);
+      s.radius = float(largestRadius(*shape));
+      scene.shapes.push_back(*shape);
+    } else if (shapes) {
+      if (!(s.radius > 0.0f)) s.radius = float(scene.kernel.radius);
+      scene.shapes.push_back(sphereShape(s.radius));
+    }
     scene.splats.push_back(s);
   }
+}
+
+bool endsWithLower(std::string name, const std::string& suffix) {
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A volume's splats take the scene kernel's size (their ellipsoids are kKernelSpacings of the
+// sampling, which the scene kernel's radius stands for).
+bool isVolumeSource(const JsonFields& source) {
+  if (!source.has("file") || !source.raw("file").is_string()) return false;
+  const std::string file = source.raw("file").get<std::string>();
+  for (const char* suffix : {".nrrd", ".nhdr", ".nii", ".nii.gz"})
+    if (endsWithLower(file, suffix)) return true;
+  return false;
 }
 
 }  // namespace
@@ -63,7 +123,16 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
     scene.name = origin;
     haveCamera = true;
   }
-  if (root.has("source")) loadSource(root.object("source"), scene, baseDir);
+  // Splats whose kernel is the scene kernel's, for a "kernel": {"radius"} below to resize when
+  // they have shapes, which carry their size: the generator's (radius 0, the kernel's) and an
+  // anisotropic volume's.
+  std::vector<bool> followsKernel(scene.splats.size());
+  for (std::size_t i = 0; i < scene.splats.size(); ++i) followsKernel[i] = !(scene.splats[i].radius > 0.0f);
+  if (root.has("source")) {
+    const JsonFields source = root.object("source");
+    loadSource(source, scene, baseDir);
+    followsKernel.resize(scene.splats.size(), isVolumeSource(source));
+  }
   if (root.has("image")) {
     JsonFields f = root.object("image");
     f.allowOnly({"width", "height"});
@@ -75,12 +144,23 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
     JsonFields f = root.object("kernel");
     f.allowOnly({"type", "radius"});
     if (f.has("type")) scene.kernel.type = parseKernelType(f.string("type"), f.where("type"));
+    const double before = scene.kernel.radius;
     scene.kernel.radius = f.positive("radius", scene.kernel.radius);
+    if (scene.kernel.radius != before && !scene.shapes.empty()) {
+      // Shapes were made with the kernel radius `before`; those that stand for the kernel scale.
+      const float factor = float(scene.kernel.radius / before);
+      for (std::size_t i = 0; i < scene.shapes.size() && i < followsKernel.size(); ++i)
+        if (followsKernel[i]) {
+          scene.shapes[i].radii *= factor;
+          scene.splats[i].radius = float(largestRadius(scene.shapes[i]));
+        }
+    }
   }
   if (root.has("render")) {
     JsonFields f = root.object("render");
-    f.allowOnly({"aa", "composite"});
+    f.allowOnly({"aa", "composite", "footprint"});
     if (f.has("aa")) scene.aa = parseAAMode(f.string("aa"), f.where("aa"));
+    if (f.has("footprint")) scene.footprint = parseFootprintMode(f.string("footprint"), f.where("footprint"));
     if (f.has("composite")) scene.composite = parseComposite(f.string("composite"), f.where("composite"));
   }
   if (root.has("splats")) readSplats(root, scene);

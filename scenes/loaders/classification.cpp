@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+
+#include "scenes/ellipsoid.h"
 
 namespace psplat {
 
@@ -50,6 +53,19 @@ double otsu(const std::vector<double>& histogram, double lo, double binWidth) {
 }
 
 double largestSpacing(const Volume& v) { return std::max({v.spacing.x, v.spacing.y, v.spacing.z}); }
+double smallestSpacing(const Volume& v) { return std::min({v.spacing.x, v.spacing.y, v.spacing.z}); }
+
+// Whether the kernel needs an ellipsoid: spacings that differ by more than 1e-6 relative, or axes
+// that are not orthonormal (to 1e-6).
+bool anisotropic(const Volume& v) {
+  if (largestSpacing(v) - smallestSpacing(v) > 1e-6 * largestSpacing(v)) return true;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(glm::length(v.axes[a]) - 1.0) > 1e-6) return true;
+    for (int b = a + 1; b < 3; ++b)
+      if (std::abs(glm::dot(v.axes[a], v.axes[b])) > 1e-6 * glm::length(v.axes[a]) * glm::length(v.axes[b])) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -216,6 +232,20 @@ void classifyVolume(const Volume& v, const TransferFunction& tf, const Shading& 
   if (kept.empty())
     scene.warnings.push_back(v.origin + ": no voxel has t = F(gradient, density) above the threshold " +
                              std::to_string(tf.threshold) + "; the scene has no splats and renders empty");
+  // Anisotropic sampling: every splat's kernel is the ellipsoid that covers kKernelSpacings
+  // samples along each axis, the map [axes[0] s0, axes[1] s1, axes[2] s2] * kKernelSpacings of the
+  // unit ball, and the scene's spacing the finest one. Isotropic: the kernel's sphere.
+  const bool ellipsoids = anisotropic(v);
+  std::optional<SplatShape> shape;
+  if (ellipsoids) {
+    const glm::dmat3 map(v.axes[0] * (v.spacing.x * kKernelSpacings), v.axes[1] * (v.spacing.y * kKernelSpacings),
+                         v.axes[2] * (v.spacing.z * kKernelSpacings));
+    std::string why;
+    shape = shapeFromLinearMap(map, &why);
+    if (!shape)
+      throw Error(v.origin + ": the volume's axes scaled by its spacings make no 3D kernel: the map " + why);
+  }
+  const std::size_t first = scene.splats.size();
   scene.splats.reserve(scene.splats.size() + kept.size());
   for (const Candidate& c : kept) {
     const glm::dvec3 g = gradient(c.i, c.j, c.k);
@@ -225,10 +255,17 @@ void classifyVolume(const Volume& v, const TransferFunction& tf, const Shading& 
     s.normal = length > 0.0 ? glm::vec3(-g / length) : glm::vec3(0.0f);  // outward: toward lower density
     s.color = shading.shade(tf.color(v.at(c.i, c.j, c.k)), s.normal);
     s.alpha = std::min(1.0f, c.t);
+    if (shape) s.radius = float(largestRadius(*shape));
     scene.splats.push_back(s);
   }
-  scene.spacing = largestSpacing(v);
-  scene.kernel.radius = 2.0 * scene.spacing;
+  scene.spacing = ellipsoids ? smallestSpacing(v) : largestSpacing(v);
+  scene.kernel.radius = kKernelSpacings * scene.spacing;
+  if (shape && !kept.empty()) {
+    addSphereShapes(scene, first);  // splats already in the scene become spheres
+    scene.shapes.insert(scene.shapes.end(), kept.size(), *shape);
+  } else {
+    completeShapes(scene);
+  }
 }
 
 }  // namespace psplat

@@ -51,10 +51,17 @@ TransferFunction defaultTransferFunction(const Volume& volume);
 TransferFunction parseTransferFunction(const JsonFields& fields, TransferFunction defaults);
 Shading parseShading(const JsonFields& fields);
 
-// Append the classified voxels of `volume` to scene.splats; set scene.spacing to the largest
-// sample spacing and the kernel radius to two of them (the engine's footprints are circular, so
-// anisotropic spacing takes its largest axis). Adds a warning when nothing or not everything
-// above the threshold was kept.
+// The kernel's support radius in sample spacings.
+constexpr double kKernelSpacings = 2.0;
+
+// Append the classified voxels of `volume` to scene.splats. Isotropic volumes (equal spacings,
+// orthonormal axes): spherical kernels, scene.spacing the sample spacing and the kernel radius
+// kKernelSpacings of them. Anisotropic ones (spacings that differ by more than 1e-6 relative, or
+// axes that are not orthonormal): every splat gets the ellipsoid [axes[0] s0, axes[1] s1,
+// axes[2] s2] * kKernelSpacings of the unit ball in scene.shapes (splats already in the scene
+// become spheres), its radius that ellipsoid's largest semi-axis, and scene.spacing is the
+// SMALLEST spacing, so that k = D s / p follows the finest sampling; the kernel radius is
+// kKernelSpacings of it. Adds a warning when nothing or not everything above the threshold was kept.
 void classifyVolume(const Volume& volume, const TransferFunction& tf, const Shading& shading, Scene& scene);
 
 }  // namespace psplat

@@ -4,11 +4,14 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <optional>
+#include <utility>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
+#include "scenes/ellipsoid.h"
 #include "scenes/loaders/mesh_sampling.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/raw_data.h"
@@ -103,6 +106,7 @@ struct Loader {
   std::vector<SurfaceMesh> surfaces;
   bool gaussian = false;
   std::size_t pointsFirst = 0;
+  std::vector<std::pair<std::size_t, SplatShape>> shapes;  // (splat index, ellipsoid) of each Gaussian
 
   const AccessorData* attribute(const tinygltf::Primitive& p, const std::string& name, AccessorData& storage,
                                 const std::string& what) {
@@ -113,25 +117,29 @@ struct Loader {
   }
 
   void addPoints(const tinygltf::Primitive& p, const glm::dmat4& m, const std::string& what) {
-    AccessorData pos, col, scale, opacity, sh;
+    AccessorData pos, col, scale, opacity, sh, rot;
     if (!attribute(p, "POSITION", pos, what)) throw Error(origin + ": " + what + " has no POSITION");
     if (pos.components != 3) throw Error(origin + ": " + what + " POSITION is not VEC3");
     const std::string g = kGaussianPrefix;
     const bool isGaussian = p.extensions.count("KHR_gaussian_splatting") || p.attributes.count(g + "SCALE");
     const AccessorData* c = attribute(p, "COLOR_0", col, what);
-    const AccessorData *s = nullptr, *o = nullptr, *dc = nullptr;
+    const AccessorData *s = nullptr, *o = nullptr, *dc = nullptr, *r = nullptr;
     if (isGaussian) {
       s = attribute(p, g + "SCALE", scale, what);
       o = attribute(p, g + "OPACITY", opacity, what);
       dc = attribute(p, g + "SH_DEGREE_0_COEF_0", sh, what);
+      r = attribute(p, g + "ROTATION", rot, what);
       if (!s || !o) throw Error(origin + ": " + what + " uses KHR_gaussian_splatting but lacks SCALE or OPACITY");
+      if (r && r->components != 4) throw Error(origin + ": " + what + " " + g + "ROTATION is not VEC4");
       gaussian = true;
     }
-    for (const AccessorData* a : {c, s, o, dc})
+    for (const AccessorData* a : {c, s, o, dc, r})
       if (a && a->count != pos.count)
         throw Error(origin + ": " + what + " has attributes of different lengths (" + std::to_string(a->count) +
                     " and " + std::to_string(pos.count) + " POSITION)");
-    const double linearScale = std::cbrt(std::fabs(glm::determinant(glm::dmat3(m))));
+    const glm::dmat3 m3(m);
+    std::size_t skipped = 0;
+    std::string firstSkipped;
     for (std::size_t e = 0; e < pos.count; ++e) {
       Splat splat;
       splat.position = glm::dvec3(m * glm::dvec4(pos.at(e, 0), pos.at(e, 1), pos.at(e, 2), 1.0));
@@ -143,12 +151,43 @@ struct Loader {
       if (isGaussian) {
         if (dc) splat.color = glm::vec3(glm::clamp(0.5 + kShC0 * glm::dvec3(dc->at(e, 0), dc->at(e, 1), dc->at(e, 2)), 0.0, 1.0));
         splat.alpha = std::clamp(o->at(e, 0), 0.0f, 1.0f);
-        const double sx = std::fabs(s->at(e, 0)), sy = std::fabs(s->at(e, std::min(1, s->components - 1))),
-                     sz = std::fabs(s->at(e, std::min(2, s->components - 1)));
-        splat.radius = float(linearScale) * gaussianSplatRadius(sx, sy, sz);
+        // SCALE is linear (standard deviations, as ratified); ROTATION is x, y, z, w. The
+        // support, 3 sigma along the rotated axes, is carried through the node transform.
+        const glm::dvec3 sigma(s->at(e, 0), s->at(e, std::min(1, s->components - 1)),
+                               s->at(e, std::min(2, s->components - 1)));
+        glm::dmat3 rotation(1.0);
+        std::string bad;
+        if (r) {
+          const glm::dquat q(r->index(e, 3), r->index(e, 0), r->index(e, 1), r->index(e, 2));
+          const double largest = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+          if (!(largest > 1e-12)) bad = "a zero ROTATION quaternion";
+          else rotation = glm::mat3_cast(glm::normalize(q / largest));
+        }
+        std::optional<SplatShape> shape;
+        if (bad.empty()) {
+          const glm::dmat3 support = m3 * rotation * glm::dmat3(kGaussianSupportSigmas * sigma.x, 0.0, 0.0, 0.0,
+                                                                 kGaussianSupportSigmas * sigma.y, 0.0, 0.0, 0.0,
+                                                                 kGaussianSupportSigmas * sigma.z);
+          std::string why;
+          shape = shapeFromLinearMap(support, &why);
+          if (!shape) bad = "a SCALE (" + std::to_string(sigma.x) + ", " + std::to_string(sigma.y) + ", " +
+                            std::to_string(sigma.z) + ") whose support through the node transform " + why;
+        }
+        if (!bad.empty()) {
+          if (skipped++ == 0) firstSkipped = "element " + std::to_string(e) + ", has " + bad;
+          continue;
+        }
+        splat.radius = float(largestRadius(*shape));
+        shapes.emplace_back(scene.splats.size(), *shape);
       }
       scene.splats.push_back(splat);
     }
+    if (skipped == pos.count && skipped > 0)
+      throw Error(origin + ": " + what + ": none of its " + std::to_string(pos.count) +
+                  " Gaussian records makes a usable Gaussian; the first, " + firstSkipped);
+    if (skipped > 0)
+      scene.warnings.push_back(origin + ": " + what + ": " + std::to_string(skipped) + " of " +
+                               std::to_string(pos.count) + " Gaussian records were skipped; the first, " + firstSkipped);
   }
 
   void addTriangles(const tinygltf::Primitive& p, const glm::dmat4& m, const std::string& what) {
@@ -250,7 +289,7 @@ void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& or
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw Error(origin + ": is not a glTF file psplat can read: " + (err.empty() ? warn : err));
   }
-  Loader loader{model, origin, params, scene, {}, false, scene.splats.size()};
+  Loader loader{model, origin, params, scene, {}, false, scene.splats.size(), {}};
   const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
   if (std::size_t(sceneIndex) < model.scenes.size()) {
     for (int n : model.scenes[std::size_t(sceneIndex)].nodes) loader.visit(n, glm::dmat4(1.0), 0);
@@ -262,6 +301,13 @@ void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& or
   if (loader.gaussian) scene.kernel.type = KernelType::Gaussian;
   if (!loader.surfaces.empty())
     sampleSurface(loader.surfaces, params.surfaceSamples, params.seed, params.shading, origin, scene);
+  // One shape per splat once any has one: the Gaussians' ellipsoids, spheres for the rest (points
+  // without SCALE, surface splats, splats already in the scene), of the kernel radius set above.
+  for (const auto& [index, shape] : loader.shapes) {
+    addSphereShapes(scene, index);
+    scene.shapes.push_back(shape);
+  }
+  completeShapes(scene);
   if (scene.splats.empty()) scene.warnings.push_back(origin + ": the glTF scene holds no points or triangles to splat");
 }
 

@@ -1,7 +1,10 @@
 // glTF 2.0 (.gltf, .glb) through tinygltf: POINTS primitives (POSITION, COLOR_0) become splats;
-// primitives with the ratified KHR_gaussian_splatting attributes become isotropic gaussian
-// splats (SCALE linear, OPACITY linear, colour from SH_DEGREE_0_COEF_0 or COLOR_0); triangle
-// primitives become surface splats (scenes/loaders/mesh_sampling.h). Node transforms apply.
+// primitives with the ratified KHR_gaussian_splatting attributes become gaussian splats with
+// ellipsoids in scene.shapes (SCALE linear, ROTATION x y z w, identity when absent, OPACITY
+// linear, colour from SH_DEGREE_0_COEF_0 or COLOR_0): the support node-matrix * R * diag(3 SCALE);
+// a record whose support is singular (a zero quaternion or scale) is skipped, and one warning per
+// primitive counts them (all skipped: an Error); triangle primitives become surface splats
+// (scenes/loaders/mesh_sampling.h). Node transforms apply.
 #pragma once
 
 #include <cstddef>

@@ -32,7 +32,8 @@ struct SurfaceMesh {
 
 // Append `samples` surface splats (deterministic for a given seed). Sets scene.spacing to
 // sqrt(area / samples), the spacing of a square grid with the same density, and the kernel
-// radius to two spacings. A mesh set with no area adds a warning and no splats.
+// radius to two spacings. A mesh set with no area adds a warning and no splats. Adds no shapes:
+// a caller whose scene has shapes gives the new splats spheres (completeShapes, parseGltf does).
 void sampleSurface(const std::vector<SurfaceMesh>& meshes, std::size_t samples, std::uint64_t seed,
                    const Shading& shading, const std::string& origin, Scene& scene);
 

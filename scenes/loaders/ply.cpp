@@ -5,14 +5,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <sstream>
 #include <vector>
 
+#include "scenes/ellipsoid.h"
 #include "scenes/loaders/raw_data.h"
 
 namespace psplat {
-
-float gaussianSplatRadius(double sx, double sy, double sz) { return float(3.0 * std::cbrt(sx * sy * sz)); }
 
 namespace {
 
@@ -226,13 +226,22 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
     const int nx = find("nx"), ny = find("ny"), nz = find("nz"), radius = find("radius");
     const int dc0 = find("f_dc_0"), dc1 = find("f_dc_1"), dc2 = find("f_dc_2"), opacity = find("opacity");
     const int s0 = find("scale_0"), s1 = find("scale_1"), s2 = find("scale_2");
+    const int q0 = find("rot_0"), q1 = find("rot_1"), q2 = find("rot_2"), q3 = find("rot_3");
     const bool gaussian = dc0 >= 0 && dc1 >= 0 && dc2 >= 0 && opacity >= 0 && s0 >= 0 && s1 >= 0 && s2 >= 0;
+    const bool rotated = q0 >= 0 && q1 >= 0 && q2 >= 0 && q3 >= 0;
+    if (gaussian && !rotated && (q0 >= 0 || q1 >= 0 || q2 >= 0 || q3 >= 0))
+      throw Error(origin + ": PLY vertex element has some of rot_0..rot_3 but not all four");
     const bool rgb = red >= 0 && green >= 0 && blue >= 0;
     const bool normals = nx >= 0 && ny >= 0 && nz >= 0;
-    requireMemory(checkedProduct(e.count, sizeof(Splat), origin, "the splat list"), origin, "the splat list");
+    requireMemory(checkedProduct(e.count, sizeof(Splat) + (gaussian ? sizeof(SplatShape) : 0), origin, "the splat list"),
+                  origin, "the splat list");
     std::vector<double> v(e.properties.size());
     const std::size_t first = scene.splats.size();
     scene.splats.reserve(first + e.count);
+    std::vector<SplatShape> shapes;  // the Gaussians' ellipsoids, one per splat from `first` on
+    if (gaussian) shapes.reserve(e.count);
+    std::size_t skipped = 0;
+    std::string firstSkipped;  // "vertex 7, has ...": the first record skipped and why
     for (std::size_t r = 0; r < e.count; ++r) {
       const std::string what = "vertex " + std::to_string(r);
       for (std::size_t i = 0; i < e.properties.size(); ++i) {
@@ -251,10 +260,42 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
       if (!std::isfinite(s.position.x) || !std::isfinite(s.position.y) || !std::isfinite(s.position.z))
         throw Error(origin + ": " + what + " has a position that is not finite");
       if (gaussian) {
-        const glm::dvec3 dc(v[dc0], v[dc1], v[dc2]);
-        s.color = glm::vec3(glm::clamp(0.5 + kShC0 * dc, 0.0, 1.0));
-        s.alpha = float(1.0 / (1.0 + std::exp(-v[opacity])));
-        s.radius = gaussianSplatRadius(std::exp(v[s0]), std::exp(v[s1]), std::exp(v[s2]));
+        // A record that is no Gaussian (a scale or rotation that makes no ellipsoid, a colour or
+        // opacity that is not a number) is skipped; one warning after the loop counts them.
+        std::string bad;
+        const int scales[3] = {s0, s1, s2};
+        for (int a = 0; a < 3 && bad.empty(); ++a)
+          if (!std::isfinite(v[scales[a]]))
+            bad = "scale_" + std::to_string(a) + " = " + std::to_string(v[scales[a]]) + " (log sigma; it must be finite)";
+        glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
+        if (rotated) {
+          rotation = glm::dquat(v[q0], v[q1], v[q2], v[q3]);  // rot_0..rot_3 are w, x, y, z
+          if (bad.empty() && !(std::isfinite(v[q0]) && std::isfinite(v[q1]) && std::isfinite(v[q2]) && std::isfinite(v[q3])))
+            bad = "a rotation quaternion (rot_0..rot_3) that is not finite";
+        }
+        std::optional<SplatShape> shape;
+        if (bad.empty()) {
+          std::string why;
+          shape = shapeFromScaleRotation(glm::dvec3(std::exp(v[s0]), std::exp(v[s1]), std::exp(v[s2])), rotation, &why);
+          if (!shape) {
+            const bool zeroRotation = why.find("rotation quaternion is zero") != std::string::npos;
+            bad = zeroRotation ? "a zero rotation quaternion (rot_0..rot_3)"
+                               : "scales (scale_0..scale_2, log sigma) out of range: " + why;
+          }
+        }
+        if (bad.empty()) {
+          const glm::dvec3 dc(v[dc0], v[dc1], v[dc2]);
+          if (!std::isfinite(dc.x + dc.y + dc.z)) bad = "a colour (f_dc_0..f_dc_2) that is not finite";
+          else if (std::isnan(v[opacity])) bad = "an opacity that is not a number";
+          s.color = glm::vec3(glm::clamp(0.5 + kShC0 * dc, 0.0, 1.0));
+          s.alpha = float(1.0 / (1.0 + std::exp(-v[opacity])));
+        }
+        if (!bad.empty()) {
+          if (skipped++ == 0) firstSkipped = what + ", has " + bad;
+          continue;
+        }
+        s.radius = float(largestRadius(*shape));
+        shapes.push_back(*shape);
       } else {
         if (rgb) {
           s.color = glm::vec3(float(v[red] * unitScale(e.properties[red].type)),
@@ -275,8 +316,21 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
       }
       scene.splats.push_back(s);
     }
+    if (gaussian && skipped > 0) {
+      if (skipped == e.count)
+        throw Error(origin + ": none of its " + std::to_string(e.count) +
+                    " Gaussian records makes a usable Gaussian; the first, " + firstSkipped);
+      scene.warnings.push_back(origin + ": " + std::to_string(skipped) + " of " + std::to_string(e.count) +
+                               " Gaussian records were skipped; the first, " + firstSkipped);
+    }
     if (gaussian) scene.kernel.type = KernelType::Gaussian;
     if (scene.splats.size() > first) setPointSpacing(scene, first, gaussian || radius >= 0);
+    if (gaussian && !shapes.empty()) {
+      addSphereShapes(scene, first);  // splats already in the scene become spheres
+      scene.shapes.insert(scene.shapes.end(), shapes.begin(), shapes.end());
+    } else {
+      completeShapes(scene);
+    }
   }
   if (!sawVertex) throw Error(origin + ": PLY file has no vertex element");
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scenes/ellipsoid.h"
+
 namespace psplat {
 
 namespace {
@@ -96,6 +98,7 @@ void buildTerrain(const Volume& hf, const Volume* colors, const TerrainParams& p
     }
   scene.spacing = std::max(sx, sz);
   scene.kernel.radius = 2.0 * scene.spacing;
+  completeShapes(scene);  // spheres, where the scene already has ellipsoids
 }
 
 void flyOverCamera(const Volume& hf, const TerrainParams& params, Scene& scene) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenes/ellipsoid.h"
 #include "test_files.h"
 
 using namespace psplat;
@@ -53,8 +54,48 @@ TEST(Classification, KeepsTheBoundaryVoxelsWithOutwardNormalsAndAnisotropicPosit
     EXPECT_GT(s.alpha, 0.1f);
   }
   EXPECT_EQ(interior, 0u);  // uniform interior has no gradient, so t = 0 there
-  EXPECT_DOUBLE_EQ(scene.spacing, 2.0);        // largest spacing
-  EXPECT_DOUBLE_EQ(scene.kernel.radius, 4.0);  // two of them
+  // Anisotropic: each kernel an ellipsoid of two spacings along each axis, and the scene's
+  // spacing the finest.
+  EXPECT_DOUBLE_EQ(scene.spacing, 1.0);
+  EXPECT_DOUBLE_EQ(scene.kernel.radius, 2.0);
+  ASSERT_EQ(scene.shapes.size(), scene.splats.size());
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const SplatShape& shape = scene.shapes[i];
+    EXPECT_NEAR(shape.radii[0], 2.0, 1e-6);
+    EXPECT_NEAR(shape.radii[1], 2.0, 1e-6);
+    EXPECT_NEAR(shape.radii[2], 4.0, 1e-6);
+    EXPECT_NEAR(std::abs(shape.axes[2].z), 1.0, 1e-6);  // the long axis is z, whose spacing is 2
+    EXPECT_FLOAT_EQ(scene.splats[i].radius, 4.0f);
+  }
+}
+
+TEST(Classification, IsotropicVolumesKeepSphericalKernels) {
+  Volume v = ball();
+  v.spacing = {0.5, 0.5, 0.5};
+  Scene scene;
+  classifyVolume(v, boundaryOnly(), Shading{}, scene);
+  ASSERT_FALSE(scene.splats.empty());
+  EXPECT_TRUE(scene.shapes.empty());
+  for (const Splat& s : scene.splats) EXPECT_EQ(s.radius, 0.0f);  // the kernel's
+  EXPECT_DOUBLE_EQ(scene.spacing, 0.5);
+  EXPECT_DOUBLE_EQ(scene.kernel.radius, 1.0);
+}
+
+TEST(Classification, SkewedAxesGiveEllipsoidsEvenWithEqualSpacings) {
+  Volume v = ball();
+  v.spacing = {1.0, 1.0, 1.0};
+  v.axes[1] = glm::normalize(glm::dvec3(1.0, 1.0, 0.0));  // 45 degrees from x
+  Scene scene;
+  classifyVolume(v, boundaryOnly(), Shading{}, scene);
+  ASSERT_FALSE(scene.splats.empty());
+  ASSERT_EQ(scene.shapes.size(), scene.splats.size());
+  // The map's columns are the support's conjugate semi-axes: M M^T / 9 is the covariance.
+  glm::dmat3 map(v.axes[0] * 2.0, v.axes[1] * 2.0, v.axes[2] * 2.0);
+  const glm::dmat3 expected = map * glm::transpose(map) / 9.0;
+  const glm::dmat3 got = gaussianCovariance(scene.shapes[0]);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(got[c][r], expected[c][r], 1e-6);
+  EXPECT_DOUBLE_EQ(scene.spacing, 1.0);
 }
 
 TEST(Classification, ShadesDiffuselyBeforeReconstruction) {
@@ -76,6 +117,7 @@ TEST(Classification, MaxSplatsKeepsTheLargestT) {
   classifyVolume(v, tf, Shading{}, capped);
   ASSERT_GT(all.splats.size(), 100u);
   EXPECT_EQ(capped.splats.size(), 100u);
+  EXPECT_EQ(capped.shapes.size(), 100u);  // anisotropic: one shape per kept splat
   ASSERT_EQ(capped.warnings.size(), 1u);
   EXPECT_TRUE(contains(capped.warnings[0], "kept the 100 with the largest t"));
   float minKept = 1.0f;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "scenes/ellipsoid.h"
 #include "scenes/loaders/ply.h"
 #include "test_files.h"
 
@@ -88,11 +89,74 @@ TEST(Gltf, KhrGaussianSplattingUsesLinearScaleAndOpacity) {
                              {"extensions", {{"KHR_gaussian_splatting", {{"kernel", "ellipse"}}}}}});
   const Scene scene = load(doc, "gs.gltf");
   ASSERT_EQ(scene.splats.size(), 1u);
-  EXPECT_NEAR(scene.splats[0].radius, 0.6, 1e-5);  // 3 * cbrt(0.1 * 0.2 * 0.4)
+  EXPECT_NEAR(scene.splats[0].radius, 1.2, 1e-5);  // the largest semi-axis, 3 * 0.4
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  EXPECT_NEAR(scene.shapes[0].radii.x, 0.3, 1e-6);
   EXPECT_NEAR(scene.splats[0].alpha, 0.75, 1e-6);
   EXPECT_NEAR(scene.splats[0].color.x, 0.5 + kShC0, 1e-6);
   EXPECT_NEAR(scene.splats[0].color.z, 0.5 - kShC0, 1e-6);
   EXPECT_EQ(scene.kernel.type, KernelType::Gaussian);
+}
+
+namespace {
+
+// Gaussians at the origin with SCALE (0.1, 0.2, 0.4) and the given ROTATIONs (x, y, z, w; none:
+// no ROTATION attribute), under a node that scales x by 2.
+json gaussians(const std::vector<glm::vec4>& rotations, std::size_t count = 1) {
+  std::vector<float> data;
+  for (std::size_t i = 0; i < count; ++i) data.insert(data.end(), {float(i), 0, 0});
+  for (std::size_t i = 0; i < count; ++i) data.insert(data.end(), {0.1f, 0.2f, 0.4f});
+  for (std::size_t i = 0; i < count; ++i) data.push_back(0.5f);
+  for (const glm::vec4& q : rotations) data.insert(data.end(), {q.x, q.y, q.z, q.w});
+  const std::size_t n = count;
+  std::vector<json> accessors = {accessor(0, n, "VEC3", 5126), accessor(12 * n, n, "VEC3", 5126),
+                                 accessor(24 * n, n, "SCALAR", 5126)};
+  json attributes = {{"POSITION", 0}, {"KHR_gaussian_splatting:SCALE", 1}, {"KHR_gaussian_splatting:OPACITY", 2}};
+  if (!rotations.empty()) {
+    accessors.push_back(accessor(28 * n, n, "VEC4", 5126));
+    attributes["KHR_gaussian_splatting:ROTATION"] = 3;
+  }
+  json doc = document(bytesOf(data), accessors,
+                      {{"mode", 0}, {"attributes", attributes}, {"extensions", {{"KHR_gaussian_splatting", json::object()}}}});
+  doc["nodes"][0]["scale"] = {2.0, 1.0, 1.0};
+  return doc;
+}
+
+double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
+  return worst;
+}
+
+glm::dmat3 diagonal(double x, double y, double z) { return glm::dmat3(x, 0, 0, 0, y, 0, 0, 0, z); }
+
+}  // namespace
+
+TEST(Gltf, GaussianRotationAndNodeScaleShapeTheEllipsoid) {
+  // A quarter turn about z (x, y, z, w): the 0.1 axis turns onto y, the 0.2 axis onto x, where
+  // the node's scale doubles it: the covariance is diag(0.4^2, 0.1^2, 0.4^2).
+  const float h = float(std::sqrt(0.5));
+  const Scene turned = load(gaussians({{0, 0, h, h}}), "turned.gltf");
+  ASSERT_EQ(turned.shapes.size(), 1u);
+  EXPECT_LT(largestDifference(gaussianCovariance(turned.shapes[0]), diagonal(0.16, 0.01, 0.16)), 1e-6);
+  EXPECT_NEAR(turned.splats[0].radius, 1.2, 1e-6);
+  // Without ROTATION: identity, so the node's scale doubles the 0.1 axis: diag(0.2^2, 0.2^2, 0.4^2).
+  const Scene plain = load(gaussians({}), "plain.gltf");
+  ASSERT_EQ(plain.shapes.size(), 1u);
+  EXPECT_LT(largestDifference(gaussianCovariance(plain.shapes[0]), diagonal(0.04, 0.04, 0.16)), 1e-6);
+  EXPECT_TRUE(plain.warnings.empty());
+}
+
+TEST(Gltf, GaussiansWithAZeroRotationAreSkippedWithOneWarning) {
+  const Scene scene = load(gaussians({{0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 0}}, 3), "zero.gltf");
+  ASSERT_EQ(scene.splats.size(), 1u);
+  EXPECT_EQ(scene.shapes.size(), 1u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "zero.gltf: mesh 0 primitive 0: 2 of 3 Gaussian records were skipped; the "
+                                          "first, element 1, has a zero ROTATION quaternion"));
+  const std::string message = errorOf([&] { load(gaussians({{0, 0, 0, 0}}), "allzero.gltf"); });
+  EXPECT_TRUE(contains(message, "allzero.gltf: mesh 0 primitive 0: none of its 1 Gaussian records makes a usable Gaussian"));
 }
 
 TEST(Gltf, TrianglesBecomeAreaWeightedSurfaceSplatsWithTheirTexture) {

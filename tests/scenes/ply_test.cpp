@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "scenes/ellipsoid.h"
+
 #include <gtest/gtest.h>
 
 #include "test_files.h"
@@ -41,26 +43,180 @@ TEST(Ply, ReadsBinaryBigEndian) {
   EXPECT_EQ(scene.splats[0].position, glm::dvec3(1.0, -2.0, 4.5));
 }
 
-TEST(Ply, MapsGaussianSplattingToIsotropicGaussians) {
-  // One splat: f_dc = 0 (grey 0.5), opacity logit 0 (alpha 0.5), scales log(0.1), log(0.2), log(0.4).
-  std::vector<float> record = {0, 0, 0, 0, 0, 0, 1.0f, 0, 0, 0.0f, std::log(0.1f), std::log(0.2f), std::log(0.4f), 1, 0, 0, 0};
-  const std::string path = writeFile("gs.ply",
-                                     "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
-                                     "property float y\nproperty float z\nproperty float nx\nproperty float ny\n"
-                                     "property float nz\nproperty float f_dc_0\nproperty float f_dc_1\nproperty float f_dc_2\n"
-                                     "property float opacity\nproperty float scale_0\nproperty float scale_1\n"
-                                     "property float scale_2\nproperty float rot_0\nproperty float rot_1\nproperty float rot_2\n"
-                                     "property float rot_3\nend_header\n" + bytesOf(record));
+namespace {
+
+// One 3D Gaussian splatting record: position, normal, f_dc, opacity logit, log scales, rot_0..3 (w x y z).
+struct GaussianRecord {
+  glm::vec3 position{0.0f};
+  glm::vec3 dc{0.0f};
+  float opacity = 0.0f;
+  glm::vec3 logScale{0.0f};
+  glm::vec4 rotation{1, 0, 0, 0};  // rot_0..rot_3 in that order: the quaternion's w, x, y, z
+};
+
+// A binary little-endian 3DGS file of `records`; without rot_* properties when `rotations` is false.
+std::string gaussianPly(const std::vector<GaussianRecord>& records, bool rotations = true) {
+  std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(records.size()) + "\n";
+  for (const char* name : {"x", "y", "z", "nx", "ny", "nz", "f_dc_0", "f_dc_1", "f_dc_2", "opacity", "scale_0", "scale_1",
+                           "scale_2"})
+    header += std::string("property float ") + name + "\n";
+  if (rotations) header += "property float rot_0\nproperty float rot_1\nproperty float rot_2\nproperty float rot_3\n";
+  header += "end_header\n";
+  std::vector<float> body;
+  for (const GaussianRecord& r : records) {
+    body.insert(body.end(), {r.position.x, r.position.y, r.position.z, 0, 0, 0, r.dc.x, r.dc.y, r.dc.z, r.opacity,
+                             r.logScale.x, r.logScale.y, r.logScale.z});
+    if (rotations) body.insert(body.end(), {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w});
+  }
+  return header + bytesOf(body);
+}
+
+glm::vec3 logOf(const glm::dvec3& sigma) { return glm::vec3(glm::log(sigma)); }
+
+double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
+  return worst;
+}
+
+}  // namespace
+
+TEST(Ply, MapsGaussianSplattingColourOpacityAndKernel) {
+  // f_dc = (1, 0, 0), opacity logit 0 (alpha 0.5), scales 0.1, 0.2, 0.4, no rotation.
+  GaussianRecord r;
+  r.dc = {1, 0, 0};
+  r.logScale = logOf({0.1, 0.2, 0.4});
   Scene scene;
   scene.kernel.type = KernelType::Cubic;
-  loadPly(path, scene);
+  loadPly(writeFile("gs.ply", gaussianPly({r})), scene);
   ASSERT_EQ(scene.splats.size(), 1u);
   const Splat& s = scene.splats[0];
   EXPECT_NEAR(s.color.x, 0.5 + kShC0 * 1.0, 1e-6);
   EXPECT_NEAR(s.color.y, 0.5, 1e-6);
   EXPECT_NEAR(s.alpha, 0.5, 1e-6);
-  EXPECT_NEAR(s.radius, 3.0 * 0.2, 1e-5);  // sigma = cbrt(0.1 * 0.2 * 0.4) = 0.2
+  EXPECT_NEAR(s.radius, 3.0 * 0.4, 1e-5);  // the largest semi-axis: 3 sigma along the widest axis
   EXPECT_EQ(scene.kernel.type, KernelType::Gaussian);
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  EXPECT_NEAR(scene.shapes[0].radii.x, 0.3, 1e-6);
+  EXPECT_NEAR(scene.shapes[0].radii.z, 1.2, 1e-6);
+}
+
+TEST(Ply, RotatedAnisotropicGaussianBecomesItsEllipsoid) {
+  // sigma (0.1, 0.2, 0.4) turned by 50 degrees about (1, 2, 2) / 3, the quaternion stored at
+  // twice unit length (3DGS files hold them unnormalised).
+  const glm::dvec3 sigma(0.1, 0.2, 0.4), axis = glm::dvec3(1, 2, 2) / 3.0;
+  const double angle = 50.0 * M_PI / 180.0;
+  GaussianRecord record;
+  record.position = {1, 2, 3};
+  record.logScale = logOf(sigma);
+  const glm::dvec3 xyz = 2.0 * std::sin(0.5 * angle) * axis;
+  record.rotation = glm::vec4(float(2.0 * std::cos(0.5 * angle)), float(xyz.x), float(xyz.y), float(xyz.z));
+  Scene scene;
+  loadPly(writeFile("rotated.ply", gaussianPly({record})), scene);
+  ASSERT_EQ(scene.splats.size(), 1u);
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  // Rodrigues' rotation, independent of the quaternion code.
+  const glm::dmat3 k(0, axis.z, -axis.y, -axis.z, 0, axis.x, axis.y, -axis.x, 0);
+  const glm::dmat3 rotation = glm::dmat3(1.0) + std::sin(angle) * k + (1.0 - std::cos(angle)) * (k * k);
+  const glm::dmat3 expected =
+      rotation * glm::dmat3(sigma.x * sigma.x, 0, 0, 0, sigma.y * sigma.y, 0, 0, 0, sigma.z * sigma.z) * glm::transpose(rotation);
+  EXPECT_LT(largestDifference(gaussianCovariance(scene.shapes[0]), expected), 1e-6);
+  // The widest axis is the rotated z axis.
+  const glm::dvec3 widest = rotation[2];
+  EXPECT_NEAR(std::abs(glm::dot(glm::dvec3(scene.shapes[0].axes[2]), widest)), 1.0, 1e-6);
+  EXPECT_NEAR(scene.splats[0].radius, 3.0 * 0.4, 1e-6);
+  EXPECT_FLOAT_EQ(scene.splats[0].radius, float(largestRadius(scene.shapes[0])));
+}
+
+TEST(Ply, IsotropicGaussiansKeepTheirRadiusAndSpacing) {
+  // sigma 0.2, 0.3 and 0.5: the radius was 3 cbrt(sx sy sz) = 3 sigma, and the spacing half the median.
+  std::vector<GaussianRecord> records(3);
+  const double sigmas[3] = {0.2, 0.3, 0.5};
+  for (int i = 0; i < 3; ++i) {
+    records[std::size_t(i)].position = {float(i), 0, 0};
+    records[std::size_t(i)].logScale = logOf(glm::dvec3(sigmas[i]));
+    records[std::size_t(i)].rotation = {0.3f, 0.1f, -0.5f, 0.8f};  // irrelevant to a sphere
+  }
+  Scene scene;
+  loadPly(writeFile("iso.ply", gaussianPly(records)), scene);
+  ASSERT_EQ(scene.splats.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const double before = 3.0 * std::cbrt(sigmas[i] * sigmas[i] * sigmas[i]);
+    EXPECT_NEAR(scene.splats[std::size_t(i)].radius, before, 1e-6);
+    EXPECT_NEAR(smallestRadius(scene.shapes[std::size_t(i)]), before, 1e-6);
+  }
+  EXPECT_NEAR(scene.spacing, 0.5 * 3.0 * 0.3, 1e-6);
+  EXPECT_NEAR(scene.kernel.radius, 2.0 * 0.5 * 3.0 * 0.3, 1e-6);
+}
+
+TEST(Ply, ScalesWithoutRotationsAreAxisAligned) {
+  GaussianRecord r;
+  r.logScale = logOf({0.4, 0.1, 0.2});
+  Scene scene;
+  loadPly(writeFile("aligned.ply", gaussianPly({r}, false)), scene);
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  const SplatShape& shape = scene.shapes[0];
+  EXPECT_EQ(shape.axes[0], glm::vec3(1, 0, 0));
+  EXPECT_EQ(shape.axes[1], glm::vec3(0, 1, 0));
+  EXPECT_EQ(shape.axes[2], glm::vec3(0, 0, 1));
+  EXPECT_NEAR(shape.radii.x, 1.2, 1e-6);
+  EXPECT_NEAR(shape.radii.y, 0.3, 1e-6);
+  EXPECT_NEAR(shape.radii.z, 0.6, 1e-6);
+}
+
+TEST(Ply, BadGaussianRecordsAreSkippedWithOneCountingWarning) {
+  std::vector<GaussianRecord> records(5);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    records[i].position = {float(i), 0, 0};
+    records[i].logScale = logOf(glm::dvec3(0.1));
+  }
+  records[1].logScale.y = NAN;
+  records[3].rotation = glm::vec4(0.0f);
+  records[4].logScale.z = INFINITY;
+  Scene scene;
+  loadPly(writeFile("bad.ply", gaussianPly(records)), scene);
+  ASSERT_EQ(scene.splats.size(), 2u);
+  EXPECT_EQ(scene.shapes.size(), 2u);
+  EXPECT_EQ(scene.splats[1].position, glm::dvec3(2, 0, 0));
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "bad.ply: 3 of 5 Gaussian records were skipped; the first, vertex 1, has scale_1 = nan"));
+
+  // A zero quaternion first.
+  std::vector<GaussianRecord> zero(records.begin(), records.begin() + 1);
+  zero.push_back(records[3]);
+  zero.push_back(records[0]);
+  Scene second;
+  loadPly(writeFile("zero.ply", gaussianPly(zero)), second);
+  EXPECT_EQ(second.splats.size(), 2u);
+  ASSERT_EQ(second.warnings.size(), 1u);
+  EXPECT_TRUE(contains(second.warnings[0],
+                       "zero.ply: 1 of 3 Gaussian records were skipped; the first, vertex 1, has a zero rotation "
+                       "quaternion (rot_0..rot_3)"));
+}
+
+TEST(Ply, AllBadGaussianRecordsAreRefused) {
+  std::vector<GaussianRecord> records(2);
+  records[0].rotation = glm::vec4(0.0f);
+  records[1].logScale.x = NAN;
+  const std::string message = errorOf([&] { Scene s; loadPly(writeFile("allbad.ply", gaussianPly(records)), s); });
+  EXPECT_TRUE(contains(message, "allbad.ply: none of its 2 Gaussian records makes a usable Gaussian; the first, vertex 0, "
+                                "has a zero rotation quaternion (rot_0..rot_3)"));
+}
+
+TEST(Ply, SplatsAlreadyInTheSceneBecomeSpheres) {
+  Scene scene;
+  scene.splats.resize(2);
+  scene.splats[1].radius = 0.7f;
+  GaussianRecord r;
+  r.logScale = logOf({0.1, 0.2, 0.4});
+  loadPly(writeFile("more.ply", gaussianPly({r})), scene);
+  ASSERT_EQ(scene.splats.size(), 3u);
+  ASSERT_EQ(scene.shapes.size(), 3u);
+  EXPECT_FLOAT_EQ(scene.splats[0].radius, float(scene.kernel.radius));  // the kernel's, made explicit
+  EXPECT_EQ(scene.shapes[0].radii, glm::vec3(float(scene.kernel.radius)));
+  EXPECT_EQ(scene.shapes[1].radii, glm::vec3(0.7f));
+  EXPECT_NEAR(scene.shapes[2].radii.z, 1.2, 1e-6);
 }
 
 TEST(Ply, VertexCountBeyondTheDataIsRefused) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenes/ellipsoid.h"
 #include "scenes/scene_loader.h"
 #include "test_files.h"
 
@@ -92,6 +93,62 @@ TEST(Sources, VolumeWithATransferFunctionFromTheSceneFile) {
   EXPECT_EQ(scene.splats[0].position, glm::dvec3(1, 1, 1));
   EXPECT_EQ(scene.splats[0].color, glm::vec3(0, 1, 0));
   EXPECT_TRUE(scene.warnings.empty());
+  EXPECT_TRUE(scene.shapes.empty());  // isotropic: spherical kernels, as before
+  EXPECT_EQ(scene.splats[0].radius, 0.0f);
+  EXPECT_DOUBLE_EQ(scene.spacing, 1.0);
+}
+
+namespace {
+
+// A 4^3 volume with one bright voxel at (1, 1, 1), and a scene file that classifies it alone.
+std::string dotVolume(const std::string& geometry) {
+  std::vector<std::uint8_t> v(4 * 4 * 4, 0);
+  v[1 + 4 * (1 + 4 * 1)] = 200;
+  return "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\n" + geometry + "encoding: raw\n\n" + bytesOf(v);
+}
+
+std::string dotScene(const std::string& file, const std::string& extra = "") {
+  return R"({"source": {"file": ")" + file + R"(", "transfer_function": {
+      "opacity": [[0, 0], [100, 1]], "gradient_opacity": [[0, 1]], "threshold": 0.5}})" + extra + "}";
+}
+
+}  // namespace
+
+TEST(Sources, AnisotropicVolumeGetsEllipsoidsOfTwoSpacingsPerAxis) {
+  writeFile("aniso.nrrd", dotVolume("spacings: 0.5 1 1.5\n"));
+  const Scene scene = loadScene(writeFile("aniso.json", dotScene("aniso.nrrd")));
+  ASSERT_EQ(scene.splats.size(), 1u);
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  EXPECT_EQ(scene.splats[0].position, glm::dvec3(0.5, 1.0, 1.5));
+  const SplatShape& shape = scene.shapes[0];
+  const double spacings[3] = {0.5, 1.0, 1.5};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(shape.radii[a], 2.0 * spacings[a], 1e-6) << a;
+    EXPECT_NEAR(std::abs(shape.axes[a][a]), 1.0, 1e-6) << a;  // along the volume's axes
+  }
+  EXPECT_FLOAT_EQ(scene.splats[0].radius, 3.0f);  // the largest semi-axis
+  EXPECT_DOUBLE_EQ(scene.spacing, 0.5);           // the smallest spacing
+  EXPECT_DOUBLE_EQ(scene.kernel.radius, 1.0);
+}
+
+TEST(Sources, SpaceDirectionsThatAreNotOrthogonalGiveEllipsoids) {
+  writeFile("skew.nrrd", dotVolume("space dimension: 3\nspace directions: (1,0,0) (0.6,0.8,0) (0,0,1)\n"));
+  const Scene scene = loadScene(writeFile("skew.json", dotScene("skew.nrrd")));
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  EXPECT_GT(largestRadius(scene.shapes[0]), 2.0 + 0.1);  // the sheared pair spans more than a sphere
+  EXPECT_LT(smallestRadius(scene.shapes[0]), 2.0 - 0.1);
+  EXPECT_DOUBLE_EQ(scene.spacing, 1.0);
+}
+
+TEST(Sources, SceneKernelRadiusResizesAVolumesEllipsoids) {
+  writeFile("aniso.nrrd", dotVolume("spacings: 0.5 1 1.5\n"));
+  const Scene scene = loadScene(writeFile("wide.json", dotScene("aniso.nrrd", R"(, "kernel": {"radius": 2})")));
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  // Radius 2 is four of the finest spacing: every axis's support doubles.
+  EXPECT_NEAR(scene.shapes[0].radii[0], 2.0, 1e-6);
+  EXPECT_NEAR(scene.shapes[0].radii[2], 6.0, 1e-6);
+  EXPECT_FLOAT_EQ(scene.splats[0].radius, 6.0f);
+  EXPECT_DOUBLE_EQ(scene.kernel.radius, 2.0);
 }
 
 TEST(Sources, EmptyClassificationLoadsWithAWarning) {
@@ -120,7 +177,9 @@ TEST(Sources, SourceFieldsAreCheckedWithTheirPath) {
 TEST(SharedData, HeadCtLoadsWithItsSpacingAndAFewHundredThousandSplats) {
   if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << sharedData("");
   const Scene scene = loadScene(sharedData("ct_head.nrrd"));
-  EXPECT_DOUBLE_EQ(scene.spacing, 1.5);  // the largest of 0.957, 0.957, 1.5
+  EXPECT_DOUBLE_EQ(scene.spacing, 0.9570312);  // the smallest of 0.957, 0.957, 1.5: kernels are ellipsoids
+  ASSERT_EQ(scene.shapes.size(), scene.splats.size());
+  EXPECT_NEAR(scene.shapes.front().radii.z, 2.0 * 1.5, 1e-5);
   EXPECT_GT(scene.splats.size(), 50000u);
   EXPECT_LE(scene.splats.size(), 300000u);
   glm::dvec3 hi(-INFINITY);
@@ -134,7 +193,8 @@ TEST(SharedData, ConfocalStackAndTerrainLoad) {
   const Scene nuclei = loadScene(sharedData("confocal_nuclei.nrrd"));
   EXPECT_GT(nuclei.splats.size(), 10000u);
   EXPECT_LE(nuclei.splats.size(), 300000u);
-  EXPECT_DOUBLE_EQ(nuclei.spacing, 0.29);
+  EXPECT_DOUBLE_EQ(nuclei.spacing, 0.26);  // the smallest of 0.26, 0.26, 0.29
+  EXPECT_EQ(nuclei.shapes.size(), nuclei.splats.size());
   const Scene terrain = loadScene(sharedData("terrain_jacksboro_dem.nrrd"));
   EXPECT_GT(terrain.splats.size(), 403u * 344u);  // every column, plus the hole fillers
   EXPECT_DOUBLE_EQ(terrain.spacing, 92.5);
