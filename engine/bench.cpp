@@ -44,13 +44,10 @@ double median(std::vector<double> values) {
 }
 }  // namespace
 
-SplatThroughput measureSplats(Context& ctx, const Scene& scene, Composite composite, TargetFormat format, int repeat) {
+SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,
+                              int repeat) {
   HeadlessTarget target(ctx, format, {scene.image.width, scene.image.height});
   SplatRenderer renderer(ctx, vkFormat(format));
-  RenderSettings settings;
-  settings.aa = AAMode::None;
-  settings.composite = composite;
-  settings.kernel = scene.kernel.type;
   SplatThroughput out;
   FrameStats stats = renderer.prepare(scene, settings);
   target.draw(renderer);  // warm-up: the driver compiles pipelines on first use

@@ -6,6 +6,7 @@
 
 #include "engine/context.h"
 #include "engine/headless.h"
+#include "engine/splat_renderer.h"
 #include "scenes/scene.h"
 
 namespace psplat {
@@ -20,7 +21,9 @@ struct SplatThroughput {
   double splatsPerSecond = 0.0;
   double fragmentsPerSecond = 0.0;  // fragments shaded: the covered square of each point sprite
 };
-SplatThroughput measureSplats(Context& ctx, const Scene& scene, Composite composite, TargetFormat format, int repeat);
+// `settings` chooses the primitive (AA scheme, footprint mapping, kernel) and the compositing.
+SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,
+                              int repeat);
 
 struct FillThroughput {
   double drawMs = 0.0;  // one full-target blended layer, mean

@@ -27,6 +27,9 @@ const char* kBenchHelp =
     "  --size WxH             target size (default 512x512)\n"
     "  --format FORMAT        rgba8|rgba16|rgba16f|rgba32f (default rgba8)\n"
     "  --composite over|xray  blend (default over; over also sorts, timed separately as prepare)\n"
+    "  --aa S,S,...           anti-aliasing schemes to time: none, swan, ewa, mip (default none)\n"
+    "  --footprint M,M,...    footprint mappings to time: plane, ray, exact (default plane)\n"
+    "  --kernel gaussian|cubic  reconstruction kernel (default gaussian)\n"
     "  --repeat N             frames timed per case (default 5)\n"
     "  --device NAME          Vulkan device whose name contains NAME\n"
     "  --json FILE            also write the results as JSON\n"
@@ -46,6 +49,16 @@ std::vector<double> parseList(const std::string& text, const std::string& flag, 
   return values;
 }
 
+template <class T>
+std::vector<T> parseNames(const std::string& text, const std::string& flag, T (*parse)(const std::string&, const std::string&)) {
+  std::vector<T> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) values.push_back(parse(item, flag));
+  if (values.empty()) throw UsageError(flag + " needs at least one value");
+  return values;
+}
+
 }  // namespace
 
 int runBench(int argc, char** argv) {
@@ -53,6 +66,9 @@ int runBench(int argc, char** argv) {
   ImageSize size{512, 512};
   TargetFormat format = TargetFormat::Rgba8;
   Composite composite = Composite::Over;
+  std::vector<AAMode> schemes{AAMode::None};
+  std::vector<FootprintMode> mappings{FootprintMode::Plane};
+  KernelType kernel = KernelType::Gaussian;
   int repeat = 5;
   std::string jsonPath;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
@@ -71,6 +87,9 @@ int runBench(int argc, char** argv) {
         else if (arg == "--size") size = parseSize(value, arg);
         else if (arg == "--format") format = parseTargetFormat(value, arg);
         else if (arg == "--composite") composite = parseComposite(value, arg);
+        else if (arg == "--aa") schemes = parseNames(value, arg, parseAAMode);
+        else if (arg == "--footprint") mappings = parseNames(value, arg, parseFootprintMode);
+        else if (arg == "--kernel") kernel = parseKernelType(value, arg);
         else if (arg == "--repeat") repeat = int(parseInteger(value, arg, 1, 1000));
         else if (arg == "--device") contextOptions.deviceName = value;
         else if (arg == "--json") jsonPath = value;
@@ -91,31 +110,45 @@ int runBench(int argc, char** argv) {
     nlohmann::json results = nlohmann::json::array();
     // An untimed first case: the first renderer of a process runs markedly slower on llvmpipe
     // (measured: 200K splats at 219 ms a frame first, 43 ms for 150K after).
-    measureSplats(*ctx, makeBenchScene(std::size_t(counts.front()), diameters.front(), size, 1), composite, format, 1);
+    RenderSettings settings;
+    settings.composite = composite;
+    settings.kernel = kernel;
+    settings.aa = schemes.front();
+    settings.footprint = mappings.front();
+    measureSplats(*ctx, makeBenchScene(std::size_t(counts.front()), diameters.front(), size, 1), settings, format, 1);
     const FillThroughput fill = measureFill(*ctx, format, {size.width, size.height}, 20 * repeat);
-    std::printf("device: %s, target %ux%u %s, composite %s, %d timed frames per case\n\n", ctx->deviceName().c_str(),
-                size.width, size.height, toString(format), toString(composite), repeat);
-    std::printf("| splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate |\n");
-    std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
-    for (double count : counts)
-      for (double diameter : diameters) {
-        std::fprintf(stderr, "psplat bench: %.0f splats of %g px...\n", count, diameter);
-        const Scene scene = makeBenchScene(std::size_t(count), diameter, size, 1);
-        const SplatThroughput t = measureSplats(*ctx, scene, composite, format, repeat);
-        std::printf("| %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", count, diameter, t.prepareMs, t.drawMs,
-                    t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
-                    100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
-        std::fflush(stdout);
-        results.push_back({{"splats", count}, {"diameter_px", diameter}, {"prepare_ms", t.prepareMs},
-                           {"draw_ms", t.drawMs}, {"splats_per_s", t.splatsPerSecond},
-                           {"fragments_per_s", t.fragmentsPerSecond}});
-      }
-    std::printf("| blended fill (baseline) | full target | | %.2f | | %.1f | 100%% |\n", fill.drawMs,
+    std::printf("device: %s, target %ux%u %s, composite %s, kernel %s, %d timed frames per case\n\n",
+                ctx->deviceName().c_str(), size.width, size.height, toString(format), toString(composite),
+                toString(kernel), repeat);
+    std::printf("| aa | footprint | splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    const std::size_t cases = schemes.size() * mappings.size() * counts.size() * diameters.size();
+    std::size_t done = 0;
+    for (AAMode aa : schemes)
+      for (FootprintMode mapping : mappings)
+        for (double count : counts)
+          for (double diameter : diameters) {
+            std::fprintf(stderr, "psplat bench: case %zu of %zu: %s %s, %.0f splats of %g px...\n", ++done, cases,
+                         toString(aa), toString(mapping), count, diameter);
+            const Scene scene = makeBenchScene(std::size_t(count), diameter, size, 1);
+            settings.aa = aa;
+            settings.footprint = mapping;
+            const SplatThroughput t = measureSplats(*ctx, scene, settings, format, repeat);
+            std::printf("| %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", toString(aa), toString(mapping),
+                        count, diameter, t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
+                        100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
+            std::fflush(stdout);
+            results.push_back({{"aa", toString(aa)}, {"footprint", toString(mapping)}, {"splats", count},
+                               {"diameter_px", diameter}, {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs},
+                               {"splats_per_s", t.splatsPerSecond}, {"fragments_per_s", t.fragmentsPerSecond}});
+          }
+    std::printf("| | blended fill (baseline) | | full target | | %.2f | | %.1f | 100%% |\n", fill.drawMs,
                 fill.fragmentsPerSecond * 1e-6);
     if (reportValidation(*ctx, "bench")) return 3;
     if (!jsonPath.empty()) {
       nlohmann::json doc = {{"device", ctx->deviceName()}, {"width", size.width}, {"height", size.height},
-                            {"format", toString(format)}, {"composite", toString(composite)}, {"repeat", repeat},
+                            {"format", toString(format)}, {"composite", toString(composite)}, {"kernel", toString(kernel)},
+                            {"repeat", repeat},
                             {"fill_fragments_per_s", fill.fragmentsPerSecond}, {"cases", results}};
       writeTextFile(jsonPath, doc.dump(2) + "\n");
     }
