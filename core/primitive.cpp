@@ -59,7 +59,7 @@ gpu::FrameParams frameParams(const PrimitiveFrame& frame, int lutEntries) {
   p.forward = glm::vec4(glm::vec3(view.forward), float(view.nearDepth));
   p.viewport = glm::vec4(float(view.width), float(view.height), float(view.focalPx), float(frame.k));
   p.lut = glm::vec4(float(lutEntries), float(frame.kernelRadius), float(kernelAxisVariance(frame.settings.kernel)), 0.0f);
-  p.filterParams = glm::vec4(float(filterVariance(frame.settings.aa)), 0.0f, 0.0f, 0.0f);
+  p.filterParams = glm::vec4(float(frame.math.filterVariance), 0.0f, 0.0f, 0.0f);
   return p;
 }
 
@@ -89,7 +89,7 @@ f64::SplatFrame splatFrame64(const PrimitiveFrame& frame) {
   f.k = frame.k;
   f.kernelRadius = frame.kernelRadius;
   f.unitVariance = kernelAxisVariance(frame.settings.kernel);
-  f.filterVariance = filterVariance(frame.settings.aa);
+  f.filterVariance = filterVariance(frame.settings.aa) * frame.settings.filterScale * frame.settings.filterScale;
   return f;
 }
 

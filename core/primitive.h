@@ -40,6 +40,10 @@ struct PrimitiveSettings {
   AAMode aa = AAMode::Swan;
   FootprintMode footprint = FootprintMode::Plane;
   KernelType kernel = KernelType::Gaussian;
+  // The EWA and Mip filters' width in target pixels: 1 normally. A measurement that renders at
+  // N times the resolution to see the reconstructed image (docs/antialiasing.md) uses N, so that
+  // the filter keeps its width in the pixels it is designed for.
+  double filterScale = 1.0;
 };
 
 // The screen filter's variance, px^2: EWA's unit-variance low-pass (Zwicker et al. 2001) and

@@ -217,9 +217,12 @@ PSPLAT_FN vec3 whiten(vec3 x, vec3 a0, vec3 a1, vec3 a2, vec3 radii) {
 PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 radii, SplatFrame f, uint aa, uint mapping) {
   SplatSetup s = placeSplat(rel, f);
   precise real depth = s.depth;
-  // Eq. 3 per splat: the spacing the splat resolves is set by its smallest semi-axis.
-  precise real smallest = min(radii.x, min(radii.y, radii.z));
-  precise real kRatio = smallest / f.kernelRadius;
+  // Eq. 3 per splat, with the median semi-axis as the splat's sampling size: a surfel's (flat
+  // Gaussian's) is its in-plane extent, not its thickness, and a voxel's its finer spacings.
+  // The smallest axis made a flat sheet 0.06 thick and 2 wide widen 30-fold in all three axes
+  // before it was a pixel wide (docs/kernels.md); the thin axis is the screen filters' work.
+  precise real median = max(min(radii.x, radii.y), min(max(radii.x, radii.y), radii.z));
+  precise real kRatio = median / f.kernelRadius;
   precise real k = f.k * kRatio;
   s.k = k;
   precise vec3 widenedRadii = radii;

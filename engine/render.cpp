@@ -10,6 +10,7 @@ RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options)
   s.kernel = options.kernel.value_or(scene.kernel.type);
   s.lutEntries = options.lutEntries;
   s.showK = options.showK;
+  s.filterScale = options.filterScale;
   return s;
 }
 

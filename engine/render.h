@@ -21,6 +21,7 @@ struct RenderOptions {
   TargetFormat format = TargetFormat::Rgba8;
   int lutEntries = kDefaultLutEntries;
   bool showK = false;
+  double filterScale = 1.0;  // see PrimitiveSettings::filterScale
 };
 
 struct RenderResult {

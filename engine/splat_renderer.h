@@ -23,6 +23,7 @@ struct RenderSettings {
   KernelType kernel = KernelType::Gaussian;
   Composite composite = Composite::Over;
   int lutEntries = kDefaultLutEntries;  // footprint table entries per kernel
+  double filterScale = 1.0;  // see PrimitiveSettings::filterScale
   bool showK = false;     // draw the splats at depth k black (the paper's line at k)
 };
 

@@ -12,6 +12,7 @@
 
 #include "engine/flythrough.h"
 #include "engine_fixture.h"
+#include "scenes/ellipsoid.h"
 #include "scenes/generators.h"
 
 namespace psplat::test {
@@ -86,8 +87,27 @@ double powerAbove(const ImageData& image, Rect r, double cutoff) {
   return high / total;
 }
 
+// The fraction of the region's power above the 1x pixel Nyquist frequency, measured on the
+// reconstructed image: the scene rendered at kFactor times the resolution with the spacing
+// divided by kFactor (so k = f s, every footprint's physical screen size and attenuation, and
+// the EWA / Mip filters' width in 1x pixels all stay as they are).
+constexpr int kFactor = 4;
+double powerAboveNyquist(RenderTest& test, const Scene& base, Rect region, AAMode aa,
+                         TargetFormat format = TargetFormat::Rgba16) {
+  Scene fine = base;
+  fine.image = {base.image.width * kFactor, base.image.height * kFactor};
+  fine.spacing = base.spacing / kFactor;
+  const Rect fineRegion{region.x0 * kFactor, region.y0 * kFactor, region.x1 * kFactor, region.y1 * kFactor};
+  RenderOptions options;
+  options.format = format;
+  options.aa = aa;
+  options.filterScale = kFactor;
+  return powerAbove(test.renderImage(fine, options), fineRegion, 0.5 / kFactor);
+}
+
+const AAMode kSchemes[] = {AAMode::None, AAMode::Swan, AAMode::Ewa, AAMode::Mip};
+
 TEST_F(RenderTest, SwanLeavesMarkedlyLessEnergyAboveNyquistBeyondK) {
-  constexpr int kFactor = 4;
   CheckerboardParams board;
   Scene base;
   generateCheckerboard(board, base);
@@ -95,24 +115,17 @@ TEST_F(RenderTest, SwanLeavesMarkedlyLessEnergyAboveNyquistBeyondK) {
   const Rect region = regionBeyondK(base, board);
   ASSERT_GT(region.y1 - region.y0, 15) << "the view must show a band beyond k";
   ASSERT_GT(region.x1 - region.x0, 15);
-
-  Scene fine = base;
-  fine.image = {base.image.width * kFactor, base.image.height * kFactor};
-  fine.spacing = base.spacing / kFactor;
-  const Rect fineRegion{region.x0 * kFactor, region.y0 * kFactor, region.x1 * kFactor, region.y1 * kFactor};
-
-  RenderOptions options;
-  options.format = TargetFormat::Rgba16;
-  options.aa = AAMode::None;
-  const double none = powerAbove(render(fine, options).image, fineRegion, 0.5 / kFactor);
-  options.aa = AAMode::Swan;
-  const double swan = powerAbove(render(fine, options).image, fineRegion, 0.5 / kFactor);
-  RecordProperty("power_above_nyquist_none", std::to_string(none));
-  RecordProperty("power_above_nyquist_swan", std::to_string(swan));
-  std::printf("beyond k, rows %d-%d cols %d-%d: power above Nyquist none %.4f swan %.4f\n", region.y0,
-              region.y1, region.x0, region.x1, none, swan);
-  EXPECT_GT(none, 0.05) << "standard splatting should alias here";
-  EXPECT_LT(swan, 0.25 * none);
+  double power[4];
+  for (AAMode aa : kSchemes) {
+    power[int(aa)] = powerAboveNyquist(*this, base, region, aa);
+    RecordProperty(std::string("power_above_nyquist_") + toString(aa), std::to_string(power[int(aa)]));
+    std::printf("checkerboard beyond k, rows %d-%d cols %d-%d: power above Nyquist %s %.4f\n", region.y0, region.y1,
+                region.x0, region.x1, toString(aa), power[int(aa)]);
+  }
+  EXPECT_GT(power[int(AAMode::None)], 0.05) << "standard splatting should alias here";
+  EXPECT_LT(power[int(AAMode::Swan)], 0.25 * power[int(AAMode::None)]);
+  EXPECT_LT(power[int(AAMode::Ewa)], 0.25 * power[int(AAMode::None)]);
+  EXPECT_LT(power[int(AAMode::Mip)], power[int(AAMode::None)]);
 }
 
 // Fig. 9's claim: flying toward the horizon, the far field flickers with standard splatting and
@@ -131,14 +144,94 @@ TEST_F(RenderTest, SwanFlickersMarkedlyLessBeyondKDuringAFlyThrough) {
   path.column = scene.image.width / 2;
   path.rowBegin = region.y0;
   path.rowEnd = (region.y0 + region.y1) / 2;
-  RenderOptions options;
-  options.aa = AAMode::None;
-  const double none = renderFlythrough(sharedContext(), scene, options, path).temporalVariation;
-  options.aa = AAMode::Swan;
-  const double swan = renderFlythrough(sharedContext(), scene, options, path).temporalVariation;
-  std::printf("mean change per frame beyond k: none %.4f swan %.4f\n", none, swan);
-  EXPECT_GT(none, 0.005);
-  EXPECT_LT(swan, none / 3.0);
+  double flicker[4];
+  for (AAMode aa : kSchemes) {
+    RenderOptions options;
+    options.aa = aa;
+    flicker[int(aa)] = renderFlythrough(sharedContext(), scene, options, path).temporalVariation;
+    std::printf("checkerboard beyond k: mean change per frame %s %.4f\n", toString(aa), flicker[int(aa)]);
+  }
+  EXPECT_GT(flicker[int(AAMode::None)], 0.005);
+  EXPECT_LT(flicker[int(AAMode::Swan)], flicker[int(AAMode::None)] / 3.0);
+  EXPECT_LT(flicker[int(AAMode::Ewa)], flicker[int(AAMode::None)] / 3.0);
+  EXPECT_LT(flicker[int(AAMode::Mip)], flicker[int(AAMode::None)]);
+}
+
+// A grazing sheet nearer than k: flat Gaussians (2 spacings wide, 0.06 thick) on the plane
+// y = 0, in rows of alternating colour across the view, seen from 2.5 spacings above. A row
+// at depth z is f s h / z^2 pixels thick: 1.6 px at z = 10, 0.18 px at z = 30, all nearer
+// than k = f s = 64.
+// The paper's rule never acts here; EWA's and Mip's screen filters do.
+Scene grazingSheet() {
+  Scene scene;
+  scene.name = "grazing sheet";
+  scene.image = {128, 128};
+  scene.camera.eye = {0.0, 2.5, 0.0};
+  scene.camera.target = {0.0, 0.0, 30.0};
+  scene.camera.up = {0.0, 1.0, 0.0};
+  scene.camera.fovYDeg = 90.0;
+  scene.camera.nearDepth = 0.1;
+  scene.spacing = 1.0;
+  scene.kernel = {KernelType::Gaussian, 2.0};
+  for (int row = 2; row < 63; ++row)
+    for (int column = -40; column <= 40; ++column) {
+      Splat s;
+      s.position = {double(column), 0.0, double(row)};
+      s.color = row % 2 ? glm::vec3(1.0f) : glm::vec3(0.9f, 0.1f, 0.1f);
+      s.alpha = 1.0f;
+      SplatShape shape;
+      shape.axes[0] = {1, 0, 0}, shape.axes[1] = {0, 0, 1}, shape.axes[2] = {0, 1, 0};
+      shape.radii = {2.0f, 2.0f, 0.06f};
+      s.radius = 2.0f;
+      scene.splats.push_back(s);
+      scene.shapes.push_back(shape);
+    }
+  return scene;
+}
+
+// Rows of the 1x image whose middle-column ray meets the sheet between depths 10 and 60 (all
+// nearer than k = 64); columns 32-96.
+Rect grazingRegion(const Scene& scene) {
+  const View view = makeView(scene.camera, scene.image);
+  Rect r{32, -1, 96, -1};
+  for (int y = 0; y < int(scene.image.height); ++y) {
+    const glm::dvec3 dir = view.forward + (y + 0.5 - 0.5 * view.height) / view.focalPx * view.down;
+    if (dir.y >= 0.0) continue;
+    const double z = (view.eye + dir * (-view.eye.y / dir.y)).z;
+    if (z >= 10.0 && z <= 60.0) {
+      if (r.y0 < 0) r.y0 = y;
+      r.y1 = y + 1;
+    }
+  }
+  return r;
+}
+
+TEST_F(RenderTest, OnAGrazingSheetBeforeKEwaAndMipFilterWhatSwanLeaves) {
+  const Scene scene = grazingSheet();
+  const Rect region = grazingRegion(scene);
+  ASSERT_GT(region.y1 - region.y0, 10);
+  double power[4], flicker[4];
+  FlythroughPath path;
+  path.frames = 20;
+  path.step = {0.0, 0.0, 0.25};
+  path.column = scene.image.width / 2;
+  path.rowBegin = region.y0;
+  path.rowEnd = region.y1;
+  for (AAMode aa : kSchemes) {
+    power[int(aa)] = powerAboveNyquist(*this, scene, region, aa);
+    RenderOptions options;
+    options.aa = aa;
+    flicker[int(aa)] = renderFlythrough(sharedContext(), scene, options, path).temporalVariation;
+    std::printf("grazing sheet before k, rows %d-%d: power above Nyquist %s %.4f, mean change per frame %.4f\n",
+                region.y0, region.y1, toString(aa), power[int(aa)], flicker[int(aa)]);
+  }
+  EXPECT_GT(power[int(AAMode::None)], 0.05) << "the rows must alias in standard splatting";
+  EXPECT_NEAR(power[int(AAMode::Swan)], power[int(AAMode::None)], 1e-9) << "before k swan is standard splatting";
+  EXPECT_NEAR(flicker[int(AAMode::Swan)], flicker[int(AAMode::None)], 1e-9);
+  EXPECT_LT(power[int(AAMode::Ewa)], 0.25 * power[int(AAMode::None)]);
+  EXPECT_LT(flicker[int(AAMode::Ewa)], flicker[int(AAMode::None)] / 2.0);
+  EXPECT_LT(power[int(AAMode::Mip)], power[int(AAMode::None)]);
+  EXPECT_LT(flicker[int(AAMode::Mip)], flicker[int(AAMode::None)]);
 }
 
 }  // namespace

@@ -32,6 +32,9 @@ class RenderTest : public ::testing::Test {
   RenderResult render(const Scene& scene, const RenderOptions& options) {
     return renderScene(sharedContext(), scene, options);
   }
+
+ public:
+  ImageData renderImage(const Scene& scene, const RenderOptions& options) { return render(scene, options).image; }
 };
 
 // A camera at the origin looking down +z with a 90-degree field of view: the focal length is
