@@ -35,7 +35,7 @@ double kernelVolumeIntegral(KernelType type);
 
 // The kernel's variance along one axis, in units of its radius squared: 3D, (1/3) of the mean
 // squared distance; the same for its footprint along one screen axis. The EWA and Mip filters
-// add their screen variance to it. Gaussian (sigma = 1/3, truncated at 1): 0.1067 (untruncated 1/9).
+// add their screen variance to it. Gaussian (sigma = 1/3, truncated at 1): 0.1020 (untruncated 1/9); cubic: 0.0750.
 double kernelAxisVariance(KernelType type);
 
 // The lookup table the fragment stage samples: `entries` values of f at u_i = i/(entries-1),

@@ -18,4 +18,7 @@ for aa in none swan; do
   $psplat flythrough checkerboard --aa $aa --frames 80 --step 0.25,0,0 --rows 126:176 \
     -o $out/flythrough_$aa.png --stats $out/flythrough_$aa.json 2>/dev/null
 done
+# Fig. 13 and Section 6: the footprint mappings' error over angle and distance (the tables of
+# docs/kernels.md are this program's output) and the footprints at 0-45 degrees.
+./build/psplat_footprint_error --image $out/footprint_mappings.png > $out/footprint_error.md 2>/dev/null
 echo "figures written to $out on $(grep -o '"device": "[^"]*"' $out/checkerboard_swan.json)"

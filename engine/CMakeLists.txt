@@ -28,3 +28,7 @@ add_executable(psplat
   cli/flythrough_command.cpp
 )
 target_link_libraries(psplat PRIVATE psplat_engine psplat_hwmodel)
+
+# The footprint mappings' error over angle and distance (docs/kernels.md): a measuring tool.
+add_executable(psplat_footprint_error tools/footprint_error.cpp)
+target_link_libraries(psplat_footprint_error PRIVATE psplat_engine)

@@ -73,5 +73,13 @@ TEST(GaussianFootprint, EnergyIsTheTruncatedGaussiansArea) {
 
 TEST(FootprintTable, RefusesTooFewEntries) { EXPECT_THROW(footprintTable(KernelType::Cubic, 1), Error); }
 
+TEST(Footprint, AxisVariancesAreTheKernelsSecondMoments) {
+  // The EWA and Mip filters add their variance to these (docs/kernels.md). The cubic B-spline
+  // B3(2u) has (1/3) E[u^2] = 3/40 exactly; the Gaussian truncated at 3 sigma a little under 1/9.
+  EXPECT_NEAR(kernelAxisVariance(KernelType::Cubic), 3.0 / 40.0, 1e-9);
+  EXPECT_NEAR(kernelAxisVariance(KernelType::Gaussian), 0.10198, 1e-5);
+  EXPECT_LT(kernelAxisVariance(KernelType::Gaussian), 1.0 / 9.0);
+}
+
 }  // namespace
 }  // namespace psplat
