@@ -46,7 +46,7 @@ PrimitiveFrame makePrimitiveFrame(const Scene& scene, const PrimitiveSettings& s
   frame.spacing = scene.spacing;
   frame.k = kDistance(frame.view.focalPx, scene.spacing);
   frame.kernelRadius = scene.kernel.radius;
-  frame.ellipsoids = !scene.shapes.empty();
+  frame.ellipsoids = !scene.shapes.empty() && !settings.spheres;
   frame.math = splatFrame64(frame);
   return frame;
 }

@@ -44,6 +44,9 @@ struct PrimitiveSettings {
   // N times the resolution to see the reconstructed image (docs/antialiasing.md) uses N, so that
   // the filter keeps its width in the pixels it is designed for.
   double filterScale = 1.0;
+  // Draw every ellipsoidal kernel as its bounding sphere (its largest semi-axis), which is what
+  // psplat drew before it had ellipsoids: cheaper, and the comparison docs/kernels.md shows.
+  bool spheres = false;
 };
 
 // The screen filter's variance, px^2: EWA's unit-variance low-pass (Zwicker et al. 2001) and

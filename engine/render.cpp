@@ -11,6 +11,7 @@ RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options)
   s.lutEntries = options.lutEntries;
   s.showK = options.showK;
   s.filterScale = options.filterScale;
+  s.spheres = options.spheres;
   return s;
 }
 

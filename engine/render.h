@@ -22,6 +22,7 @@ struct RenderOptions {
   int lutEntries = kDefaultLutEntries;
   bool showK = false;
   double filterScale = 1.0;  // see PrimitiveSettings::filterScale
+  bool spheres = false;      // see PrimitiveSettings::spheres
 };
 
 struct RenderResult {

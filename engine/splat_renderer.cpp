@@ -100,7 +100,7 @@ FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& sett
   const auto start = std::chrono::steady_clock::now();
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
   settings_ = settings;
-  const DrawOrder order = prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale},
+  const DrawOrder order = prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
                                            settings.composite, settings.showK, ctx_.maxPointSize());
   const View& view = order.frame.view;
   ellipsoids_ = order.frame.ellipsoids;

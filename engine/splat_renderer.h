@@ -24,6 +24,7 @@ struct RenderSettings {
   Composite composite = Composite::Over;
   int lutEntries = kDefaultLutEntries;  // footprint table entries per kernel
   double filterScale = 1.0;  // see PrimitiveSettings::filterScale
+  bool spheres = false;      // see PrimitiveSettings::spheres
   bool showK = false;     // draw the splats at depth k black (the paper's line at k)
 };
 

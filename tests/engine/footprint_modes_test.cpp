@@ -274,5 +274,19 @@ TEST_F(RenderTest, ASphericalShapeRendersTheImageOfTheSphericalKernel) {
     }
 }
 
+TEST_F(RenderTest, SpheresDrawEveryEllipsoidAsItsBoundingSphere) {
+  const Scene ellipsoids = randomSplats(5, true);
+  Scene bounding = ellipsoids;
+  bounding.shapes.clear();  // each splat's radius is its largest semi-axis
+  RenderOptions options = xray32(AAMode::Swan, FootprintMode::Plane);
+  const ImageData asSpheres = [&] {
+    RenderOptions o = options;
+    o.spheres = true;
+    return render(ellipsoids, o).image;
+  }();
+  EXPECT_EQ(asSpheres.raw, render(bounding, options).image.raw);
+  EXPECT_NE(asSpheres.raw, render(ellipsoids, options).image.raw);
+}
+
 }  // namespace
 }  // namespace psplat::test
