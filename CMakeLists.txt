@@ -28,6 +28,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(scenes)
 add_subdirectory(core)
+add_subdirectory(reference)
 add_subdirectory(hwmodel)
 if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(shaders)

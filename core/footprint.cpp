@@ -73,8 +73,11 @@ double rawFootprint(KernelType type, double u) {
     const double s = kGaussianSigma;
     return gaussianProfile(u) * s * std::sqrt(2.0 * M_PI) * std::erf(halfChord / (s * std::sqrt(2.0)));
   }
-  return 2.0 * gaussLegendre().integrate(
-                   [&](double t) { return profile(type, std::sqrt(u * u + t * t)); }, 0.0, halfChord);
+  // The cubic's pieces meet at rho = 1/2, where its second derivative jumps: integrate either
+  // side of that point on its own (one rule across it is off by up to 1e-8).
+  auto f = [&](double t) { return profile(type, std::sqrt(u * u + t * t)); };
+  const double kink = u < 0.5 ? std::sqrt(0.25 - u * u) : 0.0;
+  return 2.0 * (gaussLegendre().integrate(f, 0.0, kink) + gaussLegendre().integrate(f, kink, halfChord));
 }
 
 double normalisation(KernelType type) {

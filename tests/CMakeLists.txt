@@ -22,6 +22,7 @@ function(psplat_add_test name)
 endfunction()
 
 add_subdirectory(math)
+add_subdirectory(reference)
 add_subdirectory(scenes)
 if(PSPLAT_FUZZ)
   add_subdirectory(fuzz)

@@ -1,0 +1,261 @@
+#include "reference/ground_truth.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "core/primitive.h"
+#include "reference/line_integral.h"
+
+namespace psplat::ref {
+namespace {
+
+struct Prepared {
+  glm::dvec3 rel{0.0};    // centre minus eye
+  glm::dvec3 color{0.0};  // straight colour
+  double alpha = 0.0;
+  double radius = 0.0;    // sphere radius, or the ellipsoid's largest semi-axis (its bound)
+  bool ellipsoid = false;
+  glm::dvec3 whiten[3];   // rows of A: axes[i] / radii[i]
+  double lambdaC = 0.0;   // |A c^|: whitened length of the unit centre ray
+};
+
+struct Contribution {
+  double t;       // distance along the ray of the kernel's closest approach
+  double value;   // alpha times the normalised line integral
+  std::uint32_t splat;
+};
+
+// The sub-sample grid: sample (i, j) lies at pixel coordinates ((i - margin + 0.5) / N, ...).
+struct Grid {
+  int n = 1, margin = 0;
+  std::uint32_t width = 0, height = 0;  // in samples
+  double pixelX(std::uint32_t i) const { return (double(i) - margin + 0.5) / n; }
+  double pixelY(std::uint32_t j) const { return (double(j) - margin + 0.5) / n; }
+};
+
+constexpr int kTile = 8;  // samples per tile side: about a pixel, so a ray meets few candidates
+
+std::vector<double> trace(const Scene& scene, const View& view, const std::vector<Prepared>& splats, const Grid& grid,
+                          const GroundTruthOptions& options, std::size_t& evaluations, double progressBase,
+                          double progressShare) {
+  const KernelType kernel = scene.kernel.type;
+  const std::uint32_t tilesX = (grid.width + kTile - 1) / kTile, tilesY = (grid.height + kTile - 1) / kTile;
+  std::vector<std::vector<std::uint32_t>> tiles(std::size_t(tilesX) * tilesY);
+  for (std::uint32_t s = 0; s < splats.size(); ++s) {
+    const Prepared& p = splats[s];
+    // The sphere's silhouette reaches R / cos(phi + alpha) from its projected centre.
+    const double depth = glm::dot(p.rel, view.forward), distance = glm::length(p.rel);
+    const glm::dvec2 centre(0.5 * view.width + view.focalPx * glm::dot(p.rel, view.right) / depth,
+                            0.5 * view.height + view.focalPx * glm::dot(p.rel, view.down) / depth);
+    const double sinAlpha = p.radius / distance, cosPhi = depth / distance;
+    const double cosSum = cosPhi * std::sqrt(std::max(0.0, 1.0 - sinAlpha * sinAlpha)) -
+                          std::sqrt(std::max(0.0, 1.0 - cosPhi * cosPhi)) * sinAlpha;
+    std::int64_t x0 = 0, x1 = grid.width - 1, y0 = 0, y1 = grid.height - 1;
+    if (sinAlpha < 1.0 && cosSum > 1.0 / 64.0) {
+      const double reach = (p.radius * view.focalPx / depth) / cosSum + 1.0;
+      auto toSample = [&](double px) { return px * grid.n + grid.margin; };
+      x0 = std::max<std::int64_t>(x0, std::int64_t(std::floor(toSample(centre.x - reach))));
+      x1 = std::min<std::int64_t>(x1, std::int64_t(std::ceil(toSample(centre.x + reach))));
+      y0 = std::max<std::int64_t>(y0, std::int64_t(std::floor(toSample(centre.y - reach))));
+      y1 = std::min<std::int64_t>(y1, std::int64_t(std::ceil(toSample(centre.y + reach))));
+    }
+    for (std::int64_t ty = y0 / kTile; y0 <= y1 && ty <= y1 / kTile; ++ty)
+      for (std::int64_t tx = x0 / kTile; x0 <= x1 && tx <= x1 / kTile; ++tx) tiles[ty * tilesX + tx].push_back(s);
+  }
+
+  std::vector<double> samples(std::size_t(grid.width) * grid.height * 4, 0.0);
+  std::atomic<std::size_t> next{0}, done{0}, counted{0};
+  std::mutex progressMutex;
+  auto lastReport = std::chrono::steady_clock::now();
+  const bool over = scene.composite == Composite::Over;
+  auto worker = [&] {
+    std::vector<Contribution> along;
+    std::size_t localEvaluations = 0;
+    for (std::size_t tile; (tile = next.fetch_add(1)) < tiles.size();) {
+      const auto& list = tiles[tile];
+      const std::uint32_t sx0 = std::uint32_t(tile % tilesX) * kTile, sy0 = std::uint32_t(tile / tilesX) * kTile;
+      for (std::uint32_t j = sy0; j < std::min(sy0 + kTile, grid.height) && !list.empty(); ++j)
+        for (std::uint32_t i = sx0; i < std::min(sx0 + kTile, grid.width); ++i) {
+          const glm::dvec3 dir = glm::normalize(view.forward * view.focalPx +
+                                                view.right * (grid.pixelX(i) - 0.5 * view.width) +
+                                                view.down * (grid.pixelY(j) - 0.5 * view.height));
+          along.clear();
+          for (std::uint32_t s : list) {
+            const Prepared& p = splats[s];
+            ++localEvaluations;
+            double t, value;
+            if (p.ellipsoid) {
+              const glm::dvec3 cw(glm::dot(p.whiten[0], p.rel), glm::dot(p.whiten[1], p.rel), glm::dot(p.whiten[2], p.rel));
+              const glm::dvec3 ww(glm::dot(p.whiten[0], dir), glm::dot(p.whiten[1], dir), glm::dot(p.whiten[2], dir));
+              const double lambda = glm::length(ww);
+              const double m = glm::length(glm::cross(cw, ww)) / lambda;
+              if (!(m < 1.0)) continue;
+              t = glm::dot(cw, ww) / (lambda * lambda);
+              value = p.alpha * (p.lambdaC / lambda) * normalisedLineIntegral(kernel, m);
+            } else {
+              t = glm::dot(p.rel, dir);
+              const double b = glm::length(glm::cross(p.rel, dir));
+              if (!(b < p.radius)) continue;
+              value = p.alpha * normalisedLineIntegral(kernel, b / p.radius);
+            }
+            if (t > 0.0 && value > 0.0) along.push_back({t, value, s});
+          }
+          double* out = &samples[(std::size_t(j) * grid.width + i) * 4];
+          if (over) {
+            // Front to back along this ray: C += T a c, T *= 1 - a; equal distances keep input order.
+            std::sort(along.begin(), along.end(), [](const Contribution& a, const Contribution& b) {
+              return a.t != b.t ? a.t < b.t : a.splat < b.splat;
+            });
+            double transmittance = 1.0;
+            for (const Contribution& c : along) {
+              const glm::dvec3& colour = splats[c.splat].color;
+              for (int ch = 0; ch < 3; ++ch) out[ch] += transmittance * c.value * colour[ch];
+              out[3] += transmittance * c.value;
+              transmittance *= 1.0 - c.value;
+            }
+          } else {
+            for (const Contribution& c : along) {
+              const glm::dvec3& colour = splats[c.splat].color;
+              for (int ch = 0; ch < 3; ++ch) out[ch] += c.value * colour[ch];
+              out[3] += c.value;
+            }
+          }
+        }
+      const std::size_t finished = ++done;
+      if (!options.progress) continue;
+      std::lock_guard<std::mutex> lock(progressMutex);
+      const auto now = std::chrono::steady_clock::now();
+      if (now - lastReport > std::chrono::milliseconds(500) || finished == tiles.size()) {
+        lastReport = now;
+        options.progress(progressBase + progressShare * double(finished) / double(tiles.size()));
+      }
+    }
+    counted += localEvaluations;
+  };
+  const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  evaluations += counted;
+  return samples;
+}
+
+// Filter the sub-sample grid to pixels.
+std::vector<double> filterToPixels(const std::vector<double>& samples, const Grid& grid, const Scene& scene,
+                                   const GroundTruthOptions& options) {
+  const std::uint32_t width = scene.image.width, height = scene.image.height;
+  std::vector<double> rgba(std::size_t(width) * height * 4, 0.0);
+  if (options.filter == PixelFilter::Box) {
+    const double weight = 1.0 / (double(grid.n) * grid.n);
+    for (std::uint32_t y = 0; y < height; ++y)
+      for (std::uint32_t x = 0; x < width; ++x)
+        for (int sy = 0; sy < grid.n; ++sy)
+          for (int sx = 0; sx < grid.n; ++sx) {
+            const std::size_t s = (std::size_t(y) * grid.n + sy) * grid.width + std::size_t(x) * grid.n + sx;
+            for (int c = 0; c < 4; ++c) rgba[(std::size_t(y) * width + x) * 4 + c] += weight * samples[s * 4 + c];
+          }
+    return rgba;
+  }
+  // Gaussian of sigma pixels, truncated at 3 sigma, separable over the grid.
+  const double sigma = options.gaussianSigmaPx * grid.n;  // in samples
+  // A pixel's centre lies between samples when N is even: sample offsets are half-integers.
+  auto weightAt = [&](double offset) {
+    return std::abs(offset) <= 3.0 * sigma ? std::exp(-0.5 * offset * offset / (sigma * sigma)) : 0.0;
+  };
+  std::vector<double> rows(std::size_t(grid.width) * height * 4, 0.0);
+  for (std::uint32_t y = 0; y < height; ++y) {
+    const double centre = (y + 0.5) * grid.n + grid.margin - 0.5;  // in sample indices
+    double total = 0.0;
+    for (int j = int(std::ceil(centre - 3.0 * sigma)); j <= int(std::floor(centre + 3.0 * sigma)); ++j) total += weightAt(j - centre);
+    for (int j = int(std::ceil(centre - 3.0 * sigma)); j <= int(std::floor(centre + 3.0 * sigma)); ++j) {
+      const double w = weightAt(j - centre) / total;
+      for (std::uint32_t i = 0; i < grid.width; ++i)
+        for (int c = 0; c < 4; ++c)
+          rows[(std::size_t(y) * grid.width + i) * 4 + c] += w * samples[(std::size_t(j) * grid.width + i) * 4 + c];
+    }
+  }
+  for (std::uint32_t x = 0; x < width; ++x) {
+    const double centre = (x + 0.5) * grid.n + grid.margin - 0.5;
+    double total = 0.0;
+    for (int i = int(std::ceil(centre - 3.0 * sigma)); i <= int(std::floor(centre + 3.0 * sigma)); ++i) total += weightAt(i - centre);
+    for (int i = int(std::ceil(centre - 3.0 * sigma)); i <= int(std::floor(centre + 3.0 * sigma)); ++i) {
+      const double w = weightAt(i - centre) / total;
+      for (std::uint32_t y = 0; y < height; ++y)
+        for (int c = 0; c < 4; ++c)
+          rgba[(std::size_t(y) * width + x) * 4 + c] += w * rows[(std::size_t(y) * grid.width + i) * 4 + c];
+    }
+  }
+  return rgba;
+}
+
+std::vector<double> renderAt(const Scene& scene, const View& view, const std::vector<Prepared>& splats, int n,
+                             const GroundTruthOptions& options, GroundTruth& out, double progressBase, double progressShare) {
+  Grid grid;
+  grid.n = n;
+  grid.margin = options.filter == PixelFilter::Gaussian ? int(std::ceil(3.0 * options.gaussianSigmaPx * n)) + 1 : 0;
+  grid.width = scene.image.width * n + 2 * grid.margin;
+  grid.height = scene.image.height * n + 2 * grid.margin;
+  out.rays += std::size_t(grid.width) * grid.height;
+  const std::vector<double> samples = trace(scene, view, splats, grid, options, out.evaluations, progressBase, progressShare);
+  return filterToPixels(samples, grid, scene, options);
+}
+
+}  // namespace
+
+GroundTruth renderGroundTruth(const Scene& scene, const GroundTruthOptions& options) {
+  if (options.samples < 1 || options.samples > 64)
+    throw Error("the reference's sub-samples per pixel axis is " + std::to_string(options.samples) +
+                "; it must lie in [1, 64]");
+  if (options.filter == PixelFilter::Gaussian && !(options.gaussianSigmaPx > 0.0 && options.gaussianSigmaPx <= 4.0))
+    throw Error("the reference's Gaussian pixel filter has sigma " + std::to_string(options.gaussianSigmaPx) +
+                " px; it must lie in (0, 4]");
+  const View view = makeView(scene.camera, scene.image);
+  std::vector<Prepared> splats;
+  splats.reserve(scene.splats.size());
+  for (std::size_t i = 0; i < scene.splats.size(); ++i) {
+    const Splat& s = scene.splats[i];
+    Prepared p;
+    p.rel = s.position - view.eye;
+    if (!(glm::dot(p.rel, view.forward) > view.nearDepth)) continue;
+    p.color = glm::dvec3(s.color);
+    p.alpha = s.alpha;
+    if (!scene.shapes.empty()) {
+      const SplatShape& shape = scene.shapes[i];
+      p.ellipsoid = true;
+      p.radius = std::max({shape.radii.x, shape.radii.y, shape.radii.z});
+      for (int a = 0; a < 3; ++a) p.whiten[a] = glm::dvec3(shape.axes[a]) / double(shape.radii[a]);
+      const glm::dvec3 c = glm::normalize(p.rel);
+      p.lambdaC = glm::length(glm::dvec3(glm::dot(p.whiten[0], c), glm::dot(p.whiten[1], c), glm::dot(p.whiten[2], c)));
+    } else {
+      p.radius = s.radius > 0.0f ? double(s.radius) : scene.kernel.radius;
+    }
+    splats.push_back(p);
+  }
+  GroundTruth out;
+  out.width = scene.image.width;
+  out.height = scene.image.height;
+  out.samples = options.samples;
+  const int half = options.samples / 2;
+  const bool converge = options.convergence && half >= 1;
+  const double share = converge ? 0.8 : 1.0;  // the N/2 pass costs a quarter as much
+  out.rgba = renderAt(scene, view, splats, options.samples, options, out, 0.0, share);
+  if (converge) {
+    const std::vector<double> coarse = renderAt(scene, view, splats, half, options, out, share, 1.0 - share);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < coarse.size(); ++i) {
+      const double d = std::abs(coarse[i] - out.rgba[i]);
+      out.convergenceMax = std::max(out.convergenceMax, d);
+      sum += d * d;
+    }
+    out.convergenceRms = coarse.empty() ? 0.0 : std::sqrt(sum / double(coarse.size()));
+  }
+  return out;
+}
+
+}  // namespace psplat::ref
