@@ -5,6 +5,7 @@ add_library(psplat_core STATIC
   primitive.cpp
   footprint.cpp
   draw_order.cpp
+  metrics.cpp
 )
 target_include_directories(psplat_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_core PUBLIC psplat_scenes glm::glm Threads::Threads)

@@ -1,5 +1,7 @@
 #include "engine/flythrough.h"
 
+#include "core/metrics.h"
+
 #include <cmath>
 #include <string>
 
@@ -38,13 +40,8 @@ FlythroughResult renderFlythrough(Context& ctx, const Scene& scene, const Render
             image.rgba[(std::size_t(path.rowBegin + r) * image.width + path.column) * 4 + c];
     if (progress) progress(f);
   }
-  double change = 0.0;
-  for (std::uint32_t r = 0; r < rows; ++r)
-    for (int f = 1; f < path.frames; ++f)
-      for (int c = 0; c < 3; ++c)
-        change += std::abs(result.strip.rgba[(std::size_t(r) * path.frames + f) * 4 + c] -
-                           result.strip.rgba[(std::size_t(r) * path.frames + f - 1) * 4 + c]);
-  result.temporalVariation = change / (double(rows) * (path.frames - 1) * 3);
+  result.temporalVariation =
+      metrics::temporalVariation(metrics::toDoubles(result.strip.rgba), std::uint32_t(path.frames), rows);
   return result;
 }
 

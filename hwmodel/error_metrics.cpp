@@ -9,20 +9,17 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
 
+#include "core/metrics.h"
 #include "scenes/scene.h"
 
 namespace psplat::hw {
 
 ErrorMetrics measureError(const SimulationResult& r) {
   ErrorMetrics m;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < r.model.size(); ++i) {
-    const double e = std::abs(r.model[i] - r.reference[i]);
-    m.maxAbsError = std::max(m.maxAbsError, std::isnan(e) ? INFINITY : e);
-    sum += e * e;
-  }
-  m.rmsError = r.model.empty() ? 0.0 : std::sqrt(sum / double(r.model.size()));
-  m.psnrDb = m.rmsError > 0.0 ? -20.0 * std::log10(m.rmsError) : std::numeric_limits<double>::infinity();
+  const metrics::ImageErrors e = metrics::compareImages(r.model, r.reference);
+  m.maxAbsError = e.maxAbs;
+  m.rmsError = e.rmse;
+  m.psnrDb = e.psnrDb;
   m.vanishedSplats = r.vanished.size();
   return m;
 }

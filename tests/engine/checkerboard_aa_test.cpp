@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/flythrough.h"
+#include "core/metrics.h"
 #include "engine_fixture.h"
 #include "scenes/ellipsoid.h"
 #include "scenes/generators.h"
@@ -18,9 +19,7 @@
 namespace psplat::test {
 namespace {
 
-struct Rect {
-  int x0, y0, x1, y1;  // half-open, 1x pixels
-};
+using metrics::Rect;
 
 // Rows and columns of the 1x image whose pixel rays hit the sheet beyond k (with 10% margin).
 Rect regionBeyondK(const Scene& scene, const CheckerboardParams& board) {
@@ -54,37 +53,10 @@ Rect regionBeyondK(const Scene& scene, const CheckerboardParams& board) {
   return r;
 }
 
-// Fraction of the region's AC power above `cutoff` cycles/pixel (of this image) on either axis.
+// The fraction of a region's power above `cutoff` cycles per pixel of this image, green channel
+// (0 on red squares, 1 on white): core/metrics.h's measure.
 double powerAbove(const ImageData& image, Rect r, double cutoff) {
-  const int w = r.x1 - r.x0, h = r.y1 - r.y0;
-  std::vector<double> v(std::size_t(w) * h);
-  double mean = 0.0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) mean += v[y * w + x] = pixel(image, r.x0 + x, r.y0 + y, 1);
-  mean /= v.size();
-  std::vector<std::complex<double>> rows(v.size()), spectrum(v.size());
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const double hann = (0.5 - 0.5 * std::cos(2 * M_PI * (x + 0.5) / w)) * (0.5 - 0.5 * std::cos(2 * M_PI * (y + 0.5) / h));
-      v[y * w + x] = (v[y * w + x] - mean) * hann;
-    }
-  for (int y = 0; y < h; ++y)  // DFT along rows, then columns
-    for (int fx = 0; fx < w; ++fx) {
-      std::complex<double> sum = 0.0;
-      for (int x = 0; x < w; ++x) sum += v[y * w + x] * std::polar(1.0, -2 * M_PI * fx * x / w);
-      rows[y * w + fx] = sum;
-    }
-  double total = 0.0, high = 0.0;
-  for (int fx = 0; fx < w; ++fx)
-    for (int fy = 0; fy < h; ++fy) {
-      std::complex<double> sum = 0.0;
-      for (int y = 0; y < h; ++y) sum += rows[y * w + fx] * std::polar(1.0, -2 * M_PI * fy * y / h);
-      const double power = std::norm(sum);
-      const double cx = std::min(fx, w - fx) / double(w), cy = std::min(fy, h - fy) / double(h);
-      total += power;
-      if (cx > cutoff || cy > cutoff) high += power;
-    }
-  return high / total;
+  return metrics::powerAbove(metrics::toDoubles(image.rgba), image.width, r, 1, cutoff);
 }
 
 // The fraction of the region's power above the 1x pixel Nyquist frequency, measured on the
