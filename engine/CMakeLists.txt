@@ -2,6 +2,8 @@
 find_package(Vulkan REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenEXR REQUIRED)
+# Debian 12: libcli11-dev (2.1), header-only, config in /usr/share/cmake/CLI11.
+find_package(CLI11 CONFIG REQUIRED)
 
 add_library(psplat_engine STATIC
   context.cpp
@@ -20,6 +22,7 @@ target_link_libraries(psplat_engine
 
 add_executable(psplat
   cli/main.cpp
+  cli/command_line.cpp
   cli/scene_flags.cpp
   cli/engine_flags.cpp
   cli/render_command.cpp
@@ -27,4 +30,4 @@ add_executable(psplat
   cli/hw_command.cpp
   cli/flythrough_command.cpp
 )
-target_link_libraries(psplat PRIVATE psplat_engine psplat_hwmodel)
+target_link_libraries(psplat PRIVATE psplat_engine psplat_hwmodel CLI11::CLI11)
