@@ -1,5 +1,5 @@
 #include <cstdio>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,99 +11,45 @@
 #include "engine/image_io.h"
 
 namespace psplat::cli {
-namespace {
-
-const char* kBenchHelp =
-    "usage: psplat bench [options]\n"
-    "\n"
-    "Renders N random splats of a given footprint diameter and reports splats/s and fragments/s\n"
-    "(fragments shaded: each point sprite's covered square), next to the device's blended-fill\n"
-    "rate on the same target (full-target triangles, constant colour, the same 'over' blend).\n"
-    "Each frame is prepared (cull, sort, upload) and submitted on its own; the table gives the\n"
-    "median over --repeat frames after one warm-up frame.\n"
-    "\n"
-    "  --splats N,N,...       splat counts (default 100000,400000,1000000)\n"
-    "  --diameters D,D,...    footprint diameters in pixels (default 2,4,8)\n"
-    "  --size WxH             target size (default 512x512)\n"
-    "  --format FORMAT        rgba8|rgba16|rgba16f|rgba32f (default rgba8)\n"
-    "  --composite over|xray  blend (default over; over also sorts, timed separately as prepare)\n"
-    "  --aa S,S,...           anti-aliasing schemes to time: none, swan, ewa, mip (default none)\n"
-    "  --footprint M,M,...    footprint mappings to time: plane, ray, exact (default plane)\n"
-    "  --kernel gaussian|cubic  reconstruction kernel (default gaussian)\n"
-    "  --repeat N             frames timed per case (default 5)\n"
-    "  --device NAME          Vulkan device whose name contains NAME\n"
-    "  --json FILE            also write the results as JSON\n"
-    "  -h, --help             this text\n";
-
-std::vector<double> parseList(const std::string& text, const std::string& flag, double min, double max) {
-  std::vector<double> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const double v = parseNumber(item, flag);
-    if (v < min || v > max)
-      throw UsageError(flag + " value " + item + " must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-    values.push_back(v);
-  }
-  if (values.empty()) throw UsageError(flag + " needs at least one value");
-  return values;
-}
-
-template <class T>
-std::vector<T> parseNames(const std::string& text, const std::string& flag, T (*parse)(const std::string&, const std::string&)) {
-  std::vector<T> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) values.push_back(parse(item, flag));
-  if (values.empty()) throw UsageError(flag + " needs at least one value");
-  return values;
-}
-
-}  // namespace
 
 int runBench(int argc, char** argv) {
   std::vector<double> counts{100000, 400000, 1000000}, diameters{2, 4, 8};
-  ImageSize size{512, 512};
+  std::optional<ImageSize> sizeFlag;
   TargetFormat format = TargetFormat::Rgba8;
-  Composite composite = Composite::Over;
+  std::optional<Composite> compositeFlag;
   std::vector<AAMode> schemes{AAMode::None};
   std::vector<FootprintMode> mappings{FootprintMode::Plane};
-  KernelType kernel = KernelType::Gaussian;
+  std::optional<KernelType> kernelFlag;
   int repeat = 5;
   std::string jsonPath;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (arg == "-h" || arg == "--help") {
-        std::fputs(kBenchHelp, stdout);
-        return 0;
-      }
-      if (i + 1 >= argc) throw UsageError(arg.rfind("--", 0) == 0 ? arg + " needs a value" : "unknown argument " + arg);
-      const std::string value = argv[++i];
-      try {
-        if (arg == "--splats") counts = parseList(value, arg, 1, 5e7);
-        else if (arg == "--diameters") diameters = parseList(value, arg, 0.01, 1024);
-        else if (arg == "--size") size = parseSize(value, arg);
-        else if (arg == "--format") format = parseTargetFormat(value, arg);
-        else if (arg == "--composite") composite = parseComposite(value, arg);
-        else if (arg == "--aa") schemes = parseNames(value, arg, parseAAMode);
-        else if (arg == "--footprint") mappings = parseNames(value, arg, parseFootprintMode);
-        else if (arg == "--kernel") kernel = parseKernelType(value, arg);
-        else if (arg == "--repeat") repeat = int(parseInteger(value, arg, 1, 1000));
-        else if (arg == "--device") contextOptions.deviceName = value;
-        else if (arg == "--json") jsonPath = value;
-        else throw UsageError("unknown option " + arg);
-      } catch (const UsageError&) {
-        throw;
-      } catch (const Error& e) {
-        throw UsageError(e.what());
-      }
-    }
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "psplat bench: %s (see psplat bench --help)\n", e.what());
-    return 2;
-  }
+  Command command("bench", "usage: psplat bench [options]",
+                  "Renders N random splats of a given footprint diameter and reports splats/s and fragments/s\n"
+                  "(fragments shaded: each point sprite's covered square), next to the device's blended-fill\n"
+                  "rate on the same target (full-target triangles, constant colour, the same 'over' blend).\n"
+                  "Each frame is prepared (cull, sort, upload) and submitted on its own; the table gives the\n"
+                  "median over --repeat frames after one warm-up frame.");
+  CLI::App& app = command.app();
+  startGroup(app, "Bench options");
+  addValueOption(app, "--splats", "N,N,...", "splat counts (default: 100000,400000,1000000)",
+                 [&](const std::string& v) { counts = parseNumberList(v, "--splats", 1, 5e7); });
+  addValueOption(app, "--diameters", "D,D,...", "footprint diameters in pixels (default: 2,4,8)",
+                 [&](const std::string& v) { diameters = parseNumberList(v, "--diameters", 0.01, 1024); });
+  addValueOption(app, "--repeat", "N", "frames timed per case (default: 5)",
+                 [&](const std::string& v) { repeat = int(parseInteger(v, "--repeat", 1, 1000)); });
+  addValueOption(app, "--json", "FILE", "also write the results as JSON",
+                 [&](const std::string& v) { jsonPath = v; });
+  startGroup(app, "Scene options");
+  addSizeFlag(app, sizeFlag, "512x512");
+  addAAFlag(app, schemes, "none");
+  addFootprintFlag(app, mappings, "plane");
+  addKernelFlag(app, kernelFlag, "gaussian");
+  addCompositeFlag(app, compositeFlag, "over; over also sorts, timed separately as prepare");
+  addEngineFlags(app, format, contextOptions);
+  if (const auto done = command.parse(argc, argv)) return *done;
+  const ImageSize size = sizeFlag.value_or(ImageSize{512, 512});
+  const Composite composite = compositeFlag.value_or(Composite::Over);
+  const KernelType kernel = kernelFlag.value_or(KernelType::Gaussian);
 
   try {
     auto ctx = Context::create(contextOptions);

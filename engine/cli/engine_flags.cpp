@@ -17,26 +17,22 @@ RenderOptions renderOptionsFrom(const SceneFlags& flags, TargetFormat format) {
   return options;
 }
 
-bool parseEngineFlag(int argc, char** argv, int& i, TargetFormat& format, ContextOptions& context) {
-  const std::string arg = argv[i];
-  if (arg != "--format" && arg != "--device") return false;
-  if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-  const std::string value = argv[++i];
-  if (arg == "--device") {
-    context.deviceName = value;
-    return true;
-  }
-  try {
-    format = parseTargetFormat(value, arg);
-  } catch (const Error& e) {
-    throw UsageError(e.what());
-  }
-  return true;
+void addFormatFlag(CLI::App& app, TargetFormat& format) {
+  addValueOption(app, "--format", "rgba8|rgba16|rgba16f|rgba32f",
+                 "offscreen target format: 8- or 16-bit UNORM, half or single float (default: rgba8)",
+                 [&format](const std::string& v) { format = parseTargetFormat(v, "--format"); });
 }
 
-const char* engineFlagsHelp() {
-  return "  --format rgba8|rgba16|rgba16f|rgba32f  offscreen target format (default rgba8)\n"
-         "  --device NAME          use the Vulkan device whose name contains NAME (default: a GPU, else lavapipe)\n";
+void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose) {
+  const std::string what = "use the Vulkan device whose name contains NAME (default: a GPU, else lavapipe)";
+  addValueOption(app, "--device", "NAME", purpose.empty() ? what : purpose + ": " + what,
+                 [&context](const std::string& v) { context.deviceName = v; });
+}
+
+void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context) {
+  startGroup(app, "Engine options");
+  addFormatFlag(app, format);
+  addDeviceFlag(app, context);
 }
 
 bool reportValidation(const Context& ctx, const char* command) {

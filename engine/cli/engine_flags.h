@@ -1,6 +1,9 @@
-// What every command that draws with the engine shares beyond the scene flags: the render
-// options the scene flags imply, --format and --device, and reporting validation messages.
+// What the commands that draw with the engine share beyond the scene flags: the render options
+// the scene flags imply, --format and --device (each defined once, here), and reporting
+// validation messages.
 #pragma once
+
+#include <string>
 
 #include "engine/cli/scene_flags.h"
 #include "engine/render.h"
@@ -10,10 +13,13 @@ namespace psplat::cli {
 // The engine's options from the shared flags (unset ones leave the scene's choice).
 RenderOptions renderOptionsFrom(const SceneFlags& flags, TargetFormat format);
 
-// If argv[i] is --format or --device, consume it and its value and return true.
-bool parseEngineFlag(int argc, char** argv, int& i, TargetFormat& format, ContextOptions& context);
-
-const char* engineFlagsHelp();
+// --format: the offscreen target's format.
+void addFormatFlag(CLI::App& app, TargetFormat& format);
+// --device NAME: sets context.deviceName. `purpose`, when given, opens the help's description
+// ("the Vulkan device for --compare-gpu").
+void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose = "");
+// Both, under the help heading "Engine options" (render and flythrough).
+void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context);
 
 // Print every validation message and a closing sentence; true when there was any (exit code 3).
 bool reportValidation(const Context& ctx, const char* command);

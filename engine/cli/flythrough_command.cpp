@@ -9,26 +9,6 @@
 #include "engine/image_io.h"
 
 namespace psplat::cli {
-namespace {
-
-const char* kUsage =
-    "usage: psplat flythrough SCENE [options] -o STRIP.png|STRIP.exr\n"
-    "\n"
-    "The paper's Fig. 9 and 11: moves the camera by --step every frame, cuts one pixel column\n"
-    "from each frame and lays the columns side by side (time runs left to right), each pixel\n"
-    "enlarged to a --scale x --scale block. --stats reports temporal_variation, the mean change\n"
-    "of a pixel from one frame to the next: flicker.\n"
-    "\n";
-
-const char* kOptions =
-    "  --frames N             frames (default 60)\n"
-    "  --step x,y,z           camera motion per frame (default 0,0,0.25)\n"
-    "  --column X             image column to cut (default: the middle)\n"
-    "  --rows A:B             rows [A, B) of that column (default: 50 rows around the middle)\n"
-    "  --scale N              enlargement of each pixel (default 5, as the paper)\n"
-    "  -h, --help             this text\n";
-
-}  // namespace
 
 int runFlythrough(int argc, char** argv) {
   SceneFlags flags;
@@ -37,34 +17,35 @@ int runFlythrough(int argc, char** argv) {
   long column = -1, rowBegin = -1, rowEnd = -1;
   int scale = 5;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (arg == "-h" || arg == "--help") {
-        std::printf("%s%s%s%s", kUsage, sceneFlagsHelp(), engineFlagsHelp(), kOptions);
-        return 0;
-      }
-      if (parseSceneFlag(argc, argv, i, flags)) continue;
-      if (parseEngineFlag(argc, argv, i, format, contextOptions)) continue;
-      if (i + 1 >= argc) throw UsageError("unknown option " + arg);
-      const std::string value = argv[++i];
-      if (arg == "--frames") path.frames = int(parseInteger(value, arg, 2, 100000));
-      else if (arg == "--step") path.step = parseVec3(value, arg);
-      else if (arg == "--column") column = parseInteger(value, arg, 0, 16383);
-      else if (arg == "--rows") {
-        const auto colon = value.find(':');
-        if (colon == std::string::npos) throw UsageError("--rows expects A:B, got \"" + value + "\"");
-        rowBegin = parseInteger(value.substr(0, colon), arg, 0, 16384);
-        rowEnd = parseInteger(value.substr(colon + 1), arg, 0, 16384);
-      } else if (arg == "--scale") scale = int(parseInteger(value, arg, 1, 64));
-      else throw UsageError("unknown option " + arg);
-    }
-    if (flags.scene.empty()) throw UsageError("no scene given");
-    if (flags.output.empty()) throw UsageError("no output file given (-o STRIP.png)");
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "psplat flythrough: %s (see psplat flythrough --help)\n", e.what());
-    return 2;
-  }
+  Command command("flythrough", "usage: psplat flythrough SCENE [options] -o STRIP.png|STRIP.exr",
+                  "The paper's Fig. 9 and 11: moves the camera by --step every frame, cuts one pixel column\n"
+                  "from each frame and lays the columns side by side (time runs left to right), each pixel\n"
+                  "enlarged to a --scale x --scale block. --stats reports temporal_variation, the mean change\n"
+                  "of a pixel from one frame to the next: flicker.");
+  CLI::App& app = command.app();
+  addSceneFlags(app, flags, {"FILE", "strip image to write, STRIP.png or STRIP.exr"});
+  addEngineFlags(app, format, contextOptions);
+  startGroup(app, "Fly-through options");
+  addValueOption(app, "--frames", "N", "frames (default: 60)",
+                 [&](const std::string& v) { path.frames = int(parseInteger(v, "--frames", 2, 100000)); });
+  addValueOption(app, "--step", "x,y,z", "camera motion per frame (default: 0,0,0.25)",
+                 [&](const std::string& v) { path.step = parseVec3(v, "--step"); });
+  addValueOption(app, "--column", "X", "image column to cut (default: the middle)",
+                 [&](const std::string& v) { column = parseInteger(v, "--column", 0, 16383); });
+  addValueOption(app, "--rows", "A:B", "rows [A, B) of that column (default: 50 rows around the middle)",
+                 [&](const std::string& v) {
+                   const auto colon = v.find(':');
+                   if (colon == std::string::npos) throw UsageError("--rows expects A:B, got \"" + v + "\"");
+                   rowBegin = parseInteger(v.substr(0, colon), "--rows", 0, 16384);
+                   rowEnd = parseInteger(v.substr(colon + 1), "--rows", 0, 16384);
+                 });
+  addValueOption(app, "--scale", "N", "enlargement of each pixel (default: 5, as the paper)",
+                 [&](const std::string& v) { scale = int(parseInteger(v, "--scale", 1, 64)); });
+  if (const auto done = command.parse(argc, argv, [&] {
+        if (flags.scene.empty()) throw UsageError("no scene given");
+        if (flags.output.empty()) throw UsageError("no output file given (-o STRIP.png)");
+      }))
+    return *done;
   try {
     checkImagePath(flags.output);
     const Scene scene = loadSceneWithFlags(flags);

@@ -22,27 +22,6 @@
 namespace psplat::cli {
 namespace {
 
-const char* kHelp =
-    "usage: psplat hw SCENE --accum FORMAT [options]\n"
-    "       psplat hw advise SCENE [--tolerance LSB] [options]\n"
-    "Render SCENE through the hardware model and compare it with the float64 reference.\n"
-    "  --accum FORMAT         accumulation buffer format: unormN, fixedI.F, eXmY[-ftz][-sat], fp16, bf16, fp32\n"
-    "  --color FORMAT         format of the colour channels (default: the --accum format)\n"
-    "  --rounding MODE        nearest-even (default), nearest-away, toward-zero, toward-positive,\n"
-    "                         toward-negative, stochastic[:SEED]\n"
-    "  --policy NAME          blend arithmetic: exact (default), round-each, lavapipe\n"
-    "  --operator NAME        over-premultiplied, over-straight, under, additive (default: from --composite)\n"
-    "  --table-format FORMAT  precision of the footprint table entries (default fp32)\n"
-    "  --attenuation-format FORMAT  precision of the (k/d)^2 factor of Eq. 12 (default fp32)\n"
-    "  --subpixel-bits N      rasterizer sub-pixel precision (default 8, lavapipe's)\n"
-    "  --threads N            worker threads (default: all)\n"
-    "  --compare-gpu          also render on the Vulkan device and compare its read-back bit for bit\n"
-    "  --device NAME          Vulkan device for --compare-gpu\n"
-    "  --tolerance LSB        advise: allowed error in steps of an 8-bit output (default 1)\n"
-    "  -o FILE.exr            write model minus reference as float RGBA\n"
-    "  -h, --help             this text\n"
-    "Shared scene flags:\n";
-
 struct HwFlags {
   SceneFlags scene;
   bool advise = false;
@@ -56,46 +35,41 @@ struct HwFlags {
   ContextOptions context = contextOptionsFromEnvironment();
 };
 
-HwFlags parseFlags(int argc, char** argv) {
-  HwFlags f;
-  int i = 1;
-  if (argc > 1 && std::string(argv[1]) == "advise") f.advise = true, i = 2;
-  const std::string command = f.advise ? "hw advise" : "hw";
-  for (; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (parseSceneFlag(argc, argv, i, f.scene)) continue;
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError("psplat " + command + ": " + arg + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (arg == "--accum") f.accum = value();
-      else if (arg == "--color") f.color = value();
-      else if (arg == "--table-format") f.tableFormat = value();
-      else if (arg == "--attenuation-format") f.attenuationFormat = value();
-      else if (arg == "--rounding") f.rounding = hw::parseRounding(value(), arg);
-      else if (arg == "--policy") f.policy = hw::parseArithmeticPolicy(value(), arg);
-      else if (arg == "--operator") f.op = hw::parseBlendOperator(value(), arg);
-      else if (arg == "--subpixel-bits") f.subpixelBits = int(parseInteger(value(), arg, 0, 16));
-      else if (arg == "--threads") f.threads = int(parseInteger(value(), arg, 1, 256));
-      else if (arg == "--compare-gpu") f.compareGpu = true;
-      else if (arg == "--device") f.context.deviceName = value();
-      else if (arg == "--tolerance") {
-        f.tolerance = parseNumber(value(), arg);
-        if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + std::string(argv[i]) + "; it must be positive");
-      } else throw UsageError("psplat " + command + ": unknown option " + arg);
-    } catch (const UsageError&) {
-      throw;
-    } catch (const Error& e) {
-      throw UsageError(e.what());
-    }
-  }
-  if (f.scene.scene.empty()) throw UsageError("psplat " + command + ": no scene given");
-  if (!f.advise && f.accum.empty()) throw UsageError("psplat hw: no --accum FORMAT given (e.g. --accum unorm8)");
-  if (f.advise && f.compareGpu) throw UsageError("psplat hw advise: --compare-gpu applies to psplat hw, not to advise");
-  if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
-    throw UsageError("psplat hw advise: --policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
-  return f;
+// psplat hw and psplat hw advise take the same options. The number formats are read after
+// parsing: a bad one is an error in the input (exit code 1), as docs/hwmodel.md says.
+void addHwFlags(CLI::App& app, HwFlags& f) {
+  startGroup(app, "Hardware model options");
+  addValueOption(app, "--accum", "FORMAT",
+                 "accumulation buffer format: unormN, fixedI.F, eXmY[-ftz][-sat], fp16, bf16, fp32",
+                 [&](const std::string& v) { f.accum = v; });
+  addValueOption(app, "--color", "FORMAT", "format of the colour channels (default: the --accum format)",
+                 [&](const std::string& v) { f.color = v; });
+  addValueOption(app, "--rounding", "MODE",
+                 "nearest-even, nearest-away, toward-zero, toward-positive, toward-negative, stochastic[:SEED] "
+                 "(default: nearest-even)",
+                 [&](const std::string& v) { f.rounding = hw::parseRounding(v, "--rounding"); });
+  addValueOption(app, "--policy", "NAME", "blend arithmetic: exact, round-each, lavapipe (default: exact)",
+                 [&](const std::string& v) { f.policy = hw::parseArithmeticPolicy(v, "--policy"); });
+  addValueOption(app, "--operator", "NAME",
+                 "over-premultiplied, over-straight, under, additive (default: from --composite)",
+                 [&](const std::string& v) { f.op = hw::parseBlendOperator(v, "--operator"); });
+  addValueOption(app, "--table-format", "FORMAT", "precision of the footprint table entries (default: fp32)",
+                 [&](const std::string& v) { f.tableFormat = v; });
+  addValueOption(app, "--attenuation-format", "FORMAT", "precision of the (k/d)^2 factor of Eq. 12 (default: fp32)",
+                 [&](const std::string& v) { f.attenuationFormat = v; });
+  addValueOption(app, "--subpixel-bits", "N", "rasterizer sub-pixel precision (default: 8, lavapipe's)",
+                 [&](const std::string& v) { f.subpixelBits = int(parseInteger(v, "--subpixel-bits", 0, 16)); });
+  addValueOption(app, "--threads", "N", "worker threads (default: all)",
+                 [&](const std::string& v) { f.threads = int(parseInteger(v, "--threads", 1, 256)); });
+  addSwitch(app, "--compare-gpu", "also render on the Vulkan device and compare its read-back bit for bit (not advise)",
+            f.compareGpu);
+  addDeviceFlag(app, f.context, "for --compare-gpu");
+  addValueOption(app, "--tolerance", "LSB", "advise: allowed error in steps of an 8-bit output (default: 1)",
+                 [&](const std::string& v) {
+                   f.tolerance = parseNumber(v, "--tolerance");
+                   if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + v + "; it must be positive");
+                 });
+  addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
 }
 
 // Progress on stderr for runs longer than a second: one line, rewritten on a terminal.
@@ -276,17 +250,24 @@ int runAdvise(const HwFlags& f, const Scene& scene, const hw::DrawList& list, co
 
 int runHw(int argc, char** argv) {
   HwFlags f;
-  try {
-    for (int i = 1; i < argc; ++i)
-      if (std::string(argv[i]) == "-h" || std::string(argv[i]) == "--help") {
-        std::printf("%s%s", kHelp, sceneFlagsHelp());
-        return 0;
-      }
-    f = parseFlags(argc, argv);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "psplat hw: %s (see psplat hw --help)\n", e.what());
-    return 2;
+  if (argc > 1 && std::string(argv[1]) == "advise") {
+    f.advise = true;
+    --argc, ++argv;  // argv[0] is now "advise", the command's own word
   }
+  Command command(f.advise ? "hw advise" : "hw",
+                  "usage: psplat hw SCENE --accum FORMAT [options]\n"
+                  "       psplat hw advise SCENE [--tolerance LSB] [options]",
+                  "Renders SCENE through the hardware model and compares it with the float64 reference;\n"
+                  "advise finds the fewest accumulation bits that keep SCENE within --tolerance.");
+  addHwFlags(command.app(), f);
+  if (const auto done = command.parse(argc, argv, [&] {
+        if (f.scene.scene.empty()) throw UsageError("no scene given");
+        if (!f.advise && f.accum.empty()) throw UsageError("no --accum FORMAT given (e.g. --accum unorm8)");
+        if (f.advise && f.compareGpu) throw UsageError("--compare-gpu applies to psplat hw, not to advise");
+        if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
+          throw UsageError("--policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
+      }))
+    return *done;
   try {
     if (!f.scene.output.empty() &&
         (f.scene.output.size() < 5 || f.scene.output.compare(f.scene.output.size() - 4, 4, ".exr") != 0))
@@ -316,7 +297,7 @@ int runHw(int argc, char** argv) {
     if (!f.advise) return runModel(f, scene, config);
     return runAdvise(f, scene, hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize), config);
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat hw: %s\n", e.what());
+    std::fprintf(stderr, "psplat %s: %s\n", command.name().c_str(), e.what());
     return 1;
   }
 }

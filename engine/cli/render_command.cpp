@@ -9,40 +9,21 @@
 #include "engine/render.h"
 
 namespace psplat::cli {
-namespace {
-
-const char* kRenderUsage =
-    "usage: psplat render SCENE [options] -o OUT.png|OUT.exr\n"
-    "\n"
-    "Renders SCENE with the paper's splat primitive and writes an 8-bit PNG (RGB over black) or a\n"
-    "float OpenEXR (linear, premultiplied RGBA). Options override the scene file.\n"
-    "\n";
-
-const char* kHelpOption = "  -h, --help             this text\n";
-
-}  // namespace
 
 int runRender(int argc, char** argv) {
   SceneFlags flags;
   TargetFormat format = TargetFormat::Rgba8;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (arg == "-h" || arg == "--help") {
-        std::printf("%s%s%s%s", kRenderUsage, sceneFlagsHelp(), engineFlagsHelp(), kHelpOption);
-        return 0;
-      }
-      if (parseSceneFlag(argc, argv, i, flags)) continue;
-      if (parseEngineFlag(argc, argv, i, format, contextOptions)) continue;
-      throw UsageError("unknown option " + arg);
-    }
-    if (flags.scene.empty()) throw UsageError("no scene given");
-    if (flags.output.empty()) throw UsageError("no output file given (-o OUT.png or -o OUT.exr)");
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "psplat render: %s (see psplat render --help)\n", e.what());
-    return 2;
-  }
+  Command command("render", "usage: psplat render SCENE [options] -o OUT.png|OUT.exr",
+                  "Renders SCENE with the paper's splat primitive and writes an 8-bit PNG (RGB over black) or a\n"
+                  "float OpenEXR (linear, premultiplied RGBA). Options override the scene file.");
+  addSceneFlags(command.app(), flags, {"FILE", "image to write, OUT.png or OUT.exr"});
+  addEngineFlags(command.app(), format, contextOptions);
+  if (const auto done = command.parse(argc, argv, [&] {
+        if (flags.scene.empty()) throw UsageError("no scene given");
+        if (flags.output.empty()) throw UsageError("no output file given (-o OUT.png or -o OUT.exr)");
+      }))
+    return *done;
 
   try {
     checkImagePath(flags.output);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 
 #include "scenes/scene_loader.h"
 
@@ -52,59 +53,149 @@ glm::dvec3 parseVec3(const std::string& text, const std::string& flag) {
   return v;
 }
 
-bool parseSceneFlag(int argc, char** argv, int& i, SceneFlags& f) {
-  const std::string arg = argv[i];
-  auto value = [&]() -> std::string {
-    if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-    return argv[++i];
-  };
-  try {
-    if (arg == "-o" || arg == "--output") f.output = value();
-    else if (arg == "--stats") f.stats = value();
-    else if (arg == "--aa") f.aa = parseAAMode(value(), "--aa");
-    else if (arg == "--footprint") f.footprint = parseFootprintMode(value(), "--footprint");
-    else if (arg == "--kernel") f.kernel = parseKernelType(value(), "--kernel");
-    else if (arg == "--composite") f.composite = parseComposite(value(), "--composite");
-    else if (arg == "--size") f.size = parseSize(value(), "--size");
-    else if (arg == "--eye") f.eye = parseVec3(value(), "--eye");
-    else if (arg == "--target") f.target = parseVec3(value(), "--target");
-    else if (arg == "--fov") {
-      const double fov = parseNumber(value(), "--fov");
-      if (!(fov > 0.0 && fov < 180.0)) throw UsageError("--fov is " + std::string(argv[i]) + "; it must lie strictly between 0 and 180 degrees");
-      f.fov = fov;
-    } else if (arg == "--show-k") f.showK = true;
-    else if (arg == "--lut-entries") f.lutEntries = int(parseInteger(value(), "--lut-entries", 2, 1 << 20));
-    else if (!arg.empty() && arg[0] != '-') {
-      if (!f.scene.empty())
-        throw UsageError("more than one scene given (\"" + f.scene + "\" and \"" + arg + "\")");
-      f.scene = arg;
-    } else {
-      return false;
+std::vector<double> parseNumberList(const std::string& text, const std::string& flag, double min, double max) {
+  std::vector<double> values;
+  for (const std::string& item : splitList(text, flag)) {
+    const double v = parseNumber(item, flag);
+    if (v < min || v > max) {
+      char range[64];
+      std::snprintf(range, sizeof range, "[%g, %g]", min, max);
+      throw UsageError(flag + " value " + item + " must lie in " + range);
     }
-  } catch (const UsageError&) {
-    throw;
-  } catch (const Error& e) {
-    throw UsageError(e.what());
+    values.push_back(v);
   }
-  return true;
+  return values;
 }
 
-const char* sceneFlagsHelp() {
-  return "  SCENE                  a scene file (.json), a data file, or a built-in name (checkerboard)\n"
-         "  -o, --output FILE      image to write\n"
-         "  --aa none|swan|ewa|mip  standard splatting, the paper's anti-aliasing, EWA's or Mip-Splatting's\n"
-         "                         screen filter (default: the scene's, swan)\n"
-         "  --footprint plane|ray|exact  footprint parallel to the view plane, perpendicular to the\n"
-         "                         centre ray, or each pixel's exact line integral (default: the scene's, plane)\n"
-         "  --kernel gaussian|cubic  reconstruction kernel (default: the scene's)\n"
-         "  --composite over|xray  back-to-front 'over' or additive X-ray projection (default: the scene's, over)\n"
-         "  --size WxH             image size in pixels\n"
-         "  --eye x,y,z            camera position\n"
-         "  --target x,y,z         point the camera looks at\n"
-         "  --fov DEG              vertical field of view, degrees\n"
-         "  --show-k               draw the splats at depth k black, as the paper's line at k\n"
-         "  --lut-entries N        entries in the footprint lookup table (default 4096)\n"
-         "  --stats FILE.json      write statistics as JSON\n";
+namespace {
+
+std::string withDefault(const std::string& description, const std::string& defaultText) {
+  return defaultText.empty() ? description : description + " (default: " + defaultText + ")";
+}
+
+// One choice among names, given once or (for bench) as a comma list of them: one definition of
+// the option's name, its words and their meaning serves both forms.
+template <class T>
+struct Choice {
+  const char* flag;
+  const char* words;    // "none|swan|ewa|mip"
+  const char* meaning;  // what each word means, in the words' order
+  T (*parse)(const std::string&, const std::string&);
+
+  void add(CLI::App& app, std::optional<T>& into, const std::string& defaultText) const {
+    addValueOption(app, flag, words, withDefault(meaning, defaultText),
+                   [this, &into](const std::string& v) { into = parse(v, flag); });
+  }
+  void add(CLI::App& app, std::vector<T>& into, const std::string& defaultText, const std::string& item) const {
+    addValueOption(app, flag, item + "," + item + ",...",
+                   withDefault(std::string("a comma list of ") + words + ", each timed: " + meaning, defaultText),
+                   [this, &into](const std::string& text) {
+                     into.clear();
+                     for (const std::string& v : splitList(text, flag)) into.push_back(parse(v, flag));
+                   });
+  }
+};
+
+const Choice<AAMode> kAA{"--aa", "none|swan|ewa|mip",
+                         "standard splatting, the paper's anti-aliasing, EWA's or Mip-Splatting's screen filter",
+                         parseAAMode};
+const Choice<FootprintMode> kFootprint{"--footprint", "plane|ray|exact",
+                                       "footprint parallel to the view plane, perpendicular to the centre ray, or "
+                                       "each pixel's exact line integral",
+                                       parseFootprintMode};
+const Choice<KernelType> kKernel{"--kernel", "gaussian|cubic", "reconstruction kernel", parseKernelType};
+const Choice<Composite> kComposite{"--composite", "over|xray", "back-to-front 'over' or additive X-ray projection",
+                                   parseComposite};
+
+}  // namespace
+
+std::vector<std::string> splitList(const std::string& text, const std::string& flag) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) items.push_back(item);
+  if (items.empty()) throw UsageError(flag + " needs at least one value");
+  return items;
+}
+
+void addSceneArgument(CLI::App& app, std::string& scene) {
+  addPositional(app, "SCENE", "a scene file (.json), a data file, or a built-in name (checkerboard)", scene);
+}
+
+void addOutputFlag(CLI::App& app, std::string& output, const OutputHelp& help) {
+  addValueOption(app, "-o,--output", help.valueName, help.description, [&output](const std::string& v) { output = v; });
+}
+
+void addStatsFlag(CLI::App& app, std::string& stats) {
+  addValueOption(app, "--stats", "FILE.json", "write statistics as JSON", [&stats](const std::string& v) { stats = v; });
+}
+
+void addAAFlag(CLI::App& app, std::optional<AAMode>& aa, const std::string& defaultText) { kAA.add(app, aa, defaultText); }
+void addAAFlag(CLI::App& app, std::vector<AAMode>& list, const std::string& defaultText) {
+  kAA.add(app, list, defaultText, "S");
+}
+void addFootprintFlag(CLI::App& app, std::optional<FootprintMode>& footprint, const std::string& defaultText) {
+  kFootprint.add(app, footprint, defaultText);
+}
+void addFootprintFlag(CLI::App& app, std::vector<FootprintMode>& list, const std::string& defaultText) {
+  kFootprint.add(app, list, defaultText, "M");
+}
+void addKernelFlag(CLI::App& app, std::optional<KernelType>& kernel, const std::string& defaultText) {
+  kKernel.add(app, kernel, defaultText);
+}
+void addCompositeFlag(CLI::App& app, std::optional<Composite>& composite, const std::string& defaultText) {
+  kComposite.add(app, composite, defaultText);
+}
+
+void addSizeFlag(CLI::App& app, std::optional<ImageSize>& size, const std::string& defaultText) {
+  addValueOption(app, "--size", "WxH", withDefault("image size in pixels", defaultText),
+                 [&size](const std::string& v) { size = parseSize(v, "--size"); });
+}
+
+void addEyeFlag(CLI::App& app, std::optional<glm::dvec3>& eye) {
+  addValueOption(app, "--eye", "x,y,z", withDefault("camera position", "the scene's"),
+                 [&eye](const std::string& v) { eye = parseVec3(v, "--eye"); });
+}
+
+void addTargetFlag(CLI::App& app, std::optional<glm::dvec3>& target) {
+  addValueOption(app, "--target", "x,y,z", withDefault("point the camera looks at", "the scene's"),
+                 [&target](const std::string& v) { target = parseVec3(v, "--target"); });
+}
+
+void addFovFlag(CLI::App& app, std::optional<double>& fov) {
+  addValueOption(app, "--fov", "DEG", withDefault("vertical field of view, degrees", "the scene's"),
+                 [&fov](const std::string& v) {
+                   const double deg = parseNumber(v, "--fov");
+                   if (!(deg > 0.0 && deg < 180.0))
+                     throw UsageError("--fov is " + v + "; it must lie strictly between 0 and 180 degrees");
+                   fov = deg;
+                 });
+}
+
+void addShowKFlag(CLI::App& app, bool& showK) {
+  addSwitch(app, "--show-k", "draw the splats at depth k black, as the paper's line at k", showK);
+}
+
+void addLutEntriesFlag(CLI::App& app, int& lutEntries) {
+  addValueOption(app, "--lut-entries", "N", withDefault("entries in the footprint lookup table", "4096"),
+                 [&lutEntries](const std::string& v) { lutEntries = int(parseInteger(v, "--lut-entries", 2, 1 << 20)); });
+}
+
+void addSceneFlags(CLI::App& app, SceneFlags& f, const OutputHelp& output) {
+  startGroup(app, "Scene options");
+  addSceneArgument(app, f.scene);
+  addOutputFlag(app, f.output, output);
+  addAAFlag(app, f.aa, "the scene's, swan");
+  addFootprintFlag(app, f.footprint, "the scene's, plane");
+  addKernelFlag(app, f.kernel, "the scene's, gaussian");
+  addCompositeFlag(app, f.composite, "the scene's, over");
+  addSizeFlag(app, f.size, "the scene's");
+  addEyeFlag(app, f.eye);
+  addTargetFlag(app, f.target);
+  addFovFlag(app, f.fov);
+  addShowKFlag(app, f.showK);
+  addLutEntriesFlag(app, f.lutEntries);
+  addStatsFlag(app, f.stats);
 }
 
 Scene loadSceneWithFlags(const SceneFlags& f) {
