@@ -3,13 +3,17 @@
 // with PSPLAT_VALIDATION=1, so any validation message fails a render (exit code 3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+#include <png.h>
 #include <sys/wait.h>
 
 namespace {
@@ -67,12 +71,87 @@ TEST_F(CliTest, RendersASceneFileAndWritesStats) {
   EXPECT_NEAR(stats["k"].get<double>(), 12.0 / std::tan(M_PI / 6.0), 1e-9);  // (24/2)/tan(30 deg) * s
 }
 
+// An 8-bit RGB PNG as psplat writes it, row 0 at the top.
+struct Rgb8 {
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;  // 3 bytes a pixel
+  const unsigned char* row(int y) const { return pixels.data() + std::size_t(y) * width * 3; }
+};
+
+Rgb8 readPng(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  Rgb8 image;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    ADD_FAILURE() << path << ": " << png.message;
+    return image;
+  }
+  png.format = PNG_FORMAT_RGB;
+  image.width = int(png.width);
+  image.height = int(png.height);
+  image.pixels.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) ADD_FAILURE() << path << ": " << png.message;
+  return image;
+}
+
+// The built-in checkerboard's camera (scenes/generators.cpp): eye (-30, 60, cz), target
+// (470, 0, cz), up +y, 90 degrees vertical field of view; the sheet is y = 0 with spacing 1. The
+// splats at depth k = f s lie on a line across the sheet parallel to the image rows (the view
+// direction has no z part), so --show-k draws a horizontal line; return its row, from the top.
+double checkerboardKRow(int height, double* k) {
+  const double f = 0.5 * height / std::tan(0.5 * 90.0 * M_PI / 180.0);
+  *k = f * 1.0;
+  const double ex = -30.0, ey = 60.0;
+  const double dx = 470.0 - ex, dy = 0.0 - ey, length = std::hypot(dx, dy);
+  const double fx = dx / length, fy = dy / length;  // forward
+  const double ux = -fy, uy = fx;                   // up: forward turned toward +y
+  // A sheet point (x, 0) seen from the eye: offset (x - ex, -ey); its depth is the offset along
+  // forward. Where that depth is k, its height above the view axis is the offset along up.
+  const double along = (*k + ey * fy) / fx;  // x - ex
+  const double up = along * ux - ey * uy;
+  return 0.5 * height - f * up / *k;
+}
+
 TEST_F(CliTest, RendersTheDefaultCheckerboardWithTheKLine) {
-  const Outcome r = run("render checkerboard --size 96x64 --show-k -o " + path("cb.png") + " --stats " + path("s.json"));
+  const int width = 128, height = 256;  // k = 128 puts the line at row 173 (at 64 rows it lies below the image)
+  const std::string size = " --size " + std::to_string(width) + "x" + std::to_string(height);
+  const Outcome r = run("render checkerboard" + size + " --show-k -o " + path("k.png") + " --stats " + path("s.json"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Outcome plain = run("render checkerboard" + size + " -o " + path("plain.png"));
+  ASSERT_EQ(plain.exitCode, 0) << plain.output;
   const auto stats = nlohmann::json::parse(std::ifstream(path("s.json")));
   EXPECT_EQ(stats["splats_input"], 498 * 398);
   EXPECT_GT(stats["splats_drawn"].get<int>(), 100000);
+  double k = 0.0;
+  const double lineRow = checkerboardKRow(height, &k);
+  EXPECT_NEAR(stats["k"].get<double>(), k, 1e-9);
+
+  const Rgb8 withK = readPng(path("k.png")), without = readPng(path("plain.png"));
+  ASSERT_EQ(withK.width, width);
+  ASSERT_EQ(withK.height, height);
+  ASSERT_EQ(without.pixels.size(), withK.pixels.size());
+  auto meanOfRow = [&](const Rgb8& image, int y) {
+    double sum = 0.0;
+    for (int i = 0; i < width * 3; ++i) sum += image.row(y)[i];
+    return sum / (width * 3);
+  };
+  // The images differ only in a thin band around the row where depth k meets the sheet: the
+  // splats there, within half a spacing of k, drawn black with a kernel of radius 2 pixels.
+  int rowsDiffering = 0;
+  for (int y = 0; y < height; ++y) {
+    const bool differs = !std::equal(withK.row(y), withK.row(y) + width * 3, without.row(y));
+    rowsDiffering += differs;
+    if (std::abs(y + 0.5 - lineRow) >= 3.0) {
+      EXPECT_FALSE(differs) << "row " << y << ", the line is at " << lineRow;
+    }
+  }
+  EXPECT_GE(rowsDiffering, 2);
+  // Over compositing draws them last, so the two rows around the line are dark with --show-k
+  // and the lit checkerboard without it.
+  for (const int y : {int(std::floor(lineRow - 0.5)), int(std::floor(lineRow + 0.5))}) {
+    EXPECT_GT(meanOfRow(without, y), 100.0) << "row " << y;
+    EXPECT_LT(meanOfRow(withK, y), 0.3 * meanOfRow(without, y)) << "row " << y << ", the line is at " << lineRow;
+  }
 }
 
 TEST_F(CliTest, ASceneFileCanNameAGenerator) {
