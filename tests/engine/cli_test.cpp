@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -200,6 +201,102 @@ TEST_F(CliTest, HelpExplainsEveryOption) {
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
   EXPECT_EQ(run("--help").exitCode, 0);
 }
+
+TEST_F(CliTest, EveryCommandsHelpNamesItsOptionsAndTheirDefaults) {
+  const std::pair<std::string, std::vector<std::string>> commands[] = {
+      {"render",
+       {"usage: psplat render SCENE [options] -o OUT.png|OUT.exr", "--aa none|swan|ewa|mip", "(default: the scene's, swan)",
+        "--footprint plane|ray|exact", "--kernel gaussian|cubic", "--composite over|xray", "--size WxH", "--eye x,y,z",
+        "--target x,y,z", "--fov DEG", "--show-k", "--lut-entries N", "(default: 4096)", "--stats FILE.json",
+        "-o, --output FILE", "--format rgba8|rgba16|rgba16f|rgba32f", "(default: rgba8)", "--device NAME", "-h, --help"}},
+      {"flythrough",
+       {"usage: psplat flythrough SCENE [options] -o STRIP.png|STRIP.exr", "--frames N", "(default: 60)", "--step x,y,z",
+        "(default: 0,0,0.25)", "--column X", "--rows A:B", "--scale N", "(default: 5, as the paper)", "--aa", "--eye",
+        "--format", "--device", "-o, --output FILE"}},
+      {"bench",
+       {"usage: psplat bench [options]", "--splats N,N,...", "(default: 100000,400000,1000000)", "--diameters D,D,...",
+        "(default: 2,4,8)", "--size WxH", "(default: 512x512)", "--format rgba8|rgba16|rgba16f|rgba32f",
+        "--composite over|xray", "--aa S,S,...", "(default: none)", "--footprint M,M,...", "(default: plane)",
+        "--kernel gaussian|cubic", "(default: gaussian)", "--repeat N", "(default: 5)", "--device NAME", "--json FILE"}},
+  };
+  for (const auto& [command, texts] : commands) {
+    const Outcome r = run(command + " --help");
+    EXPECT_EQ(r.exitCode, 0) << command;
+    // Descriptions wrap: compare with every run of white space read as one space.
+    std::string help;
+    for (char c : r.output)
+      if (!std::isspace(static_cast<unsigned char>(c))) help += c;
+      else if (!help.empty() && help.back() != ' ') help += ' ';
+    for (const std::string& text : texts) EXPECT_NE(help.find(text), std::string::npos) << command << ": " << text;
+  }
+}
+
+// Every command reads its command line one way (engine/cli/command_line.h): a missing value, a
+// repeated option and an unknown option are usage errors, exit code 2, with exactly one line,
+// "psplat COMMAND: SENTENCE (see psplat COMMAND --help)", and nothing written.
+struct UsageCase {
+  const char* name;
+  std::string command;
+  std::string arguments;  // OUT becomes a path in the test's own directory
+  std::string sentence;
+};
+
+void PrintTo(const UsageCase& c, std::ostream* os) { *os << c.name; }
+
+class CliUsageTest : public CliTest, public ::testing::WithParamInterface<UsageCase> {};
+
+TEST_P(CliUsageTest, IsRefusedWithOneSentenceAndWritesNothing) {
+  const UsageCase& c = GetParam();
+  std::string args = c.arguments;
+  for (std::size_t at; (at = args.find("OUT")) != std::string::npos;) args.replace(at, 3, path("out"));
+  const Outcome r = run(c.command + " " + args);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.output, "psplat " + c.command + ": " + c.sentence + " (see psplat " + c.command + " --help)\n");
+  EXPECT_TRUE(fs::is_empty(dir_)) << "a refused command wrote into " << dir_;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryCommand, CliUsageTest,
+    ::testing::Values(
+        UsageCase{"RenderMissingValue", "render", "checkerboard -o OUT.png --aa", "--aa needs a value"},
+        UsageCase{"RenderMissingOutput", "render", "checkerboard -o", "-o needs a value"},
+        UsageCase{"RenderRepeatedOption", "render", "checkerboard --aa none --aa swan -o OUT.png",
+                  "--aa was given more than once"},
+        UsageCase{"RenderRepeatedSwitch", "render", "checkerboard --show-k -o OUT.png --show-k",
+                  "--show-k was given more than once"},
+        UsageCase{"RenderRepeatedOutput", "render", "checkerboard -o OUT.png --output OUT.exr", "-o was given more than once"},
+        UsageCase{"RenderUnknownOption", "render", "checkerboard --frobnicate -o OUT.png", "unknown option --frobnicate"},
+        UsageCase{"RenderUnknownOptionWithValue", "render", "checkerboard --frobnicate=3 -o OUT.png",
+                  "unknown option --frobnicate"},
+        UsageCase{"RenderSecondScene", "render", "checkerboard other -o OUT.png",
+                  "more than one scene given (\"checkerboard\" and \"other\")"},
+        UsageCase{"RenderBadSize", "render", "checkerboard --size 256 -o OUT.png",
+                  "--size expects WIDTHxHEIGHT such as 256x256, got \"256\""},
+        UsageCase{"RenderNoScene", "render", "-o OUT.png", "no scene given"},
+        UsageCase{"FlythroughMissingValue", "flythrough", "checkerboard -o OUT.png --frames", "--frames needs a value"},
+        UsageCase{"FlythroughRepeatedOption", "flythrough", "checkerboard --frames 3 --frames 4 -o OUT.png",
+                  "--frames was given more than once"},
+        UsageCase{"FlythroughRepeatedSceneOption", "flythrough", "checkerboard --size 8x8 --size 8x8 -o OUT.png",
+                  "--size was given more than once"},
+        UsageCase{"FlythroughRepeatedEngineOption", "flythrough", "checkerboard --device a --device b -o OUT.png",
+                  "--device was given more than once"},
+        UsageCase{"FlythroughUnknownOption", "flythrough", "checkerboard --frobnicate 3 -o OUT.png",
+                  "unknown option --frobnicate"},
+        UsageCase{"FlythroughBadRows", "flythrough", "checkerboard --rows 5 -o OUT.png", "--rows expects A:B, got \"5\""},
+        UsageCase{"FlythroughNoOutput", "flythrough", "checkerboard", "no output file given (-o STRIP.png)"},
+        UsageCase{"BenchMissingValue", "bench", "--json OUT.json --repeat", "--repeat needs a value"},
+        UsageCase{"BenchRepeatedOption", "bench", "--aa none --aa swan --json OUT.json", "--aa was given more than once"},
+        UsageCase{"BenchRepeatedEngineOption", "bench", "--format rgba8 --format rgba16f --json OUT.json",
+                  "--format was given more than once"},
+        // Before CLI11, bench took the argument after an unknown option as its value.
+        UsageCase{"BenchUnknownOption", "bench", "--json OUT.json --frobnicate", "unknown option --frobnicate"},
+        UsageCase{"BenchUnknownOptionBeforeAValue", "bench", "--frobnicate 5 --json OUT.json", "unknown option --frobnicate"},
+        UsageCase{"BenchStrayArgument", "bench", "fast --json OUT.json", "unknown argument fast"},
+        UsageCase{"BenchBadSchemeInList", "bench", "--aa none,fancy --json OUT.json",
+                  "--aa is \"fancy\"; it must be none, swan, ewa or mip"},
+        UsageCase{"BenchBadFormat", "bench", "--format rgb --json OUT.json",
+                  "--format is \"rgb\"; it must be rgba8, rgba16, rgba16f or rgba32f"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 struct BadInput {
   const char* name;
