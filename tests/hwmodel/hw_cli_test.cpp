@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -29,30 +32,40 @@ Invocation psplat(const std::string& args) {
   return {WEXITSTATUS(status), output};
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "psplat_hw_cli_test";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
-
-// A few faint splats beyond k: small enough that advise's sweep takes a moment.
-std::string farScene() {
-  const auto path = scratch("far.json");
-  std::ofstream out(path);
-  out << R"({"image": {"width": 32, "height": 32}, "camera": {"eye": [0, 0, 0], "target": [0, 0, 1]},
-             "splats": [{"position": [0.5, 0.3, 300], "alpha": 0.9}, {"position": [-8, 4, 600], "alpha": 0.9},
-                        {"position": [6, -5, 900], "color": [1, 0, 0]}]})";
-  return path.string();
-}
-
 nlohmann::json readJson(const std::filesystem::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
 }
 
-TEST(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
+// Each test writes into its own directory, named after the test and the process, so tests that
+// ctest runs side by side never share a file; it is removed afterwards.
+class HwCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("psplat_hw_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path scratch(const std::string& name) const { return dir_ / name; }
+
+  // A few faint splats beyond k: small enough that advise's sweep takes a moment.
+  std::string farScene() const {
+    const auto path = scratch("far.json");
+    std::ofstream out(path);
+    out << R"({"image": {"width": 32, "height": 32}, "camera": {"eye": [0, 0, 0], "target": [0, 0, 1]},
+               "splats": [{"position": [0.5, 0.3, 300], "alpha": 0.9}, {"position": [-8, 4, 600], "alpha": 0.9},
+                          {"position": [6, -5, 900], "color": [1, 0, 0]}]})";
+    return path.string();
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
   const auto stats = scratch("hw.json"), exr = scratch("error.exr");
-  std::filesystem::remove(exr);
   const Invocation r = psplat("hw " + farScene() + " --accum unorm8 --color unorm8 --stats " + stats.string() + " -o " + exr.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("vanished_splats"), std::string::npos);
@@ -74,7 +87,7 @@ TEST(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
   EXPECT_LT(*std::min_element(alpha.begin(), alpha.end()), -1e-4f);
 }
 
-TEST(HwCli, AdviseGivesTheFewestBitsPerFamily) {
+TEST_F(HwCli, AdviseGivesTheFewestBitsPerFamily) {
   const auto stats = scratch("advise.json");
   const Invocation r = psplat("hw advise " + farScene() + " --tolerance 0.5 --stats " + stats.string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -89,7 +102,7 @@ TEST(HwCli, AdviseGivesTheFewestBitsPerFamily) {
     }
 }
 
-TEST(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
+TEST_F(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
   const std::pair<const char*, const char*> cases[] = {
       {"--accum unorm40", "--accum \"unorm40\" is not a number format: unorm takes 1 to 32 bits"},
       {"--accum e5m6 --policy lavapipe", "policy lavapipe models lavapipe's blending"},
