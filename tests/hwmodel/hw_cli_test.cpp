@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -116,6 +117,50 @@ TEST_F(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   }
   EXPECT_EQ(psplat("hw " + farScene()).status, 2);  // no --accum: a usage error
+}
+
+// hw and hw advise read their command lines as every psplat command does (engine/cli/
+// command_line.h): a missing value, a repeated option and an unknown option are usage errors,
+// exit code 2, with exactly one line naming the command, and nothing is written.
+TEST_F(HwCli, RefusesAMissingValueARepeatedOptionAndAnUnknownOneWithOneSentence) {
+  const std::string stats = " --stats " + scratch("s.json").string(), exr = " -o " + scratch("e.exr").string();
+  const std::tuple<std::string, std::string, std::string> cases[] = {
+      {"hw", "checkerboard" + stats + exr + " --accum", "--accum needs a value"},
+      {"hw", "checkerboard --accum unorm8" + stats + " --threads", "--threads needs a value"},
+      {"hw", "checkerboard --accum unorm8 --accum unorm12" + stats + exr, "--accum was given more than once"},
+      {"hw", "checkerboard --accum unorm8 --compare-gpu --compare-gpu" + stats + exr,
+       "--compare-gpu was given more than once"},
+      {"hw", "checkerboard --accum unorm8 --aa none --aa swan" + stats + exr, "--aa was given more than once"},
+      {"hw", "checkerboard --accum unorm8 --frobnicate" + stats + exr, "unknown option --frobnicate"},
+      {"hw", "checkerboard other --accum unorm8" + stats + exr, "more than one scene given (\"checkerboard\" and \"other\")"},
+      {"hw", "checkerboard" + stats + exr, "no --accum FORMAT given (e.g. --accum unorm8)"},
+      {"hw advise", "checkerboard" + stats + " --tolerance", "--tolerance needs a value"},
+      {"hw advise", "checkerboard --tolerance 1 --tolerance 2" + stats, "--tolerance was given more than once"},
+      {"hw advise", "checkerboard --size 8x8 --size 8x8" + stats, "--size was given more than once"},
+      {"hw advise", "checkerboard --frobnicate 3" + stats, "unknown option --frobnicate"},
+      {"hw advise", "checkerboard --compare-gpu" + stats, "--compare-gpu applies to psplat hw, not to advise"},
+      {"hw advise", stats, "no scene given"},
+  };
+  for (const auto& [command, args, sentence] : cases) {
+    const Invocation r = psplat(command + " " + args);
+    EXPECT_EQ(r.status, 2) << command << " " << args << ": " << r.output;
+    EXPECT_EQ(r.output, "psplat " + command + ": " + sentence + " (see psplat " + command + " --help)\n")
+        << command << " " << args;
+    EXPECT_TRUE(std::filesystem::is_empty(dir_)) << command << " " << args << " wrote into " << dir_;
+  }
+}
+
+TEST_F(HwCli, HelpNamesEveryOptionOfBothCommands) {
+  for (const std::string command : {"hw", "hw advise"}) {
+    const Invocation r = psplat(command + " --help");
+    EXPECT_EQ(r.status, 0) << command;
+    for (const char* flag : {"usage: psplat hw SCENE --accum FORMAT", "psplat hw advise SCENE", "--accum FORMAT",
+                             "--color FORMAT", "--rounding MODE", "--policy NAME", "--operator NAME",
+                             "--table-format FORMAT", "--attenuation-format FORMAT", "--subpixel-bits N", "--threads N",
+                             "--compare-gpu", "--device NAME", "--tolerance LSB", "-o, --output FILE.exr",
+                             "--stats FILE.json", "--aa", "--composite", "--show-k", "--lut-entries", "-h, --help"})
+      EXPECT_NE(r.output.find(flag), std::string::npos) << command << ": " << flag;
+  }
 }
 
 }  // namespace
