@@ -3,13 +3,18 @@
 // with PSPLAT_VALIDATION=1, so any validation message fails a render (exit code 3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+#include <png.h>
 #include <sys/wait.h>
 
 namespace {
@@ -67,12 +72,87 @@ TEST_F(CliTest, RendersASceneFileAndWritesStats) {
   EXPECT_NEAR(stats["k"].get<double>(), 12.0 / std::tan(M_PI / 6.0), 1e-9);  // (24/2)/tan(30 deg) * s
 }
 
+// An 8-bit RGB PNG as psplat writes it, row 0 at the top.
+struct Rgb8 {
+  int width = 0, height = 0;
+  std::vector<unsigned char> pixels;  // 3 bytes a pixel
+  const unsigned char* row(int y) const { return pixels.data() + std::size_t(y) * width * 3; }
+};
+
+Rgb8 readPng(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  Rgb8 image;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    ADD_FAILURE() << path << ": " << png.message;
+    return image;
+  }
+  png.format = PNG_FORMAT_RGB;
+  image.width = int(png.width);
+  image.height = int(png.height);
+  image.pixels.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) ADD_FAILURE() << path << ": " << png.message;
+  return image;
+}
+
+// The built-in checkerboard's camera (scenes/generators.cpp): eye (-30, 60, cz), target
+// (470, 0, cz), up +y, 90 degrees vertical field of view; the sheet is y = 0 with spacing 1. The
+// splats at depth k = f s lie on a line across the sheet parallel to the image rows (the view
+// direction has no z part), so --show-k draws a horizontal line; return its row, from the top.
+double checkerboardKRow(int height, double* k) {
+  const double f = 0.5 * height / std::tan(0.5 * 90.0 * M_PI / 180.0);
+  *k = f * 1.0;
+  const double ex = -30.0, ey = 60.0;
+  const double dx = 470.0 - ex, dy = 0.0 - ey, length = std::hypot(dx, dy);
+  const double fx = dx / length, fy = dy / length;  // forward
+  const double ux = -fy, uy = fx;                   // up: forward turned toward +y
+  // A sheet point (x, 0) seen from the eye: offset (x - ex, -ey); its depth is the offset along
+  // forward. Where that depth is k, its height above the view axis is the offset along up.
+  const double along = (*k + ey * fy) / fx;  // x - ex
+  const double up = along * ux - ey * uy;
+  return 0.5 * height - f * up / *k;
+}
+
 TEST_F(CliTest, RendersTheDefaultCheckerboardWithTheKLine) {
-  const Outcome r = run("render checkerboard --size 96x64 --show-k -o " + path("cb.png") + " --stats " + path("s.json"));
+  const int width = 128, height = 256;  // k = 128 puts the line at row 173 (at 64 rows it lies below the image)
+  const std::string size = " --size " + std::to_string(width) + "x" + std::to_string(height);
+  const Outcome r = run("render checkerboard" + size + " --show-k -o " + path("k.png") + " --stats " + path("s.json"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Outcome plain = run("render checkerboard" + size + " -o " + path("plain.png"));
+  ASSERT_EQ(plain.exitCode, 0) << plain.output;
   const auto stats = nlohmann::json::parse(std::ifstream(path("s.json")));
   EXPECT_EQ(stats["splats_input"], 498 * 398);
   EXPECT_GT(stats["splats_drawn"].get<int>(), 100000);
+  double k = 0.0;
+  const double lineRow = checkerboardKRow(height, &k);
+  EXPECT_NEAR(stats["k"].get<double>(), k, 1e-9);
+
+  const Rgb8 withK = readPng(path("k.png")), without = readPng(path("plain.png"));
+  ASSERT_EQ(withK.width, width);
+  ASSERT_EQ(withK.height, height);
+  ASSERT_EQ(without.pixels.size(), withK.pixels.size());
+  auto meanOfRow = [&](const Rgb8& image, int y) {
+    double sum = 0.0;
+    for (int i = 0; i < width * 3; ++i) sum += image.row(y)[i];
+    return sum / (width * 3);
+  };
+  // The images differ only in a thin band around the row where depth k meets the sheet: the
+  // splats there, within half a spacing of k, drawn black with a kernel of radius 2 pixels.
+  int rowsDiffering = 0;
+  for (int y = 0; y < height; ++y) {
+    const bool differs = !std::equal(withK.row(y), withK.row(y) + width * 3, without.row(y));
+    rowsDiffering += differs;
+    if (std::abs(y + 0.5 - lineRow) >= 3.0) {
+      EXPECT_FALSE(differs) << "row " << y << ", the line is at " << lineRow;
+    }
+  }
+  EXPECT_GE(rowsDiffering, 2);
+  // Over compositing draws them last, so the two rows around the line are dark with --show-k
+  // and the lit checkerboard without it.
+  for (const int y : {int(std::floor(lineRow - 0.5)), int(std::floor(lineRow + 0.5))}) {
+    EXPECT_GT(meanOfRow(without, y), 100.0) << "row " << y;
+    EXPECT_LT(meanOfRow(withK, y), 0.3 * meanOfRow(without, y)) << "row " << y << ", the line is at " << lineRow;
+  }
 }
 
 TEST_F(CliTest, ASceneFileCanNameAGenerator) {
@@ -121,6 +201,102 @@ TEST_F(CliTest, HelpExplainsEveryOption) {
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
   EXPECT_EQ(run("--help").exitCode, 0);
 }
+
+TEST_F(CliTest, EveryCommandsHelpNamesItsOptionsAndTheirDefaults) {
+  const std::pair<std::string, std::vector<std::string>> commands[] = {
+      {"render",
+       {"usage: psplat render SCENE [options] -o OUT.png|OUT.exr", "--aa none|swan|ewa|mip", "(default: the scene's, swan)",
+        "--footprint plane|ray|exact", "--kernel gaussian|cubic", "--composite over|xray", "--size WxH", "--eye x,y,z",
+        "--target x,y,z", "--fov DEG", "--show-k", "--lut-entries N", "(default: 4096)", "--stats FILE.json",
+        "-o, --output FILE", "--format rgba8|rgba16|rgba16f|rgba32f", "(default: rgba8)", "--device NAME", "-h, --help"}},
+      {"flythrough",
+       {"usage: psplat flythrough SCENE [options] -o STRIP.png|STRIP.exr", "--frames N", "(default: 60)", "--step x,y,z",
+        "(default: 0,0,0.25)", "--column X", "--rows A:B", "--scale N", "(default: 5, as the paper)", "--aa", "--eye",
+        "--format", "--device", "-o, --output FILE"}},
+      {"bench",
+       {"usage: psplat bench [options]", "--splats N,N,...", "(default: 100000,400000,1000000)", "--diameters D,D,...",
+        "(default: 2,4,8)", "--size WxH", "(default: 512x512)", "--format rgba8|rgba16|rgba16f|rgba32f",
+        "--composite over|xray", "--aa S,S,...", "(default: none)", "--footprint M,M,...", "(default: plane)",
+        "--kernel gaussian|cubic", "(default: gaussian)", "--repeat N", "(default: 5)", "--device NAME", "--json FILE"}},
+  };
+  for (const auto& [command, texts] : commands) {
+    const Outcome r = run(command + " --help");
+    EXPECT_EQ(r.exitCode, 0) << command;
+    // Descriptions wrap: compare with every run of white space read as one space.
+    std::string help;
+    for (char c : r.output)
+      if (!std::isspace(static_cast<unsigned char>(c))) help += c;
+      else if (!help.empty() && help.back() != ' ') help += ' ';
+    for (const std::string& text : texts) EXPECT_NE(help.find(text), std::string::npos) << command << ": " << text;
+  }
+}
+
+// Every command reads its command line one way (engine/cli/command_line.h): a missing value, a
+// repeated option and an unknown option are usage errors, exit code 2, with exactly one line,
+// "psplat COMMAND: SENTENCE (see psplat COMMAND --help)", and nothing written.
+struct UsageCase {
+  const char* name;
+  std::string command;
+  std::string arguments;  // OUT becomes a path in the test's own directory
+  std::string sentence;
+};
+
+void PrintTo(const UsageCase& c, std::ostream* os) { *os << c.name; }
+
+class CliUsageTest : public CliTest, public ::testing::WithParamInterface<UsageCase> {};
+
+TEST_P(CliUsageTest, IsRefusedWithOneSentenceAndWritesNothing) {
+  const UsageCase& c = GetParam();
+  std::string args = c.arguments;
+  for (std::size_t at; (at = args.find("OUT")) != std::string::npos;) args.replace(at, 3, path("out"));
+  const Outcome r = run(c.command + " " + args);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(r.output, "psplat " + c.command + ": " + c.sentence + " (see psplat " + c.command + " --help)\n");
+  EXPECT_TRUE(fs::is_empty(dir_)) << "a refused command wrote into " << dir_;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryCommand, CliUsageTest,
+    ::testing::Values(
+        UsageCase{"RenderMissingValue", "render", "checkerboard -o OUT.png --aa", "--aa needs a value"},
+        UsageCase{"RenderMissingOutput", "render", "checkerboard -o", "-o needs a value"},
+        UsageCase{"RenderRepeatedOption", "render", "checkerboard --aa none --aa swan -o OUT.png",
+                  "--aa was given more than once"},
+        UsageCase{"RenderRepeatedSwitch", "render", "checkerboard --show-k -o OUT.png --show-k",
+                  "--show-k was given more than once"},
+        UsageCase{"RenderRepeatedOutput", "render", "checkerboard -o OUT.png --output OUT.exr", "-o was given more than once"},
+        UsageCase{"RenderUnknownOption", "render", "checkerboard --frobnicate -o OUT.png", "unknown option --frobnicate"},
+        UsageCase{"RenderUnknownOptionWithValue", "render", "checkerboard --frobnicate=3 -o OUT.png",
+                  "unknown option --frobnicate"},
+        UsageCase{"RenderSecondScene", "render", "checkerboard other -o OUT.png",
+                  "more than one scene given (\"checkerboard\" and \"other\")"},
+        UsageCase{"RenderBadSize", "render", "checkerboard --size 256 -o OUT.png",
+                  "--size expects WIDTHxHEIGHT such as 256x256, got \"256\""},
+        UsageCase{"RenderNoScene", "render", "-o OUT.png", "no scene given"},
+        UsageCase{"FlythroughMissingValue", "flythrough", "checkerboard -o OUT.png --frames", "--frames needs a value"},
+        UsageCase{"FlythroughRepeatedOption", "flythrough", "checkerboard --frames 3 --frames 4 -o OUT.png",
+                  "--frames was given more than once"},
+        UsageCase{"FlythroughRepeatedSceneOption", "flythrough", "checkerboard --size 8x8 --size 8x8 -o OUT.png",
+                  "--size was given more than once"},
+        UsageCase{"FlythroughRepeatedEngineOption", "flythrough", "checkerboard --device a --device b -o OUT.png",
+                  "--device was given more than once"},
+        UsageCase{"FlythroughUnknownOption", "flythrough", "checkerboard --frobnicate 3 -o OUT.png",
+                  "unknown option --frobnicate"},
+        UsageCase{"FlythroughBadRows", "flythrough", "checkerboard --rows 5 -o OUT.png", "--rows expects A:B, got \"5\""},
+        UsageCase{"FlythroughNoOutput", "flythrough", "checkerboard", "no output file given (-o STRIP.png)"},
+        UsageCase{"BenchMissingValue", "bench", "--json OUT.json --repeat", "--repeat needs a value"},
+        UsageCase{"BenchRepeatedOption", "bench", "--aa none --aa swan --json OUT.json", "--aa was given more than once"},
+        UsageCase{"BenchRepeatedEngineOption", "bench", "--format rgba8 --format rgba16f --json OUT.json",
+                  "--format was given more than once"},
+        // Before CLI11, bench took the argument after an unknown option as its value.
+        UsageCase{"BenchUnknownOption", "bench", "--json OUT.json --frobnicate", "unknown option --frobnicate"},
+        UsageCase{"BenchUnknownOptionBeforeAValue", "bench", "--frobnicate 5 --json OUT.json", "unknown option --frobnicate"},
+        UsageCase{"BenchStrayArgument", "bench", "fast --json OUT.json", "unknown argument fast"},
+        UsageCase{"BenchBadSchemeInList", "bench", "--aa none,fancy --json OUT.json",
+                  "--aa is \"fancy\"; it must be none, swan, ewa or mip"},
+        UsageCase{"BenchBadFormat", "bench", "--format rgb --json OUT.json",
+                  "--format is \"rgb\"; it must be rgba8, rgba16, rgba16f or rgba32f"}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 struct BadInput {
   const char* name;

@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <tuple>
+
+#include <unistd.h>
 
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -29,30 +33,40 @@ Invocation psplat(const std::string& args) {
   return {WEXITSTATUS(status), output};
 }
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "psplat_hw_cli_test";
-  std::filesystem::create_directories(dir);
-  return dir / name;
-}
-
-// A few faint splats beyond k: small enough that advise's sweep takes a moment.
-std::string farScene() {
-  const auto path = scratch("far.json");
-  std::ofstream out(path);
-  out << R"({"image": {"width": 32, "height": 32}, "camera": {"eye": [0, 0, 0], "target": [0, 0, 1]},
-             "splats": [{"position": [0.5, 0.3, 300], "alpha": 0.9}, {"position": [-8, 4, 600], "alpha": 0.9},
-                        {"position": [6, -5, 900], "color": [1, 0, 0]}]})";
-  return path.string();
-}
-
 nlohmann::json readJson(const std::filesystem::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
 }
 
-TEST(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
+// Each test writes into its own directory, named after the test and the process, so tests that
+// ctest runs side by side never share a file; it is removed afterwards.
+class HwCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("psplat_hw_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path scratch(const std::string& name) const { return dir_ / name; }
+
+  // A few faint splats beyond k: small enough that advise's sweep takes a moment.
+  std::string farScene() const {
+    const auto path = scratch("far.json");
+    std::ofstream out(path);
+    out << R"({"image": {"width": 32, "height": 32}, "camera": {"eye": [0, 0, 0], "target": [0, 0, 1]},
+               "splats": [{"position": [0.5, 0.3, 300], "alpha": 0.9}, {"position": [-8, 4, 600], "alpha": 0.9},
+                          {"position": [6, -5, 900], "color": [1, 0, 0]}]})";
+    return path.string();
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
   const auto stats = scratch("hw.json"), exr = scratch("error.exr");
-  std::filesystem::remove(exr);
   const Invocation r = psplat("hw " + farScene() + " --accum unorm8 --color unorm8 --stats " + stats.string() + " -o " + exr.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("vanished_splats"), std::string::npos);
@@ -74,7 +88,7 @@ TEST(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
   EXPECT_LT(*std::min_element(alpha.begin(), alpha.end()), -1e-4f);
 }
 
-TEST(HwCli, AdviseGivesTheFewestBitsPerFamily) {
+TEST_F(HwCli, AdviseGivesTheFewestBitsPerFamily) {
   const auto stats = scratch("advise.json");
   const Invocation r = psplat("hw advise " + farScene() + " --tolerance 0.5 --stats " + stats.string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -89,7 +103,7 @@ TEST(HwCli, AdviseGivesTheFewestBitsPerFamily) {
     }
 }
 
-TEST(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
+TEST_F(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
   const std::pair<const char*, const char*> cases[] = {
       {"--accum unorm40", "--accum \"unorm40\" is not a number format: unorm takes 1 to 32 bits"},
       {"--accum e5m6 --policy lavapipe", "policy lavapipe models lavapipe's blending"},
@@ -103,6 +117,50 @@ TEST(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   }
   EXPECT_EQ(psplat("hw " + farScene()).status, 2);  // no --accum: a usage error
+}
+
+// hw and hw advise read their command lines as every psplat command does (engine/cli/
+// command_line.h): a missing value, a repeated option and an unknown option are usage errors,
+// exit code 2, with exactly one line naming the command, and nothing is written.
+TEST_F(HwCli, RefusesAMissingValueARepeatedOptionAndAnUnknownOneWithOneSentence) {
+  const std::string stats = " --stats " + scratch("s.json").string(), exr = " -o " + scratch("e.exr").string();
+  const std::tuple<std::string, std::string, std::string> cases[] = {
+      {"hw", "checkerboard" + stats + exr + " --accum", "--accum needs a value"},
+      {"hw", "checkerboard --accum unorm8" + stats + " --threads", "--threads needs a value"},
+      {"hw", "checkerboard --accum unorm8 --accum unorm12" + stats + exr, "--accum was given more than once"},
+      {"hw", "checkerboard --accum unorm8 --compare-gpu --compare-gpu" + stats + exr,
+       "--compare-gpu was given more than once"},
+      {"hw", "checkerboard --accum unorm8 --aa none --aa swan" + stats + exr, "--aa was given more than once"},
+      {"hw", "checkerboard --accum unorm8 --frobnicate" + stats + exr, "unknown option --frobnicate"},
+      {"hw", "checkerboard other --accum unorm8" + stats + exr, "more than one scene given (\"checkerboard\" and \"other\")"},
+      {"hw", "checkerboard" + stats + exr, "no --accum FORMAT given (e.g. --accum unorm8)"},
+      {"hw advise", "checkerboard" + stats + " --tolerance", "--tolerance needs a value"},
+      {"hw advise", "checkerboard --tolerance 1 --tolerance 2" + stats, "--tolerance was given more than once"},
+      {"hw advise", "checkerboard --size 8x8 --size 8x8" + stats, "--size was given more than once"},
+      {"hw advise", "checkerboard --frobnicate 3" + stats, "unknown option --frobnicate"},
+      {"hw advise", "checkerboard --compare-gpu" + stats, "--compare-gpu applies to psplat hw, not to advise"},
+      {"hw advise", stats, "no scene given"},
+  };
+  for (const auto& [command, args, sentence] : cases) {
+    const Invocation r = psplat(command + " " + args);
+    EXPECT_EQ(r.status, 2) << command << " " << args << ": " << r.output;
+    EXPECT_EQ(r.output, "psplat " + command + ": " + sentence + " (see psplat " + command + " --help)\n")
+        << command << " " << args;
+    EXPECT_TRUE(std::filesystem::is_empty(dir_)) << command << " " << args << " wrote into " << dir_;
+  }
+}
+
+TEST_F(HwCli, HelpNamesEveryOptionOfBothCommands) {
+  for (const std::string command : {"hw", "hw advise"}) {
+    const Invocation r = psplat(command + " --help");
+    EXPECT_EQ(r.status, 0) << command;
+    for (const char* flag : {"usage: psplat hw SCENE --accum FORMAT", "psplat hw advise SCENE", "--accum FORMAT",
+                             "--color FORMAT", "--rounding MODE", "--policy NAME", "--operator NAME",
+                             "--table-format FORMAT", "--attenuation-format FORMAT", "--subpixel-bits N", "--threads N",
+                             "--compare-gpu", "--device NAME", "--tolerance LSB", "-o, --output FILE.exr",
+                             "--stats FILE.json", "--aa", "--composite", "--show-k", "--lut-entries", "-h, --help"})
+      EXPECT_NE(r.output.find(flag), std::string::npos) << command << ": " << flag;
+  }
 }
 
 }  // namespace
