@@ -21,4 +21,10 @@ done
 # Fig. 13 and Section 6: the footprint mappings' error over angle and distance (the tables of
 # docs/kernels.md are this program's output) and the footprints at 0-45 degrees.
 ./build/psplat_footprint_error --image $out/footprint_mappings.png > $out/footprint_error.md 2>/dev/null
+# The head CT (0.957 x 0.957 x 1.5 mm voxels) with per-axis ellipsoidal kernels, and as psplat
+# drew it before it had them (each kernel its bounding sphere, --spheres).
+if [ -f ../shared/data/ct_head.nrrd ]; then
+  $psplat render scenes/head_ct.json -o $out/head_ct_ellipsoids.png 2>/dev/null
+  $psplat render scenes/head_ct.json --spheres -o $out/head_ct_spheres.png 2>/dev/null
+fi
 echo "figures written to $out on $(grep -o '"device": "[^"]*"' $out/checkerboard_swan.json)"

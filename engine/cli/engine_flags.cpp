@@ -12,6 +12,7 @@ RenderOptions renderOptionsFrom(const SceneFlags& flags, TargetFormat format) {
   options.composite = flags.composite;
   options.kernel = flags.kernel;
   options.showK = flags.showK;
+  options.spheres = flags.spheres;
   options.format = format;
   if (flags.lutEntries) options.lutEntries = flags.lutEntries;
   return options;

@@ -176,6 +176,13 @@ void addShowKFlag(CLI::App& app, bool& showK) {
   addSwitch(app, "--show-k", "draw the splats at depth k black, as the paper's line at k", showK);
 }
 
+void addSpheresFlag(CLI::App& app, bool& spheres) {
+  addSwitch(app, "--spheres",
+            "draw ellipsoidal kernels as their bounding spheres (their largest semi-axis), as psplat did before it "
+            "had ellipsoids",
+            spheres);
+}
+
 void addLutEntriesFlag(CLI::App& app, int& lutEntries) {
   addValueOption(app, "--lut-entries", "N", withDefault("entries in the footprint lookup table", "4096"),
                  [&lutEntries](const std::string& v) { lutEntries = int(parseInteger(v, "--lut-entries", 2, 1 << 20)); });
@@ -194,6 +201,7 @@ void addSceneFlags(CLI::App& app, SceneFlags& f, const OutputHelp& output) {
   addTargetFlag(app, f.target);
   addFovFlag(app, f.fov);
   addShowKFlag(app, f.showK);
+  addSpheresFlag(app, f.spheres);
   addLutEntriesFlag(app, f.lutEntries);
   addStatsFlag(app, f.stats);
 }

@@ -28,6 +28,7 @@ struct SceneFlags {
   std::optional<glm::dvec3> eye, target;
   std::optional<double> fov;
   bool showK = false;
+  bool spheres = false;
   int lutEntries = 0;  // 0: the default
 };
 
@@ -53,6 +54,7 @@ void addEyeFlag(CLI::App& app, std::optional<glm::dvec3>& eye);
 void addTargetFlag(CLI::App& app, std::optional<glm::dvec3>& target);
 void addFovFlag(CLI::App& app, std::optional<double>& fov);
 void addShowKFlag(CLI::App& app, bool& showK);
+void addSpheresFlag(CLI::App& app, bool& spheres);
 void addLutEntriesFlag(CLI::App& app, int& lutEntries);
 
 // Load flags.scene and apply the overrides; validates the result (throws Error).
