@@ -6,6 +6,7 @@ add_library(psplat_scenes STATIC
   ellipsoid.cpp
   json_fields.cpp
   scene_loader.cpp
+  robust_extent.cpp
   generators.cpp
   sources.cpp
   loaders/raw_data.cpp

@@ -11,26 +11,46 @@
 #include "scenes/ellipsoid.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
+#include "scenes/robust_extent.h"
 #include "scenes/sources.h"
 
 namespace psplat {
 namespace fs = std::filesystem;
 
-void frameSplats(Scene& scene) {
-  if (scene.splats.empty()) return;
+std::size_t frameSplats(Scene& scene, const FramingView& view) {
+  if (scene.splats.empty()) return 0;
+  const std::vector<bool> far = farOutFlags(scene, 0, scene.splats.size());
   glm::dvec3 lo(INFINITY), hi(-INFINITY);
-  for (const Splat& s : scene.splats) {
-    lo = glm::min(lo, s.position);
-    hi = glm::max(hi, s.position);
+  std::size_t farCount = 0;
+  for (std::size_t i = 0; i < scene.splats.size(); ++i) {
+    if (far[i]) {
+      ++farCount;
+      continue;
+    }
+    lo = glm::min(lo, scene.splats[i].position);
+    hi = glm::max(hi, scene.splats[i].position);
   }
   const glm::dvec3 centre = 0.5 * (lo + hi);
   const double radius = std::max(0.5 * glm::length(hi - lo), scene.kernel.radius);
   const double halfFov = 0.5 * scene.camera.fovYDeg * M_PI / 180.0;
   const double distance = radius / std::sin(halfFov) * 1.05;
   scene.camera.target = centre;
-  scene.camera.eye = centre - glm::dvec3(0.0, 0.0, distance);
-  scene.camera.up = {0.0, 1.0, 0.0};
+  scene.camera.eye = centre - view.forward * distance;
+  scene.camera.up = view.up;
   scene.camera.nearDepth = std::max(1e-6, 1e-4 * distance);
+  return farCount;
+}
+
+std::string framingWarning(const Scene& scene, std::size_t count, const std::string& origin) {
+  const std::vector<bool> far = farOutFlags(scene, 0, scene.splats.size());
+  std::size_t first = 0;
+  while (first < far.size() && !far[first]) ++first;
+  std::string where = first < far.size() ? "; the first, splat " + std::to_string(first) + ", is at " +
+                                               describePosition(scene.splats[first].position)
+                                         : "";
+  return origin + ": " + std::to_string(count) + " of " + std::to_string(scene.splats.size()) +
+         " splats lie far outside the others (more than " + std::to_string(int(kFarOutIqrs)) +
+         " inter-quartile ranges beyond the quartiles)" + where + ". They are kept, but the default camera frames the others";
 }
 
 namespace {
@@ -177,7 +197,7 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
     c.nearDepth = f.number("near", c.nearDepth);
     if (c.nearDepth < 0.0) f.fail("near", "is negative; it must be >= 0");
   } else if (!haveCamera && !root.has("source")) {
-    frameSplats(scene);
+    if (const std::size_t far = frameSplats(scene)) scene.warnings.push_back(framingWarning(scene, far, origin));
   }
   return scene;
 }

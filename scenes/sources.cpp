@@ -58,7 +58,7 @@ void loadRaster(const Volume& raster, const JsonFields* source, const std::strin
   if (source && source->has("transfer_function")) tf = parseTransferFunction(source->object("transfer_function"), tf);
   if (source && source->has("shading")) shading = parseShading(source->object("shading"));
   classifyVolume(raster, tf, shading, scene);
-  frameSplats(scene);
+  if (const std::size_t far = frameSplats(scene)) scene.warnings.push_back(framingWarning(scene, far, raster.origin));
 }
 
 void load(const std::string& path, Format format, const JsonFields* source, const std::string& baseDir, Scene& scene) {
@@ -82,7 +82,7 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
       for (const char* key : {"transfer_function", "terrain", "shading", "samples", "seed"})
         only(key, "volumes, height fields and glTF meshes");
       loadPly(path, scene);
-      frameSplats(scene);
+      frameSplats(scene);  // parsePly warns of the splats this leaves out
       return;
     case Format::Gltf: {
       only("transfer_function", "volumes");
@@ -94,7 +94,7 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
         if (source->has("shading")) params.shading = parseShading(source->object("shading"));
       }
       loadGltf(path, params, scene);
-      frameSplats(scene);
+      frameSplats(scene);  // parseGltf warns of the splats this leaves out
       return;
     }
     case Format::None: break;

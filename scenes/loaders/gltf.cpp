@@ -15,6 +15,7 @@
 #include "scenes/loaders/mesh_sampling.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/raw_data.h"
+#include "scenes/robust_extent.h"
 
 namespace psplat {
 namespace {
@@ -297,7 +298,9 @@ void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& or
     for (std::size_t n = 0; n < model.nodes.size(); ++n) loader.visit(int(n), glm::dmat4(1.0), 0);
   }
   const std::size_t points = scene.splats.size() - loader.pointsFirst;
-  if (points > 0) setPointSpacing(scene, loader.pointsFirst, loader.gaussian);
+  std::size_t farPoints = 0;
+  if (points > 0)
+    for (const bool far : setPointSpacing(scene, loader.pointsFirst, loader.gaussian)) farPoints += far ? 1 : 0;
   if (loader.gaussian) scene.kernel.type = KernelType::Gaussian;
   if (!loader.surfaces.empty())
     sampleSurface(loader.surfaces, params.surfaceSamples, params.seed, params.shading, origin, scene);
@@ -309,6 +312,25 @@ void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& or
   }
   completeShapes(scene);
   if (scene.splats.empty()) scene.warnings.push_back(origin + ": the glTF scene holds no points or triangles to splat");
+  // The default camera frames the splats near the others (scenes/robust_extent.h): one warning
+  // for those it leaves out, and for the points the spacing estimate left out.
+  const std::vector<bool> far = farOutFlags(scene, loader.pointsFirst, scene.splats.size());
+  std::size_t farCount = 0, firstFar = far.size();
+  for (std::size_t i = far.size(); i-- > 0;)
+    if (far[i]) ++farCount, firstFar = i;
+  if (farCount > 0 || farPoints > 0) {
+    std::string message = origin + ": ";
+    if (farCount > 0)
+      message += std::to_string(farCount) + " of " + std::to_string(far.size()) +
+                 " splats lie far outside the others (more than " + std::to_string(int(kFarOutIqrs)) +
+                 " inter-quartile ranges beyond the quartiles); the first is at " +
+                 describePosition(scene.splats[loader.pointsFirst + firstFar].position) +
+                 ". They are kept, but the default camera frames the others";
+    if (farPoints > 0)
+      message += std::string(farCount > 0 ? "; " : "") + "the spacing of its " + std::to_string(points) +
+                 " points leaves out the " + std::to_string(farPoints) + " that lie far outside the other points";
+    scene.warnings.push_back(message);
+  }
 }
 
 void loadGltf(const std::string& path, const GltfParams& params, Scene& scene) {

@@ -11,6 +11,7 @@
 
 #include "scenes/ellipsoid.h"
 #include "scenes/loaders/raw_data.h"
+#include "scenes/robust_extent.h"
 
 namespace psplat {
 
@@ -165,23 +166,30 @@ double unitScale(SampleType t) {
 
 }  // namespace
 
-void setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii) {
-  const std::size_t n = scene.splats.size() - first;
-  if (perSplatRadii) {
-    std::vector<float> radii;
-    for (std::size_t i = first; i < scene.splats.size(); ++i) radii.push_back(scene.splats[i].radius);
+std::vector<bool> setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii) {
+  const std::vector<bool> far = farOutFlags(scene, first, scene.splats.size());
+  std::vector<float> radii;
+  if (perSplatRadii)
+    for (std::size_t i = first; i < scene.splats.size(); ++i)
+      if (!far[i - first] && scene.splats[i].radius > 0.0f) radii.push_back(scene.splats[i].radius);
+  if (!radii.empty()) {
+    const std::size_t n = radii.size();
     std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(n / 2), radii.end());
-    if (radii[n / 2] > 0.0f) scene.spacing = 0.5 * radii[n / 2];
+    scene.spacing = 0.5 * radii[n / 2];
   } else {
     glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    std::size_t n = 0;
     for (std::size_t i = first; i < scene.splats.size(); ++i) {
+      if (far[i - first]) continue;
       lo = glm::min(lo, scene.splats[i].position);
       hi = glm::max(hi, scene.splats[i].position);
+      ++n;
     }
     const double diagonal = glm::length(hi - lo);
-    if (diagonal > 0.0 && std::isfinite(diagonal)) scene.spacing = diagonal / std::sqrt(double(n));
+    if (n > 0 && diagonal > 0.0 && std::isfinite(diagonal)) scene.spacing = diagonal / std::sqrt(double(n));
   }
   scene.kernel.radius = 2.0 * scene.spacing;
+  return far;
 }
 
 void parsePly(const std::uint8_t* data, std::size_t size, const std::string& origin, Scene& scene) {
@@ -223,7 +231,13 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
     const int x = find("x"), y = find("y"), z = find("z");
     if (x < 0 || y < 0 || z < 0) throw Error(origin + ": PLY vertex element has no x, y and z properties");
     const int red = find("red"), green = find("green"), blue = find("blue"), alpha = find("alpha");
-    const int nx = find("nx"), ny = find("ny"), nz = find("nz"), radius = find("radius");
+    const int nx = find("nx"), ny = find("ny"), nz = find("nz");
+    // A per-point size: `radius`, else `psz`, a point size, taken as a diameter (as OpenGL's
+    // point size is): radius psz / 2.
+    const int radiusProperty = find("radius"), pszProperty = find("psz");
+    const int sizeProperty = radiusProperty >= 0 ? radiusProperty : pszProperty;
+    const double sizeToRadius = radiusProperty >= 0 ? 1.0 : 0.5;
+    const char* sizeName = radiusProperty >= 0 ? "radius" : "psz";
     const int dc0 = find("f_dc_0"), dc1 = find("f_dc_1"), dc2 = find("f_dc_2"), opacity = find("opacity");
     const int s0 = find("scale_0"), s1 = find("scale_1"), s2 = find("scale_2");
     const int q0 = find("rot_0"), q1 = find("rot_1"), q2 = find("rot_2"), q3 = find("rot_3");
@@ -242,6 +256,10 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
     if (gaussian) shapes.reserve(e.count);
     std::size_t skipped = 0;
     std::string firstSkipped;  // "vertex 7, has ...": the first record skipped and why
+    std::vector<std::size_t> recordOf;  // each splat's record, from `first` on (Gaussians may be skipped)
+    recordOf.reserve(e.count);
+    std::size_t badSizes = 0;  // sizes that are not positive (or not finite): the scene's radius instead
+    std::string firstBadSize;
     for (std::size_t r = 0; r < e.count; ++r) {
       const std::string what = "vertex " + std::to_string(r);
       for (std::size_t i = 0; i < e.properties.size(); ++i) {
@@ -304,17 +322,26 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
           s.color = glm::clamp(s.color, 0.0f, 1.0f);
         }
         if (alpha >= 0) s.alpha = std::clamp(float(v[alpha] * unitScale(e.properties[alpha].type)), 0.0f, 1.0f);
-        if (radius >= 0) s.radius = float(v[radius]);
+        if (sizeProperty >= 0) {
+          const double radiusValue = v[sizeProperty] * sizeToRadius;
+          if (radiusValue > 0.0 && radiusValue <= 3.4e38) {
+            s.radius = float(radiusValue);
+          } else {
+            // Radius 0 is the scene kernel's, which setPointSpacing sets from the other sizes.
+            if (badSizes++ == 0) firstBadSize = what + " (" + sizeName + " = " + shortNumber(v[sizeProperty]) + ")";
+            s.radius = 0.0f;
+          }
+        }
       }
-      if (!std::isfinite(s.color.x + s.color.y + s.color.z) || !std::isfinite(s.alpha) || !std::isfinite(s.radius) ||
-          !(s.radius >= 0.0f))
-        throw Error(origin + ": " + what + " has a colour, opacity or radius that is not finite (or a negative radius)");
+      if (!std::isfinite(s.color.x + s.color.y + s.color.z) || !std::isfinite(s.alpha))
+        throw Error(origin + ": " + what + " has a colour or opacity that is not finite");
       if (normals) {
         const glm::vec3 n = glm::vec3(glm::dvec3(v[nx], v[ny], v[nz]));
         const float length = glm::length(n);
         if (std::isfinite(length) && length > 0.0f) s.normal = n / length;
       }
       scene.splats.push_back(s);
+      recordOf.push_back(r);
     }
     if (gaussian && skipped > 0) {
       if (skipped == e.count)
@@ -324,7 +351,26 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
                                " Gaussian records were skipped; the first, " + firstSkipped);
     }
     if (gaussian) scene.kernel.type = KernelType::Gaussian;
-    if (scene.splats.size() > first) setPointSpacing(scene, first, gaussian || radius >= 0);
+    if (scene.splats.size() > first) {
+      const std::vector<bool> far = setPointSpacing(scene, first, gaussian || sizeProperty >= 0);
+      std::size_t farCount = 0, firstFar = 0;
+      for (std::size_t i = far.size(); i-- > 0;)
+        if (far[i]) ++farCount, firstFar = i;
+      // One warning for what was set aside: far-out records and sizes that make no radius.
+      std::string message;
+      if (farCount > 0)
+        message = std::to_string(farCount) + " of " + std::to_string(far.size()) +
+                  " vertices lie far outside the others (more than " + std::to_string(int(kFarOutIqrs)) +
+                  " inter-quartile ranges beyond the quartiles); the first, vertex " +
+                  std::to_string(recordOf[firstFar]) + ", is at " + describePosition(scene.splats[first + firstFar].position) +
+                  ". They are kept, but the spacing and the default camera come from the others";
+      if (badSizes > 0)
+        message += std::string(message.empty() ? "" : "; ") + std::to_string(badSizes) + " of " +
+                   std::to_string(far.size()) + " vertices have a " + sizeName +
+                   " that is not a positive number and take the scene's kernel radius (" +
+                   shortNumber(scene.kernel.radius) + "); the first, " + firstBadSize;
+      if (!message.empty()) scene.warnings.push_back(origin + ": " + message);
+    }
     if (gaussian && !shapes.empty()) {
       addSphereShapes(scene, first);  // splats already in the scene become spheres
       scene.shapes.insert(scene.shapes.end(), shapes.begin(), shapes.end());

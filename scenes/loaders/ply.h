@@ -1,13 +1,15 @@
 // PLY point sets (ascii, binary_little_endian, binary_big_endian): the vertex element's x y z,
-// optional red green blue (uchar or float) and alpha, nx ny nz, and a per-point radius; or the
-// 3D Gaussian splatting layout (f_dc_0..2, opacity as a logit, scale_0..2 as logs, rot_0..3),
-// whose anisotropic Gaussians become ellipsoids in scene.shapes.
-// Other elements (faces) are skipped.
+// optional red green blue (uchar or float) and alpha, nx ny nz, and a per-point radius (`radius`,
+// or `psz`, a point size taken as a diameter; one that is not a positive number takes the
+// scene's kernel radius, and a warning counts them); or the 3D Gaussian splatting layout
+// (f_dc_0..2, opacity as a logit, scale_0..2 as logs, rot_0..3), whose anisotropic Gaussians
+// become ellipsoids in scene.shapes. Other elements (faces) are skipped.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scenes/scene.h"
 
@@ -28,10 +30,12 @@ void loadPly(const std::string& path, Scene& scene);
 // number is skipped, and one warning counts the skipped records and names the first; a file
 // whose every record is skipped is an Error. Colour is 0.5 + C0 * f_dc with C0 = 0.28209479
 // (the degree-0 spherical harmonic); opacity is the logistic of the stored logit.
-// scene.spacing for the splats from `first` on: half their median radius when they carry radii
-// (radius = 2 spacings), else the bounding-box diagonal over sqrt(N), as for N points spread over
-// a surface. The kernel radius becomes two spacings.
-void setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii);
+// scene.spacing for the splats from `first` on: half the median of their positive radii when
+// they carry radii (radius = 2 spacings), else the bounding-box diagonal over sqrt(N), as for N
+// points spread over a surface. The kernel radius becomes two spacings. Splats far outside the
+// others (scenes/robust_extent.h) are left out of both estimates; the result flags them, one
+// flag per splat from `first` on, for the caller's warning.
+std::vector<bool> setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii);
 
 constexpr double kShC0 = 0.28209479177387814;
 

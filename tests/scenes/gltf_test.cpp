@@ -5,6 +5,7 @@
 
 #include "scenes/ellipsoid.h"
 #include "scenes/loaders/ply.h"
+#include "scenes/sources.h"
 #include "test_files.h"
 
 using namespace psplat;
@@ -224,4 +225,20 @@ TEST(Gltf, ReadsBinaryGlbWithItsBinChunk) {
   loadGltf(writeFile("points.glb", glb), {}, scene);
   ASSERT_EQ(scene.splats.size(), 1u);
   EXPECT_EQ(scene.splats[0].position, glm::dvec3(11, 2, 3));  // the node's translation applies
+}
+
+TEST(Gltf, FarOutPointsAreLeftOutOfTheSpacingAndTheFraming) {
+  std::vector<float> positions;
+  for (int i = 0; i < 100; ++i) positions.insert(positions.end(), {float(i % 10), float(i / 10), 0.0f});
+  positions.insert(positions.end(), {1e33f, 0.0f, 0.0f});
+  json doc = document(bytesOf(positions), {accessor(0, 101, "VEC3", 5126)}, {{"mode", 0}, {"attributes", {{"POSITION", 0}}}});
+  doc["nodes"][0].erase("translation");
+  Scene scene;
+  loadDataFile(writeFile("far.gltf", doc.dump()), scene);
+  EXPECT_EQ(scene.splats.size(), 101u);
+  EXPECT_NEAR(scene.spacing, std::sqrt(81.0 + 81.0) / 10.0, 1e-12);  // the 10 x 10 grid's diagonal over sqrt(100)
+  EXPECT_NEAR(scene.camera.target.x, 4.5, 1e-12);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "far.gltf: 1 of 101 splats lie far outside the others"));
+  EXPECT_TRUE(contains(scene.warnings[0], "the spacing of its 101 points leaves out the 1 that lie far outside"));
 }
