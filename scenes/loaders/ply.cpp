@@ -99,15 +99,21 @@ class Body {
   const std::string& origin_;
 };
 
+// A header line whose first word is no PLY keyword (old Blender exports write "Created by
+// Blender3D 247 ..." without "comment") is read as a comment, as other readers do; one warning
+// names the first such line and counts them.
 std::vector<Element> parseHeader(const std::uint8_t* data, std::size_t size, const std::string& origin, Format& format,
-                                 std::size_t& bodyStart) {
+                                 std::size_t& bodyStart, std::vector<std::string>& warnings) {
   HeaderLines lines(data, size);
   std::string line;
   if (!lines.next(line) || line != "ply") throw Error(origin + ": is not a PLY file (it must start with \"ply\")");
   std::vector<Element> elements;
   bool haveFormat = false;
+  std::size_t lineNumber = 1, strayLines = 0;
+  std::string firstStray;
   for (;;) {
     if (!lines.next(line)) throw Error(origin + ": PLY header has no end_header line");
+    ++lineNumber;
     std::istringstream in(line);
     std::string keyword;
     in >> keyword;
@@ -148,10 +154,13 @@ std::vector<Element> parseHeader(const std::uint8_t* data, std::size_t size, con
       }
       elements.back().properties.push_back(p);
     } else {
-      throw Error(origin + ": PLY header line \"" + line.substr(0, 60) + "\" is not understood");
+      if (strayLines++ == 0) firstStray = "line " + std::to_string(lineNumber) + ", \"" + line.substr(0, 60) + "\"";
     }
   }
   if (!haveFormat) throw Error(origin + ": PLY header has no format line");
+  if (strayLines > 0)
+    warnings.push_back(origin + ": PLY header " + firstStray + ", starts with no PLY keyword; it was read as a comment" +
+                       (strayLines > 1 ? " (and " + std::to_string(strayLines - 1) + " more such lines)" : ""));
   bodyStart = lines.position();
   return elements;
 }
@@ -195,7 +204,7 @@ std::vector<bool> setPointSpacing(Scene& scene, std::size_t first, bool perSplat
 void parsePly(const std::uint8_t* data, std::size_t size, const std::string& origin, Scene& scene) {
   Format format = Format::Ascii;
   std::size_t bodyStart = 0;
-  const std::vector<Element> elements = parseHeader(data, size, origin, format, bodyStart);
+  const std::vector<Element> elements = parseHeader(data, size, origin, format, bodyStart, scene.warnings);
   Body body(data + bodyStart, size - bodyStart, format, origin);
   bool sawVertex = false;
   for (const Element& e : elements) {

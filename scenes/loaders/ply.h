@@ -3,7 +3,8 @@
 // or `psz`, a point size taken as a diameter; one that is not a positive number takes the
 // scene's kernel radius, and a warning counts them); or the 3D Gaussian splatting layout
 // (f_dc_0..2, opacity as a logit, scale_0..2 as logs, rot_0..3), whose anisotropic Gaussians
-// become ellipsoids in scene.shapes. Other elements (faces) are skipped.
+// become ellipsoids in scene.shapes. Other elements (faces) are skipped. A header line that
+// starts with no PLY keyword is read as a comment, with a warning.
 #pragma once
 
 #include <cstddef>

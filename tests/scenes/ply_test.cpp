@@ -269,6 +269,21 @@ TEST(Ply, PszIsADiameterAndRadiusWinsOverIt) {
   EXPECT_FLOAT_EQ(both.splats[0].radius, 0.4f);
 }
 
+TEST(Ply, HeaderLineWithoutAKeywordIsReadAsAComment) {
+  // As Blender 2.47's exporter wrote it: the credit line has no "comment" before it.
+  const std::string path = writeFile("blender.ply",
+                                     "ply\nformat ascii 1.0\nCreated by Blender3D 247 - www.blender.org, source file: 'cube.blend'\n"
+                                     "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                     "element face 1\nproperty list uchar uint vertex_indices\nend_header\n"
+                                     "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  Scene scene;
+  loadPly(path, scene);
+  EXPECT_EQ(scene.splats.size(), 3u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "blender.ply: PLY header line 3, \"Created by Blender3D 247"));
+  EXPECT_TRUE(contains(scene.warnings[0], "starts with no PLY keyword; it was read as a comment"));
+}
+
 namespace {
 
 // A binary little-endian surfel scan: x y z, nx ny nz, psz (a diameter), one record per entry.
