@@ -9,6 +9,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "scenes/ellipsoid.h"
@@ -250,6 +251,19 @@ struct Loader {
     surfaces.push_back(std::move(mesh));
   }
 
+  void drawMesh(int meshIndex, const glm::dmat4& m) {
+    const tinygltf::Mesh& mesh = model.meshes[std::size_t(meshIndex)];
+    for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
+      const tinygltf::Primitive& p = mesh.primitives[i];
+      const std::string what = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(i);
+      if (p.mode == TINYGLTF_MODE_POINTS) addPoints(p, m, what);
+      else if (p.mode == TINYGLTF_MODE_TRIANGLES || p.mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+               p.mode == TINYGLTF_MODE_TRIANGLE_FAN || p.mode < 0)
+        addTriangles(p, m, what);
+      else scene.warnings.push_back(origin + ": " + what + " draws lines, which psplat does not splat");
+    }
+  }
+
   void visit(int nodeIndex, const glm::dmat4& parent, int depth) {
     if (nodeIndex < 0 || std::size_t(nodeIndex) >= model.nodes.size())
       throw Error(origin + ": glTF names node " + std::to_string(nodeIndex) + ", which does not exist");
@@ -259,26 +273,88 @@ struct Loader {
     if (node.mesh >= 0) {
       if (std::size_t(node.mesh) >= model.meshes.size())
         throw Error(origin + ": glTF node " + std::to_string(nodeIndex) + " names a mesh that does not exist");
-      const tinygltf::Mesh& mesh = model.meshes[std::size_t(node.mesh)];
-      for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
-        const tinygltf::Primitive& p = mesh.primitives[i];
-        const std::string what = "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(i);
-        if (p.mode == TINYGLTF_MODE_POINTS) addPoints(p, m, what);
-        else if (p.mode == TINYGLTF_MODE_TRIANGLES || p.mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
-                 p.mode == TINYGLTF_MODE_TRIANGLE_FAN || p.mode < 0)
-          addTriangles(p, m, what);
-        else scene.warnings.push_back(origin + ": " + what + " draws lines, which psplat does not splat");
-      }
+      drawMesh(node.mesh, m);
     }
     for (int child : node.children) visit(child, m, depth + 1);
   }
 };
+
+// The JSON of a .gltf or a .glb (its first chunk); empty when there is none to find. Sets
+// `glbVersion` to the .glb header's version (0 for a .gltf).
+std::string gltfJsonText(const std::uint8_t* data, std::size_t size, std::uint32_t& glbVersion) {
+  glbVersion = 0;
+  if (size < 4 || std::memcmp(data, "glTF", 4) != 0) return std::string(reinterpret_cast<const char*>(data), size);
+  if (size < 20) return "";
+  std::uint32_t length = 0;
+  std::memcpy(&glbVersion, data + 4, 4);
+  std::memcpy(&length, data + 12, 4);
+  if (glbVersion == 1) return "";  // KHR_binary_glTF: glTF 1.0, told by the version alone
+  if (std::memcmp(data + 16, "JSON", 4) != 0 || length > size - 20) return "";
+  return std::string(reinterpret_cast<const char*>(data + 20), length);
+}
+
+// What tinygltf would refuse with a message that does not say why, or load as an empty scene:
+// glTF 1.0 files and compressed geometry psplat does not decode.
+void refuseUnreadable(const std::uint8_t* data, std::size_t size, const std::string& origin) {
+  std::uint32_t glbVersion = 0;
+  const std::string text = gltfJsonText(data, size, glbVersion);
+  const std::string version1 = origin + ": is glTF 1.0; psplat reads glTF 2.0";
+  if (glbVersion == 1) throw Error(version1 + " (its .glb header has version 1)");
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  if (!doc.is_object()) return;  // tinygltf names the JSON error
+  // glTF 1.0: asset.version "1.0" (or "1.0.x"); without an asset, its dictionaries keyed by id
+  // where 2.0 has arrays, or a scene named by a string.
+  const auto asset = doc.find("asset");
+  if (asset != doc.end() && asset->is_object() && asset->contains("version") && (*asset)["version"].is_string()) {
+    const std::string version = (*asset)["version"].get<std::string>();
+    if (version == "1" || version.rfind("1.", 0) == 0) throw Error(version1 + " (asset.version is \"" + version + "\")");
+  } else {
+    for (const char* key : {"accessors", "buffers", "bufferViews", "meshes", "nodes", "scenes", "materials"})
+      if (doc.contains(key) && doc[key].is_object())
+        throw Error(version1 + " (it has no asset.version, and its \"" + key + "\" is an object keyed by name)");
+    if (doc.contains("scene") && doc["scene"].is_string())
+      throw Error(version1 + " (it has no asset.version, and its \"scene\" is a name)");
+  }
+  // Compressed geometry: refused by name where the file needs it (extensionsRequired, or a
+  // compressed primitive with an accessor that has no uncompressed bufferView to fall back on).
+  const char* compressions[] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
+  const auto names = [&](const char* key, const char* name) {
+    if (!doc.contains(key) || !doc[key].is_array()) return false;
+    for (const auto& v : doc[key])
+      if (v.is_string() && v.get<std::string>() == name) return true;
+    return false;
+  };
+  const std::string notDecoded = ", which psplat does not decode; export the file without it";
+  for (const char* name : compressions)
+    if (names("extensionsRequired", name)) throw Error(origin + ": uses " + name + notDecoded);
+  if (!doc.contains("meshes") || !doc["meshes"].is_array()) return;
+  const nlohmann::json* accessors = doc.contains("accessors") && doc["accessors"].is_array() ? &doc["accessors"] : nullptr;
+  const auto lacksData = [&](const nlohmann::json& index) {
+    if (!index.is_number_integer() || !accessors) return false;
+    const long long i = index.get<long long>();
+    return i >= 0 && std::size_t(i) < accessors->size() && (*accessors)[std::size_t(i)].is_object() &&
+           !(*accessors)[std::size_t(i)].contains("bufferView");
+  };
+  for (const auto& mesh : doc["meshes"]) {
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    for (const auto& p : mesh["primitives"]) {
+      if (!p.is_object() || !p.contains("extensions") || !p["extensions"].is_object() ||
+          !p["extensions"].contains("KHR_draco_mesh_compression"))
+        continue;
+      bool missing = p.contains("indices") && lacksData(p["indices"]);
+      if (p.contains("attributes") && p["attributes"].is_object())
+        for (const auto& a : p["attributes"].items()) missing = missing || lacksData(a.value());
+      if (missing) throw Error(origin + ": uses KHR_draco_mesh_compression" + notDecoded);
+    }
+  }
+}
 
 }  // namespace
 
 void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& origin, const std::string& baseDir,
                const GltfParams& params, Scene& scene) {
   if (size > 0xffffffffu) throw Error(origin + ": is larger than the 4 GiB a glTF file may be");
+  refuseUnreadable(data, size, origin);
   tinygltf::TinyGLTF gltf;
   tinygltf::Model model;
   std::string err, warn;
@@ -294,8 +370,24 @@ void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& or
   const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
   if (std::size_t(sceneIndex) < model.scenes.size()) {
     for (int n : model.scenes[std::size_t(sceneIndex)].nodes) loader.visit(n, glm::dmat4(1.0), 0);
-  } else {
-    for (std::size_t n = 0; n < model.nodes.size(); ++n) loader.visit(int(n), glm::dmat4(1.0), 0);
+  } else if (!model.nodes.empty()) {
+    // No scene: the node trees, each from its root (a node that is no other node's child).
+    std::vector<bool> child(model.nodes.size(), false);
+    for (const tinygltf::Node& node : model.nodes)
+      for (int c : node.children)
+        if (c >= 0 && std::size_t(c) < child.size()) child[std::size_t(c)] = true;
+    bool anyRoot = false;
+    for (std::size_t n = 0; n < model.nodes.size(); ++n)
+      if (!child[n]) {
+        anyRoot = true;
+        loader.visit(int(n), glm::dmat4(1.0), 0);
+      }
+    if (!anyRoot) loader.visit(0, glm::dmat4(1.0), 0);  // every node is a child: a cycle, which visit names
+  } else if (!model.meshes.empty()) {
+    // Neither a scene nor nodes: every mesh, untransformed, as other viewers draw such a file.
+    for (std::size_t m = 0; m < model.meshes.size(); ++m) loader.drawMesh(int(m), glm::dmat4(1.0));
+    scene.warnings.push_back(origin + ": has meshes but no scene and no nodes; its " + std::to_string(model.meshes.size()) +
+                             (model.meshes.size() == 1 ? " mesh is" : " meshes are") + " drawn untransformed");
   }
   const std::size_t points = scene.splats.size() - loader.pointsFirst;
   std::size_t farPoints = 0;

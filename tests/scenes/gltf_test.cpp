@@ -227,6 +227,75 @@ TEST(Gltf, ReadsBinaryGlbWithItsBinChunk) {
   EXPECT_EQ(scene.splats[0].position, glm::dvec3(11, 2, 3));  // the node's translation applies
 }
 
+TEST(Gltf, DracoCompressedGeometryIsRefusedByName) {
+  // As a Draco encoder writes it: the attributes' accessors have no bufferView; the data are
+  // in the extension's own buffer view.
+  const std::string bytes(16, '\0');
+  json doc = document(bytes, {{{"count", 3}, {"type", "VEC3"}, {"componentType", 5126}},
+                              {{"count", 3}, {"type", "SCALAR"}, {"componentType", 5125}}},
+                      {{"mode", 4},
+                       {"indices", 1},
+                       {"attributes", {{"POSITION", 0}}},
+                       {"extensions", {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}}}});
+  doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+  doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+  EXPECT_TRUE(contains(errorOf([&] { load(doc, "draco.gltf"); }),
+                       "draco.gltf: uses KHR_draco_mesh_compression, which psplat does not decode"));
+  // Only "used", but with nothing to fall back on: the same.
+  doc.erase("extensionsRequired");
+  EXPECT_TRUE(contains(errorOf([&] { load(doc, "used.gltf"); }),
+                       "used.gltf: uses KHR_draco_mesh_compression, which psplat does not decode"));
+  // meshopt, required.
+  json meshopt = document(bytes, {accessor(0, 1, "VEC3", 5126)}, {{"mode", 0}, {"attributes", {{"POSITION", 0}}}});
+  meshopt["extensionsRequired"] = {"EXT_meshopt_compression"};
+  EXPECT_TRUE(contains(errorOf([&] { load(meshopt, "meshopt.gltf"); }), "uses EXT_meshopt_compression, which psplat does not decode"));
+}
+
+TEST(Gltf, Version1IsRefusedAsSuch) {
+  // glTF 1.0: dictionaries keyed by id, a scene named by a string, with or without an asset.
+  json doc = {{"asset", {{"version", "1.0"}}},
+              {"scene", "defaultScene"},
+              {"scenes", {{"defaultScene", {{"nodes", {"node_1"}}}}}},
+              {"nodes", {{"node_1", {{"meshes", {"mesh_1"}}}}}},
+              {"meshes", {{"mesh_1", {{"primitives", json::array()}}}}}};
+  EXPECT_TRUE(contains(errorOf([&] { load(doc, "v1.gltf"); }), "v1.gltf: is glTF 1.0; psplat reads glTF 2.0"));
+  doc.erase("asset");
+  EXPECT_TRUE(contains(errorOf([&] { load(doc, "noasset.gltf"); }), "noasset.gltf: is glTF 1.0; psplat reads glTF 2.0"));
+  // Binary glTF 1.0 (KHR_binary_glTF): the .glb header says version 1.
+  auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const std::string content = R"({"asset": {"version": "1.0"}})";
+  const std::string glb = "glTF" + u32(1) + u32(std::uint32_t(20 + content.size())) + u32(std::uint32_t(content.size())) + u32(0) + content;
+  const std::string message = errorOf([&] { Scene s; loadGltf(writeFile("v1.glb", glb), {}, s); });
+  EXPECT_TRUE(contains(message, "v1.glb: is glTF 1.0; psplat reads glTF 2.0"));
+}
+
+TEST(Gltf, MeshesWithoutASceneOrNodesAreDrawnUntransformed) {
+  const std::vector<float> positions = {1, 2, 3, 4, 5, 6};
+  json doc = document(bytesOf(positions), {accessor(0, 2, "VEC3", 5126)}, {{"mode", 0}, {"attributes", {{"POSITION", 0}}}});
+  doc.erase("scene");
+  doc.erase("scenes");
+  doc.erase("nodes");
+  const Scene scene = load(doc, "bare.gltf");
+  ASSERT_EQ(scene.splats.size(), 2u);
+  EXPECT_EQ(scene.splats[1].position, glm::dvec3(4, 5, 6));
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "bare.gltf: has meshes but no scene and no nodes; its 1 mesh is drawn untransformed"));
+}
+
+TEST(Gltf, NodesWithoutASceneAreDrawnOnceFromTheirRoots) {
+  // Node 0 (translated by 10 in x) has node 1 (translated by 1 in y) as its child.
+  const std::vector<float> positions = {0, 0, 0};
+  json doc = document(bytesOf(positions), {accessor(0, 1, "VEC3", 5126)}, {{"mode", 0}, {"attributes", {{"POSITION", 0}}}});
+  doc.erase("scene");
+  doc.erase("scenes");
+  doc["nodes"] = {{{"mesh", 0}, {"translation", {10.0, 0.0, 0.0}}, {"children", {1}}},
+                  {{"mesh", 0}, {"translation", {0.0, 1.0, 0.0}}}};
+  const Scene scene = load(doc, "roots.gltf");
+  ASSERT_EQ(scene.splats.size(), 2u);  // not three: node 1 is drawn as node 0's child only
+  EXPECT_EQ(scene.splats[0].position, glm::dvec3(10, 0, 0));
+  EXPECT_EQ(scene.splats[1].position, glm::dvec3(10, 1, 0));
+}
+
 TEST(Gltf, FarOutPointsAreLeftOutOfTheSpacingAndTheFraming) {
   std::vector<float> positions;
   for (int i = 0; i < 100; ++i) positions.insert(positions.end(), {float(i % 10), float(i / 10), 0.0f});
