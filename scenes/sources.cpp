@@ -33,6 +33,15 @@ Format formatOf(const std::string& path) {
   return Format::None;
 }
 
+// `direction`, given in the frame of the default framing view (along +z, +y up), in the frame
+// of `view`: the same components along right, up and forward.
+glm::dvec3 turnWithView(const glm::dvec3& direction, const FramingView& view) {
+  const FramingView standard;
+  const glm::dvec3 right0 = glm::cross(standard.forward, standard.up), right = glm::cross(view.forward, view.up);
+  return glm::dot(direction, right0) * right + glm::dot(direction, standard.up) * view.up +
+         glm::dot(direction, standard.forward) * view.forward;
+}
+
 // A volume or height field: a 3D raster is classified, a 2D one becomes terrain.
 void loadRaster(const Volume& raster, const JsonFields* source, const std::string& baseDir, Scene& scene) {
   if (raster.size[2] == 1) {
@@ -53,12 +62,27 @@ void loadRaster(const Volume& raster, const JsonFields* source, const std::strin
   if (raster.components != 1)
     throw Error(raster.origin + ": a volume must hold one value per sample, not " + std::to_string(raster.components));
   if (source && source->has("terrain")) source->fail("terrain", "applies to 2D height fields; " + raster.origin + " is a 3D volume");
+  // A patient space is seen as medical viewers show it: from anterior, superior up. Otherwise
+  // along +z with +y up.
+  FramingView view;
+  if (raster.anatomical) {
+    view.forward = -raster.anterior;
+    view.up = raster.superior;
+  }
   TransferFunction tf = defaultTransferFunction(raster);
   Shading shading;
+  bool lightGiven = false;
   if (source && source->has("transfer_function")) tf = parseTransferFunction(source->object("transfer_function"), tf);
-  if (source && source->has("shading")) shading = parseShading(source->object("shading"));
+  if (source && source->has("shading")) {
+    const JsonFields fields = source->object("shading");
+    shading = parseShading(fields);
+    lightGiven = fields.has("light");
+  }
+  // The default light is set for the default view; it turns with the view, so that a volume
+  // seen from anterior is lit as one seen along +z.
+  if (!lightGiven) shading.light = turnWithView(shading.light, view);
   classifyVolume(raster, tf, shading, scene);
-  if (const std::size_t far = frameSplats(scene)) scene.warnings.push_back(framingWarning(scene, far, raster.origin));
+  if (const std::size_t far = frameSplats(scene, view)) scene.warnings.push_back(framingWarning(scene, far, raster.origin));
 }
 
 void load(const std::string& path, Format format, const JsonFields* source, const std::string& baseDir, Scene& scene) {
@@ -87,14 +111,24 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
     case Format::Gltf: {
       only("transfer_function", "volumes");
       only("terrain", "2D NRRD height fields");
+      // glTF's own orientation (the specification's): +y up, the front of an asset facing +z.
+      // It is seen from the front, as glTF viewers show it, and lit as the default view is.
+      FramingView view;
+      view.forward = {0.0, 0.0, -1.0};
       GltfParams params;
+      bool lightGiven = false;
       if (source) {
         params.surfaceSamples = source->count("samples", std::uint32_t(params.surfaceSamples), 1, 50000000);
         params.seed = source->count("seed", std::uint32_t(params.seed), 0, 0xffffffffu);
-        if (source->has("shading")) params.shading = parseShading(source->object("shading"));
+        if (source->has("shading")) {
+          const JsonFields fields = source->object("shading");
+          params.shading = parseShading(fields);
+          lightGiven = fields.has("light");
+        }
       }
+      if (!lightGiven) params.shading.light = turnWithView(params.shading.light, view);
       loadGltf(path, params, scene);
-      frameSplats(scene);  // parseGltf warns of the splats this leaves out
+      frameSplats(scene, view);  // parseGltf warns of the splats this leaves out
       return;
     }
     case Format::None: break;

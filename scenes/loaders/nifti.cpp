@@ -113,6 +113,8 @@ Volume parseNifti(const std::uint8_t* data, std::size_t size, const std::string&
   }
   // Orientation: the sform's columns when present, else the qform's quaternion (nifti1.h, method 2
   // and 3); a file with neither stays axis-aligned.
+  // With either transform, world space is NIfTI's right-anterior-superior (nifti1.h).
+  volume.anatomical = h.get<std::int16_t>(kSformCode) > 0 || h.get<std::int16_t>(kQformCode) > 0;
   if (h.get<std::int16_t>(kSformCode) > 0) {
     glm::dvec3 column[3];
     for (int r = 0; r < 3; ++r) {

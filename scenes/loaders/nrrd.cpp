@@ -187,6 +187,26 @@ Volume parseNrrd(const std::uint8_t* data, std::size_t size, const std::string& 
   requireMemory(rawBytes, origin, "the data");
   requireMemory(checkedProduct(count, sizeof(float), origin, "the sample array"), origin, "the sample array");
 
+  // Orientation: a patient space names the anatomical direction of each world axis.
+  if (const std::string* space = field("space")) {
+    static const std::map<std::string, std::pair<glm::dvec3, glm::dvec3>> patientSpaces = {
+        // name -> (superior, anterior) in world coordinates
+        {"right-anterior-superior", {{0, 0, 1}, {0, 1, 0}}},
+        {"left-anterior-superior", {{0, 0, 1}, {0, 1, 0}}},
+        {"left-posterior-superior", {{0, 0, 1}, {0, -1, 0}}}};
+    static const std::map<std::string, std::string> shortNames = {
+        {"ras", "right-anterior-superior"}, {"las", "left-anterior-superior"}, {"lps", "left-posterior-superior"},
+        {"rast", "right-anterior-superior"}, {"last", "left-anterior-superior"}, {"lpst", "left-posterior-superior"}};
+    std::string name = lower(*space);
+    if (const auto it = shortNames.find(name); it != shortNames.end()) name = it->second;
+    if (name.size() > 5 && name.compare(name.size() - 5, 5, "-time") == 0) name.resize(name.size() - 5);
+    if (const auto it = patientSpaces.find(name); it != patientSpaces.end()) {
+      volume.anatomical = true;
+      volume.superior = it->second.first;
+      volume.anterior = it->second.second;
+    }
+  }
+
   // Geometry: space directions (with space origin) or spacings.
   if (const std::string* dirs = field("space directions")) {
     const std::vector<std::string> entries = vectorWords(*dirs);

@@ -21,6 +21,12 @@ struct Volume {
   glm::dvec3 position{0.0};                                    // world position of sample (0,0,0)
   std::array<glm::dvec3, 3> axes{glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)};  // unit
   std::vector<float> samples;
+  // Whether world space is a patient space (a NRRD `space` such as left-posterior-superior, a
+  // NIfTI qform or sform, whose world is right-anterior-superior), and then the unit world
+  // directions toward the patient's superior and anterior.
+  bool anatomical = false;
+  glm::dvec3 superior{0.0, 0.0, 1.0};
+  glm::dvec3 anterior{0.0, 1.0, 0.0};
 
   std::size_t count() const { return size[0] * size[1] * size[2]; }
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const { return (k * size[1] + j) * size[0] + i; }

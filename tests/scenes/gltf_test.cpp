@@ -311,3 +311,14 @@ TEST(Gltf, FarOutPointsAreLeftOutOfTheSpacingAndTheFraming) {
   EXPECT_TRUE(contains(scene.warnings[0], "far.gltf: 1 of 101 splats lie far outside the others"));
   EXPECT_TRUE(contains(scene.warnings[0], "the spacing of its 101 points leaves out the 1 that lie far outside"));
 }
+
+TEST(Gltf, TheDefaultCameraSeesTheFrontOfTheAssetFromPlusZ) {
+  // glTF: +y up, an asset's front faces +z.
+  const std::vector<float> positions = {0, 0, 0, 1, 1, 1};
+  json doc = document(bytesOf(positions), {accessor(0, 2, "VEC3", 5126)}, {{"mode", 0}, {"attributes", {{"POSITION", 0}}}});
+  Scene scene;
+  loadDataFile(writeFile("front.gltf", doc.dump()), scene);
+  EXPECT_EQ(scene.camera.up, glm::dvec3(0, 1, 0));
+  const glm::dvec3 fromTarget = scene.camera.eye - scene.camera.target;
+  EXPECT_NEAR(glm::dot(glm::normalize(fromTarget), glm::dvec3(0, 0, 1)), 1.0, 1e-12);
+}

@@ -93,3 +93,15 @@ TEST(Nifti, ReadsBigEndianFiles) {
   EXPECT_DOUBLE_EQ(vol.spacing.x, 0.5);
   EXPECT_FLOAT_EQ(vol.at(1, 1, 0), 258.0f);
 }
+
+TEST(Nifti, AQformOrSformMakesWorldSpaceRightAnteriorSuperior) {
+  const std::vector<std::uint8_t> v(8, 1);
+  std::string file = nifti<std::uint8_t>(2, {2, 2, 2}, {1, 1, 1}, v);
+  EXPECT_FALSE(loadNifti(writeFile("none.nii", file)).anatomical);  // neither: no orientation
+  const std::int16_t one = 1;
+  std::memcpy(file.data() + 252, &one, 2);  // qform_code 1, quaternion (0, 0, 0): the identity
+  const Volume vol = loadNifti(writeFile("qform.nii", file));
+  EXPECT_TRUE(vol.anatomical);
+  EXPECT_EQ(vol.superior, glm::dvec3(0, 0, 1));
+  EXPECT_EQ(vol.anterior, glm::dvec3(0, 1, 0));
+}

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes/ellipsoid.h"
+#include "scenes/loaders/classification.h"
 #include "scenes/scene_loader.h"
 #include "test_files.h"
 
@@ -149,6 +150,63 @@ TEST(Sources, SceneKernelRadiusResizesAVolumesEllipsoids) {
   EXPECT_NEAR(scene.shapes[0].radii[2], 6.0, 1e-6);
   EXPECT_FLOAT_EQ(scene.splats[0].radius, 6.0f);
   EXPECT_DOUBLE_EQ(scene.kernel.radius, 2.0);
+}
+
+TEST(Sources, APatientSpaceIsSeenFromAnteriorWithSuperiorUp) {
+  // LPS: anterior is -y, superior +z; RAS: anterior +y. The dot is at (1, 1, 1).
+  const std::string directions = "space directions: (1,0,0) (0,1,0) (0,0,1)\n";
+  struct Case {
+    const char* space;
+    glm::dvec3 anterior;
+  };
+  for (const Case& c : {Case{"left-posterior-superior", {0, -1, 0}}, Case{"RAS", {0, 1, 0}}, Case{"left-anterior-superior", {0, 1, 0}}}) {
+    writeFile("patient.nrrd", dotVolume(std::string("space: ") + c.space + "\n" + directions));
+    const Scene scene = loadScene(writeFile("patient.json", dotScene("patient.nrrd")));
+    ASSERT_EQ(scene.splats.size(), 1u) << c.space;
+    EXPECT_EQ(scene.camera.up, glm::dvec3(0, 0, 1)) << c.space;
+    EXPECT_EQ(scene.camera.target, glm::dvec3(1, 1, 1)) << c.space;
+    // The eye is on the anterior side, looking toward posterior.
+    const glm::dvec3 fromTarget = scene.camera.eye - scene.camera.target;
+    EXPECT_NEAR(glm::dot(glm::normalize(fromTarget), c.anterior), 1.0, 1e-12) << c.space;
+  }
+  // No space, or one with no anatomy (scanner-xyz): today's default, along +z with +y up.
+  for (const char* geometry : {"spacings: 1 1 1\n", "space: scanner-xyz\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"}) {
+    writeFile("plain.nrrd", dotVolume(geometry));
+    const Scene scene = loadScene(writeFile("plain.json", dotScene("plain.nrrd")));
+    EXPECT_EQ(scene.camera.up, glm::dvec3(0, 1, 0)) << geometry;
+    const glm::dvec3 fromTarget = scene.camera.eye - scene.camera.target;
+    EXPECT_NEAR(glm::dot(glm::normalize(fromTarget), glm::dvec3(0, 0, -1)), 1.0, 1e-12) << geometry;
+  }
+}
+
+TEST(Sources, TheDefaultLightTurnsWithAPatientView) {
+  // Density rising along z (normals -z, facing the default viewer at -z), and, in LPS, along y
+  // (normals -y, facing the anterior viewer): each surface faces its viewer alike, and with the
+  // default light turned with the view it is shaded alike (|n . light| = 0.8 / |light| in both;
+  // the light unturned would give 0.5 / |light| in LPS).
+  auto ramp = [](int axis) {
+    std::vector<std::uint8_t> v(27);
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) v[std::size_t(i + 3 * (j + 3 * k))] = std::uint8_t(100 * (axis == 1 ? j : k));
+    return bytesOf(v);
+  };
+  const std::string tf = R"(, "transfer_function": {"opacity": [[0, 0], [100, 1]], "gradient_opacity": [[0, 1]],
+      "color": [[0, [1, 1, 1]]], "threshold": 0.5}}})";
+  auto load = [&](const std::string& name, const std::string& geometry, int axis) {
+    writeFile(name + ".nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 3 3 3\n" + geometry + "encoding: raw\n\n" + ramp(axis));
+    return loadScene(writeFile(name + ".json", R"({"source": {"file": ")" + name + R"(.nrrd")" + tf));
+  };
+  const Scene patient = load("lps", "space: LPS\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n", 1);
+  const Scene plain = load("xyz", "spacings: 1 1 1\n", 2);
+  ASSERT_FALSE(patient.splats.empty());
+  ASSERT_FALSE(plain.splats.empty());
+  EXPECT_EQ(patient.splats[0].normal, glm::vec3(0, -1, 0));
+  EXPECT_EQ(plain.splats[0].normal, glm::vec3(0, 0, -1));
+  const Shading defaults;
+  const float expected = float(defaults.ambient + defaults.diffuse * 0.8 / glm::length(defaults.light));
+  EXPECT_NEAR(plain.splats[0].color.x, expected, 1e-6);
+  EXPECT_NEAR(patient.splats[0].color.x, expected, 1e-6);
 }
 
 TEST(Sources, EmptyClassificationLoadsWithAWarning) {
