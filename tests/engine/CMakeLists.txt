@@ -1,5 +1,5 @@
 psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.cpp embedding_test.cpp
-  footprint_modes_test.cpp LIBS psplat_engine)
+  footprint_modes_test.cpp mixed_sizes_test.cpp LIBS psplat_engine)
 psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_scenes)
 add_dependencies(test_cli psplat)
 find_package(OpenEXR REQUIRED)
