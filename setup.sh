@@ -10,7 +10,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev nlohmann-json3-dev libpng-dev zlib1g-dev libopenexr-dev libimath-dev
-  libgtest-dev libbenchmark-dev libgmp-dev libtinygltf-dev libcli11-dev
+  libgtest-dev libbenchmark-dev libgmp-dev libtinygltf-dev libcairo2-dev fonts-dejavu-core libcli11-dev
 )
 missing=()
 for p in "${packages[@]}"; do

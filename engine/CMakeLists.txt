@@ -20,6 +20,14 @@ target_link_libraries(psplat_engine
   PUBLIC psplat_core psplat_scenes psplat_shaders Vulkan::Vulkan
   PRIVATE PNG::PNG OpenEXR::OpenEXR)
 
+# The trade-off measurement (psplat tradeoff): the engine, the hardware model and the ground
+# truth side by side, and its plot, drawn with cairo (text needs a font fontconfig finds).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(psplat_tradeoff STATIC tradeoff.cpp plot.cpp)
+target_include_directories(psplat_tradeoff PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psplat_tradeoff PUBLIC psplat_engine psplat_hwmodel psplat_reference PRIVATE PkgConfig::CAIRO)
+
 add_executable(psplat
   cli/main.cpp
   cli/command_line.cpp
@@ -29,8 +37,9 @@ add_executable(psplat
   cli/bench_command.cpp
   cli/hw_command.cpp
   cli/flythrough_command.cpp
+  cli/tradeoff_command.cpp
 )
-target_link_libraries(psplat PRIVATE psplat_engine psplat_hwmodel CLI11::CLI11)
+target_link_libraries(psplat PRIVATE psplat_engine psplat_hwmodel psplat_tradeoff CLI11::CLI11)
 
 # The footprint mappings' error over angle and distance (docs/kernels.md): a measuring tool.
 add_executable(psplat_footprint_error tools/footprint_error.cpp)

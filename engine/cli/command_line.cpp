@@ -159,6 +159,27 @@ void addValueOption(CLI::App& app, const std::string& names, const std::string& 
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+void addListOption(CLI::App& app, const std::string& names, const std::string& valueName,
+                   const std::string& description, std::function<void(const std::vector<std::string>&)> set) {
+  app.add_option(
+         names,
+         [set = std::move(set)](const CLI::results_t& values) {
+           try {
+             set(values);
+           } catch (const UsageError&) {
+             throw;
+           } catch (const Error& e) {
+             throw UsageError(e.what());
+           }
+           return true;
+         },
+         description)
+      ->type_name(valueName)
+      ->expected(1, -1)
+      ->allow_extra_args(true)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 void addSwitch(CLI::App& app, const std::string& name, const std::string& description, bool& on) {
   auto self = std::make_shared<CLI::Option*>(nullptr);
   *self = app.add_flag_function(

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "scenes/scene.h"
 
@@ -63,6 +64,11 @@ void startGroup(CLI::App& app, const std::string& heading);
 // ("WxH"). `set` receives the value and throws Error for a bad one, which becomes a usage error.
 void addValueOption(CLI::App& app, const std::string& names, const std::string& valueName,
                     const std::string& description, std::function<void(const std::string&)> set);
+
+// An option that takes one or more values up to the next option ("--sweep aa=none,swan
+// kernel=cubic"); given twice, the values of both are taken, in order.
+void addListOption(CLI::App& app, const std::string& names, const std::string& valueName,
+                   const std::string& description, std::function<void(const std::vector<std::string>&)> set);
 
 // An option that takes no value: sets `on`.
 void addSwitch(CLI::App& app, const std::string& name, const std::string& description, bool& on);

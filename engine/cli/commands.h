@@ -9,5 +9,6 @@ int runRender(int argc, char** argv);  // psplat render ...   (engine/cli/render
 int runBench(int argc, char** argv);   // psplat bench ...    (engine/cli/bench_command.cpp)
 int runHw(int argc, char** argv);      // psplat hw ...       (engine/cli/hw_command.cpp)
 int runFlythrough(int argc, char** argv);  // psplat flythrough ... (engine/cli/flythrough_command.cpp)
+int runTradeoff(int argc, char** argv);    // psplat tradeoff ...   (engine/cli/tradeoff_command.cpp)
 
 }  // namespace psplat::cli

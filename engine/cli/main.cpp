@@ -19,6 +19,7 @@ const char* kHelp =
     "  bench                             measure splats/s and fragments/s against the blended-fill rate\n"
     "  hw SCENE --accum FORMAT           render through the simulated high-precision splat hardware\n"
     "  hw advise SCENE                   the fewest accumulation bits that keep a scene within tolerance\n"
+    "  tradeoff SCENE --sweep KEY=V,...  time and error of every combination of choices, the Pareto front\n"
     "\n"
     "'psplat COMMAND --help' explains each command's options.\n"
     "Exit codes: 0 success, 1 bad input or a failed render, 2 a usage error, 3 a Vulkan validation message.\n"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return psplat::cli::runBench(argc - 1, argv + 1);
     if (command == "hw") return psplat::cli::runHw(argc - 1, argv + 1);
     if (command == "flythrough") return psplat::cli::runFlythrough(argc - 1, argv + 1);
+    if (command == "tradeoff") return psplat::cli::runTradeoff(argc - 1, argv + 1);
   } catch (const std::exception& e) {
     // Commands report their own errors; this is the last line of defence against a crash.
     std::fprintf(stderr, "psplat %s: %s\n", command.c_str(), e.what());
