@@ -13,6 +13,26 @@ $psplat render checkerboard --aa none --show-k -o $out/checkerboard_none.png --s
 $psplat render checkerboard --aa swan --show-k -o $out/checkerboard_swan.png --stats $out/checkerboard_swan.json
 $psplat render checkerboard --aa none --kernel cubic -o $out/checkerboard_cubic_none.png
 $psplat render checkerboard --aa swan --kernel cubic -o $out/checkerboard_cubic_swan.png
+# The checkerboard at 512x512, and the band beyond k magnified four times (rows 300-363,
+# columns 192-319), where the difference is easy to miss at README size.
+for aa in none swan; do
+  $psplat render checkerboard --aa $aa --size 512x512 -o $out/checkerboard512_$aa.png
+  ./build/psplat_png_crop $out/checkerboard512_$aa.png 192 300 128 64 4 $out/checkerboard_beyond_k_$aa.png
+done
+# Fig. 8: the terrain (a DEM with an elevation colour map; the paper's had a photograph).
+# Fig. 10: the confocal stack (cubic kernel, transfer function t = F(gradient, density)).
+if [ -f ../shared/data/terrain_jacksboro_dem.nrrd ]; then
+  for aa in none swan; do
+    $psplat render scenes/terrain.json --aa $aa -o $out/terrain_$aa.png 2>/dev/null
+    $psplat render scenes/confocal_nuclei.json --aa $aa -o $out/confocal_$aa.png 2>/dev/null
+    # Fig. 11: a fly-through of the volume, one column per frame, a quarter voxel a frame
+    # along the view.
+    $psplat flythrough scenes/confocal_nuclei.json --aa $aa --frames 60 --step 0,0.17,0.18 --rows 230:280 \
+      -o $out/flythrough_confocal_$aa.png --stats $out/flythrough_confocal_$aa.json 2>/dev/null
+    $psplat flythrough scenes/terrain.json --aa $aa --frames 60 --step 0,-1.2,7.4 --rows 120:170 \
+      -o $out/flythrough_terrain_$aa.png --stats $out/flythrough_terrain_$aa.json 2>/dev/null
+  done
+fi
 # Fig. 9: one column per frame of a fly-through along the sheet, rows near the horizon.
 for aa in none swan; do
   $psplat flythrough checkerboard --aa $aa --frames 80 --step 0.25,0,0 --rows 126:176 \
@@ -26,5 +46,22 @@ done
 if [ -f ../shared/data/ct_head.nrrd ]; then
   $psplat render scenes/head_ct.json -o $out/head_ct_ellipsoids.png 2>/dev/null
   $psplat render scenes/head_ct.json --spheres -o $out/head_ct_spheres.png 2>/dev/null
+fi
+# The speed/accuracy trade (docs/tradeoff.md): the checkerboard's schemes, mappings and table
+# sizes on the device; its accumulation formats through the hardware model, by bits per pixel;
+# the schemes against a Gaussian-filtered ground truth; and the data scenes at 128x128.
+$psplat tradeoff checkerboard --size 128x128 --sweep aa=none,swan,ewa,mip footprint=plane,exact lut=16,4096 \
+  --frames 3 --tolerance 0.08 --json $out/tradeoff_checkerboard.json --plot $out/tradeoff_checkerboard.png \
+  > $out/tradeoff_checkerboard.md 2>/dev/null
+$psplat tradeoff checkerboard --size 128x128 --sweep aa=none,swan accum=unorm8,unorm10,unorm12,unorm16,fp16,fp32 \
+  --cost bits --tolerance 0.08 --json $out/tradeoff_checkerboard_accum.json \
+  --plot $out/tradeoff_checkerboard_accum.png > $out/tradeoff_checkerboard_accum.md 2>/dev/null
+$psplat tradeoff checkerboard --size 128x128 --ref-filter gaussian --sweep aa=none,swan,ewa,mip --frames 3 \
+  --json $out/tradeoff_checkerboard_gaussian.json > $out/tradeoff_checkerboard_gaussian.md 2>/dev/null
+if [ -f ../shared/data/ct_head.nrrd ]; then
+  for scene in terrain head_ct confocal_nuclei; do
+    $psplat tradeoff scenes/$scene.json --size 128x128 --ref-samples 4 --sweep aa=none,swan,ewa footprint=plane,exact \
+      --frames 3 --json $out/tradeoff_$scene.json --plot $out/tradeoff_$scene.png > $out/tradeoff_$scene.md 2>/dev/null
+  done
 fi
 echo "figures written to $out on $(grep -o '"device": "[^"]*"' $out/checkerboard_swan.json)"

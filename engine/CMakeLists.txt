@@ -44,3 +44,7 @@ target_link_libraries(psplat PRIVATE psplat_engine psplat_hwmodel psplat_tradeof
 # The footprint mappings' error over angle and distance (docs/kernels.md): a measuring tool.
 add_executable(psplat_footprint_error tools/footprint_error.cpp)
 target_link_libraries(psplat_footprint_error PRIVATE psplat_engine)
+
+# A region of a PNG, enlarged: for figures (docs/make_figures.sh).
+add_executable(psplat_png_crop tools/png_crop.cpp)
+target_link_libraries(psplat_png_crop PRIVATE PNG::PNG)
