@@ -212,6 +212,9 @@ Scene loadSceneWithFlags(const SceneFlags& f) {
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "psplat: warning: %s\n", w.c_str());
   if (f.aa) scene.aa = *f.aa;
   if (f.footprint) scene.footprint = *f.footprint;
+  // Each splat's radius is its shape's largest semi-axis: without the shapes it is that sphere,
+  // for every command (render, flythrough, hw and tradeoff alike).
+  if (f.spheres) scene.shapes.clear();
   if (f.kernel) scene.kernel.type = *f.kernel;
   if (f.composite) scene.composite = *f.composite;
   if (f.size) scene.image = *f.size;

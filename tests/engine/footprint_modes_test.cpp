@@ -9,6 +9,7 @@
 
 #include "engine_fixture.h"
 #include "scenes/ellipsoid.h"
+#include "scenes/scene_loader.h"
 
 namespace psplat::test {
 namespace {
@@ -231,24 +232,45 @@ double gaussianLineIntegral(const glm::dmat3& covariance, const glm::dvec3& cent
   return std::exp(-0.5 * m2) * std::sqrt(2.0 * M_PI) * std::erf(std::sqrt(0.5 * (9.0 - m2))) / std::sqrt(ww);
 }
 
-TEST_F(RenderTest, AnEllipsoidalGaussianInExactModeIsItsClosedFormLineIntegralPerPixel) {
-  Scene scene = axisScene(128, 128);
-  Splat s;
-  s.position = {3.0, -1.5, 9.0};
-  s.alpha = 0.9f;
+TEST_F(RenderTest, AnEllipsoidalGaussianFromAGaussianSplattingPlyInExactModeIsItsClosedFormPerPixel) {
+  // A 3D Gaussian splatting PLY (log scales, rotation w x y z, opacity logit, SH DC colour), as
+  // such files are written, loaded by the PLY loader.
   const glm::dquat rotation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1.0, 2.0, -0.5)));
-  const SplatShape shape = *shapeFromScaleRotation({0.15, 0.5, 1.2}, rotation, nullptr);
-  s.radius = float(largestRadius(shape));
-  scene.splats = {s};
-  scene.shapes = {shape};
+  const std::string path = std::string(PSPLAT_BINARY_DIR) + "/tests/engine/gaussian_splat.ply";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "ply\nformat ascii 1.0\nelement vertex 1\n");
+    for (const char* p : {"x", "y", "z", "f_dc_0", "f_dc_1", "f_dc_2", "opacity", "scale_0", "scale_1", "scale_2", "rot_0",
+                          "rot_1", "rot_2", "rot_3"})
+      std::fprintf(f, "property float %s\n", p);
+    // opacity logit of 0.9; quaternion scaled by 2 (files need not normalise it)
+    std::fprintf(f, "end_header\n3 -1.5 9 0.1 0.2 0.3 %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", std::log(0.9 / 0.1),
+                 std::log(0.15), std::log(0.5), std::log(1.2), 2 * rotation.w, 2 * rotation.x, 2 * rotation.y, 2 * rotation.z);
+    std::fclose(f);
+  }
+  Scene loaded = loadScene(path);
+  ASSERT_EQ(loaded.shapes.size(), 1u);
+  Scene scene = axisScene(128, 128);
+  scene.splats = loaded.splats;
+  scene.shapes = loaded.shapes;
+  scene.spacing = loaded.spacing;
+  scene.kernel = loaded.kernel;
+  const Splat s = scene.splats[0];
+  const SplatShape shape = scene.shapes[0];
+  EXPECT_NEAR(s.alpha, 0.9f, 1e-6f);
   const ImageData image = render(scene, xray32(AAMode::None, FootprintMode::Exact)).image;
-  const glm::dmat3 covariance = gaussianCovariance(shape);
+  // The closed form from the file's own numbers: S = R diag(sigma^2) R^T.
+  const glm::dmat3 r = glm::mat3_cast(rotation);
+  const glm::dmat3 covariance = r * glm::dmat3(0.15 * 0.15, 0, 0, 0, 0.5 * 0.5, 0, 0, 0, 1.2 * 1.2) * glm::transpose(r);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(gaussianCovariance(shape)[i][j], covariance[i][j], 1e-6);
   const glm::dvec3 c = s.position;
   const double centreIntegral = gaussianLineIntegral(covariance, c, glm::normalize(c));
   double worst = 0.0, total = 0.0;
   for (std::uint32_t y = 0; y < image.height; ++y)
     for (std::uint32_t x = 0; x < image.width; ++x) {
-      const double expected = 0.9 * gaussianLineIntegral(covariance, c, pixelRay(scene, x, y)) / centreIntegral;
+      const double expected = double(s.alpha) * gaussianLineIntegral(covariance, c, pixelRay(scene, x, y)) / centreIntegral;
       worst = std::max(worst, std::abs(pixel(image, x, y, 3) - expected));
       total += expected;
     }
