@@ -4,6 +4,7 @@ find_package(PNG REQUIRED)
 find_package(OpenEXR REQUIRED)
 
 add_library(psplat_engine STATIC
+  vk_check.cpp
   context.cpp
   resources.cpp
   splat_renderer.cpp

@@ -9,26 +9,6 @@
 
 namespace psplat {
 
-const char* vkResultName(VkResult r) {
-  switch (r) {
-#define PSPLAT_CASE(x) case x: return #x;
-    PSPLAT_CASE(VK_SUCCESS) PSPLAT_CASE(VK_NOT_READY) PSPLAT_CASE(VK_TIMEOUT)
-    PSPLAT_CASE(VK_INCOMPLETE) PSPLAT_CASE(VK_ERROR_OUT_OF_HOST_MEMORY)
-    PSPLAT_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY) PSPLAT_CASE(VK_ERROR_INITIALIZATION_FAILED)
-    PSPLAT_CASE(VK_ERROR_DEVICE_LOST) PSPLAT_CASE(VK_ERROR_MEMORY_MAP_FAILED)
-    PSPLAT_CASE(VK_ERROR_LAYER_NOT_PRESENT) PSPLAT_CASE(VK_ERROR_EXTENSION_NOT_PRESENT)
-    PSPLAT_CASE(VK_ERROR_FEATURE_NOT_PRESENT) PSPLAT_CASE(VK_ERROR_INCOMPATIBLE_DRIVER)
-    PSPLAT_CASE(VK_ERROR_TOO_MANY_OBJECTS) PSPLAT_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
-#undef PSPLAT_CASE
-    default: return "an unlisted VkResult";
-  }
-}
-
-void vkFail(const char* call, VkResult result, const char* file, int line) {
-  throw Error(std::string("Vulkan call ") + call + " failed with " + vkResultName(result) + " (" +
-              std::to_string(int(result)) + ") at " + file + ":" + std::to_string(line));
-}
-
 ContextOptions contextOptionsFromEnvironment() {
   ContextOptions options;
   const char* v = std::getenv("PSPLAT_VALIDATION");

@@ -2,19 +2,22 @@
 // naming the call, its result, the file and the line.
 #pragma once
 
+#include <string>
+
 #include <vulkan/vulkan.h>
 
 #include "scenes/scene.h"
 
 namespace psplat {
 
-const char* vkResultName(VkResult result);
+// The result's name as the Vulkan headers spell it, e.g. "VK_ERROR_OUT_OF_DEVICE_MEMORY".
+std::string vkResultName(VkResult result);
 [[noreturn]] void vkFail(const char* call, VkResult result, const char* file, int line);
 
 }  // namespace psplat
 
-#define PSPLAT_VK_CHECK(call)                                                   \
-  do {                                                                          \
-    const VkResult psplatResult_ = (call);                                      \
+#define PSPLAT_VK_CHECK(call)                                                                    \
+  do {                                                                                           \
+    const VkResult psplatResult_ = (call);                                                       \
     if (psplatResult_ != VK_SUCCESS) ::psplat::vkFail(#call, psplatResult_, __FILE__, __LINE__); \
   } while (0)
