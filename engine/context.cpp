@@ -20,6 +20,22 @@ const char* Context::requiredFeaturesText() {
   return "Vulkan 1.3 with dynamicRendering, synchronization2, largePoints, and a graphics queue";
 }
 
+std::string refusalReason(const DeviceSupport& s) {
+  if (s.apiVersion < VK_API_VERSION_1_3)
+    return "it supports Vulkan " + std::to_string(VK_API_VERSION_MAJOR(s.apiVersion)) + "." +
+           std::to_string(VK_API_VERSION_MINOR(s.apiVersion)) + ", and psplat needs 1.3";
+  std::vector<std::string> missing;
+  if (!s.largePoints) missing.push_back("the largePoints feature (point sprites wider than 1 pixel)");
+  if (!s.dynamicRendering) missing.push_back("the dynamicRendering feature");
+  if (!s.synchronization2) missing.push_back("the synchronization2 feature");
+  if (!s.graphicsQueue) missing.push_back("a graphics queue");
+  if (missing.empty()) return "";
+  std::string sentence = "it lacks ";
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    sentence += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
+  return sentence;
+}
+
 namespace {
 
 bool hasLayer(const char* name) {
@@ -47,30 +63,33 @@ int typeScore(VkPhysicalDeviceType type) {
   }
 }
 
-// Why `device` cannot run psplat, or "" when it can. Sets `family` to its graphics queue.
-std::string refusal(VkPhysicalDevice device, std::uint32_t& family) {
+// What psplat needs of `device`. Sets `family` to its graphics queue.
+DeviceSupport support(VkPhysicalDevice device, std::uint32_t& family) {
+  DeviceSupport s;
   VkPhysicalDeviceProperties props;
   vkGetPhysicalDeviceProperties(device, &props);
-  if (props.apiVersion < VK_API_VERSION_1_3)
-    return "it supports Vulkan " + std::to_string(VK_API_VERSION_MAJOR(props.apiVersion)) + "." +
-           std::to_string(VK_API_VERSION_MINOR(props.apiVersion)) + ", and psplat needs 1.3";
-  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
-  vkGetPhysicalDeviceFeatures2(device, &features);
-  if (!features.features.largePoints) return "it lacks the largePoints feature (point sprites wider than 1 pixel)";
-  if (!f13.dynamicRendering) return "it lacks the dynamicRendering feature";
-  if (!f13.synchronization2) return "it lacks the synchronization2 feature";
+  s.apiVersion = props.apiVersion;
+  if (props.apiVersion >= VK_API_VERSION_1_3) {  // a 1.2 device does not know the 1.3 feature struct
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    vkGetPhysicalDeviceFeatures2(device, &features);
+    s.largePoints = features.features.largePoints;
+    s.dynamicRendering = f13.dynamicRendering;
+    s.synchronization2 = f13.synchronization2;
+  }
   std::uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
-  for (std::uint32_t i = 0; i < count; ++i)
+  for (std::uint32_t i = 0; i < count && !s.graphicsQueue; ++i)
     if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
       family = i;
-      return "";
+      s.graphicsQueue = true;
     }
-  return "it has no graphics queue";
+  return s;
 }
+
+std::string refusal(VkPhysicalDevice device, std::uint32_t& family) { return refusalReason(support(device, family)); }
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 // keeps ownership (Context::wrap).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -20,6 +21,15 @@ struct ContextOptions {
 // The ContextOptions a command-line program starts from: validation on when the environment
 // sets PSPLAT_VALIDATION=1 (the test suite does).
 ContextOptions contextOptionsFromEnvironment();
+
+// What psplat needs of a device, as found on one.
+struct DeviceSupport {
+  std::uint32_t apiVersion = 0;
+  bool largePoints = false, dynamicRendering = false, synchronization2 = false, graphicsQueue = false;
+};
+// Why a device with `support` cannot run psplat, as one sentence naming everything it lacks
+// ("it lacks the dynamicRendering feature and a graphics queue"); "" when it can.
+std::string refusalReason(const DeviceSupport& support);
 
 class Context {
  public:
