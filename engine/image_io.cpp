@@ -70,32 +70,30 @@ void writeImage(const std::string& path, const ImageData& image) {
 }
 
 void writePng(const std::string& path, const ImageData& image) {
+  // The 8-bit RGB rows first, then libpng's simplified API, which catches its own longjmp
+  // inside libpng: no setjmp here, so no C++ object can be jumped over.
+  std::vector<png_byte> rgb(std::size_t(image.width) * image.height * 3);
+  for (std::size_t p = 0; p < std::size_t(image.width) * image.height; ++p)
+    for (int c = 0; c < 3; ++c) {
+      const float v = image.rgba[p * 4 + c];
+      rgb[p * 3 + c] = png_byte(std::lround(std::clamp(std::isfinite(v) ? v : 0.0f, 0.0f, 1.0f) * 255.0f));
+    }
   writeAtomically(path, [&](const std::string& tmp) {
     FILE* file = std::fopen(tmp.c_str(), "wb");
     if (!file) throw Error(path + ": cannot be written (" + std::strerror(errno) + ")");
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!png || !info || setjmp(png_jmpbuf(png))) {
-      png_destroy_write_struct(&png, &info);
-      std::fclose(file);
-      throw Error(path + ": PNG encoding failed");
-    }
-    png_init_io(png, file);
-    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    std::vector<png_byte> row(std::size_t(image.width) * 3);
-    for (std::uint32_t y = 0; y < image.height; ++y) {
-      for (std::uint32_t x = 0; x < image.width; ++x)
-        for (int c = 0; c < 3; ++c) {
-          const float v = image.rgba[(std::size_t(y) * image.width + x) * 4 + c];
-          row[x * 3 + c] = png_byte(std::lround(std::clamp(std::isfinite(v) ? v : 0.0f, 0.0f, 1.0f) * 255.0f));
-        }
-      png_write_row(png, row.data());
-    }
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-    if (std::fclose(file) != 0) throw Error(path + ": cannot be written (" + std::strerror(errno) + ")");
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = image.width;
+    png.height = image.height;
+    png.format = PNG_FORMAT_RGB;
+    const bool encoded = png_image_write_to_stdio(&png, file, 0, rgb.data(), 0, nullptr);
+    const std::string message = png.message;
+    png_image_free(&png);
+    const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
+    const int flushError = errno;
+    const bool closed = std::fclose(file) == 0;
+    if (!encoded) throw Error(path + ": PNG encoding failed (" + message + ")");
+    if (!flushed || !closed) throw Error(path + ": cannot be written (" + std::strerror(flushed ? errno : flushError) + ")");
   });
 }
 
