@@ -71,28 +71,29 @@ SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSett
 
 FillThroughput measureFill(Context& ctx, TargetFormat format, VkExtent2D extent, int layers) {
   VkDevice device = ctx.device();
-  VkShaderModule vert = createShaderModule(ctx, psplat_fill_vert_spv, sizeof(psplat_fill_vert_spv));
-  VkShaderModule frag = createShaderModule(ctx, psplat_fill_frag_spv, sizeof(psplat_fill_frag_spv));
+  const UniqueShaderModule vert = createShaderModule(ctx, psplat_fill_vert_spv, sizeof(psplat_fill_vert_spv));
+  const UniqueShaderModule frag = createShaderModule(ctx, psplat_fill_frag_spv, sizeof(psplat_fill_frag_spv));
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  VkPipelineLayout layout;
-  PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  VkPipelineLayout rawLayout = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &rawLayout));
+  const UniquePipelineLayout layout(device, rawLayout);
   PipelineDesc desc;
-  desc.layout = layout;
-  desc.vertex = vert;
-  desc.fragment = frag;
+  desc.layout = layout.get();
+  desc.vertex = vert.get();
+  desc.fragment = frag.get();
   desc.colorFormat = vkFormat(format);
   desc.blend.blendEnable = VK_TRUE;  // the same "over" blend the splats use
   desc.blend.srcColorBlendFactor = desc.blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
   desc.blend.dstColorBlendFactor = desc.blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
   desc.blend.colorWriteMask = 0xf;
-  const VkPipeline pipeline = createGraphicsPipeline(ctx, desc);
+  const UniquePipeline pipeline = createGraphicsPipeline(ctx, desc);
 
   FillThroughput out;
-  {
+  {  // the target (and its wait for the device) goes before the pipeline
     HeadlessTarget target(ctx, format, extent);
     auto record = [&](int count) {
       return [&, count](VkCommandBuffer cmd) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);  // viewport: set by beginRendering
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.get());  // viewport: set by beginRendering
         for (int i = 0; i < count; ++i) vkCmdDraw(cmd, 3, 1, 0, 0);
       };
     };
@@ -100,10 +101,6 @@ FillThroughput measureFill(Context& ctx, TargetFormat format, VkExtent2D extent,
     out.drawMs = target.drawCustom(record(layers)) / layers;
     out.fragmentsPerSecond = double(extent.width) * extent.height / (out.drawMs * 1e-3);
   }
-  vkDestroyPipeline(device, pipeline, nullptr);
-  vkDestroyPipelineLayout(device, layout, nullptr);
-  vkDestroyShaderModule(device, vert, nullptr);
-  vkDestroyShaderModule(device, frag, nullptr);
   return out;
 }
 

@@ -52,22 +52,22 @@ HeadlessTarget::HeadlessTarget(Context& ctx, TargetFormat format, VkExtent2D ext
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   poolInfo.queueFamilyIndex = ctx_.queueFamily();
-  PSPLAT_VK_CHECK(vkCreateCommandPool(ctx_.device(), &poolInfo, nullptr, &pool_));
+  VkCommandPool pool = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateCommandPool(ctx_.device(), &poolInfo, nullptr, &pool));
+  pool_ = UniqueCommandPool(ctx_.device(), pool);
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = pool_;
+  alloc.commandPool = pool;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   alloc.commandBufferCount = 1;
   PSPLAT_VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &alloc, &cmd_));
   VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  PSPLAT_VK_CHECK(vkCreateFence(ctx_.device(), &fenceInfo, nullptr, &fence_));
+  VkFence fence = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateFence(ctx_.device(), &fenceInfo, nullptr, &fence));
+  fence_ = UniqueFence(ctx_.device(), fence);
 }
 
 HeadlessTarget::~HeadlessTarget() {
-  vkDeviceWaitIdle(ctx_.device());
-  vkDestroyFence(ctx_.device(), fence_, nullptr);
-  vkDestroyCommandPool(ctx_.device(), pool_, nullptr);
-  destroyBuffer(ctx_, readback_);
-  destroyImage(ctx_, image_);
+  vkDeviceWaitIdle(ctx_.device());  // then the members destroy their objects
 }
 
 double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& recordInside) {
@@ -75,10 +75,10 @@ double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& record
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-  imageBarrier(cmd_, image_.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-  beginRendering(cmd_, image_.view, image_.extent, /*clear=*/true);
+  beginRendering(cmd_, image_.view.get(), image_.extent, /*clear=*/true);
   recordInside(cmd_);
   vkCmdEndRendering(cmd_);
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
@@ -90,9 +90,10 @@ double HeadlessTarget::submitAndWait() {
   VkSubmitInfo submitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submitInfo.commandBufferCount = 1;
   submitInfo.pCommandBuffers = &cmd_;
-  PSPLAT_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
-  PSPLAT_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submitInfo, fence_));
-  PSPLAT_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  const VkFence fence = fence_.get();
+  PSPLAT_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
+  PSPLAT_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submitInfo, fence));
+  PSPLAT_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -108,20 +109,21 @@ ImageData HeadlessTarget::readback(HeadlessTimings* timings) {
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-  imageBarrier(cmd_, image_.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {image_.extent.width, image_.extent.height, 1};
-  vkCmdCopyImageToBuffer(cmd_, image_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
+  vkCmdCopyImageToBuffer(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer.get(), 1,
+                         &region);
   VkBufferMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
   toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
   toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
   toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
   toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
   toHost.srcQueueFamilyIndex = toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  toHost.buffer = readback_.buffer;
+  toHost.buffer = readback_.buffer.get();
   toHost.size = VK_WHOLE_SIZE;
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.bufferMemoryBarrierCount = 1;

@@ -53,11 +53,13 @@ class HeadlessTarget {
   double submitAndWait();  // the recorded command buffer; milliseconds to the fence
   Context& ctx_;
   TargetFormat format_;
+  // Owned objects go in reverse order of declaration; a constructor that throws half-way
+  // destroys those it had made.
   Image image_;
   Buffer readback_;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  UniqueCommandPool pool_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
+  UniqueFence fence_;
 };
 
 template <class F>

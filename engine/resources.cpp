@@ -16,29 +16,28 @@ std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemor
 }
 
 Buffer createHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose) {
-  Buffer b;
+  const VkDevice device = ctx.device();
+  Buffer b;  // owns each object as soon as it exists: a later failure destroys the earlier ones
   b.size = size;
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  PSPLAT_VK_CHECK(vkCreateBuffer(ctx.device(), &info, nullptr, &b.buffer));
+  VkBuffer buffer = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer));
+  b.buffer = UniqueBuffer(device, buffer);
   VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(ctx.device(), b.buffer, &req);
+  vkGetBufferMemoryRequirements(device, buffer, &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;
   alloc.memoryTypeIndex = findMemoryType(
       ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, purpose);
-  PSPLAT_VK_CHECK(vkAllocateMemory(ctx.device(), &alloc, nullptr, &b.memory));
-  PSPLAT_VK_CHECK(vkBindBufferMemory(ctx.device(), b.buffer, b.memory, 0));
-  PSPLAT_VK_CHECK(vkMapMemory(ctx.device(), b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+  b.memory = UniqueMemory(device, memory);
+  PSPLAT_VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
+  PSPLAT_VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));  // freeing unmaps
   return b;
-}
-
-void destroyBuffer(const Context& ctx, Buffer& b) {
-  if (b.buffer) vkDestroyBuffer(ctx.device(), b.buffer, nullptr);
-  if (b.memory) vkFreeMemory(ctx.device(), b.memory, nullptr);  // unmaps implicitly
-  b = Buffer{};
 }
 
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) {
@@ -50,6 +49,7 @@ Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) 
   if ((fp.optimalTilingFeatures & needed) != needed)
     throw Error("device \"" + ctx.deviceName() + "\" cannot blend into or read back VkFormat " +
                 std::to_string(int(format)) + "; choose another --format");
+  const VkDevice device = ctx.device();
   Image img;
   img.format = format;
   img.extent = extent;
@@ -63,41 +63,40 @@ Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) 
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  PSPLAT_VK_CHECK(vkCreateImage(ctx.device(), &info, nullptr, &img.image));
+  VkImage image = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
+  img.image = UniqueImage(device, image);
   VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(ctx.device(), img.image, &req);
+  vkGetImageMemoryRequirements(device, image, &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;
   alloc.memoryTypeIndex =
       findMemoryType(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "colour target");
-  PSPLAT_VK_CHECK(vkAllocateMemory(ctx.device(), &alloc, nullptr, &img.memory));
-  PSPLAT_VK_CHECK(vkBindImageMemory(ctx.device(), img.image, img.memory, 0));
-  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  view.image = img.image;
-  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  view.format = format;
-  view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  PSPLAT_VK_CHECK(vkCreateImageView(ctx.device(), &view, nullptr, &img.view));
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+  img.memory = UniqueMemory(device, memory);
+  PSPLAT_VK_CHECK(vkBindImageMemory(device, image, memory, 0));
+  VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  viewInfo.image = image;
+  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = format;
+  viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  VkImageView view = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
+  img.view = UniqueImageView(device, view);
   return img;
 }
 
-void destroyImage(const Context& ctx, Image& img) {
-  if (img.view) vkDestroyImageView(ctx.device(), img.view, nullptr);
-  if (img.image) vkDestroyImage(ctx.device(), img.image, nullptr);
-  if (img.memory) vkFreeMemory(ctx.device(), img.memory, nullptr);
-  img = Image{};
-}
-
-VkShaderModule createShaderModule(const Context& ctx, const std::uint32_t* code, std::size_t bytes) {
+UniqueShaderModule createShaderModule(const Context& ctx, const std::uint32_t* code, std::size_t bytes) {
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   info.codeSize = bytes;
   info.pCode = code;
-  VkShaderModule module;
+  VkShaderModule module = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkCreateShaderModule(ctx.device(), &info, nullptr, &module));
-  return module;
+  return UniqueShaderModule(ctx.device(), module);
 }
 
-VkPipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc) {
+UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc) {
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, desc.vertex, "main",
        desc.specialization},
@@ -137,9 +136,9 @@ VkPipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc) 
   info.pColorBlendState = &blendState;
   info.pDynamicState = &dynamicState;
   info.layout = desc.layout;
-  VkPipeline pipeline;
+  VkPipeline pipeline = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  return pipeline;
+  return UniquePipeline(ctx.device(), pipeline);
 }
 
 void beginRendering(VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear) {

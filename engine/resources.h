@@ -1,24 +1,25 @@
-// Buffers, images and barriers: small free functions over plain structs. The owner of a
-// struct destroys it with the matching destroy function.
+// Buffers, images and barriers: small free functions over structs that own their Vulkan
+// objects (move-only; the objects go with the struct).
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include "engine/context.h"
+#include "engine/vk_object.h"
 
 namespace psplat {
 
 struct Buffer {
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
+  UniqueMemory memory;  // declared first: destroyed after the buffer bound to it
+  UniqueBuffer buffer;
   VkDeviceSize size = 0;
   void* mapped = nullptr;  // host-visible buffers stay mapped for their lifetime
 };
 
 struct Image {
-  VkImage image = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VkImageView view = VK_NULL_HANDLE;
+  UniqueMemory memory;  // destroyed last: view, then image, then memory
+  UniqueImage image;
+  UniqueImageView view;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{0, 0};
 };
@@ -30,14 +31,12 @@ std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemor
 
 // A host-visible, coherent, persistently mapped buffer.
 Buffer createHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose);
-void destroyBuffer(const Context& ctx, Buffer& buffer);
 
 // A device-local 2D colour image usable as attachment and copy source; throws Error when the
 // format cannot be blended into on this device.
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent);
-void destroyImage(const Context& ctx, Image& image);
 
-VkShaderModule createShaderModule(const Context& ctx, const std::uint32_t* code, std::size_t bytes);
+UniqueShaderModule createShaderModule(const Context& ctx, const std::uint32_t* code, std::size_t bytes);
 
 // A graphics pipeline for dynamic rendering into one colour attachment, no vertex input (the
 // shaders pull their data), no depth, viewport and scissor dynamic.
@@ -49,7 +48,7 @@ struct PipelineDesc {
   VkPipelineColorBlendAttachmentState blend{};
   VkFormat colorFormat = VK_FORMAT_UNDEFINED;
 };
-VkPipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc);
+UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc);
 
 // Begin dynamic rendering on one colour attachment in COLOR_ATTACHMENT_OPTIMAL, cleared to
 // transparent black or loaded, and set the viewport and scissor to the whole extent.

@@ -23,41 +23,37 @@ SplatRenderer::SplatRenderer(Context& ctx, VkFormat colorFormat) : ctx_(ctx), fo
   VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   setInfo.bindingCount = 3;
   setInfo.pBindings = bindings;
-  PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_));
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
+  setLayout_ = UniqueDescriptorSetLayout(device, setLayout);
 
   VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layoutInfo.setLayoutCount = 1;
-  layoutInfo.pSetLayouts = &setLayout_;
+  layoutInfo.pSetLayouts = &setLayout;
   layoutInfo.pushConstantRangeCount = 1;
   layoutInfo.pPushConstantRanges = &push;
-  PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_));
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  layout_ = UniquePipelineLayout(device, layout);
 
   VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3};
   VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolInfo.maxSets = 1;
   poolInfo.poolSizeCount = 1;
   poolInfo.pPoolSizes = &poolSize;
-  PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool_));
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+  pool_ = UniqueDescriptorPool(device, pool);
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = pool_;
+  alloc.descriptorPool = pool;
   alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &setLayout_;
+  alloc.pSetLayouts = &setLayout;
   PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &set_));
 }
 
 SplatRenderer::~SplatRenderer() {
-  VkDevice device = ctx_.device();
-  vkDeviceWaitIdle(device);
-  for (auto& [key, p] : pipelines_) vkDestroyPipeline(device, p, nullptr);
-  destroyBuffer(ctx_, splats_);
-  destroyBuffer(ctx_, shapes_);
-  destroyBuffer(ctx_, footprint_);
-  vkDestroyDescriptorPool(device, pool_, nullptr);
-  vkDestroyPipelineLayout(device, layout_, nullptr);
-  vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);
-  vkDestroyShaderModule(device, vert_, nullptr);
-  vkDestroyShaderModule(device, frag_, nullptr);
+  vkDeviceWaitIdle(ctx_.device());  // then the members destroy their objects
 }
 
 void SplatRenderer::ensureSplatCapacity(std::size_t count, bool shapes) {
@@ -66,25 +62,32 @@ void SplatRenderer::ensureSplatCapacity(std::size_t count, bool shapes) {
   const std::size_t shapeCount = shapes ? count : 1;
   if (count <= splatCapacity_ && shapeCount <= shapeCapacity_) return;
   vkDeviceWaitIdle(ctx_.device());
+  descriptorsDirty_ = true;
+  // Each old buffer goes before its successor is made (memory), and the capacity with it, so
+  // that a failed creation leaves a renderer that allocates again rather than one that writes
+  // into no buffer.
   if (count > splatCapacity_) {
-    destroyBuffer(ctx_, splats_);
     const std::size_t capacity = std::max(count, splatCapacity_ * 3 / 2);
+    splats_ = Buffer{};
+    splatCapacity_ = 0;
     splats_ = createHostBuffer(ctx_, capacity * sizeof(gpu::GpuSplat), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "splat buffer");
     splatCapacity_ = capacity;
   }
   if (shapeCount > shapeCapacity_) {
-    destroyBuffer(ctx_, shapes_);
     const std::size_t capacity = std::max(shapeCount, shapeCapacity_ * 3 / 2);
+    shapes_ = Buffer{};
+    shapeCapacity_ = 0;
     shapes_ = createHostBuffer(ctx_, capacity * sizeof(gpu::GpuShape), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "shape buffer");
     shapeCapacity_ = capacity;
   }
-  descriptorsDirty_ = true;
 }
 
 void SplatRenderer::ensureFootprintTables(int entries) {
   if (entries == lutEntries_) return;
   vkDeviceWaitIdle(ctx_.device());
-  destroyBuffer(ctx_, footprint_);
+  descriptorsDirty_ = true;
+  footprint_ = Buffer{};
+  lutEntries_ = 0;
   footprint_ = createHostBuffer(ctx_, sizeof(float) * entries * PSPLAT_KERNEL_COUNT,
                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "footprint tables");
   float* out = static_cast<float*>(footprint_.mapped);
@@ -93,7 +96,6 @@ void SplatRenderer::ensureFootprintTables(int entries) {
     for (int i = 0; i < entries; ++i) out[std::size_t(type) * entries + i] = float(table[i]);
   }
   lutEntries_ = entries;
-  descriptorsDirty_ = true;
 }
 
 FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
@@ -141,7 +143,7 @@ VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
   const std::uint32_t shape = ellipsoids_ ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   const auto key = std::make_tuple(std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
                                    std::uint32_t(settings_.footprint), std::uint32_t(settings_.composite), path, shape);
-  if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second;
+  if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
 
   const std::uint32_t spec[5] = {std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
                                  std::uint32_t(settings_.footprint), path, shape};
@@ -152,9 +154,9 @@ VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
                                                {PSPLAT_SPEC_SHAPE, 16, 4}};
   VkSpecializationInfo specInfo{5, entries, sizeof(spec), spec};
   PipelineDesc desc;
-  desc.layout = layout_;
-  desc.vertex = vert_;
-  desc.fragment = frag_;
+  desc.layout = layout_.get();
+  desc.vertex = vert_.get();
+  desc.fragment = frag_.get();
   desc.specialization = &specInfo;
   desc.topology = path == PSPLAT_PATH_POINT ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   desc.colorFormat = format_;
@@ -165,17 +167,15 @@ VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
   desc.blend.dstColorBlendFactor = desc.blend.dstAlphaBlendFactor = dst;
   desc.blend.colorBlendOp = desc.blend.alphaBlendOp = VK_BLEND_OP_ADD;
   desc.blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  const VkPipeline p = createGraphicsPipeline(ctx_, desc);
-  pipelines_[key] = p;
-  return p;
+  return pipelines_.emplace(key, createGraphicsPipeline(ctx_, desc)).first->second.get();
 }
 
 void SplatRenderer::recordDraws(VkCommandBuffer cmd) {
   if (descriptorsDirty_) {
     // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
-    VkDescriptorBufferInfo splatInfo{splats_.buffer, 0, VK_WHOLE_SIZE};
-    VkDescriptorBufferInfo footprintInfo{footprint_.buffer, 0, VK_WHOLE_SIZE};
-    VkDescriptorBufferInfo shapeInfo{shapes_.buffer, 0, VK_WHOLE_SIZE};
+    VkDescriptorBufferInfo splatInfo{splats_.buffer.get(), 0, VK_WHOLE_SIZE};
+    VkDescriptorBufferInfo footprintInfo{footprint_.buffer.get(), 0, VK_WHOLE_SIZE};
+    VkDescriptorBufferInfo shapeInfo{shapes_.buffer.get(), 0, VK_WHOLE_SIZE};
     VkWriteDescriptorSet writes[3] = {};
     for (int i = 0; i < 3; ++i) {
       writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -196,8 +196,8 @@ void SplatRenderer::recordDraws(VkCommandBuffer cmd) {
   VkRect2D scissor{{0, 0}, extent_};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
+  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(params_), &params_);
   for (const Run& run : runs_) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(run.path));

@@ -68,12 +68,15 @@ class SplatRenderer {
 
   Context& ctx_;
   VkFormat format_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkShaderModule vert_ = VK_NULL_HANDLE, frag_ = VK_NULL_HANDLE;
-  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>, VkPipeline>
+  // Owned objects go in reverse order of declaration; a constructor that throws half-way
+  // destroys those it had made.
+  UniqueDescriptorSetLayout setLayout_;
+  UniquePipelineLayout layout_;
+  UniqueDescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with the pool
+  UniqueShaderModule vert_, frag_;
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>,
+           UniquePipeline>
       pipelines_;
   Buffer splats_, shapes_, footprint_;
   std::size_t splatCapacity_ = 0, shapeCapacity_ = 0;

@@ -27,4 +27,12 @@ void vkFail(const char* call, VkResult result, const char* file, int line) {
               std::to_string(int(result)) + ") at " + file + ":" + std::to_string(line));
 }
 
+namespace {
+thread_local int failureCountdown = 0;
+}  // namespace
+
+void injectVulkanFailure(int n) { failureCountdown = n; }
+
+bool vulkanFailureInjected() { return failureCountdown > 0 && --failureCountdown == 0; }
+
 }  // namespace psplat

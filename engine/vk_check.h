@@ -14,10 +14,17 @@ namespace psplat {
 std::string vkResultName(VkResult result);
 [[noreturn]] void vkFail(const char* call, VkResult result, const char* file, int line);
 
+// A test seam for the clean-up after a failure half-way: the n-th PSPLAT_VK_CHECK from now on,
+// on this thread, fails with VK_ERROR_OUT_OF_DEVICE_MEMORY without making its call; 0 turns
+// this off. vulkanFailureInjected() is the macro's question: is this the check to fail?
+void injectVulkanFailure(int n);
+bool vulkanFailureInjected();
+
 }  // namespace psplat
 
 #define PSPLAT_VK_CHECK(call)                                                                    \
   do {                                                                                           \
-    const VkResult psplatResult_ = (call);                                                       \
+    const VkResult psplatResult_ =                                                               \
+        ::psplat::vulkanFailureInjected() ? VK_ERROR_OUT_OF_DEVICE_MEMORY : (call);              \
     if (psplatResult_ != VK_SUCCESS) ::psplat::vkFail(#call, psplatResult_, __FILE__, __LINE__); \
   } while (0)

@@ -43,17 +43,18 @@ TEST_F(RenderTest, AHostsOwnDeviceAndTargetGetTheSameSplats) {
     splats.prepare(scene, resolveSettings(scene, options));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    imageBarrier(cmd, image.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+    imageBarrier(cmd, image.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-    splats.record(cmd, image.view, extent, /*clear=*/true);
-    imageBarrier(cmd, image.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    splats.record(cmd, image.view.get(), extent, /*clear=*/true);
+    imageBarrier(cmd, image.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &region);
+    vkCmdCopyImageToBuffer(cmd, image.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer.get(), 1,
+                           &region);
     PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd));
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.commandBufferCount = 1;
@@ -66,8 +67,8 @@ TEST_F(RenderTest, AHostsOwnDeviceAndTargetGetTheSameSplats) {
   EXPECT_GT(channelSum(expected, 3), 1.0);
 
   vkDestroyCommandPool(host->device(), pool, nullptr);
-  destroyBuffer(*host, readback);
-  destroyImage(*host, image);
+  readback = Buffer{};
+  image = Image{};
   host.reset();  // a wrapped context destroys nothing of the host's
   EXPECT_NE(owner.device(), VK_NULL_HANDLE);
 }

@@ -8,6 +8,7 @@
 
 #include "engine/context.h"
 #include "engine/render.h"
+#include "engine/vk_check.h"
 #include "core/footprint.h"
 #include "core/primitive.h"
 
@@ -32,6 +33,55 @@ class RenderTest : public ::testing::Test {
   RenderResult render(const Scene& scene, const RenderOptions& options) {
     return renderScene(sharedContext(), scene, options);
   }
+};
+
+// A host's own VkDevice, made and destroyed with the raw API on the shared context's instance
+// (validation on) and physical device, with the features psplat needs. Destroying it while any
+// object made on it is still alive is a validation error, which RenderTest's check reports.
+class HostDevice {
+ public:
+  HostDevice() {
+    Context& shared = sharedContext();
+    physicalDevice_ = shared.physicalDevice();
+    family_ = shared.queueFamily();
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queueInfo.queueFamilyIndex = family_;
+    queueInfo.queueCount = 1;
+    queueInfo.pQueuePriorities = &priority;
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    f13.dynamicRendering = VK_TRUE;
+    f13.synchronization2 = VK_TRUE;
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    features.features.largePoints = VK_TRUE;
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    info.pNext = &features;
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &queueInfo;
+    PSPLAT_VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
+    vkGetDeviceQueue(device_, family_, 0, &queue_);
+  }
+  ~HostDevice() { destroy(); }
+  HostDevice(const HostDevice&) = delete;
+  HostDevice& operator=(const HostDevice&) = delete;
+
+  std::unique_ptr<Context> wrap() const {
+    return Context::wrap(sharedContext().instance(), physicalDevice_, device_, queue_, family_);
+  }
+  // The host destroys its device itself; validation reports every object left on it.
+  void destroy() {
+    if (device_ != VK_NULL_HANDLE) vkDestroyDevice(device_, nullptr);
+    device_ = VK_NULL_HANDLE;
+  }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  std::uint32_t queueFamily() const { return family_; }
+
+ private:
+  VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  std::uint32_t family_ = 0;
 };
 
 // A camera at the origin looking down +z with a 90-degree field of view: the focal length is
