@@ -1,6 +1,6 @@
 // A host engine that owns its Vulkan objects: psplat wraps them, records into the host's own
 // command buffer inside rendering the host began on its own target, and draws exactly what
-// the headless path draws.
+// the headless path draws; the host's objects outlive the wrapped context.
 #include "engine/resources.h"
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
@@ -9,8 +9,16 @@ namespace psplat::test {
 namespace {
 
 TEST_F(RenderTest, AHostsOwnDeviceAndTargetGetTheSameSplats) {
-  Context& owner = sharedContext();
-  auto host = Context::wrap(owner.instance(), owner.physicalDevice(), owner.device(), owner.queue(), owner.queueFamily());
+  // The host's device is its own, not the one the headless path below draws with, so that
+  // objects psplat made on any other device would be a validation error in the host's
+  // command buffer.
+  HostDevice hostDevice;
+  ASSERT_NE(hostDevice.device(), sharedContext().device());
+  auto host = hostDevice.wrap();
+  EXPECT_EQ(host->device(), hostDevice.device());
+  EXPECT_EQ(host->queue(), hostDevice.queue());
+  EXPECT_EQ(host->queueFamily(), hostDevice.queueFamily());
+
   Scene scene = axisScene(40, 30);
   scene.kernel = {KernelType::Cubic, 1.5};
   for (int i = 0; i < 25; ++i) {
@@ -22,22 +30,25 @@ TEST_F(RenderTest, AHostsOwnDeviceAndTargetGetTheSameSplats) {
   }
   RenderOptions options;
   options.format = TargetFormat::Rgba16f;
-  const ImageData expected = render(scene, options).image;
-
-  // The host's side: its own image, command pool and submission.
+  const ImageData expected = render(scene, options).image;  // headless, on the shared context's device
   const VkExtent2D extent{scene.image.width, scene.image.height};
+  ASSERT_EQ(expected.raw.size(), std::size_t(extent.width) * extent.height * 8);
+  EXPECT_GT(channelSum(expected, 3), 1.0);
+
+  // The host's side: its own image, command pool and submission on its own device.
   Image image = createColorTarget(*host, VK_FORMAT_R16G16B16A16_SFLOAT, extent);
-  Buffer readback = createHostBuffer(*host, VkDeviceSize(extent.width) * extent.height * 8,
-                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, "test read-back");
-  VkCommandPool pool;
+  Buffer readback = createHostBuffer(*host, VkDeviceSize(expected.raw.size()), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                     "test read-back");
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  poolInfo.queueFamilyIndex = host->queueFamily();
-  PSPLAT_VK_CHECK(vkCreateCommandPool(host->device(), &poolInfo, nullptr, &pool));
+  poolInfo.queueFamilyIndex = hostDevice.queueFamily();
+  VkCommandPool rawPool = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateCommandPool(hostDevice.device(), &poolInfo, nullptr, &rawPool));
+  UniqueCommandPool pool(hostDevice.device(), rawPool);
   VkCommandBuffer cmd;
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = pool;
+  alloc.commandPool = rawPool;
   alloc.commandBufferCount = 1;
-  PSPLAT_VK_CHECK(vkAllocateCommandBuffers(host->device(), &alloc, &cmd));
+  PSPLAT_VK_CHECK(vkAllocateCommandBuffers(hostDevice.device(), &alloc, &cmd));
   {
     SplatRenderer splats(*host, VK_FORMAT_R16G16B16A16_SFLOAT);
     splats.prepare(scene, resolveSettings(scene, options));
@@ -59,18 +70,29 @@ TEST_F(RenderTest, AHostsOwnDeviceAndTargetGetTheSameSplats) {
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd;
-    PSPLAT_VK_CHECK(vkQueueSubmit(host->queue(), 1, &submit, VK_NULL_HANDLE));
-    PSPLAT_VK_CHECK(vkQueueWaitIdle(host->queue()));
+    PSPLAT_VK_CHECK(vkQueueSubmit(hostDevice.queue(), 1, &submit, VK_NULL_HANDLE));
+    PSPLAT_VK_CHECK(vkQueueWaitIdle(hostDevice.queue()));
   }
   const auto* bytes = static_cast<const std::uint8_t*>(readback.mapped);
-  EXPECT_TRUE(std::equal(expected.raw.begin(), expected.raw.end(), bytes));
-  EXPECT_GT(channelSum(expected, 3), 1.0);
+  const std::vector<std::uint8_t> drawn(bytes, bytes + expected.raw.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < drawn.size(); ++i) differing += drawn[i] != expected.raw[i];
+  EXPECT_EQ(differing, 0u) << "of " << drawn.size() << " bytes differ from the headless path's";
 
-  vkDestroyCommandPool(host->device(), pool, nullptr);
+  // psplat never destroys a wrapped context's objects: once the wrapped context is gone the
+  // host's device and queue still run a submission, and the host destroys the device itself
+  // (a second destruction, or anything psplat left on it, is a validation error).
+  pool.reset();
   readback = Buffer{};
   image = Image{};
-  host.reset();  // a wrapped context destroys nothing of the host's
-  EXPECT_NE(owner.device(), VK_NULL_HANDLE);
+  host.reset();
+  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence = VK_NULL_HANDLE;
+  ASSERT_EQ(vkCreateFence(hostDevice.device(), &fenceInfo, nullptr, &fence), VK_SUCCESS);
+  EXPECT_EQ(vkQueueSubmit(hostDevice.queue(), 0, nullptr, fence), VK_SUCCESS);
+  EXPECT_EQ(vkWaitForFences(hostDevice.device(), 1, &fence, VK_TRUE, UINT64_MAX), VK_SUCCESS);
+  vkDestroyFence(hostDevice.device(), fence, nullptr);
+  hostDevice.destroy();
 }
 
 }  // namespace
