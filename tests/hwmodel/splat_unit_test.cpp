@@ -2,6 +2,9 @@
 // from tiling and threads, and the far-field splats an 8-bit buffer loses.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <tuple>
+
 #include "hwmodel/error_metrics.h"
 #include "hwmodel/splat_unit.h"
 #include "scenes/generators.h"
@@ -84,7 +87,57 @@ TEST(SplatUnit, ComputesOnlyTheChannelsTheSplatsDistinguish) {
   const SimulationResult r = run(smallScene(Composite::Over), config);
   EXPECT_EQ(r.channelsComputed, 3);
   for (std::size_t p = 0; p < r.codes.size(); p += 4) ASSERT_EQ(r.codes[p + 1], r.codes[p + 2]);
-  EXPECT_LT(r.tilesTouched, r.tilesTotal + 1);
+}
+
+// 64 x 48 pixels, focal length 24 px, every splat at depth 24: one world unit is one pixel.
+// Splats of radius 1.5 px centred at (8, 8), (40, 24), (56, 40) and (32, 16), one behind the
+// camera and one far right of the image.
+Scene fourSplats() {
+  Scene scene;
+  scene.image = {64, 48};
+  scene.camera.eye = {0, 0, 0};
+  scene.camera.target = {0, 0, 1};
+  scene.camera.up = {0, -1, 0};  // image +y is world +y
+  scene.camera.fovYDeg = 90.0;
+  scene.spacing = 1.0;
+  scene.aa = AAMode::None;
+  scene.kernel = {KernelType::Gaussian, 1.5};
+  for (const glm::dvec2 px : {glm::dvec2(8, 8), glm::dvec2(40, 24), glm::dvec2(56, 40), glm::dvec2(32, 16),
+                              glm::dvec2(200, 24)}) {
+    Splat s;
+    s.position = {px.x - 32.0, px.y - 24.0, 24.0};
+    scene.splats.push_back(s);
+  }
+  Splat behind;
+  behind.position = {0.0, 0.0, -5.0};
+  scene.splats.push_back(behind);
+  return scene;
+}
+
+// The tiles of side `tile` holding a pixel that `values` (4 per pixel) gives a non-zero alpha.
+std::size_t tilesWithAlpha(const std::vector<double>& values, std::uint32_t width, int tile) {
+  std::set<std::pair<std::size_t, std::size_t>> tiles;
+  for (std::size_t p = 0; p < values.size() / 4; ++p)
+    if (values[p * 4 + 3] > 0.0) tiles.insert({p % width / tile, p / width / tile});
+  return tiles.size();
+}
+
+TEST(SplatUnit, DrawsExactlyTheTilesItsSplatsCover) {
+  // Tiles of 16: (8, 8) lies in tile (0, 0), (40, 24) in (2, 1), (56, 40) in (3, 2), and
+  // (32, 16) on the corner of (1, 0), (2, 0), (1, 1) and (2, 1): 6 of the 4 x 3 tiles. Tiles
+  // of 8: each centre is on the corner of four, and (32, 16) and (40, 24) share tile (4, 2):
+  // 15 of the 8 x 6. The image itself must agree: those tiles, and no others, hold alpha.
+  const Scene scene = fourSplats();
+  for (const auto& [tile, total, touched] : {std::tuple<int, std::size_t, std::size_t>{16, 12, 6}, {8, 48, 15}}) {
+    SplatUnitConfig config;
+    config.tileSize = tile;
+    const SimulationResult r = run(scene, config);
+    EXPECT_EQ(r.splatsDrawn, 4u) << tile;  // the two outside the view are culled
+    EXPECT_EQ(r.tilesTotal, total) << tile;
+    EXPECT_EQ(r.tilesTouched, touched) << tile;
+    EXPECT_EQ(tilesWithAlpha(r.reference, r.width, tile), touched) << tile;
+    EXPECT_EQ(tilesWithAlpha(r.model, r.width, tile), touched) << tile;
+  }
 }
 
 TEST(SplatUnit, ExactRoundingBeatsLavapipesPerProductRoundingInUnorm8) {
