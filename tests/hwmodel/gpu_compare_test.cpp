@@ -4,6 +4,7 @@
 // all four target formats; the checkerboard is the paper's Fig. 7. Validation layer on.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 #include <glm/gtc/quaternion.hpp>
@@ -132,12 +133,10 @@ TEST_P(GpuCompare, CheckerboardMatchesEveryBit) {
 TEST(GpuCompareScenes, TerrainXrayMatchesEveryBitWithTiesSnappedAwayFromZero) {
   // The terrain puts one splat centre exactly half a 1/256-pixel unit off the grid, with its
   // right edge on a pixel centre: lavapipe covers that pixel, so its snapping rounds ties up.
-  Scene scene;
-  try {
-    scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/terrain.json");
-  } catch (const Error& e) {
-    GTEST_SKIP() << e.what();
-  }
+  // Only a clone without the shared data skips; any other error loading the terrain fails.
+  const std::string data = std::string(PSPLAT_SHARED_DIR) + "/data";
+  if (!std::filesystem::is_directory(data)) GTEST_SKIP() << "shared data not found at " << data;
+  Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/terrain.json");
   scene.composite = Composite::Xray;
   EXPECT_EQ(compare(scene, Case{"fp32", TargetFormat::Rgba32f}).mismatchedPixels, 0u);
 }
