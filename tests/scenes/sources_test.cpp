@@ -200,9 +200,16 @@ TEST(SharedData, ConfocalStackAndTerrainLoad) {
   EXPECT_DOUBLE_EQ(terrain.spacing, 92.5);
 }
 
+TEST(Sources, TheCheckerboardSceneFileLoadsWithoutSharedData) {
+  // The paper's Fig. 7 is generated: it needs no data, so it runs in every clone.
+  const Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/checkerboard.json");
+  EXPECT_EQ(scene.splats.size(), 498u * 398u);
+  EXPECT_EQ(scene.image.width, 256u);
+}
+
 TEST(SharedData, SceneFilesInTheRepositoryLoad) {
   if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << sharedData("");
-  for (const char* name : {"checkerboard.json", "terrain.json", "head_ct.json", "confocal_nuclei.json"}) {
+  for (const char* name : {"terrain.json", "head_ct.json", "confocal_nuclei.json"}) {
     const Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/" + name);
     EXPECT_FALSE(scene.splats.empty()) << name;
     EXPECT_LE(scene.splats.size(), 400000u) << name;
