@@ -207,7 +207,9 @@ TEST(Gltf, AccessorPastItsBufferIsRefused) {
   const json doc = document(bytesOf(positions), {accessor(0, 1000, "VEC3", 5126)},
                             {{"mode", 0}, {"attributes", {{"POSITION", 0}}}});
   const std::string message = errorOf([&] { load(doc, "past.gltf"); });
-  EXPECT_TRUE(contains(message, "past.gltf"));
+  // The file, the attribute, and why: 1000 VEC3 floats are 12000 bytes, the view holds 12.
+  EXPECT_TRUE(contains(message, "past.gltf: mesh 0 primitive 0 POSITION"));
+  EXPECT_TRUE(contains(message, "accessor of 1000 elements reaching past the end of its 12-byte buffer view"));
 }
 
 TEST(Gltf, ReadsBinaryGlbWithItsBinChunk) {
