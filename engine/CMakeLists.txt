@@ -6,6 +6,7 @@ find_package(OpenEXR REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 add_library(psplat_engine STATIC
+  vk_check.cpp
   context.cpp
   resources.cpp
   splat_renderer.cpp
