@@ -87,8 +87,9 @@ TEST_P(MappingTest, EveryPixelOfAnOffAxisSplatMatchesTheMappingsDefinition) {
     }
   EXPECT_LT(worst, 1e-3) << toString(mapping);
   EXPECT_GT(total, 20.0);  // the footprint is on the image (0.8 F R^2 = 35 for the Gaussian)
-  if (mapping != FootprintMode::Plane)
+  if (mapping != FootprintMode::Plane) {
     EXPECT_GT(differsFromPlane, 0.05) << "at 30 degrees the mapping must differ visibly from plane";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
