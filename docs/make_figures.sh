@@ -13,11 +13,12 @@ $psplat render checkerboard --aa none --show-k -o $out/checkerboard_none.png --s
 $psplat render checkerboard --aa swan --show-k -o $out/checkerboard_swan.png --stats $out/checkerboard_swan.json
 $psplat render checkerboard --aa none --kernel cubic -o $out/checkerboard_cubic_none.png
 $psplat render checkerboard --aa swan --kernel cubic -o $out/checkerboard_cubic_swan.png
-# The checkerboard at 512x512, and the band beyond k magnified four times (rows 300-363,
-# columns 192-319), where the difference is easy to miss at README size.
+# The checkerboard at 512x512, and the band beyond k (--show-k puts k at row 285; the sheet
+# begins at row 254) magnified four times, rows 255-284, columns 192-319, where the difference
+# is easy to miss at README size.
 for aa in none swan; do
   $psplat render checkerboard --aa $aa --size 512x512 -o $out/checkerboard512_$aa.png
-  ./build/psplat_png_crop $out/checkerboard512_$aa.png 192 300 128 64 4 $out/checkerboard_beyond_k_$aa.png
+  ./build/psplat_png_crop $out/checkerboard512_$aa.png 192 255 128 30 4 $out/checkerboard_beyond_k_$aa.png
 done
 # Fig. 8: the terrain (a DEM with an elevation colour map; the paper's had a photograph).
 # Fig. 10: the confocal stack (cubic kernel, transfer function t = F(gradient, density)).
