@@ -17,25 +17,13 @@
 #include <png.h>
 #include <sys/wait.h>
 
+#include "run_psplat.h"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exitCode;
-  std::string output;  // stdout and stderr
-};
-
-Outcome run(const std::string& args) {
-  const std::string command = std::string("PSPLAT_VALIDATION=1 ") + PSPLAT_BINARY_DIR + "/psplat " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  Outcome out{-1, ""};
-  if (!pipe) return out;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) out.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  out.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using psplat::test::Outcome;
+Outcome run(const std::string& args) { return psplat::test::runPsplat(args); }
 
 class CliTest : public ::testing::Test {
  protected:

@@ -11,6 +11,7 @@
 #include "test_files.h"
 
 using namespace psplat;
+using psplat::test::largestDifference;
 using psplat::test::contains;
 
 namespace {
@@ -23,13 +24,6 @@ glm::dmat3 randomRotation(std::mt19937_64& rng) {
 }
 
 glm::dmat3 diagonal(const glm::dvec3& d) { return glm::dmat3(d.x, 0, 0, 0, d.y, 0, 0, 0, d.z); }
-
-double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
-  double worst = 0.0;
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
-  return worst;
-}
 
 }  // namespace
 

@@ -123,13 +123,6 @@ json gaussians(const std::vector<glm::vec4>& rotations, std::size_t count = 1) {
   return doc;
 }
 
-double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
-  double worst = 0.0;
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
-  return worst;
-}
-
 glm::dmat3 diagonal(double x, double y, double z) { return glm::dmat3(x, 0, 0, 0, y, 0, 0, 0, z); }
 
 }  // namespace

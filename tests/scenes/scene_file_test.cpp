@@ -15,13 +15,6 @@ using nlohmann::json;
 
 namespace {
 
-double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
-  double worst = 0.0;
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
-  return worst;
-}
-
 }  // namespace
 
 TEST(SceneFile, CovarianceGivesAnEllipsoidAndTheOtherSplatsSpheres) {

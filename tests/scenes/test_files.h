@@ -2,6 +2,8 @@
 // the psplat::Error a call throws.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +14,8 @@
 
 #include <gtest/gtest.h>
 #include <zlib.h>
+
+#include <glm/glm.hpp>
 
 #include "scenes/scene.h"
 
@@ -72,5 +76,13 @@ inline ::testing::AssertionResult contains(const std::string& text, const std::s
 }
 
 inline std::string sharedData(const std::string& name) { return std::string(PSPLAT_SHARED_DIR) + "/data/" + name; }
+
+// The largest absolute difference of two 3x3 matrices' entries (covariances of loaded shapes).
+inline double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
+  return worst;
+}
 
 }  // namespace psplat::test
