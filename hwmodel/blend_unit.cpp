@@ -49,11 +49,6 @@ std::uint64_t subKey(std::uint64_t key, int step) { return key * 4 + std::uint64
 
 }  // namespace
 
-std::uint32_t lavapipeUnormMultiply(std::uint32_t x, std::uint32_t y, int n) {
-  const std::uint64_t t = std::uint64_t(x) * y;
-  return std::uint32_t((t + (t >> n) + (std::uint64_t(1) << (n - 1))) >> n);
-}
-
 BlendOperator parseBlendOperator(const std::string& text, const std::string& what) {
   if (text == "over" || text == "over-premultiplied") return BlendOperator::OverPremultiplied;
   if (text == "over-straight") return BlendOperator::OverStraight;
@@ -122,18 +117,20 @@ bool BlendUnit::blend(const std::array<float, 4>& src, std::array<std::uint32_t,
   bool changed = false;
   for (int c = 0; c < 4; ++c) {
     if (!((channelMask >> c) & 1)) continue;
-    const std::uint64_t channelKey = key * 4 + std::uint64_t(c);
-    std::uint32_t result;
-    const NumberFormat& f = formats_[c];
-    const bool finite = f.isFinite(dst[c]) && formats_[3].isFinite(da) && std::isfinite(src[c]);
-    if (!finite) result = blendInDouble(c, src[c], sa, dst[c], da, channelKey);
-    else if (policy_ == ArithmeticPolicy::Exact) result = blendExact(c, src[c], sa, dst[c], da, channelKey);
-    else if (policy_ == ArithmeticPolicy::RoundEach) result = blendRoundEach(c, src[c], sa, dst[c], da, channelKey);
-    else result = blendLavapipe(c, src[c], sa, dst[c], da);
+    const std::uint32_t result = blendChannel(c, src[c], sa, dst[c], da, key * 4 + std::uint64_t(c));
     changed |= result != dst[c];
     dst[c] = result;
   }
   return changed;
+}
+
+std::uint32_t BlendUnit::blendChannel(int c, float s, float sa, std::uint32_t d, std::uint32_t da,
+                                      std::uint64_t channelKey) const {
+  const bool finite = formats_[c].isFinite(d) && formats_[3].isFinite(da) && std::isfinite(s);
+  if (!finite) return blendInDouble(c, s, sa, d, da, channelKey);
+  if (policy_ == ArithmeticPolicy::Exact) return blendExact(c, s, sa, d, da, channelKey);
+  if (policy_ == ArithmeticPolicy::RoundEach) return blendRoundEach(c, s, sa, d, da, channelKey);
+  return blendLavapipe(c, s, sa, d, da);
 }
 
 // S*Fs + D*Fd in the channel's code units. When Fs = 1 - Da reads a unorm alpha, whose value

@@ -45,7 +45,10 @@ using ChannelFormats = std::array<NumberFormat, 4>;
 
 // lavapipe 22.3's mn(x, y) for n-bit unorm: the rounded product x*y/(2^n - 1) as its blend
 // code computes it (it differs from exact rounding for 24 of the 65,536 8-bit pairs).
-std::uint32_t lavapipeUnormMultiply(std::uint32_t x, std::uint32_t y, int n);
+inline std::uint32_t lavapipeUnormMultiply(std::uint32_t x, std::uint32_t y, int n) {
+  const std::uint64_t t = std::uint64_t(x) * y;
+  return std::uint32_t((t + (t >> n) + (std::uint64_t(1) << (n - 1))) >> n);
+}
 
 class BlendUnit {
  public:
@@ -59,6 +62,12 @@ class BlendUnit {
   // independent. Returns true when a stored code changed.
   bool blend(const std::array<float, 4>& src, std::array<std::uint32_t, 4>& dst, std::uint64_t key,
              unsigned channelMask = 0xF) const;
+
+  // One channel of blend(): the new code of channel `c` from its source `s`, the clamped source
+  // alpha `sa`, its stored code `d` and the stored alpha code `da`; `channelKey` is
+  // key * 4 + c. The general path, which the specialised kernels (blend_kernels.h) fall back to.
+  std::uint32_t blendChannel(int c, float s, float sa, std::uint32_t d, std::uint32_t da,
+                             std::uint64_t channelKey) const;
 
   BlendOperator op() const { return op_; }
   ArithmeticPolicy policy() const { return policy_; }

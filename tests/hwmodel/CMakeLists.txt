@@ -3,9 +3,11 @@ find_package(OpenEXR REQUIRED)
 find_library(PSPLAT_GMP_LIBRARY gmp REQUIRED)
 find_library(PSPLAT_GMPXX_LIBRARY gmpxx REQUIRED)
 
-# Fast: grammar, bit patterns, the blend unit, the splat unit against the reference, stability.
+# Fast: grammar, bit patterns, the blend unit and its specialised kernels, the splat unit
+# against the reference, stability.
 psplat_add_test(test_hwmodel
-  SOURCES number_format_test.cpp blend_unit_test.cpp splat_unit_test.cpp stability_test.cpp draw_order_test.cpp
+  SOURCES number_format_test.cpp blend_unit_test.cpp blend_kernels_test.cpp splat_unit_test.cpp stability_test.cpp
+          draw_order_test.cpp
   LIBS psplat_hwmodel Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY})
 
 # Against the Vulkan device (lavapipe in CI): needs the engine.
@@ -25,3 +27,10 @@ psplat_add_test(test_hwmodel_exhaustive
   LIBS psplat_hwmodel Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY}
   LABELS exhaustive)
 target_compile_definitions(test_hwmodel_exhaustive PRIVATE PSPLAT_EXHAUSTIVE)
+
+# The specialised blend kernels on 50 times more fragments.
+psplat_add_test(test_hwmodel_kernels_exhaustive
+  SOURCES blend_kernels_test.cpp
+  LIBS psplat_hwmodel
+  LABELS exhaustive)
+target_compile_definitions(test_hwmodel_kernels_exhaustive PRIVATE PSPLAT_EXHAUSTIVE)

@@ -1,0 +1,503 @@
+// Specialised blend kernels: the blend unit's arithmetic for one policy and operator, chosen once
+// per simulation instead of once per fragment, with BlendUnit's results bit for bit.
+//
+// Each kernel blends one fragment into a pixel's four stored codes. It has a fast path for the
+// common case and hands anything else (non-finite values, negative sources or stored values,
+// terms too far apart, the `under` operator, fixed-point channels) to BlendUnit::blendChannel,
+// the general path, channel by channel:
+//   exact     S*Fs + D*Fd is formed exactly in a 128-bit integer window when its terms span at
+//             most 125 bits (BlendUnit uses a 768-bit ExactSum for every blend), and rounded by
+//             the same rounding core, roundMagnitude, whose result depends only on the value:
+//             the same exact value gives the same code, whatever its representation. Unorm
+//             channels rounded to nearest even are rounded inline (the same rule, written out).
+//   lavapipe  unorm8 and unorm16: the measured integer arithmetic, with the fragment's values
+//             converted to codes by round-to-nearest-even without a libm call.
+// Colour channels the ChannelPlan marks as copies are not computed; their codes are copied from
+// the channel they equal.
+// tests/hwmodel/blend_kernels_test.cpp compares every kernel with BlendUnit::blend.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <climits>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "hwmodel/blend_unit.h"
+
+namespace psplat::hw::kernels {
+
+using u128 = unsigned __int128;
+using i128 = __int128;
+
+// Which channels a fragment computes, and for each channel the computed one whose code it takes.
+struct ChannelPlan {
+  int computed[4] = {0, 1, 2, 3};
+  int count = 4;
+  int copyOf[4] = {0, 1, 2, 3};
+  int copies = 0, copyTo[4] = {}, copyFrom[4] = {};  // the channels that are copies, and of which
+
+  // The plan for copyOf[c] (c itself when computed; a computed channel otherwise).
+  static ChannelPlan from(const int (&copyOf)[4]) {
+    ChannelPlan plan;
+    plan.count = 0;
+    for (int c = 0; c < 4; ++c) {
+      plan.copyOf[c] = copyOf[c];
+      if (copyOf[c] == c) plan.computed[plan.count++] = c;
+      else plan.copyTo[plan.copies] = c, plan.copyFrom[plan.copies++] = copyOf[c];
+    }
+    return plan;
+  }
+  unsigned mask() const {
+    unsigned m = 0;
+    for (int i = 0; i < count; ++i) m |= 1u << computed[i];
+    return m;
+  }
+  // Give the copies their channels' new codes.
+  void copy(std::uint32_t* codes) const {
+    for (int i = 0; i < copies; ++i) codes[copyTo[i]] = codes[copyFrom[i]];
+  }
+};
+
+inline int bitLength(u128 v) {
+  const std::uint64_t hi = std::uint64_t(v >> 64), lo = std::uint64_t(v);
+  return hi ? 128 - std::countl_zero(hi) : 64 - std::countl_zero(lo);
+}
+
+// A finite float32 as (-1)^negative * m * 2^e with m odd, or m = 0.
+struct Dyadic32 {
+  bool negative;
+  std::uint32_t m;
+  int e;
+};
+
+inline Dyadic32 split(float x) {
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+  Dyadic32 d{(bits >> 31) != 0, bits & 0x7fffffu, -149};
+  const std::uint32_t exponent = (bits >> 23) & 0xffu;
+  if (exponent) {
+    d.m |= 0x800000u;
+    d.e = int(exponent) - 150;
+  }
+  if (d.m) {
+    const int zeros = std::countr_zero(d.m);
+    d.m >>= zeros;
+    d.e += zeros;
+  }
+  return d;
+}
+
+// An exact signed sum of up to three terms m * 2^e (m below 2^96).
+class Window {
+ public:
+  void add(bool negative, u128 m, int e) {
+    if (m == 0) return;
+    negative_[count_] = negative;
+    m_[count_] = m;
+    e_[count_] = e;
+    ++count_;
+  }
+  // The sum as (-1)^negative * mag * 2^exp, when the terms span at most 125 bits (then every
+  // shifted term is below 2^125 and their sum below 2^127); false when they span more.
+  bool sum(bool& negative, u128& mag, int& exp) const {
+    negative = false;
+    mag = 0;
+    exp = 0;
+    if (count_ == 0) return true;
+    int lo = e_[0], hi = e_[0] + bitLength(m_[0]);
+    for (int i = 1; i < count_; ++i) {
+      lo = std::min(lo, e_[i]);
+      hi = std::max(hi, e_[i] + bitLength(m_[i]));
+    }
+    if (hi - lo > 125) return false;
+    i128 total = 0;
+    for (int i = 0; i < count_; ++i) {
+      const i128 v = i128(m_[i] << (e_[i] - lo));
+      total += negative_[i] ? -v : v;
+    }
+    negative = total < 0;
+    mag = negative ? u128(-total) : u128(total);
+    exp = lo;
+    return true;
+  }
+
+ private:
+  int count_ = 0;
+  bool negative_[3];
+  u128 m_[3];
+  int e_[3];
+};
+
+// roundMagnitude's result for a unorm, nearest-even, and the non-negative value mag * 2^exp given
+// exactly (no sticky bits): the integer part, plus one above half or at half when it is odd,
+// clamped to the largest code.
+inline std::uint32_t roundUnormNearestEven(const NumberFormat& f, u128 mag, int exp, std::uint32_t max,
+                                           const Rounding& rounding, std::uint64_t key) {
+  if (exp == 0) return mag > max ? max : std::uint32_t(mag);
+  if (exp < 0 && exp > -127) {
+    const int shift = -exp;
+    u128 n = mag >> shift;
+    const u128 rest = mag & ((u128(1) << shift) - 1), half = u128(1) << (shift - 1);
+    n += (rest > half || (rest == half && (n & 1))) ? 1 : 0;
+    return n > max ? max : std::uint32_t(n);
+  }
+  return roundMagnitude(f, false, mag, exp, false, rounding, key);
+}
+
+// The operator's factors (BlendUnit::equation) at compile time.
+enum class Factor { One, SrcAlpha, OneMinusSrcAlpha, OneMinusDstAlpha };
+template <BlendOperator Op>
+constexpr Factor sourceFactor(int c) {
+  if constexpr (Op == BlendOperator::OverStraight) return c == 3 ? Factor::One : Factor::SrcAlpha;
+  else if constexpr (Op == BlendOperator::Under) return Factor::OneMinusDstAlpha;
+  else return Factor::One;
+}
+template <BlendOperator Op>
+constexpr Factor destinationFactor() {
+  if constexpr (Op == BlendOperator::OverPremultiplied || Op == BlendOperator::OverStraight)
+    return Factor::OneMinusSrcAlpha;
+  else return Factor::One;
+}
+
+// The fragment's output (c a, a) or (c, a), as the splat unit hands it to BlendUnit::blend.
+template <bool Premultiplied>
+inline std::array<float, 4> fragmentOutput(const glm::vec4& colorAlpha, float alpha) {
+  std::array<float, 4> src;
+  for (int c = 0; c < 3; ++c) src[c] = Premultiplied ? colorAlpha[c] * alpha : colorAlpha[c];
+  src[3] = alpha;
+  return src;
+}
+
+// Every fragment through BlendUnit::blend: the general path, for any policy, operator and format.
+class GeneralBlender {
+ public:
+  GeneralBlender(const BlendUnit& unit, const ChannelPlan& plan) : unit_(unit), plan_(plan), mask_(plan.mask()) {}
+  bool operator()(std::uint32_t* codes, const glm::vec4& colorAlpha, float alpha, std::uint64_t key) const {
+    const std::array<float, 4> src = takesPremultiplied(unit_.op()) ? fragmentOutput<true>(colorAlpha, alpha)
+                                                                    : fragmentOutput<false>(colorAlpha, alpha);
+    std::array<std::uint32_t, 4> dst;
+    std::copy_n(codes, 4, dst.begin());
+    const bool changed = unit_.blend(src, dst, key, mask_);
+    for (int c = 0; c < 4; ++c) codes[c] = dst[plan_.copyOf[c]];
+    return changed;
+  }
+
+ private:
+  const BlendUnit& unit_;
+  ChannelPlan plan_;
+  unsigned mask_;
+};
+
+// lavapipe's unorm8 / unorm16 blend (BlendUnit::blendLavapipe) for N-bit channels, every channel
+// the same format.
+template <BlendOperator Op, int N>
+class LavapipeUnormBlender {
+ public:
+  LavapipeUnormBlender(const BlendUnit& unit, const ChannelPlan& plan) : unit_(unit), plan_(plan) {}
+
+  [[gnu::always_inline]] bool operator()(std::uint32_t* codes, const glm::vec4& colorAlpha, float alpha,
+                                         std::uint64_t key) const {
+    const std::array<float, 4> src = fragmentOutput<Op != BlendOperator::OverStraight>(colorAlpha, alpha);
+    const float sa = std::clamp(src[3], 0.0f, 1.0f);
+    const bool alphaFinite = std::isfinite(sa);
+    const std::uint32_t a = alphaFinite ? toUnorm(sa) : 0, da = codes[3];
+    bool changed = false;
+    // Each computed channel reads only its own stored code and the alpha read above, so each
+    // can be written at once.
+    for (int i = 0; i < plan_.count; ++i) {
+      const int c = plan_.computed[i];
+      const std::uint32_t d = codes[c];
+      std::uint32_t result;
+      if (!alphaFinite || !std::isfinite(src[c])) [[unlikely]] {
+        result = unit_.blendChannel(c, src[c], sa, d, da, key * 4 + std::uint64_t(c));
+      } else {
+        std::uint32_t fs = kMax, fd = kMax;
+        if (sourceFactor<Op>(c) == Factor::SrcAlpha) fs = a;
+        if (sourceFactor<Op>(c) == Factor::OneMinusDstAlpha) fs = kMax - da;
+        if (destinationFactor<Op>() == Factor::OneMinusSrcAlpha) fd = kMax - a;
+        result = std::min(kMax, lavapipeUnormMultiply(toUnorm(src[c]), fs, N) + lavapipeUnormMultiply(d, fd, N));
+      }
+      changed |= result != d;
+      codes[c] = result;
+    }
+    plan_.copy(codes);
+    return changed;
+  }
+
+ private:
+  static constexpr std::uint32_t kMax = (std::uint32_t(1) << N) - 1;
+
+  // RNE(fl32(clamp(x, 0, 1) * M)) as std::nearbyint gives it in the default rounding mode: below
+  // 2^23, adding 2^23 rounds to an integer by the current (nearest-even) mode and subtracting it
+  // back is exact.
+  static std::uint32_t toUnorm(float x) {
+    const float scaled = std::clamp(x, 0.0f, 1.0f) * float(kMax);
+    const float rounded = (scaled + 0x1p23f) - 0x1p23f;
+    return std::uint32_t(rounded);
+  }
+
+  const BlendUnit& unit_;
+  ChannelPlan plan_;
+};
+
+// The exact policy (BlendUnit::blendExact) for every operator but `under`, with unorm and
+// minifloat channels in any mix.
+template <BlendOperator Op>
+class ExactBlender {
+ public:
+  ExactBlender(const BlendUnit& unit, const ChannelPlan& plan) : unit_(unit), plan_(plan) {
+    const bool nearestEven = unit.rounding().mode == RoundingMode::NearestEven;
+    for (int c = 0; c < 4; ++c) {
+      const NumberFormat& f = unit.formats()[c];
+      Channel& k = channels_[c];
+      k.kind = f.family == FormatFamily::Unorm       ? Kind::Unorm
+               : f.family == FormatFamily::Minifloat ? Kind::Minifloat
+                                                     : Kind::General;
+      if (Op == BlendOperator::Under) k.kind = Kind::General;
+      k.format = f;
+      k.max = f.codeMask();
+      k.scale = f.codeScale();
+      k.nearestEven = nearestEven;
+      if (f.family == FormatFamily::Unorm) k.fraction = 62 - f.unormBits;
+      if (f.family == FormatFamily::Minifloat) {
+        k.mantissaBits = f.mantissaBits;
+        k.exponentMask = (1u << f.exponentBits) - 1;
+        k.bias = (1 << (f.exponentBits - 1)) - 1;
+        k.signBit = 1u << (f.bits() - 1);
+        k.subnormals = f.subnormals;
+        k.maxFinite = f.maxFiniteCode();
+        k.overflow = f.saturate ? k.maxFinite : k.exponentMask << f.mantissaBits;  // Inf, or saturation
+        k.belowQuantum = f.subnormals ? 1 - k.bias - f.mantissaBits : 1 - k.bias;
+      }
+    }
+    alphaMinifloat_ = unit.formats()[3].family == FormatFamily::Minifloat;
+  }
+
+  [[gnu::always_inline]] bool operator()(std::uint32_t* codes, const glm::vec4& colorAlpha, float alpha,
+                                         std::uint64_t key) const {
+    const std::array<float, 4> src = fragmentOutput<Op != BlendOperator::OverStraight>(colorAlpha, alpha);
+    const float sa = std::clamp(src[3], 0.0f, 1.0f);
+    const std::uint32_t da = codes[3];
+    const bool alphaFinite = std::isfinite(sa) && (!alphaMinifloat_ || unit_.formats()[3].isFinite(da));
+    const Dyadic32 A = split(sa);
+    bool changed = false;
+    // Each computed channel reads only its own stored code and the alpha read above.
+    for (int i = 0; i < plan_.count; ++i) {
+      const int c = plan_.computed[i];
+      const std::uint32_t d = codes[c];
+      const std::uint64_t channelKey = key * 4 + std::uint64_t(c);
+      const Channel& k = channels_[c];
+      std::uint32_t result = 0;
+      bool done = false;
+      if (alphaFinite && std::isfinite(src[c])) [[likely]] {
+        if (k.kind == Kind::Unorm) done = blendUnorm(k, c, src[c], A, d, channelKey, result);
+        else if (k.kind == Kind::Minifloat) done = blendMinifloat(k, c, src[c], A, d, channelKey, result);
+      }
+      if (!done) [[unlikely]] result = unit_.blendChannel(c, src[c], sa, d, da, channelKey);
+      changed |= result != d;
+      codes[c] = result;
+    }
+    plan_.copy(codes);
+    return changed;
+  }
+
+ private:
+  enum class Kind { Unorm, Minifloat, General };
+  struct Channel {
+    Kind kind = Kind::General;
+    NumberFormat format;
+    std::uint32_t max = 0;
+    std::uint64_t scale = 1;
+    bool nearestEven = false;
+    int mantissaBits = 0, bias = 0;
+    std::uint32_t exponentMask = 0, signBit = 0, maxFinite = 0, overflow = 0;
+    bool subnormals = true;
+    int fraction = 0;     // unorm: the fraction bits of the 64-bit fixed point, 62 - n
+    int belowQuantum = 0; // minifloat: the quantum's exponent below the smallest normal
+  };
+
+  // A unorm: S clamped to [0, 1], D = d in code units; S*Fs*M + d*Fd, at most 2^33, formed in
+  // fixed point with 64 fraction bits when every term's exponent is at least -64 (otherwise in a
+  // Window), then rounded.
+  [[gnu::always_inline]] bool blendUnorm(const Channel& k, int c, float s, const Dyadic32& A, std::uint32_t d,
+                                         std::uint64_t key, std::uint32_t& result) const {
+    const Dyadic32 S = split(std::clamp(s, 0.0f, 1.0f));
+    const bool srcAlpha = sourceFactor<Op>(c) == Factor::SrcAlpha;
+    const bool oneMinusSrcAlpha = destinationFactor<Op>() == Factor::OneMinusSrcAlpha;
+    const u128 sourceM = srcAlpha ? u128(S.m) * A.m * k.scale : u128(S.m) * k.scale;
+    const int sourceE = srcAlpha ? S.e + A.e : S.e;
+    // The value, at most 2^(n+1), in 64-bit fixed point with q = 62 - n fraction bits when the
+    // terms' exponents reach no lower: the common case (over-straight's S*Sa may not fit).
+    const int q = k.fraction;
+    const bool sourceZero = sourceM == 0, alphaTerm = oneMinusSrcAlpha && A.m != 0;
+    if (!srcAlpha && (sourceZero || sourceE + q >= 0) && (!alphaTerm || A.e + q >= 0)) [[likely]] {
+      const std::uint64_t source = std::uint64_t(sourceM) << (sourceZero ? 0 : sourceE + q);
+      const std::uint64_t lost = alphaTerm ? (std::uint64_t(d) * A.m) << (A.e + q) : 0;
+      const std::uint64_t v = source + (std::uint64_t(d) << q) - lost;
+      if (k.nearestEven) {
+        std::uint64_t n = v >> q;
+        const std::uint64_t rest = v & ((std::uint64_t(1) << q) - 1), half = std::uint64_t(1) << (q - 1);
+        n += std::uint64_t(rest > half) | (std::uint64_t(rest == half) & n & 1);
+        result = n > k.max ? k.max : std::uint32_t(n);
+      } else {
+        result = roundMagnitude(k.format, false, v, -q, false, unit_.rounding(), key);
+      }
+      return true;
+    }
+    const bool sourceFits = sourceM == 0 || sourceE >= -64;
+    const bool destinationFits = !oneMinusSrcAlpha || A.m == 0 || d == 0 || A.e >= -64;
+    if (sourceFits && destinationFits) [[likely]] {
+      u128 v = u128(d) << 64;
+      if (sourceM) v += sourceM << (sourceE + 64);
+      if (oneMinusSrcAlpha && A.m) v -= (u128(d) * A.m) << (A.e + 64);
+      if (k.nearestEven) {
+        std::uint64_t n = std::uint64_t(v >> 64);
+        const std::uint64_t rest = std::uint64_t(v), half = std::uint64_t(1) << 63;
+        n += (rest > half || (rest == half && (n & 1))) ? 1 : 0;
+        result = n > k.max ? k.max : std::uint32_t(n);
+      } else {
+        result = roundMagnitude(k.format, false, v, -64, false, unit_.rounding(), key);
+      }
+      return true;
+    }
+    Window w;
+    w.add(false, sourceM, sourceE);
+    w.add(false, d, 0);
+    if (oneMinusSrcAlpha) w.add(true, u128(d) * A.m, A.e);
+    bool negative;
+    u128 mag;
+    int exp;
+    if (!w.sum(negative, mag, exp)) return false;
+    result = k.nearestEven && !negative ? roundUnormNearestEven(k.format, mag, exp, k.max, unit_.rounding(), key)
+                                        : roundMagnitude(k.format, negative, mag, exp, false, unit_.rounding(), key);
+    return true;
+  }
+
+  // A minifloat: S as it is (a minifloat keeps its sign), D the stored value: S*Fs + D*Fd. A
+  // negative source or stored value, or a stored Inf or NaN, goes to the general path.
+  [[gnu::always_inline]] bool blendMinifloat(const Channel& k, int c, float s, const Dyadic32& A, std::uint32_t d,
+                                             std::uint64_t key, std::uint32_t& result) const {
+    const Dyadic32 S = split(s);
+    if (S.negative && S.m) return false;
+    const std::uint32_t biased = (d >> k.mantissaBits) & k.exponentMask;
+    if (biased == k.exponentMask || (d & k.signBit)) return false;
+    std::uint64_t dm = d & ((std::uint32_t(1) << k.mantissaBits) - 1);
+    int de;
+    if (biased == 0) {
+      if (!k.subnormals) dm = 0;
+      de = 1 - k.bias - k.mantissaBits;
+    } else {
+      dm |= std::uint64_t(1) << k.mantissaBits;
+      de = int(biased) - k.bias - k.mantissaBits;
+    }
+    const bool srcAlpha = sourceFactor<Op>(c) == Factor::SrcAlpha;
+    const bool oneMinusSrcAlpha = destinationFactor<Op>() == Factor::OneMinusSrcAlpha;
+    // The terms S*Fs (below 2^48 or 2^24 times 2^se), D (below 2^24 times 2^de) and -D*Sa (at
+    // most D, at 2^(de + A.e)), summed exactly from the lowest exponent when they span at most
+    // 125 bits: then the sum, S + D(1 - Sa) >= 0, is below 2^126.
+    const u128 sm = srcAlpha ? u128(S.m) * A.m : u128(S.m);
+    const int se = srcAlpha ? S.e + A.e : S.e;
+    const bool hasS = sm != 0, hasD = dm != 0, hasSa = oneMinusSrcAlpha && hasD && A.m != 0;
+    if (!hasS && !hasD) {
+      result = 0;  // +0 in every rounding mode
+      return true;
+    }
+    // The common case in 64 bits: terms that span at most 62 bits (their sum S + D is then below
+    // 2^63), without branches on which terms are zero (the checkerboard's green is 0 in every
+    // other square).
+    if (!srcAlpha && k.nearestEven) {
+      const int top = std::max(hasS ? se + int(std::bit_width(S.m)) : INT_MIN / 2,
+                               hasD ? de + int(std::bit_width(std::uint32_t(dm))) : INT_MIN / 2);
+      const int lo = std::min(std::min(hasS ? se : INT_MAX, hasD ? de : INT_MAX), hasSa ? de + A.e : INT_MAX);
+      if (top - lo <= 62) [[likely]] {
+        const std::uint64_t source = std::uint64_t(S.m) << (hasS ? se - lo : 0);
+        const std::uint64_t stored = dm << (hasD ? de - lo : 0);
+        const std::uint64_t lost = hasSa ? (dm * A.m) << (de + A.e - lo) : 0;
+        result = roundMinifloatNearestEven64(k, source + stored - lost, lo);
+        return true;
+      }
+    }
+    int lo = hasS ? se : de, hi = hasS ? se + (srcAlpha ? 48 : 24) : de + 24;
+    if (hasD) lo = std::min(lo, de), hi = std::max(hi, de + 24);
+    if (hasSa) lo = std::min(lo, de + A.e);
+    bool negative = false;
+    u128 mag;
+    int exp = lo;
+    if (hi - lo <= 125) [[likely]] {
+      mag = hasS ? sm << (se - lo) : 0;
+      if (hasD) mag += u128(dm) << (de - lo);
+      if (hasSa) mag -= (u128(dm) * A.m) << (de + A.e - lo);
+    } else {
+      Window w;
+      w.add(false, sm, se);
+      w.add(false, dm, de);
+      if (oneMinusSrcAlpha) w.add(true, u128(dm) * A.m, de + A.e);
+      if (!w.sum(negative, mag, exp)) return false;
+    }
+    result = k.nearestEven && !negative ? roundMinifloatNearestEven(k, mag, exp)
+                                        : roundMagnitude(k.format, negative, mag, exp, false, unit_.rounding(), key);
+    return true;
+  }
+
+  // roundMagnitude's result for a minifloat, nearest-even, and the non-negative value
+  // mag * 2^exp given exactly (mag below 2^127): the quantum where the value lies (subnormal,
+  // or flush to 0 or the smallest normal without subnormals), the integer part plus one above
+  // half or at half when it is odd, and the code, with the carry into the next binade and
+  // overflow to Inf or, saturating, the largest finite value.
+  static std::uint32_t roundMinifloatNearestEven(const Channel& k, u128 mag, int exp) {
+    if (mag == 0) return 0;
+    const int emin = 1 - k.bias;
+    const int leading = exp + bitLength(mag) - 1;
+    const bool below = leading < emin;
+    const int quantum = below ? (k.subnormals ? emin - k.mantissaBits : emin) : leading - k.mantissaBits;
+    const int shift = quantum - exp;
+    std::uint64_t n;
+    if (shift <= 0) {
+      n = std::uint64_t(mag << -shift);  // the value is a multiple of the quantum: below 2^(M+1) of them
+    } else if (shift < 128) {
+      n = std::uint64_t(mag >> shift);
+      const u128 rest = mag & ((u128(1) << shift) - 1), half = u128(1) << (shift - 1);
+      n += (rest > half || (rest == half && (n & 1))) ? 1 : 0;
+    } else {
+      n = 0;  // mag < 2^127: below half the quantum
+    }
+    std::uint64_t code;
+    if (below) code = k.subnormals ? n : (n << k.mantissaBits);
+    else code = (std::uint64_t(leading - emin) << k.mantissaBits) + n;
+    return code > k.maxFinite ? k.overflow : std::uint32_t(code);
+  }
+
+  // roundMinifloatNearestEven for mag below 2^63.
+  static std::uint32_t roundMinifloatNearestEven64(const Channel& k, std::uint64_t mag, int exp) {
+    if (mag == 0) return 0;
+    const int emin = 1 - k.bias;
+    const int leading = exp + int(std::bit_width(mag)) - 1;
+    const bool below = leading < emin;
+    const int quantum = below ? k.belowQuantum : leading - k.mantissaBits;
+    const int shift = quantum - exp;
+    std::uint64_t n;
+    if (shift <= 0) {
+      n = mag << -shift;  // a multiple of the quantum: below 2^(M+1) of them
+    } else if (shift < 64) {
+      n = mag >> shift;
+      const std::uint64_t rest = mag & ((std::uint64_t(1) << shift) - 1), half = std::uint64_t(1) << (shift - 1);
+      n += std::uint64_t(rest > half) | (std::uint64_t(rest == half) & n & 1);
+    } else {
+      n = 0;  // mag < 2^63: below half the quantum
+    }
+    std::uint64_t code;
+    if (below) code = k.subnormals ? n : (n << k.mantissaBits);
+    else code = (std::uint64_t(leading - emin) << k.mantissaBits) + n;
+    return code > k.maxFinite ? k.overflow : std::uint32_t(code);
+  }
+
+  const BlendUnit& unit_;
+  ChannelPlan plan_;
+  std::array<Channel, 4> channels_;
+  bool alphaMinifloat_ = false;
+};
+
+}  // namespace psplat::hw::kernels
