@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/footprint.h"
+#include "hwmodel/blend_kernels.h"
 
 namespace psplat::hw {
 namespace {
@@ -112,55 +113,61 @@ float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const Fra
   return v.colorAlpha.a * value;
 }
 
-SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& config) {
-  const BlendUnit blend(op, config.policy, config.formats, config.rounding, config.roundingGiven);
-  const std::uint32_t width = std::uint32_t(list.frame.view.width), height = std::uint32_t(list.frame.view.height);
-  SimulationResult result;
-  result.width = width;
-  result.height = height;
-  result.k = list.frame.k;
-  result.splatsDrawn = list.items.size();
+namespace {
+
+// The pixels [x0, x1] x [y0, y1] a splat's model coverage reaches (unclipped; empty when x0 > x1
+// or y0 > y1).
+struct PixelBox {
+  std::int64_t x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+};
+
+// Everything of a simulation that does not depend on the accumulation formats: the tables, the
+// vertex stage, the coverage and the binning into tiles.
+struct Preparation {
+  std::uint32_t width = 0, height = 0;
+  int ts = 32;
+  std::uint32_t tilesX = 0, tilesY = 0;
+  FrameConstants frame;
+  std::vector<double> tableD;
+  std::vector<float> tableF;
+  std::vector<VertexOutput> vertices;  // model only
+  std::vector<PixelBox> boxes;         // model only
+  std::vector<std::vector<std::uint32_t>> tiles;
+  std::vector<std::uint32_t> work;  // the touched tiles
+};
+
+Preparation prepare(const DrawList& list, KernelType kernel, const SplatUnitConfig& config) {
+  Preparation p;
+  p.width = std::uint32_t(list.frame.view.width);
+  p.height = std::uint32_t(list.frame.view.height);
+  const std::uint32_t width = p.width, height = p.height;
 
   // Only the scene kernel's table, in double for the reference and rounded for the model.
-  const std::vector<double> tableD = footprintTable(kernel, config.lutEntries);
-  std::vector<float> tableF(tableD.size());
-  for (std::size_t i = 0; i < tableD.size(); ++i)
-    tableF[i] = float(config.tableFormat.decode(config.tableFormat.encode(double(float(tableD[i])), config.rounding)));
-
-  // Colour channels every splat gives the same value as an earlier one are computed once
-  // (not with stochastic rounding, whose draws differ by channel).
-  int copyOf[4] = {0, 1, 2, 3};
-  for (int c = 1; c < 3 && config.rounding.mode != RoundingMode::Stochastic; ++c)
-    for (int e = 0; e < c; ++e) {
-      if (copyOf[e] != e || !(config.formats[c] == config.formats[e])) continue;
-      const bool same = std::all_of(list.items.begin(), list.items.end(),
-                                    [&](const DrawItem& it) { return it.splatF.colorAlpha[c] == it.splatF.colorAlpha[e]; });
-      if (same) {
-        copyOf[c] = e;
-        break;
-      }
-    }
-  unsigned mask = 0;
-  for (int c = 0; c < 4; ++c)
-    if (copyOf[c] == c) mask |= 1u << c;
-  result.channelsComputed = std::popcount(mask);
+  p.tableD = footprintTable(kernel, config.lutEntries);
+  p.tableF.resize(p.tableD.size());
+  for (std::size_t i = 0; i < p.tableD.size(); ++i)
+    p.tableF[i] = float(config.tableFormat.decode(config.tableFormat.encode(double(float(p.tableD[i])), config.rounding)));
 
   // Vertex stage and binning into tiles.
-  const FrameConstants frame = frameConstants(list, config.lutEntries);
-  std::vector<VertexOutput> vertices(list.items.size());
-  const int ts = config.tileSize;
-  const std::uint32_t tilesX = (width + ts - 1) / ts, tilesY = (height + ts - 1) / ts;
-  std::vector<std::vector<std::uint32_t>> tiles(std::size_t(tilesX) * tilesY);
+  p.frame = frameConstants(list, config.lutEntries);
+  if (config.model) {
+    p.vertices.resize(list.items.size());
+    p.boxes.resize(list.items.size());
+  }
+  const int ts = p.ts = config.tileSize;
+  p.tilesX = (width + ts - 1) / ts;
+  p.tilesY = (height + ts - 1) / ts;
+  p.tiles.resize(std::size_t(p.tilesX) * p.tilesY);
   for (std::size_t n = 0; n < list.items.size(); ++n) {
     const DrawItem& item = list.items[n];
     TileBox box{std::int64_t(width), std::int64_t(height), -1, -1};
     if (config.model) {
-      vertices[n] = shadeVertex(item, frame, config);
-      std::int64_t first, last;
-      coveredRange(vertices[n].loX, vertices[n].hiX, config.subpixelBits, first, last);
-      box.x0 = std::min(box.x0, first), box.x1 = std::max(box.x1, last);
-      coveredRange(vertices[n].loY, vertices[n].hiY, config.subpixelBits, first, last);
-      box.y0 = std::min(box.y0, first), box.y1 = std::max(box.y1, last);
+      const VertexOutput& v = p.vertices[n] = shadeVertex(item, p.frame, config);
+      PixelBox& covered = p.boxes[n];
+      coveredRange(v.loX, v.hiX, config.subpixelBits, covered.x0, covered.x1);
+      coveredRange(v.loY, v.hiY, config.subpixelBits, covered.y0, covered.y1);
+      box.x0 = std::min(box.x0, covered.x0), box.x1 = std::max(box.x1, covered.x1);
+      box.y0 = std::min(box.y0, covered.y0), box.y1 = std::max(box.y1, covered.y1);
     }
     if (config.reference) {
       const glm::dvec2 c = item.projected.centerPx;
@@ -172,116 +179,409 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
     box.x1 = std::min<std::int64_t>(box.x1, width - 1), box.y1 = std::min<std::int64_t>(box.y1, height - 1);
     for (std::int64_t ty = box.y0 / ts; box.y0 <= box.y1 && ty <= box.y1 / ts; ++ty)
       for (std::int64_t tx = box.x0 / ts; box.x0 <= box.x1 && tx <= box.x1 / ts; ++tx)
-        tiles[std::size_t(ty) * tilesX + tx].push_back(std::uint32_t(n));
+        p.tiles[std::size_t(ty) * p.tilesX + tx].push_back(std::uint32_t(n));
   }
-  std::vector<std::uint32_t> work;
-  for (std::uint32_t t = 0; t < tiles.size(); ++t)
-    if (!tiles[t].empty()) work.push_back(t);
-  result.tilesTotal = tiles.size();
-  result.tilesTouched = work.size();
+  for (std::uint32_t t = 0; t < p.tiles.size(); ++t)
+    if (!p.tiles[t].empty()) p.work.push_back(t);
+  return p;
+}
 
-  result.codes.assign(std::size_t(width) * height * 4, 0);
-  result.reference.assign(std::size_t(width) * height * 4, 0.0);
-  std::vector<std::atomic<std::uint8_t>> contributed(list.items.size());  // bit 0: model, bit 1: reference
-  std::atomic<std::size_t> next{0}, done{0}, modelFragments{0}, referenceFragments{0};
-  std::mutex progressMutex;
-  auto lastReport = std::chrono::steady_clock::now();
+// Which colour channels are computed and which are copies (not with stochastic rounding, whose
+// draws differ by channel). A colour channel is a copy of alpha when every splat's colour there
+// is exactly 1 and the operator premultiplies and blends colour and alpha alike (all but
+// over-straight): its source c*a is then a, bit for bit. A colour channel is a copy of an
+// earlier one when every splat gives both the same value.
+kernels::ChannelPlan channelPlan(const DrawList& list, BlendOperator op, const SplatUnitConfig& config) {
+  int copyOf[4] = {0, 1, 2, 3};
+  if (config.rounding.mode != RoundingMode::Stochastic) {
+    if (op != BlendOperator::OverStraight)
+      for (int c = 0; c < 3; ++c) {
+        if (!(config.formats[c] == config.formats[3])) continue;
+        const bool one = std::all_of(list.items.begin(), list.items.end(),
+                                     [&](const DrawItem& it) { return it.splatF.colorAlpha[c] == 1.0f; });
+        if (one) copyOf[c] = 3;
+      }
+    for (int c = 1; c < 3; ++c)
+      for (int e = 0; e < c && copyOf[c] == c; ++e) {
+        if (copyOf[e] != e || !(config.formats[c] == config.formats[e])) continue;
+        const bool same = std::all_of(list.items.begin(), list.items.end(),
+                                      [&](const DrawItem& it) { return it.splatF.colorAlpha[c] == it.splatF.colorAlpha[e]; });
+        if (same) copyOf[c] = e;
+      }
+  }
+  return kernels::ChannelPlan::from(copyOf);
+}
+
+// Tiles drawn by a pool of threads that take them from a shared counter (tiles own disjoint
+// pixels, so nothing is locked). `draw(tile)` returns the fragments it blended.
+class TilePool {
+ public:
+  TilePool(const Preparation& p, const SplatUnitConfig& config, int passes)
+      : p_(p), config_(config), total_(p.work.size() * std::size_t(passes)) {}
+
+  template <class Draw>
+  std::size_t run(Draw&& draw) {
+    std::atomic<std::size_t> next{0}, fragments{0};
+    auto worker = [&] {
+      std::size_t mine = 0;
+      for (std::size_t w; (w = next.fetch_add(1)) < p_.work.size();) {
+        mine += draw(p_.work[w]);
+        const std::size_t finished = ++done_;
+        if (!config_.progress) continue;
+        std::lock_guard<std::mutex> lock(progressMutex_);
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastReport_ > std::chrono::milliseconds(500) || finished == total_) {
+          lastReport_ = now;
+          config_.progress(finished, total_);
+        }
+      }
+      fragments += mine;
+    };
+    const int threads = config_.threads > 0 ? config_.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads && std::size_t(t) < p_.work.size(); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    return fragments;
+  }
+
+ private:
+  const Preparation& p_;
+  const SplatUnitConfig& config_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex progressMutex_;
+  std::chrono::steady_clock::time_point lastReport_ = std::chrono::steady_clock::now();
+};
+
+// The fragment stage (shadeFragment) for any mapping and shape.
+struct GeneralShader {
+  const FrameConstants& frame;
+  const std::vector<float>& table;
+  float operator()(const VertexOutput& v, float x, float y) const { return shadeFragment(v, x, y, frame, table); }
+};
+
+// shadeFragment for spheres in the plane mapping, inlined: the same splat_math.glsl function
+// with the mapping known at compile time.
+struct SpherePlaneShader {
+  const FrameConstants& frame;
+  const float* table;
+  std::uint32_t entries;
+  float operator()(const VertexOutput& v, float x, float y) const {
+    const float u = f32::sphereCoordinate(v.setup, glm::vec2(x, y), frame.math, PSPLAT_FOOTPRINT_PLANE);
+    if (!(u < 1.0f)) return -1.0f;
+    const float scaled = u * float(entries - 1u);
+    const std::uint32_t i = std::min(std::uint32_t(scaled), entries - 2u);
+    const float t = scaled - float(i);
+    const float a = table[i], b = table[i + 1];
+    const float difference = b - a;
+    const float step = difference * t;
+    const float value = a + step;
+    return v.colorAlpha.a * value;
+  }
+};
+
+// The tile's pixel range.
+struct TileRect {
+  std::int64_t x0, y0, x1, y1;
+};
+TileRect tileRect(const Preparation& p, std::uint32_t tile) {
+  const std::int64_t tx0 = std::int64_t(tile % p.tilesX) * p.ts, ty0 = std::int64_t(tile / p.tilesX) * p.ts;
+  return {tx0, ty0, std::min<std::int64_t>(tx0 + p.ts, p.width) - 1, std::min<std::int64_t>(ty0 + p.ts, p.height) - 1};
+}
+
+// Shade the fragments of splat `n` in the tile, row by row: `out(pixel, alpha)` for each one not
+// discarded, in the order the rasterizer emits them. A row is shaded whole before its fragments
+// are handed on, so the per-pixel arithmetic of one row has no other work between it.
+template <class Shader, class Out>
+[[gnu::always_inline]] inline void shadeSplat(const Preparation& p, const TileRect& t, std::uint32_t n, const Shader& shade,
+                                              float* row, Out&& out) {
+  const PixelBox& b = p.boxes[n];
+  const std::int64_t x0 = std::max(b.x0, t.x0), x1 = std::min(b.x1, t.x1);
+  const std::int64_t y0 = std::max(b.y0, t.y0), y1 = std::min(b.y1, t.y1);
+  if (x0 > x1 || y0 > y1) return;
+  const VertexOutput& v = p.vertices[n];
+  const int count = int(x1 - x0 + 1);
+  for (std::int64_t y = y0; y <= y1; ++y) {
+    const float py = float(y) + 0.5f;
+    for (int i = 0; i < count; ++i) row[i] = shade(v, float(x0 + i) + 0.5f, py);
+    const std::size_t line = std::size_t(y) * p.width + std::size_t(x0);
+    for (int i = 0; i < count; ++i)
+      if (!(row[i] < 0.0f)) out(line + std::size_t(i), row[i]);
+  }
+}
+
+template <class Shader, class Blender>
+std::size_t drawModelTile(const Preparation& p, std::uint32_t tile, const Shader& shade, const Blender& blend,
+                          std::uint32_t* codes, std::atomic<std::uint8_t>* changed) {
+  const TileRect t = tileRect(p, tile);
+  std::vector<float> row(std::size_t(p.ts));
+  std::size_t fragments = 0;
+  for (std::uint32_t n : p.tiles[tile]) {
+    const glm::vec4 colorAlpha = p.vertices[n].colorAlpha;
+    bool modelChanged = false;
+    shadeSplat(p, t, n, shade, row.data(), [&](std::size_t pixel, float alpha) {
+      ++fragments;
+      modelChanged |= blend(&codes[pixel * 4], colorAlpha, alpha, (std::uint64_t(pixel) << 32) | n);
+    });
+    if (modelChanged && !changed[n].load(std::memory_order_relaxed)) changed[n].store(1, std::memory_order_relaxed);
+  }
+  return fragments;
+}
+
+// Call `f(shader)` with the fragment stage for the frame: inlined for spheres in the plane
+// mapping, shadeFragment otherwise.
+template <class F>
+std::size_t withShader(const Preparation& p, const SplatUnitConfig& config, F&& f) {
+  if (config.specialised && !p.frame.ellipsoids && p.frame.mapping == PSPLAT_FOOTPRINT_PLANE && p.tableF.size() >= 2)
+    return f(SpherePlaneShader{p.frame, p.tableF.data(), std::uint32_t(p.tableF.size())});
+  return f(GeneralShader{p.frame, p.tableF});
+}
+
+// Call `f(blender)` with the blend kernel the policy, operator and formats call for (the general
+// BlendUnit path when none is specialised).
+template <class F>
+std::size_t withBlender(const BlendUnit& unit, const kernels::ChannelPlan& plan, const SplatUnitConfig& config, F&& f) {
+  using Op = BlendOperator;
+  const NumberFormat& f0 = unit.formats()[0];
+  if (config.specialised && unit.policy() == ArithmeticPolicy::Lavapipe && f0.family == FormatFamily::Unorm) {
+    if (unit.op() == Op::OverPremultiplied && f0.unormBits == 8)
+      return f(kernels::LavapipeUnormBlender<Op::OverPremultiplied, 8>(unit, plan));
+    if (unit.op() == Op::OverPremultiplied && f0.unormBits == 16)
+      return f(kernels::LavapipeUnormBlender<Op::OverPremultiplied, 16>(unit, plan));
+    if (unit.op() == Op::Additive && f0.unormBits == 8) return f(kernels::LavapipeUnormBlender<Op::Additive, 8>(unit, plan));
+    if (unit.op() == Op::Additive && f0.unormBits == 16)
+      return f(kernels::LavapipeUnormBlender<Op::Additive, 16>(unit, plan));
+  }
+  if (config.specialised && unit.policy() == ArithmeticPolicy::Exact) {
+    if (unit.op() == Op::OverPremultiplied) return f(kernels::ExactBlender<Op::OverPremultiplied>(unit, plan));
+    if (unit.op() == Op::Additive) return f(kernels::ExactBlender<Op::Additive>(unit, plan));
+    if (unit.op() == Op::OverStraight) return f(kernels::ExactBlender<Op::OverStraight>(unit, plan));
+  }
+  return f(kernels::GeneralBlender(unit, plan));
+}
+
+// The model's pass: every fragment of every touched tile, shaded and blended.
+std::size_t drawModel(const Preparation& p, const BlendUnit& unit, const kernels::ChannelPlan& plan,
+                      const SplatUnitConfig& config, TilePool& pool, std::uint32_t* codes,
+                      std::atomic<std::uint8_t>* changed) {
+  return withBlender(unit, plan, config, [&](const auto& blend) {
+    return withShader(p, config, [&](const auto& shade) {
+      return pool.run([&](std::uint32_t tile) { return drawModelTile(p, tile, shade, blend, codes, changed); });
+    });
+  });
+}
+
+// The model's fragments, shaded once for many formats: per tile, each fragment's pixel and
+// alpha in draw order, and where each of the tile's splats ends.
+struct Fragment {
+  std::uint32_t pixel;
+  float alpha;
+};
+struct TileFragments {
+  std::vector<Fragment> fragments;
+  std::vector<std::uint32_t> ends;  // per entry of the tile's splat list
+};
+
+// The most fragments the tiles' coverage boxes could hold (discarded ones included).
+std::size_t fragmentBound(const Preparation& p) {
+  std::size_t bound = 0;
+  for (std::uint32_t tile : p.work) {
+    const TileRect t = tileRect(p, tile);
+    for (std::uint32_t n : p.tiles[tile]) {
+      const PixelBox& b = p.boxes[n];
+      const std::int64_t w = std::min(b.x1, t.x1) - std::max(b.x0, t.x0) + 1;
+      const std::int64_t h = std::min(b.y1, t.y1) - std::max(b.y0, t.y0) + 1;
+      if (w > 0 && h > 0) bound += std::size_t(w * h);
+    }
+  }
+  return bound;
+}
+
+std::vector<TileFragments> shadeFragments(const Preparation& p, const SplatUnitConfig& config, TilePool& pool) {
+  std::vector<TileFragments> cache(p.tiles.size());
+  withShader(p, config, [&](const auto& shade) {
+    return pool.run([&](std::uint32_t tile) {
+      const TileRect t = tileRect(p, tile);
+      std::vector<float> row(std::size_t(p.ts));
+      TileFragments& out = cache[tile];
+      out.ends.reserve(p.tiles[tile].size());
+      for (std::uint32_t n : p.tiles[tile]) {
+        shadeSplat(p, t, n, shade, row.data(),
+                   [&](std::size_t pixel, float alpha) { out.fragments.push_back({std::uint32_t(pixel), alpha}); });
+        out.ends.push_back(std::uint32_t(out.fragments.size()));
+      }
+      out.fragments.shrink_to_fit();
+      return std::size_t(0);
+    });
+  });
+  return cache;
+}
+
+// The model's pass over shaded fragments.
+std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragments>& cache, const BlendUnit& unit,
+                            const kernels::ChannelPlan& plan, const SplatUnitConfig& config, TilePool& pool,
+                            std::uint32_t* codes, std::atomic<std::uint8_t>* changed) {
+  return withBlender(unit, plan, config, [&](const auto& blend) {
+    return pool.run([&](std::uint32_t tile) {
+      const TileFragments& t = cache[tile];
+      const std::vector<std::uint32_t>& splats = p.tiles[tile];
+      std::uint32_t begin = 0;
+      for (std::size_t j = 0; j < splats.size(); ++j) {
+        const std::uint32_t n = splats[j], end = t.ends[j];
+        if (begin == end) continue;
+        const glm::vec4 colorAlpha = p.vertices[n].colorAlpha;
+        bool modelChanged = false;
+        for (std::uint32_t i = begin; i < end; ++i) {
+          const Fragment& f = t.fragments[i];
+          modelChanged |= blend(&codes[std::size_t(f.pixel) * 4], colorAlpha, f.alpha, (std::uint64_t(f.pixel) << 32) | n);
+        }
+        begin = end;
+        if (modelChanged && !changed[n].load(std::memory_order_relaxed)) changed[n].store(1, std::memory_order_relaxed);
+      }
+      return t.fragments.size();
+    });
+  });
+}
+
+// The float64 reference's pass.
+std::size_t drawReference(const Preparation& p, const DrawList& list, BlendOperator op, TilePool& pool, double* image,
+                          std::atomic<std::uint8_t>* changed) {
   const bool premultiplied = takesPremultiplied(op);
-
-  auto drawTile = [&](std::uint32_t tile) {
-    const std::int64_t tx0 = std::int64_t(tile % tilesX) * ts, ty0 = std::int64_t(tile / tilesX) * ts;
-    const std::int64_t tx1 = std::min<std::int64_t>(tx0 + ts, width) - 1, ty1 = std::min<std::int64_t>(ty0 + ts, height) - 1;
-    std::size_t mFragments = 0, rFragments = 0;
-    for (std::uint32_t n : tiles[tile]) {
+  const std::uint32_t width = p.width;
+  return pool.run([&](std::uint32_t tile) {
+    const int ts = p.ts;
+    const std::int64_t tx0 = std::int64_t(tile % p.tilesX) * ts, ty0 = std::int64_t(tile / p.tilesX) * ts;
+    const std::int64_t tx1 = std::min<std::int64_t>(tx0 + ts, p.width) - 1, ty1 = std::min<std::int64_t>(ty0 + ts, p.height) - 1;
+    std::size_t fragments = 0;
+    for (std::uint32_t n : p.tiles[tile]) {
       const DrawItem& item = list.items[n];
-      bool modelChanged = false, referenceChanged = false;
-      if (config.model) {
-        const VertexOutput& v = vertices[n];
-        std::int64_t x0, x1, y0, y1;
-        coveredRange(v.loX, v.hiX, config.subpixelBits, x0, x1);
-        coveredRange(v.loY, v.hiY, config.subpixelBits, y0, y1);
-        for (std::int64_t y = std::max(y0, ty0); y <= std::min(y1, ty1); ++y)
-          for (std::int64_t x = std::max(x0, tx0); x <= std::min(x1, tx1); ++x) {
-            const float alpha = shadeFragment(v, float(x) + 0.5f, float(y) + 0.5f, frame, tableF);
-            if (alpha < 0.0f) continue;
-            ++mFragments;
-            std::array<float, 4> src;
-            for (int c = 0; c < 3; ++c) src[c] = premultiplied ? v.colorAlpha[c] * alpha : v.colorAlpha[c];
-            src[3] = alpha;
-            const std::size_t pixel = std::size_t(y) * width + std::size_t(x);
-            std::array<std::uint32_t, 4> dst;
-            std::copy_n(&result.codes[pixel * 4], 4, dst.begin());
-            modelChanged |= blend.blend(src, dst, (std::uint64_t(pixel) << 32) | n, mask);
-            for (int c = 0; c < 4; ++c) result.codes[pixel * 4 + c] = dst[copyOf[c]];
-          }
-      }
-      if (config.reference) {
-        const glm::dvec2 c = item.projected.centerPx;
-        const double r = item.projected.coverPx;
-        const double a0 = item.alpha * item.projected.alphaScale;
-        const std::int64_t x0 = std::max<std::int64_t>(tx0, std::int64_t(std::floor(c.x - r - 0.5)));
-        const std::int64_t x1 = std::min<std::int64_t>(tx1, std::int64_t(std::ceil(c.x + r)));
-        const std::int64_t y0 = std::max<std::int64_t>(ty0, std::int64_t(std::floor(c.y - r - 0.5)));
-        const std::int64_t y1 = std::min<std::int64_t>(ty1, std::int64_t(std::ceil(c.y + r)));
-        for (std::int64_t y = y0; y <= y1; ++y)
-          for (std::int64_t x = x0; x <= x1; ++x) {
-            const glm::dvec2 coordinate = footprintCoordinate64(list.frame, item.projected.setup, {x + 0.5, y + 0.5});
-            if (!(coordinate.x < 1.0)) continue;
-            ++rFragments;
-            const double alpha = a0 * sampleTable(tableD, coordinate.x) * coordinate.y;
-            double* d = &result.reference[(std::size_t(y) * width + std::size_t(x)) * 4];
-            const double before[4] = {d[0], d[1], d[2], d[3]};
-            const double da = d[3];
-            for (int ch = 0; ch < 4; ++ch) {
-              const double s = ch == 3 ? alpha : item.color[ch] * (premultiplied ? alpha : 1.0);
-              switch (op) {
-                case BlendOperator::OverPremultiplied: d[ch] = s + d[ch] * (1.0 - alpha); break;
-                case BlendOperator::OverStraight: d[ch] = (ch == 3 ? s : s * alpha) + d[ch] * (1.0 - alpha); break;
-                case BlendOperator::Under: d[ch] = s * (1.0 - da) + d[ch]; break;
-                case BlendOperator::Additive: d[ch] = s + d[ch]; break;
-              }
+      bool referenceChanged = false;
+      const glm::dvec2 c = item.projected.centerPx;
+      const double r = item.projected.coverPx;
+      const double a0 = item.alpha * item.projected.alphaScale;
+      const std::int64_t x0 = std::max<std::int64_t>(tx0, std::int64_t(std::floor(c.x - r - 0.5)));
+      const std::int64_t x1 = std::min<std::int64_t>(tx1, std::int64_t(std::ceil(c.x + r)));
+      const std::int64_t y0 = std::max<std::int64_t>(ty0, std::int64_t(std::floor(c.y - r - 0.5)));
+      const std::int64_t y1 = std::min<std::int64_t>(ty1, std::int64_t(std::ceil(c.y + r)));
+      for (std::int64_t y = y0; y <= y1; ++y)
+        for (std::int64_t x = x0; x <= x1; ++x) {
+          const glm::dvec2 coordinate = footprintCoordinate64(list.frame, item.projected.setup, {x + 0.5, y + 0.5});
+          if (!(coordinate.x < 1.0)) continue;
+          ++fragments;
+          const double alpha = a0 * sampleTable(p.tableD, coordinate.x) * coordinate.y;
+          double* d = &image[(std::size_t(y) * width + std::size_t(x)) * 4];
+          const double before[4] = {d[0], d[1], d[2], d[3]};
+          const double da = d[3];
+          for (int ch = 0; ch < 4; ++ch) {
+            const double s = ch == 3 ? alpha : item.color[ch] * (premultiplied ? alpha : 1.0);
+            switch (op) {
+              case BlendOperator::OverPremultiplied: d[ch] = s + d[ch] * (1.0 - alpha); break;
+              case BlendOperator::OverStraight: d[ch] = (ch == 3 ? s : s * alpha) + d[ch] * (1.0 - alpha); break;
+              case BlendOperator::Under: d[ch] = s * (1.0 - da) + d[ch]; break;
+              case BlendOperator::Additive: d[ch] = s + d[ch]; break;
             }
-            // A change within double rounding noise (white over opaque white) is no contribution.
-            for (int ch = 0; ch < 4; ++ch) referenceChanged |= std::abs(d[ch] - before[ch]) > 0x1p-40 * std::abs(before[ch]);
           }
-      }
-      const std::uint8_t bits = std::uint8_t((modelChanged ? 1 : 0) | (referenceChanged ? 2 : 0));
-      if (bits && (contributed[n].load(std::memory_order_relaxed) & bits) != bits)
-        contributed[n].fetch_or(bits, std::memory_order_relaxed);
+          // A change within double rounding noise (white over opaque white) is no contribution.
+          for (int ch = 0; ch < 4; ++ch) referenceChanged |= std::abs(d[ch] - before[ch]) > 0x1p-40 * std::abs(before[ch]);
+        }
+      if (referenceChanged && !changed[n].load(std::memory_order_relaxed)) changed[n].store(1, std::memory_order_relaxed);
     }
-    modelFragments += mFragments;
-    referenceFragments += rFragments;
-  };
+    return fragments;
+  });
+}
 
-  auto worker = [&] {
-    for (std::size_t w; (w = next.fetch_add(1)) < work.size();) {
-      drawTile(work[w]);
-      const std::size_t finished = ++done;
-      if (!config.progress) continue;
-      std::lock_guard<std::mutex> lock(progressMutex);
-      const auto now = std::chrono::steady_clock::now();
-      if (now - lastReport > std::chrono::milliseconds(500) || finished == work.size()) {
-        lastReport = now;
-        config.progress(finished, work.size());
-      }
-    }
-  };
-  const int threads = config.threads > 0 ? config.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+using Flags = std::vector<std::atomic<std::uint8_t>>;
 
-  result.modelFragments = modelFragments;
-  result.referenceFragments = referenceFragments;
+// The model's half of a simulation into `result`, given the reference's (when it ran).
+void runModel(const Preparation& p, const DrawList& list, const BlendUnit& unit, const SplatUnitConfig& config,
+              TilePool& pool, const Flags* referenceChanged, const std::vector<TileFragments>* cache,
+              SimulationResult& result) {
+  const kernels::ChannelPlan plan = channelPlan(list, unit.op(), config);
+  result.channelsComputed = plan.count;
+  result.codes.assign(std::size_t(p.width) * p.height * 4, 0);
+  Flags modelChanged(list.items.size());
+  if (config.model && cache)
+    result.modelFragments = drawModelCached(p, *cache, unit, plan, config, pool, result.codes.data(), modelChanged.data());
+  else if (config.model)
+    result.modelFragments = drawModel(p, unit, plan, config, pool, result.codes.data(), modelChanged.data());
   result.model.resize(result.codes.size());
   for (std::size_t i = 0; i < result.codes.size(); ++i) result.model[i] = config.formats[i % 4].decode(result.codes[i]);
-  if (config.model && config.reference)
+  if (config.model && referenceChanged)
     for (std::size_t n = 0; n < list.items.size(); ++n)
-      if (contributed[n].load() == 2) {
+      if ((*referenceChanged)[n].load() && !modelChanged[n].load()) {
         result.vanished.push_back(list.items[n].index);
         result.vanishedDepthOverK.push_back(list.items[n].projected.depth / list.frame.k);
       }
+}
+
+SimulationResult emptyResult(const DrawList& list, const Preparation& p) {
+  SimulationResult result;
+  result.width = p.width;
+  result.height = p.height;
+  result.k = list.frame.k;
+  result.splatsDrawn = list.items.size();
+  result.tilesTotal = p.tiles.size();
+  result.tilesTouched = p.work.size();
+  return result;
+}
+
+}  // namespace
+
+SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& config) {
+  const BlendUnit blend(op, config.policy, config.formats, config.rounding, config.roundingGiven);
+  const Preparation p = prepare(list, kernel, config);
+  SimulationResult result = emptyResult(list, p);
+  TilePool pool(p, config, int(config.model) + int(config.reference));
+  result.reference.assign(std::size_t(p.width) * p.height * 4, 0.0);
+  Flags referenceChanged(list.items.size());
+  if (config.reference)
+    result.referenceFragments = drawReference(p, list, op, pool, result.reference.data(), referenceChanged.data());
+  runModel(p, list, blend, config, pool, config.reference ? &referenceChanged : nullptr, nullptr, result);
+  return result;
+}
+
+struct PreparedSimulation::State {
+  const DrawList& list;
+  BlendOperator op;
+  SplatUnitConfig config;
+  Preparation p;
+  std::vector<double> reference;
+  Flags referenceChanged;
+  std::size_t referenceFragments = 0;
+  std::vector<TileFragments> fragments;  // empty: shaded again for each format
+};
+
+PreparedSimulation::PreparedSimulation(const DrawList& list, KernelType kernel, BlendOperator op,
+                                       const SplatUnitConfig& base)
+    : state_(new State{list, op, base, prepare(list, kernel, base), {}, Flags(list.items.size()), 0, {}}) {
+  State& s = *state_;
+  SplatUnitConfig quiet = base;
+  quiet.progress = nullptr;
+  s.reference.assign(std::size_t(s.p.width) * s.p.height * 4, 0.0);
+  if (base.reference) {
+    TilePool pool(s.p, quiet, 1);
+    s.referenceFragments = drawReference(s.p, list, op, pool, s.reference.data(), s.referenceChanged.data());
+  }
+  if (base.model && fragmentBound(s.p) * sizeof(Fragment) <= base.fragmentCacheBytes) {
+    TilePool pool(s.p, quiet, 1);
+    s.fragments = shadeFragments(s.p, base, pool);
+  }
+}
+
+PreparedSimulation::~PreparedSimulation() = default;
+
+SimulationResult PreparedSimulation::run(const ChannelFormats& formats) const {
+  const State& s = *state_;
+  SplatUnitConfig config = s.config;
+  config.formats = formats;
+  const BlendUnit blend(s.op, config.policy, config.formats, config.rounding, config.roundingGiven);
+  SimulationResult result = emptyResult(s.list, s.p);
+  result.reference = s.reference;
+  result.referenceFragments = s.referenceFragments;
+  TilePool pool(s.p, config, 1);
+  runModel(s.p, s.list, blend, config, pool, config.reference ? &s.referenceChanged : nullptr,
+           s.fragments.empty() ? nullptr : &s.fragments, result);
   return result;
 }
 

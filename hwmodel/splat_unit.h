@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -37,6 +38,13 @@ struct SplatUnitConfig {
   int tileSize = 32;
   int threads = 0;  // 0: one per hardware thread
   bool model = true, reference = true;  // which renderers run
+  // Blend with the kernel specialised for the policy and operator (hwmodel/blend_kernels.h) and
+  // shade spheres in the plane mapping inline; false sends every fragment through
+  // BlendUnit::blend and shadeFragment, the general path (the tests compare the two).
+  bool specialised = true;
+  // PreparedSimulation keeps the shaded fragments (8 bytes each) for its formats when they take
+  // at most this much memory, and shades them again for each format otherwise.
+  std::size_t fragmentCacheBytes = std::size_t(256) << 20;
   // Called now and then from a worker thread with (tiles done, tiles in all).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -95,6 +103,24 @@ struct SimulationResult {
 
 // Throws Error when the configuration is impossible (the blend unit's policy and formats).
 SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& config);
+
+// One draw list simulated in many accumulation formats: the tables, the vertex stage, the
+// binning, the float64 reference and (within base.fragmentCacheBytes) the fragment stage are
+// computed once, so each format costs only its blends. run(formats) returns exactly what
+// simulate() returns for `base` with those formats. `list` must outlive the object.
+class PreparedSimulation {
+ public:
+  PreparedSimulation(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base);
+  ~PreparedSimulation();
+  PreparedSimulation(const PreparedSimulation&) = delete;
+  PreparedSimulation& operator=(const PreparedSimulation&) = delete;
+
+  SimulationResult run(const ChannelFormats& formats) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // The blend operator the engine uses for a compositing mode.
 BlendOperator blendOperatorFor(Composite composite);

@@ -2,6 +2,8 @@
 // from tiling and threads, and the far-field splats an 8-bit buffer loses.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "hwmodel/error_metrics.h"
 #include "hwmodel/splat_unit.h"
 #include "scenes/generators.h"
@@ -79,12 +81,127 @@ TEST(SplatUnit, TilesAndThreadsDoNotChangeASingleBit) {
 }
 
 TEST(SplatUnit, ComputesOnlyTheChannelsTheSplatsDistinguish) {
-  // Red (1,0,0) and white (1,1,1): blue always equals green and is copied, not computed.
+  // Red (1,0,0) and white (1,1,1): blue always equals green, and red, 1 in every splat, equals
+  // alpha (its source 1 * a is a); both are copied, not computed.
   SplatUnitConfig config;
   const SimulationResult r = run(smallScene(Composite::Over), config);
-  EXPECT_EQ(r.channelsComputed, 3);
-  for (std::size_t p = 0; p < r.codes.size(); p += 4) ASSERT_EQ(r.codes[p + 1], r.codes[p + 2]);
+  EXPECT_EQ(r.channelsComputed, 2);
+  for (std::size_t p = 0; p < r.codes.size(); p += 4) {
+    ASSERT_EQ(r.codes[p + 1], r.codes[p + 2]);
+    ASSERT_EQ(r.codes[p + 0], r.codes[p + 3]);
+  }
   EXPECT_LT(r.tilesTouched, r.tilesTotal + 1);
+  // over-straight blends colour with Sa and alpha with 1: red is no copy of alpha there.
+  const DrawList list = prepareDrawList(smallScene(Composite::Over), false, config.maxPointSize);
+  EXPECT_EQ(simulate(list, KernelType::Gaussian, BlendOperator::OverStraight, config).channelsComputed, 3);
+  // Stochastic rounding draws differently per channel: every channel is computed.
+  config.rounding = {RoundingMode::Stochastic, 3};
+  EXPECT_EQ(run(smallScene(Composite::Over), config).channelsComputed, 4);
+}
+
+// Every field of two results, bit for bit.
+void expectIdentical(const SimulationResult& a, const SimulationResult& b, const std::string& what) {
+  EXPECT_EQ(a.width, b.width) << what;
+  EXPECT_EQ(a.height, b.height) << what;
+  EXPECT_TRUE(a.codes == b.codes) << what;
+  EXPECT_EQ(a.model.size(), b.model.size()) << what;
+  EXPECT_EQ(0, std::memcmp(a.model.data(), b.model.data(), a.model.size() * sizeof(double))) << what;
+  EXPECT_EQ(a.reference.size(), b.reference.size()) << what;
+  EXPECT_EQ(0, std::memcmp(a.reference.data(), b.reference.data(), a.reference.size() * sizeof(double))) << what;
+  EXPECT_EQ(a.splatsDrawn, b.splatsDrawn) << what;
+  EXPECT_EQ(a.modelFragments, b.modelFragments) << what;
+  EXPECT_EQ(a.referenceFragments, b.referenceFragments) << what;
+  EXPECT_EQ(a.tilesTouched, b.tilesTouched) << what;
+  EXPECT_EQ(a.tilesTotal, b.tilesTotal) << what;
+  EXPECT_EQ(a.channelsComputed, b.channelsComputed) << what;
+  EXPECT_EQ(a.vanished, b.vanished) << what;
+  EXPECT_EQ(a.vanishedDepthOverK, b.vanishedDepthOverK) << what;
+  EXPECT_EQ(a.k, b.k) << what;
+}
+
+struct KernelCase {
+  ArithmeticPolicy policy;
+  const char* color;
+  const char* alpha;
+  Rounding rounding;
+};
+
+// The specialised kernels and the inlined sphere shader against the general path
+// (config.specialised = false: every fragment through shadeFragment and BlendUnit::blend), whole
+// images bit for bit: the small checkerboard and random spheres and ellipsoids, both compositing
+// modes, every footprint mapping, every policy with formats it serves.
+TEST(SplatUnit, SpecialisedKernelsGiveTheGeneralPathsImagesBitForBit) {
+  const KernelCase cases[] = {
+      {ArithmeticPolicy::Lavapipe, "unorm8", "unorm8", {}},
+      {ArithmeticPolicy::Lavapipe, "unorm16", "unorm16", {}},
+      {ArithmeticPolicy::Lavapipe, "fp16", "fp16", {}},
+      {ArithmeticPolicy::Exact, "unorm8", "unorm8", {}},
+      {ArithmeticPolicy::Exact, "unorm13", "unorm13", {}},
+      {ArithmeticPolicy::Exact, "unorm24", "unorm24", {RoundingMode::TowardZero, 0}},
+      {ArithmeticPolicy::Exact, "e5m6-sat", "e5m6-sat", {}},
+      {ArithmeticPolicy::Exact, "e4m12-sat", "e4m12-sat", {RoundingMode::NearestAway, 0}},
+      {ArithmeticPolicy::Exact, "bf16-sat", "bf16-sat", {}},
+      {ArithmeticPolicy::Exact, "e4m3", "e4m3", {}},
+      {ArithmeticPolicy::Exact, "fp16", "fp16", {RoundingMode::Stochastic, 9}},
+      {ArithmeticPolicy::Exact, "unorm8", "e5m6-sat", {}},
+      {ArithmeticPolicy::Exact, "unorm10", "unorm10", {RoundingMode::Stochastic, 4}},
+      {ArithmeticPolicy::RoundEach, "unorm12", "unorm12", {}},
+  };
+  std::vector<std::pair<std::string, Scene>> scenes;
+  for (Composite composite : {Composite::Over, Composite::Xray}) {
+    Scene board = smallScene(composite);
+    scenes.emplace_back("checkerboard " + std::string(toString(composite)), board);
+    Scene spheres = test::randomSplats(5, 300);
+    spheres.composite = composite;
+    scenes.emplace_back("spheres " + std::string(toString(composite)), spheres);
+  }
+  for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact}) {
+    Scene ellipsoids = test::randomSplats(6, 200, true);
+    ellipsoids.footprint = mapping;
+    ellipsoids.aa = AAMode::Ewa;
+    scenes.emplace_back("ellipsoids " + std::string(toString(mapping)), ellipsoids);
+    Scene spheres = test::randomSplats(7, 200);
+    spheres.footprint = mapping;
+    scenes.emplace_back("spheres " + std::string(toString(mapping)), spheres);
+  }
+  for (const auto& [name, scene] : scenes) {
+    const DrawList list = prepareDrawList(scene, false, 255.0);
+    for (const KernelCase& c : cases) {
+      SplatUnitConfig config;
+      const NumberFormat fc = parseNumberFormat(c.color, "test"), fa = parseNumberFormat(c.alpha, "test");
+      config.formats = {fc, fc, fc, fa};
+      config.policy = c.policy;
+      config.rounding = c.rounding;
+      SplatUnitConfig general = config;
+      general.specialised = false;
+      for (BlendOperator op : {blendOperatorFor(scene.composite), BlendOperator::OverStraight, BlendOperator::Under}) {
+        if (c.policy == ArithmeticPolicy::Lavapipe && op != blendOperatorFor(scene.composite)) continue;
+        const std::string what = name + ", " + toString(c.policy) + " " + c.color + "/" + c.alpha + " " +
+                                 toString(c.rounding) + ", " + toString(op);
+        expectIdentical(simulate(list, scene.kernel.type, op, config), simulate(list, scene.kernel.type, op, general), what);
+      }
+    }
+  }
+}
+
+TEST(SplatUnit, APreparedSimulationGivesWhatSimulateGivesForEachFormat) {
+  for (const Scene& scene : {smallScene(Composite::Over), test::randomSplats(8, 300)}) {
+    const DrawList list = prepareDrawList(scene, false, 255.0);
+    SplatUnitConfig base;
+    base.threads = 2;
+    SplatUnitConfig uncached = base;
+    uncached.fragmentCacheBytes = 0;  // shaded again for each format
+    const PreparedSimulation prepared(list, scene.kernel.type, blendOperatorFor(scene.composite), base);
+    const PreparedSimulation again(list, scene.kernel.type, blendOperatorFor(scene.composite), uncached);
+    for (const char* name : {"unorm4", "unorm8", "unorm16", "e5m6-sat", "fp16-sat", "bf16-sat", "fp32"}) {
+      const NumberFormat f = parseNumberFormat(name, "test");
+      SplatUnitConfig config = base;
+      config.formats = all(f);
+      const SimulationResult expected = simulate(list, scene.kernel.type, blendOperatorFor(scene.composite), config);
+      expectIdentical(prepared.run(all(f)), expected, scene.name + " " + name);
+      expectIdentical(again.run(all(f)), expected, scene.name + " " + name + " uncached");
+    }
+  }
 }
 
 TEST(SplatUnit, ExactRoundingBeatsLavapipesPerProductRoundingInUnorm8) {
