@@ -14,15 +14,23 @@ std::int64_t ordered(const NumberFormat& f, std::uint32_t code) {
 
 }  // namespace
 
-Advice advise(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base, bool keepColor,
-              double toleranceLsb8, const std::function<void(const NumberFormat&)>& progress) {
+namespace {
+
+ChannelFormats sweptFormats(const SplatUnitConfig& base, bool keepColor, const NumberFormat& f) {
+  ChannelFormats formats;
+  for (int c = 0; c < 4; ++c) formats[c] = (keepColor && c < 3) ? base.formats[c] : f;
+  return formats;
+}
+
+// The sweep itself: each family up to its first format within tolerance, `evaluate` giving
+// each format's error.
+Advice sweep(double toleranceLsb8, const std::function<void(const NumberFormat&)>& progress,
+             const std::function<ErrorMetrics(const NumberFormat&)>& evaluate) {
   Advice advice;
   advice.toleranceLsb8 = toleranceLsb8;
   auto tryFormat = [&](const std::string& family, const NumberFormat& f) {
     if (progress) progress(f);
-    SplatUnitConfig config = base;
-    for (int c = 0; c < 4; ++c) config.formats[c] = (keepColor && c < 3) ? base.formats[c] : f;
-    AdviceRow row{family, f, measureError(simulate(list, kernel, op, config)), false};
+    AdviceRow row{family, f, evaluate(f), false};
     row.withinTolerance = row.error.maxErrorLsb8() <= toleranceLsb8;
     advice.rows.push_back(row);
     return row.withinTolerance;
@@ -44,6 +52,26 @@ Advice advise(const DrawList& list, KernelType kernel, BlendOperator op, const S
       }
     }
   return advice;
+}
+
+}  // namespace
+
+Advice advise(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base, bool keepColor,
+              double toleranceLsb8, const std::function<void(const NumberFormat&)>& progress) {
+  const PreparedSimulation prepared(list, kernel, op, base);
+  return sweep(toleranceLsb8, progress, [&](const NumberFormat& f) {
+    return measureError(prepared.run(sweptFormats(base, keepColor, f)));
+  });
+}
+
+Advice adviseFormatByFormat(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base,
+                            bool keepColor, double toleranceLsb8,
+                            const std::function<void(const NumberFormat&)>& progress) {
+  return sweep(toleranceLsb8, progress, [&](const NumberFormat& f) {
+    SplatUnitConfig config = base;
+    config.formats = sweptFormats(base, keepColor, f);
+    return measureError(simulate(list, kernel, op, config));
+  });
 }
 
 TargetComparison compareWithReadback(const SimulationResult& result, const std::vector<std::uint8_t>& raw,

@@ -4,11 +4,11 @@ find_library(PSPLAT_GMP_LIBRARY gmp REQUIRED)
 find_library(PSPLAT_GMPXX_LIBRARY gmpxx REQUIRED)
 
 # Fast: grammar, bit patterns, the blend unit and its specialised kernels, the splat unit
-# against the reference, stability.
+# against the reference and against its general path, advise's sweep, stability.
 psplat_add_test(test_hwmodel
   SOURCES number_format_test.cpp blend_unit_test.cpp blend_kernels_test.cpp splat_unit_test.cpp stability_test.cpp
-          draw_order_test.cpp
-  LIBS psplat_hwmodel Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY})
+          draw_order_test.cpp advisor_test.cpp
+  LIBS psplat_hwmodel Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY} nlohmann_json::nlohmann_json)
 
 # Against the Vulkan device (lavapipe in CI): needs the engine.
 if(TARGET psplat_engine)
@@ -28,9 +28,10 @@ psplat_add_test(test_hwmodel_exhaustive
   LABELS exhaustive)
 target_compile_definitions(test_hwmodel_exhaustive PRIVATE PSPLAT_EXHAUSTIVE)
 
-# The specialised blend kernels on 50 times more fragments.
+# The specialised blend kernels on 50 times more fragments, and advise on the full checkerboard
+# against the rows recorded from the format-by-format sweep (tests/hwmodel/data).
 psplat_add_test(test_hwmodel_kernels_exhaustive
-  SOURCES blend_kernels_test.cpp
-  LIBS psplat_hwmodel
+  SOURCES blend_kernels_test.cpp advisor_test.cpp
+  LIBS psplat_hwmodel nlohmann_json::nlohmann_json
   LABELS exhaustive)
 target_compile_definitions(test_hwmodel_kernels_exhaustive PRIVATE PSPLAT_EXHAUSTIVE)
