@@ -147,6 +147,23 @@ inline std::uint32_t roundUnormNearestEven(const NumberFormat& f, u128 mag, int 
   return roundMagnitude(f, false, mag, exp, false, rounding, key);
 }
 
+// 2^e as a double, for e in [-1022, 1023].
+inline double pow2(int e) { return std::bit_cast<double>(std::uint64_t(e + 1023) << 52); }
+
+// Nearest-even rounding from an approximation: `scaled` (below 2^52) is y / 2^q for a double y
+// within 2^-51 y of an exact value x (the quantum 2^q a power of two, so the scaling is exact).
+// When scaled lies farther than 2^-50 scaled from every midpoint k + 1/2, x / 2^q rounds to the
+// same integer as scaled does, and that integer is n; otherwise (a tie, or too near one to tell)
+// false. Every operation here is exact: the sum with 2^52 rounds scaled to an integer (nearest
+// even, the default mode) and the differences are of nearby values.
+inline bool nearestFromApproximation(double scaled, std::uint64_t& n) {
+  const double rounded = (scaled + 0x1p52) - 0x1p52;
+  const double offset = scaled - rounded;
+  if (!(0.5 - std::abs(offset) > scaled * 0x1p-50)) return false;
+  n = std::uint64_t(rounded);
+  return true;
+}
+
 // The operator's factors (BlendUnit::equation) at compile time.
 enum class Factor { One, SrcAlpha, OneMinusSrcAlpha, OneMinusDstAlpha };
 template <BlendOperator Op>
@@ -198,7 +215,7 @@ class LavapipeUnormBlender {
  public:
   LavapipeUnormBlender(const BlendUnit& unit, const ChannelPlan& plan) : unit_(unit), plan_(plan) {}
 
-  [[gnu::always_inline]] bool operator()(std::uint32_t* codes, const glm::vec4& colorAlpha, float alpha,
+  [[gnu::always_inline]] bool operator()(std::uint32_t* __restrict codes, const glm::vec4& colorAlpha, float alpha,
                                          std::uint64_t key) const {
     const std::array<float, 4> src = fragmentOutput<Op != BlendOperator::OverStraight>(colorAlpha, alpha);
     const float sa = std::clamp(src[3], 0.0f, 1.0f);
@@ -271,18 +288,22 @@ class ExactBlender {
         k.maxFinite = f.maxFiniteCode();
         k.overflow = f.saturate ? k.maxFinite : k.exponentMask << f.mantissaBits;  // Inf, or saturation
         k.belowQuantum = f.subnormals ? 1 - k.bias - f.mantissaBits : 1 - k.bias;
+        k.drop = 52 - f.mantissaBits;
+        k.doubleOffset = std::uint64_t(1023 - k.bias) << 52;
+        k.codeOffset = std::uint64_t(1023 - k.bias) << f.mantissaBits;
       }
     }
     alphaMinifloat_ = unit.formats()[3].family == FormatFamily::Minifloat;
   }
 
-  [[gnu::always_inline]] bool operator()(std::uint32_t* codes, const glm::vec4& colorAlpha, float alpha,
+  [[gnu::always_inline]] bool operator()(std::uint32_t* __restrict codes, const glm::vec4& colorAlpha, float alpha,
                                          std::uint64_t key) const {
     const std::array<float, 4> src = fragmentOutput<Op != BlendOperator::OverStraight>(colorAlpha, alpha);
     const float sa = std::clamp(src[3], 0.0f, 1.0f);
     const std::uint32_t da = codes[3];
-    const bool alphaFinite = std::isfinite(sa) && (!alphaMinifloat_ || unit_.formats()[3].isFinite(da));
-    const Dyadic32 A = split(sa);
+    const Channel& ka = channels_[3];  // a minifloat alpha's top exponent is Inf or NaN
+    const bool alphaFinite =
+        std::isfinite(sa) && (!alphaMinifloat_ || ((da >> ka.mantissaBits) & ka.exponentMask) != ka.exponentMask);
     bool changed = false;
     // Each computed channel reads only its own stored code and the alpha read above.
     for (int i = 0; i < plan_.count; ++i) {
@@ -293,8 +314,8 @@ class ExactBlender {
       std::uint32_t result = 0;
       bool done = false;
       if (alphaFinite && std::isfinite(src[c])) [[likely]] {
-        if (k.kind == Kind::Unorm) done = blendUnorm(k, c, src[c], A, d, channelKey, result);
-        else if (k.kind == Kind::Minifloat) done = blendMinifloat(k, c, src[c], A, d, channelKey, result);
+        if (k.kind == Kind::Unorm) done = blendUnorm(k, c, src[c], sa, d, channelKey, result);
+        else if (k.kind == Kind::Minifloat) done = blendMinifloat(k, c, src[c], sa, d, channelKey, result);
       }
       if (!done) [[unlikely]] result = unit_.blendChannel(c, src[c], sa, d, da, channelKey);
       changed |= result != d;
@@ -317,16 +338,30 @@ class ExactBlender {
     bool subnormals = true;
     int fraction = 0;     // unorm: the fraction bits of the 64-bit fixed point, 62 - n
     int belowQuantum = 0; // minifloat: the quantum's exponent below the smallest normal
+    int drop = 0;         // minifloat: 52 - M, the bits a double has beyond the format's mantissa
+    std::uint64_t doubleOffset = 0, codeOffset = 0;  // minifloat: (1023 - bias) << 52, << M
   };
 
   // A unorm: S clamped to [0, 1], D = d in code units; S*Fs*M + d*Fd, at most 2^33, formed in
   // fixed point with 64 fraction bits when every term's exponent is at least -64 (otherwise in a
   // Window), then rounded.
-  [[gnu::always_inline]] bool blendUnorm(const Channel& k, int c, float s, const Dyadic32& A, std::uint32_t d,
+  [[gnu::always_inline]] bool blendUnorm(const Channel& k, int c, float s, float sa, std::uint32_t d,
                                          std::uint64_t key, std::uint32_t& result) const {
-    const Dyadic32 S = split(std::clamp(s, 0.0f, 1.0f));
     const bool srcAlpha = sourceFactor<Op>(c) == Factor::SrcAlpha;
     const bool oneMinusSrcAlpha = destinationFactor<Op>() == Factor::OneMinusSrcAlpha;
+    const float clamped = std::clamp(s, 0.0f, 1.0f);
+    if (k.nearestEven) [[likely]] {
+      // y = fl(fl(S*Fs*M) + fl(d*fl(1 - Sa))): S*Sa is exact in double, and each of the (at most)
+      // four roundings errs by at most 2^-53 of a non-negative term, so |y - x| < 2^-51 y.
+      const double source = (srcAlpha ? double(clamped) * double(sa) : double(clamped)) * double(k.max);
+      const double stored = oneMinusSrcAlpha ? double(d) * (1.0 - double(sa)) : double(d);
+      std::uint64_t n;
+      if (nearestFromApproximation(source + stored, n)) {
+        result = n > k.max ? k.max : std::uint32_t(n);
+        return true;
+      }
+    }
+    const Dyadic32 S = split(clamped), A = split(sa);
     const u128 sourceM = srcAlpha ? u128(S.m) * A.m * k.scale : u128(S.m) * k.scale;
     const int sourceE = srcAlpha ? S.e + A.e : S.e;
     // The value, at most 2^(n+1), in 64-bit fixed point with q = 62 - n fraction bits when the
@@ -378,10 +413,9 @@ class ExactBlender {
 
   // A minifloat: S as it is (a minifloat keeps its sign), D the stored value: S*Fs + D*Fd. A
   // negative source or stored value, or a stored Inf or NaN, goes to the general path.
-  [[gnu::always_inline]] bool blendMinifloat(const Channel& k, int c, float s, const Dyadic32& A, std::uint32_t d,
+  [[gnu::always_inline]] bool blendMinifloat(const Channel& k, int c, float s, float sa, std::uint32_t d,
                                              std::uint64_t key, std::uint32_t& result) const {
-    const Dyadic32 S = split(s);
-    if (S.negative && S.m) return false;
+    if (std::signbit(s) && s != 0.0f) return false;
     const std::uint32_t biased = (d >> k.mantissaBits) & k.exponentMask;
     if (biased == k.exponentMask || (d & k.signBit)) return false;
     std::uint64_t dm = d & ((std::uint32_t(1) << k.mantissaBits) - 1);
@@ -395,9 +429,48 @@ class ExactBlender {
     }
     const bool srcAlpha = sourceFactor<Op>(c) == Factor::SrcAlpha;
     const bool oneMinusSrcAlpha = destinationFactor<Op>() == Factor::OneMinusSrcAlpha;
+    if (k.nearestEven) [[likely]] {
+      // y = fl(S*Fs + fl(D*fl(1 - Sa))) errs by less than 2^-51 y, 4 units in its last place
+      // (as for unorm); D = dm 2^de and S*Sa are exact in double.
+      const double stored = biased ? std::bit_cast<double>((std::uint64_t(d) << k.drop) + k.doubleOffset)
+                                   : double(dm) * pow2(de);
+      const double y = (srcAlpha ? double(s) * double(sa) : double(s)) +
+                       (oneMinusSrcAlpha ? stored * (1.0 - double(sa)) : stored);
+      if (y == 0.0) {
+        result = 0;
+        return true;
+      }
+      const std::uint64_t bits = std::bit_cast<std::uint64_t>(y);
+      const int leading = int(bits >> 52) - 1023;
+      if (leading >= 1 - k.bias) [[likely]] {
+        // A normal result: round y's own bit pattern to M mantissa bits (a carry runs into the
+        // exponent), when the bits it drops are more than 8 units from half of M's unit (so x
+        // rounds the same way; a y in another binade than x lies within 4 units of the edge,
+        // where both round to the edge). Then the double's exponent bias becomes the format's.
+        const std::uint64_t dropped = bits & ((std::uint64_t(1) << k.drop) - 1), half = std::uint64_t(1) << (k.drop - 1);
+        const std::uint64_t distance = dropped > half ? dropped - half : half - dropped;
+        if (distance > 8) [[likely]] {
+          const std::uint64_t code = ((bits + half) >> k.drop) - k.codeOffset;
+          result = code > k.maxFinite ? k.overflow : std::uint32_t(code);
+          return true;
+        }
+      }
+      const int emin = 1 - k.bias;
+      const bool below = leading < emin;
+      const int quantum = below ? k.belowQuantum : leading - k.mantissaBits;
+      std::uint64_t n;
+      if (nearestFromApproximation(y * pow2(-quantum), n)) {
+        std::uint64_t code;
+        if (below) code = k.subnormals ? n : (n << k.mantissaBits);
+        else code = (std::uint64_t(leading - emin) << k.mantissaBits) + n;
+        result = code > k.maxFinite ? k.overflow : std::uint32_t(code);
+        return true;
+      }
+    }
     // The terms S*Fs (below 2^48 or 2^24 times 2^se), D (below 2^24 times 2^de) and -D*Sa (at
     // most D, at 2^(de + A.e)), summed exactly from the lowest exponent when they span at most
     // 125 bits: then the sum, S + D(1 - Sa) >= 0, is below 2^126.
+    const Dyadic32 S = split(s), A = split(sa);
     const u128 sm = srcAlpha ? u128(S.m) * A.m : u128(S.m);
     const int se = srcAlpha ? S.e + A.e : S.e;
     const bool hasS = sm != 0, hasD = dm != 0, hasSa = oneMinusSrcAlpha && hasD && A.m != 0;
