@@ -58,10 +58,9 @@ Advice sweep(double toleranceLsb8, const std::function<void(const NumberFormat&)
 
 Advice advise(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base, bool keepColor,
               double toleranceLsb8, const std::function<void(const NumberFormat&)>& progress) {
-  const PreparedSimulation prepared(list, kernel, op, base);
-  return sweep(toleranceLsb8, progress, [&](const NumberFormat& f) {
-    return measureError(prepared.run(sweptFormats(base, keepColor, f)));
-  });
+  PreparedSimulation prepared(list, kernel, op, base);
+  return sweep(toleranceLsb8, progress,
+               [&](const NumberFormat& f) { return prepared.measure(sweptFormats(base, keepColor, f)); });
 }
 
 Advice adviseFormatByFormat(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base,

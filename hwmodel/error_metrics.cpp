@@ -13,17 +13,20 @@
 
 namespace psplat::hw {
 
-ErrorMetrics measureError(const SimulationResult& r) {
+ErrorMetrics measureError(const SimulationResult& r) { return measureError(r.model, r.reference, r.vanished.size()); }
+
+ErrorMetrics measureError(const std::vector<double>& model, const std::vector<double>& reference,
+                          std::size_t vanishedSplats) {
   ErrorMetrics m;
   double sum = 0.0;
-  for (std::size_t i = 0; i < r.model.size(); ++i) {
-    const double e = std::abs(r.model[i] - r.reference[i]);
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const double e = std::abs(model[i] - reference[i]);
     m.maxAbsError = std::max(m.maxAbsError, std::isnan(e) ? INFINITY : e);
     sum += e * e;
   }
-  m.rmsError = r.model.empty() ? 0.0 : std::sqrt(sum / double(r.model.size()));
+  m.rmsError = model.empty() ? 0.0 : std::sqrt(sum / double(model.size()));
   m.psnrDb = m.rmsError > 0.0 ? -20.0 * std::log10(m.rmsError) : std::numeric_limits<double>::infinity();
-  m.vanishedSplats = r.vanished.size();
+  m.vanishedSplats = vanishedSplats;
   return m;
 }
 

@@ -17,6 +17,9 @@ struct ErrorMetrics {
 };
 
 ErrorMetrics measureError(const SimulationResult& result);
+// The same from the decoded model image, the reference image and the number of vanished splats.
+ErrorMetrics measureError(const std::vector<double>& model, const std::vector<double>& reference,
+                          std::size_t vanishedSplats);
 
 // Write model - reference as float32 RGBA OpenEXR (the signed error of each channel).
 // Throws Error when the file cannot be written.

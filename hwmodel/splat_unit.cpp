@@ -10,6 +10,7 @@
 
 #include "core/footprint.h"
 #include "hwmodel/blend_kernels.h"
+#include "hwmodel/error_metrics.h"
 
 namespace psplat::hw {
 namespace {
@@ -62,7 +63,8 @@ VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, cons
     v.setup = f32::setupSphere(rel, item.splatF.relPosition.w, frame.math, frame.aa, frame.mapping);
   }
   float attenuation = v.setup.alphaScale;
-  if (!(config.attenuationFormat == binary32Format()))
+  static const NumberFormat kBinary32 = binary32Format();
+  if (!(config.attenuationFormat == kBinary32))
     attenuation = float(config.attenuationFormat.decode(config.attenuationFormat.encode(attenuation, config.rounding)));
   v.colorAlpha = glm::vec4(glm::vec3(item.splatF.colorAlpha), item.splatF.colorAlpha.a * attenuation);
 
@@ -115,10 +117,15 @@ float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const Fra
 
 namespace {
 
-// The pixels [x0, x1] x [y0, y1] a splat's model coverage reaches (unclipped; empty when x0 > x1
-// or y0 > y1).
-struct PixelBox {
-  std::int64_t x0 = 0, x1 = -1, y0 = 0, y1 = -1;
+// What the fragment stage and the blend need of a splat: its colour and alpha, its centre and
+// radius (for the inlined sphere shader), and the pixels [x0, x1] x [y0, y1] its coverage
+// reaches, clamped to [-1, size] (which keeps its intersection with the image; empty when
+// x0 > x1 or y0 > y1).
+struct SplatDraw {
+  glm::vec4 colorAlpha{0.0f};
+  glm::vec2 center{0.0f};
+  float radius = 0.0f;
+  std::int32_t x0 = 0, x1 = -1, y0 = 0, y1 = -1;
 };
 
 // Everything of a simulation that does not depend on the accumulation formats: the tables, the
@@ -130,8 +137,9 @@ struct Preparation {
   FrameConstants frame;
   std::vector<double> tableD;
   std::vector<float> tableF;
-  std::vector<VertexOutput> vertices;  // model only
-  std::vector<PixelBox> boxes;         // model only
+  bool inlineShading = false;          // spheres in the plane mapping: SpherePlaneShader
+  std::vector<SplatDraw> draws;        // model only
+  std::vector<VertexOutput> vertices;  // model only, for shadeFragment (not with inlineShading)
   std::vector<std::vector<std::uint32_t>> tiles;
   std::vector<std::uint32_t> work;  // the touched tiles
 };
@@ -150,24 +158,30 @@ Preparation prepare(const DrawList& list, KernelType kernel, const SplatUnitConf
 
   // Vertex stage and binning into tiles.
   p.frame = frameConstants(list, config.lutEntries);
+  p.inlineShading = config.specialised && !p.frame.ellipsoids && p.frame.mapping == PSPLAT_FOOTPRINT_PLANE &&
+                    p.tableF.size() >= 2;
   if (config.model) {
-    p.vertices.resize(list.items.size());
-    p.boxes.resize(list.items.size());
+    p.draws.resize(list.items.size());
+    if (!p.inlineShading) p.vertices.resize(list.items.size());
   }
   const int ts = p.ts = config.tileSize;
   p.tilesX = (width + ts - 1) / ts;
   p.tilesY = (height + ts - 1) / ts;
   p.tiles.resize(std::size_t(p.tilesX) * p.tilesY);
+  auto clamped = [](std::int64_t v, std::uint32_t size) { return std::int32_t(std::clamp<std::int64_t>(v, -1, size)); };
   for (std::size_t n = 0; n < list.items.size(); ++n) {
     const DrawItem& item = list.items[n];
     TileBox box{std::int64_t(width), std::int64_t(height), -1, -1};
     if (config.model) {
-      const VertexOutput& v = p.vertices[n] = shadeVertex(item, p.frame, config);
-      PixelBox& covered = p.boxes[n];
-      coveredRange(v.loX, v.hiX, config.subpixelBits, covered.x0, covered.x1);
-      coveredRange(v.loY, v.hiY, config.subpixelBits, covered.y0, covered.y1);
-      box.x0 = std::min(box.x0, covered.x0), box.x1 = std::max(box.x1, covered.x1);
-      box.y0 = std::min(box.y0, covered.y0), box.y1 = std::max(box.y1, covered.y1);
+      const VertexOutput v = shadeVertex(item, p.frame, config);
+      std::int64_t x0, x1, y0, y1;
+      coveredRange(v.loX, v.hiX, config.subpixelBits, x0, x1);
+      coveredRange(v.loY, v.hiY, config.subpixelBits, y0, y1);
+      p.draws[n] = {v.colorAlpha, v.setup.center, v.setup.radius, clamped(x0, width), clamped(x1, width),
+                    clamped(y0, height), clamped(y1, height)};
+      if (!p.inlineShading) p.vertices[n] = v;
+      box.x0 = std::min(box.x0, x0), box.x1 = std::max(box.x1, x1);
+      box.y0 = std::min(box.y0, y0), box.y1 = std::max(box.y1, y1);
     }
     if (config.reference) {
       const glm::dvec2 c = item.projected.centerPx;
@@ -186,28 +200,45 @@ Preparation prepare(const DrawList& list, KernelType kernel, const SplatUnitConf
   return p;
 }
 
+// What the splats' colours say about their channels: which are exactly 1 in every splat, and
+// which pairs are equal in every splat.
+struct ColorFacts {
+  bool one[3] = {true, true, true};
+  bool same[3][3] = {};  // same[c][e], e < c
+};
+
+void addColor(ColorFacts& facts, const glm::vec4& v) {
+  for (int c = 0; c < 3; ++c) facts.one[c] = facts.one[c] && v[c] == 1.0f;
+  for (int c = 1; c < 3; ++c)
+    for (int e = 0; e < c; ++e) facts.same[c][e] = facts.same[c][e] && v[c] == v[e];
+}
+
+// The splats' colours as uploaded (the vertex stage passes them on unchanged).
+ColorFacts colorFacts(const DrawList& list, const Preparation& p) {
+  ColorFacts facts;
+  for (int c = 1; c < 3; ++c)
+    for (int e = 0; e < c; ++e) facts.same[c][e] = true;
+  if (!p.draws.empty())
+    for (const SplatDraw& d : p.draws) addColor(facts, d.colorAlpha);
+  else
+    for (const DrawItem& it : list.items) addColor(facts, it.splatF.colorAlpha);
+  return facts;
+}
+
 // Which colour channels are computed and which are copies (not with stochastic rounding, whose
 // draws differ by channel). A colour channel is a copy of alpha when every splat's colour there
 // is exactly 1 and the operator premultiplies and blends colour and alpha alike (all but
 // over-straight): its source c*a is then a, bit for bit. A colour channel is a copy of an
 // earlier one when every splat gives both the same value.
-kernels::ChannelPlan channelPlan(const DrawList& list, BlendOperator op, const SplatUnitConfig& config) {
+kernels::ChannelPlan channelPlan(const ColorFacts& facts, BlendOperator op, const SplatUnitConfig& config) {
   int copyOf[4] = {0, 1, 2, 3};
   if (config.rounding.mode != RoundingMode::Stochastic) {
     if (op != BlendOperator::OverStraight)
-      for (int c = 0; c < 3; ++c) {
-        if (!(config.formats[c] == config.formats[3])) continue;
-        const bool one = std::all_of(list.items.begin(), list.items.end(),
-                                     [&](const DrawItem& it) { return it.splatF.colorAlpha[c] == 1.0f; });
-        if (one) copyOf[c] = 3;
-      }
+      for (int c = 0; c < 3; ++c)
+        if (config.formats[c] == config.formats[3] && facts.one[c]) copyOf[c] = 3;
     for (int c = 1; c < 3; ++c)
-      for (int e = 0; e < c && copyOf[c] == c; ++e) {
-        if (copyOf[e] != e || !(config.formats[c] == config.formats[e])) continue;
-        const bool same = std::all_of(list.items.begin(), list.items.end(),
-                                      [&](const DrawItem& it) { return it.splatF.colorAlpha[c] == it.splatF.colorAlpha[e]; });
-        if (same) copyOf[c] = e;
-      }
+      for (int e = 0; e < c && copyOf[c] == c; ++e)
+        if (copyOf[e] == e && config.formats[c] == config.formats[e] && facts.same[c][e]) copyOf[c] = e;
   }
   return kernels::ChannelPlan::from(copyOf);
 }
@@ -254,30 +285,49 @@ class TilePool {
   std::chrono::steady_clock::time_point lastReport_ = std::chrono::steady_clock::now();
 };
 
-// The fragment stage (shadeFragment) for any mapping and shape.
+// The fragment stage (shadeFragment) for any mapping and shape. bind(n) gives splat n's shader.
 struct GeneralShader {
   const FrameConstants& frame;
   const std::vector<float>& table;
-  float operator()(const VertexOutput& v, float x, float y) const { return shadeFragment(v, x, y, frame, table); }
+  const std::vector<VertexOutput>& vertices;
+  struct Bound {
+    const GeneralShader& shader;
+    const VertexOutput& v;
+    float operator()(float x, float y) const { return shadeFragment(v, x, y, shader.frame, shader.table); }
+  };
+  Bound bind(std::uint32_t n) const { return {*this, vertices[n]}; }
 };
 
 // shadeFragment for spheres in the plane mapping, inlined: the same splat_math.glsl function
-// with the mapping known at compile time.
+// with the mapping known at compile time, from the splat's centre and radius alone.
 struct SpherePlaneShader {
   const FrameConstants& frame;
   const float* table;
   std::uint32_t entries;
-  float operator()(const VertexOutput& v, float x, float y) const {
-    const float u = f32::sphereCoordinate(v.setup, glm::vec2(x, y), frame.math, PSPLAT_FOOTPRINT_PLANE);
-    if (!(u < 1.0f)) return -1.0f;
-    const float scaled = u * float(entries - 1u);
-    const std::uint32_t i = std::min(std::uint32_t(scaled), entries - 2u);
-    const float t = scaled - float(i);
-    const float a = table[i], b = table[i + 1];
-    const float difference = b - a;
-    const float step = difference * t;
-    const float value = a + step;
-    return v.colorAlpha.a * value;
+  const std::vector<SplatDraw>& draws;
+  struct Bound {
+    const SpherePlaneShader& shader;
+    f32::SplatSetup setup;
+    float alpha;
+    float operator()(float x, float y) const {
+      const float u = f32::sphereCoordinate(setup, glm::vec2(x, y), shader.frame.math, PSPLAT_FOOTPRINT_PLANE);
+      if (!(u < 1.0f)) return -1.0f;
+      const std::uint32_t entries = shader.entries;
+      const float scaled = u * float(entries - 1u);
+      const std::uint32_t i = std::min(std::uint32_t(scaled), entries - 2u);
+      const float t = scaled - float(i);
+      const float a = shader.table[i], b = shader.table[i + 1];
+      const float difference = b - a;
+      const float step = difference * t;
+      const float value = a + step;
+      return alpha * value;
+    }
+  };
+  Bound bind(std::uint32_t n) const {
+    Bound b{*this, f32::emptySetup(), draws[n].colorAlpha.a};
+    b.setup.center = draws[n].center;
+    b.setup.radius = draws[n].radius;
+    return b;
   }
 };
 
@@ -294,17 +344,17 @@ TileRect tileRect(const Preparation& p, std::uint32_t tile) {
 // discarded, in the order the rasterizer emits them. A row is shaded whole before its fragments
 // are handed on, so the per-pixel arithmetic of one row has no other work between it.
 template <class Shader, class Out>
-[[gnu::always_inline]] inline void shadeSplat(const Preparation& p, const TileRect& t, std::uint32_t n, const Shader& shade,
+[[gnu::always_inline]] inline void shadeSplat(const Preparation& p, const TileRect& t, std::uint32_t n, const Shader& shader,
                                               float* row, Out&& out) {
-  const PixelBox& b = p.boxes[n];
-  const std::int64_t x0 = std::max(b.x0, t.x0), x1 = std::min(b.x1, t.x1);
-  const std::int64_t y0 = std::max(b.y0, t.y0), y1 = std::min(b.y1, t.y1);
+  const SplatDraw& b = p.draws[n];
+  const std::int64_t x0 = std::max<std::int64_t>(b.x0, t.x0), x1 = std::min<std::int64_t>(b.x1, t.x1);
+  const std::int64_t y0 = std::max<std::int64_t>(b.y0, t.y0), y1 = std::min<std::int64_t>(b.y1, t.y1);
   if (x0 > x1 || y0 > y1) return;
-  const VertexOutput& v = p.vertices[n];
+  const auto shade = shader.bind(n);
   const int count = int(x1 - x0 + 1);
   for (std::int64_t y = y0; y <= y1; ++y) {
     const float py = float(y) + 0.5f;
-    for (int i = 0; i < count; ++i) row[i] = shade(v, float(x0 + i) + 0.5f, py);
+    for (int i = 0; i < count; ++i) row[i] = shade(float(x0 + i) + 0.5f, py);
     const std::size_t line = std::size_t(y) * p.width + std::size_t(x0);
     for (int i = 0; i < count; ++i)
       if (!(row[i] < 0.0f)) out(line + std::size_t(i), row[i]);
@@ -318,7 +368,7 @@ std::size_t drawModelTile(const Preparation& p, std::uint32_t tile, const Shader
   std::vector<float> row(std::size_t(p.ts));
   std::size_t fragments = 0;
   for (std::uint32_t n : p.tiles[tile]) {
-    const glm::vec4 colorAlpha = p.vertices[n].colorAlpha;
+    const glm::vec4 colorAlpha = p.draws[n].colorAlpha;
     bool modelChanged = false;
     shadeSplat(p, t, n, shade, row.data(), [&](std::size_t pixel, float alpha) {
       ++fragments;
@@ -333,9 +383,9 @@ std::size_t drawModelTile(const Preparation& p, std::uint32_t tile, const Shader
 // mapping, shadeFragment otherwise.
 template <class F>
 std::size_t withShader(const Preparation& p, const SplatUnitConfig& config, F&& f) {
-  if (config.specialised && !p.frame.ellipsoids && p.frame.mapping == PSPLAT_FOOTPRINT_PLANE && p.tableF.size() >= 2)
-    return f(SpherePlaneShader{p.frame, p.tableF.data(), std::uint32_t(p.tableF.size())});
-  return f(GeneralShader{p.frame, p.tableF});
+  (void)config;
+  if (p.inlineShading) return f(SpherePlaneShader{p.frame, p.tableF.data(), std::uint32_t(p.tableF.size()), p.draws});
+  return f(GeneralShader{p.frame, p.tableF, p.vertices});
 }
 
 // Call `f(blender)` with the blend kernel the policy, operator and formats call for (the general
@@ -389,9 +439,9 @@ std::size_t fragmentBound(const Preparation& p) {
   for (std::uint32_t tile : p.work) {
     const TileRect t = tileRect(p, tile);
     for (std::uint32_t n : p.tiles[tile]) {
-      const PixelBox& b = p.boxes[n];
-      const std::int64_t w = std::min(b.x1, t.x1) - std::max(b.x0, t.x0) + 1;
-      const std::int64_t h = std::min(b.y1, t.y1) - std::max(b.y0, t.y0) + 1;
+      const SplatDraw& b = p.draws[n];
+      const std::int64_t w = std::min<std::int64_t>(b.x1, t.x1) - std::max<std::int64_t>(b.x0, t.x0) + 1;
+      const std::int64_t h = std::min<std::int64_t>(b.y1, t.y1) - std::max<std::int64_t>(b.y0, t.y0) + 1;
       if (w > 0 && h > 0) bound += std::size_t(w * h);
     }
   }
@@ -430,7 +480,7 @@ std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragment
       for (std::size_t j = 0; j < splats.size(); ++j) {
         const std::uint32_t n = splats[j], end = t.ends[j];
         if (begin == end) continue;
-        const glm::vec4 colorAlpha = p.vertices[n].colorAlpha;
+        const glm::vec4 colorAlpha = p.draws[n].colorAlpha;
         bool modelChanged = false;
         for (std::uint32_t i = begin; i < end; ++i) {
           const Fragment& f = t.fragments[i];
@@ -494,10 +544,10 @@ std::size_t drawReference(const Preparation& p, const DrawList& list, BlendOpera
 using Flags = std::vector<std::atomic<std::uint8_t>>;
 
 // The model's half of a simulation into `result`, given the reference's (when it ran).
-void runModel(const Preparation& p, const DrawList& list, const BlendUnit& unit, const SplatUnitConfig& config,
-              TilePool& pool, const Flags* referenceChanged, const std::vector<TileFragments>* cache,
-              SimulationResult& result) {
-  const kernels::ChannelPlan plan = channelPlan(list, unit.op(), config);
+void runModel(const Preparation& p, const DrawList& list, const ColorFacts& facts, const BlendUnit& unit,
+              const SplatUnitConfig& config, TilePool& pool, const Flags* referenceChanged,
+              const std::vector<TileFragments>* cache, SimulationResult& result) {
+  const kernels::ChannelPlan plan = channelPlan(facts, unit.op(), config);
   result.channelsComputed = plan.count;
   result.codes.assign(std::size_t(p.width) * p.height * 4, 0);
   Flags modelChanged(list.items.size());
@@ -537,7 +587,8 @@ SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator
   Flags referenceChanged(list.items.size());
   if (config.reference)
     result.referenceFragments = drawReference(p, list, op, pool, result.reference.data(), referenceChanged.data());
-  runModel(p, list, blend, config, pool, config.reference ? &referenceChanged : nullptr, nullptr, result);
+  runModel(p, list, colorFacts(list, p), blend, config, pool, config.reference ? &referenceChanged : nullptr, nullptr,
+           result);
   return result;
 }
 
@@ -550,12 +601,15 @@ struct PreparedSimulation::State {
   Flags referenceChanged;
   std::size_t referenceFragments = 0;
   std::vector<TileFragments> fragments;  // empty: shaded again for each format
+  ColorFacts facts;
+  SimulationResult scratch;  // measure()'s buffers
 };
 
 PreparedSimulation::PreparedSimulation(const DrawList& list, KernelType kernel, BlendOperator op,
                                        const SplatUnitConfig& base)
-    : state_(new State{list, op, base, prepare(list, kernel, base), {}, Flags(list.items.size()), 0, {}}) {
+    : state_(new State{list, op, base, prepare(list, kernel, base), {}, Flags(list.items.size()), 0, {}, {}, {}}) {
   State& s = *state_;
+  s.facts = colorFacts(list, s.p);
   SplatUnitConfig quiet = base;
   quiet.progress = nullptr;
   s.reference.assign(std::size_t(s.p.width) * s.p.height * 4, 0.0);
@@ -580,9 +634,23 @@ SimulationResult PreparedSimulation::run(const ChannelFormats& formats) const {
   result.reference = s.reference;
   result.referenceFragments = s.referenceFragments;
   TilePool pool(s.p, config, 1);
-  runModel(s.p, s.list, blend, config, pool, config.reference ? &s.referenceChanged : nullptr,
+  runModel(s.p, s.list, s.facts, blend, config, pool, config.reference ? &s.referenceChanged : nullptr,
            s.fragments.empty() ? nullptr : &s.fragments, result);
   return result;
+}
+
+ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
+  State& s = *state_;
+  SplatUnitConfig config = s.config;
+  config.formats = formats;
+  const BlendUnit blend(s.op, config.policy, config.formats, config.rounding, config.roundingGiven);
+  SimulationResult& result = s.scratch;
+  result.vanished.clear();
+  result.vanishedDepthOverK.clear();
+  TilePool pool(s.p, config, 1);
+  runModel(s.p, s.list, s.facts, blend, config, pool, config.reference ? &s.referenceChanged : nullptr,
+           s.fragments.empty() ? nullptr : &s.fragments, result);
+  return measureError(result.model, s.reference, result.vanished.size());
 }
 
 }  // namespace psplat::hw

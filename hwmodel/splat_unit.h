@@ -84,6 +84,8 @@ void coveredRange(std::int64_t lo, std::int64_t hi, int subpixelBits, std::int64
 float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const FrameConstants& frame,
                     const std::vector<float>& table);
 
+struct ErrorMetrics;
+
 struct SimulationResult {
   std::uint32_t width = 0, height = 0;
   std::vector<std::uint32_t> codes;  // model: the stored codes, 4 per pixel, row 0 at the top
@@ -116,6 +118,9 @@ class PreparedSimulation {
   PreparedSimulation& operator=(const PreparedSimulation&) = delete;
 
   SimulationResult run(const ChannelFormats& formats) const;
+  // measureError(run(formats)), without building the result: buffers are reused from call to
+  // call (so calls must not overlap).
+  ErrorMetrics measure(const ChannelFormats& formats);
 
  private:
   struct State;

@@ -191,7 +191,7 @@ TEST(SplatUnit, APreparedSimulationGivesWhatSimulateGivesForEachFormat) {
     base.threads = 2;
     SplatUnitConfig uncached = base;
     uncached.fragmentCacheBytes = 0;  // shaded again for each format
-    const PreparedSimulation prepared(list, scene.kernel.type, blendOperatorFor(scene.composite), base);
+    PreparedSimulation prepared(list, scene.kernel.type, blendOperatorFor(scene.composite), base);
     const PreparedSimulation again(list, scene.kernel.type, blendOperatorFor(scene.composite), uncached);
     for (const char* name : {"unorm4", "unorm8", "unorm16", "e5m6-sat", "fp16-sat", "bf16-sat", "fp32"}) {
       const NumberFormat f = parseNumberFormat(name, "test");
@@ -200,6 +200,10 @@ TEST(SplatUnit, APreparedSimulationGivesWhatSimulateGivesForEachFormat) {
       const SimulationResult expected = simulate(list, scene.kernel.type, blendOperatorFor(scene.composite), config);
       expectIdentical(prepared.run(all(f)), expected, scene.name + " " + name);
       expectIdentical(again.run(all(f)), expected, scene.name + " " + name + " uncached");
+      const ErrorMetrics a = prepared.measure(all(f)), b = measureError(expected);
+      EXPECT_EQ(0, std::memcmp(&a.maxAbsError, &b.maxAbsError, sizeof(double))) << name;
+      EXPECT_EQ(0, std::memcmp(&a.rmsError, &b.rmsError, sizeof(double))) << name;
+      EXPECT_EQ(a.vanishedSplats, b.vanishedSplats) << name;
     }
   }
 }
