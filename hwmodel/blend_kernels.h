@@ -298,6 +298,17 @@ class ExactBlender {
 
   [[gnu::always_inline]] bool operator()(std::uint32_t* __restrict codes, const glm::vec4& colorAlpha, float alpha,
                                          std::uint64_t key) const {
+    bool normalOnly;
+    return blendTracked(codes, colorAlpha, alpha, key, normalOnly);
+  }
+
+  // operator(), telling also whether every minifloat channel's exact value was zero or a
+  // normal number of its format that rounded without overflow, with no tie to break (the
+  // kernel's fast path; anything else counts as not normal). Then a format with more exponent
+  // bits and the same mantissa, fed the same stored values, would round it to the same value.
+  [[gnu::always_inline]] bool blendTracked(std::uint32_t* __restrict codes, const glm::vec4& colorAlpha, float alpha,
+                                           std::uint64_t key, bool& normalOnly) const {
+    normalOnly = true;
     const std::array<float, 4> src = fragmentOutput<Op != BlendOperator::OverStraight>(colorAlpha, alpha);
     const float sa = std::clamp(src[3], 0.0f, 1.0f);
     const std::uint32_t da = codes[3];
@@ -312,12 +323,13 @@ class ExactBlender {
       const std::uint64_t channelKey = key * 4 + std::uint64_t(c);
       const Channel& k = channels_[c];
       std::uint32_t result = 0;
-      bool done = false;
+      bool done = false, normal = false;
       if (alphaFinite && std::isfinite(src[c])) [[likely]] {
-        if (k.kind == Kind::Unorm) done = blendUnorm(k, c, src[c], sa, d, channelKey, result);
-        else if (k.kind == Kind::Minifloat) done = blendMinifloat(k, c, src[c], sa, d, channelKey, result);
+        if (k.kind == Kind::Unorm) done = blendUnorm(k, c, src[c], sa, d, channelKey, result), normal = true;
+        else if (k.kind == Kind::Minifloat) done = blendMinifloat(k, c, src[c], sa, d, channelKey, result, normal);
       }
       if (!done) [[unlikely]] result = unit_.blendChannel(c, src[c], sa, d, da, channelKey);
+      normalOnly = normalOnly && normal;
       changed |= result != d;
       codes[c] = result;
     }
@@ -414,7 +426,7 @@ class ExactBlender {
   // A minifloat: S as it is (a minifloat keeps its sign), D the stored value: S*Fs + D*Fd. A
   // negative source or stored value, or a stored Inf or NaN, goes to the general path.
   [[gnu::always_inline]] bool blendMinifloat(const Channel& k, int c, float s, float sa, std::uint32_t d,
-                                             std::uint64_t key, std::uint32_t& result) const {
+                                             std::uint64_t key, std::uint32_t& result, bool& normal) const {
     if (std::signbit(s) && s != 0.0f) return false;
     const std::uint32_t biased = (d >> k.mantissaBits) & k.exponentMask;
     if (biased == k.exponentMask || (d & k.signBit)) return false;
@@ -438,6 +450,7 @@ class ExactBlender {
                        (oneMinusSrcAlpha ? stored * (1.0 - double(sa)) : stored);
       if (y == 0.0) {
         result = 0;
+        normal = true;
         return true;
       }
       const std::uint64_t bits = std::bit_cast<std::uint64_t>(y);
@@ -451,7 +464,8 @@ class ExactBlender {
         const std::uint64_t distance = dropped > half ? dropped - half : half - dropped;
         if (distance > 8) [[likely]] {
           const std::uint64_t code = ((bits + half) >> k.drop) - k.codeOffset;
-          result = code > k.maxFinite ? k.overflow : std::uint32_t(code);
+          normal = code <= k.maxFinite;
+          result = normal ? std::uint32_t(code) : k.overflow;
           return true;
         }
       }

@@ -208,6 +208,36 @@ TEST(SplatUnit, APreparedSimulationGivesWhatSimulateGivesForEachFormat) {
   }
 }
 
+// measure() reuses the pixels where an earlier minifloat with fewer exponent bits stayed in its
+// normal range; every number must be what a whole simulation gives, whether it reuses most
+// pixels (the checkerboard: e6 after e5), some (e5 after e4) or few (faint splats far beyond k).
+TEST(SplatUnit, MeasureReusesPixelsOfNarrowerMinifloatsWithoutChangingANumber) {
+  Scene faint = smallScene(Composite::Over);
+  faint.camera.eye = {30.0, 60.0, -400.0};
+  Scene xray = smallScene(Composite::Xray);
+  Scene withColour = test::randomSplats(21, 300);
+  for (const Scene* scene : {&faint, &xray, &withColour}) {
+    const DrawList list = prepareDrawList(*scene, false, 255.0);
+    const BlendOperator op = blendOperatorFor(scene->composite);
+    for (bool keepColor : {false, true}) {
+      SplatUnitConfig base;
+      PreparedSimulation prepared(list, scene->kernel.type, op, base);
+      for (int mantissa : {3, 7})
+        for (int exponent : {2, 3, 4, 5, 6, 8}) {
+          const NumberFormat f = minifloatFormat(exponent, mantissa, true, true);
+          const ChannelFormats formats = keepColor ? ChannelFormats{unormFormat(8), unormFormat(8), unormFormat(8), f} : all(f);
+          SplatUnitConfig config = base;
+          config.formats = formats;
+          const ErrorMetrics a = prepared.measure(formats), b = measureError(simulate(list, scene->kernel.type, op, config));
+          const std::string what = scene->name + " " + f.name() + (keepColor ? " (colour unorm8)" : "");
+          EXPECT_EQ(0, std::memcmp(&a.maxAbsError, &b.maxAbsError, sizeof(double))) << what;
+          EXPECT_EQ(0, std::memcmp(&a.rmsError, &b.rmsError, sizeof(double))) << what;
+          EXPECT_EQ(a.vanishedSplats, b.vanishedSplats) << what;
+        }
+    }
+  }
+}
+
 TEST(SplatUnit, ExactRoundingBeatsLavapipesPerProductRoundingInUnorm8) {
   SplatUnitConfig exact, lavapipe;
   lavapipe.policy = ArithmeticPolicy::Lavapipe;
