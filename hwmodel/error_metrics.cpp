@@ -14,13 +14,16 @@
 
 namespace psplat::hw {
 
-ErrorMetrics measureError(const SimulationResult& r) {
+ErrorMetrics measureError(const SimulationResult& r) { return measureError(r.model, r.reference, r.vanished.size()); }
+
+ErrorMetrics measureError(const std::vector<double>& model, const std::vector<double>& reference,
+                          std::size_t vanishedSplats) {
   ErrorMetrics m;
-  const metrics::ImageErrors e = metrics::compareImages(r.model, r.reference);
+  const metrics::ImageErrors e = metrics::compareImages(model, reference);
   m.maxAbsError = e.maxAbs;
   m.rmsError = e.rmse;
   m.psnrDb = e.psnrDb;
-  m.vanishedSplats = r.vanished.size();
+  m.vanishedSplats = vanishedSplats;
   return m;
 }
 

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -37,6 +38,13 @@ struct SplatUnitConfig {
   int tileSize = 32;
   int threads = 0;  // 0: one per hardware thread
   bool model = true, reference = true;  // which renderers run
+  // Blend with the kernel specialised for the policy and operator (hwmodel/blend_kernels.h) and
+  // shade spheres in the plane mapping inline; false sends every fragment through
+  // BlendUnit::blend and shadeFragment, the general path (the tests compare the two).
+  bool specialised = true;
+  // PreparedSimulation keeps the shaded fragments (8 bytes each) for its formats when they take
+  // at most this much memory, and shades them again for each format otherwise.
+  std::size_t fragmentCacheBytes = std::size_t(256) << 20;
   // Called now and then from a worker thread with (tiles done, tiles in all).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -76,6 +84,8 @@ void coveredRange(std::int64_t lo, std::int64_t hi, int subpixelBits, std::int64
 float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const FrameConstants& frame,
                     const std::vector<float>& table);
 
+struct ErrorMetrics;
+
 struct SimulationResult {
   std::uint32_t width = 0, height = 0;
   std::vector<std::uint32_t> codes;  // model: the stored codes, 4 per pixel, row 0 at the top
@@ -95,6 +105,27 @@ struct SimulationResult {
 
 // Throws Error when the configuration is impossible (the blend unit's policy and formats).
 SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& config);
+
+// One draw list simulated in many accumulation formats: the tables, the vertex stage, the
+// binning, the float64 reference and (within base.fragmentCacheBytes) the fragment stage are
+// computed once, so each format costs only its blends. run(formats) returns exactly what
+// simulate() returns for `base` with those formats. `list` must outlive the object.
+class PreparedSimulation {
+ public:
+  PreparedSimulation(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base);
+  ~PreparedSimulation();
+  PreparedSimulation(const PreparedSimulation&) = delete;
+  PreparedSimulation& operator=(const PreparedSimulation&) = delete;
+
+  SimulationResult run(const ChannelFormats& formats) const;
+  // measureError(run(formats)), without building the result: buffers are reused from call to
+  // call (so calls must not overlap).
+  ErrorMetrics measure(const ChannelFormats& formats);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // The blend operator the engine uses for a compositing mode.
 BlendOperator blendOperatorFor(Composite composite);
