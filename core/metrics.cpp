@@ -18,7 +18,7 @@ ImageErrors compareImages(std::span<const double> image, std::span<const double>
     if (i % 4 == 3) alpha += image[i], referenceAlpha += reference[i];
   }
   e.rmse = n ? std::sqrt(sum2 / double(n)) : 0.0;
-  e.psnrDb = e.rmse > 0.0 ? 20.0 * std::log10(1.0 / e.rmse) : std::numeric_limits<double>::infinity();
+  e.psnrDb = e.rmse > 0.0 ? -20.0 * std::log10(e.rmse) : std::numeric_limits<double>::infinity();
   e.energyError = referenceAlpha != 0.0 ? (alpha - referenceAlpha) / referenceAlpha : (alpha != 0.0 ? INFINITY : 0.0);
   return e;
 }
