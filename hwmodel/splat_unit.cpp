@@ -610,10 +610,16 @@ struct PreparedSimulation::State {
   struct Earlier {
     ChannelFormats formats;
     std::vector<std::uint32_t> codes;
-    std::vector<std::uint8_t> normal;                // per pixel: every blend there normalOnly
-    std::vector<std::vector<std::uint8_t>> changed;  // per tile, per fragment: its codes changed
+    std::vector<std::uint8_t> normal;                 // per pixel: every blend there normalOnly
+    std::vector<std::vector<std::uint64_t>> changed;  // per tile, a bit per fragment: its codes changed
+    std::size_t bytes() const {
+      std::size_t b = codes.size() * sizeof(std::uint32_t) + normal.size();
+      for (const auto& c : changed) b += c.size() * sizeof(std::uint64_t);
+      return b;
+    }
   };
-  std::map<std::string, Earlier> earlier;
+  std::map<std::string, Earlier> earlier;  // at most config.fragmentCacheBytes together
+  std::size_t earlierBytes = 0;
   Earlier spare;  // the buffers of the run an Earlier replaced, for the next run
 };
 
@@ -724,9 +730,10 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
     return pool.run([&](std::uint32_t tile) {
       const TileFragments& t = s.fragments[tile];
       const std::vector<std::uint32_t>& splats = s.p.tiles[tile];
-      std::vector<std::uint8_t>& changed = now.changed[tile];
-      changed.resize(t.fragments.size());
-      const std::uint8_t* earlierChanged = before ? before->changed[tile].data() : nullptr;
+      std::vector<std::uint64_t>& changed = now.changed[tile];
+      changed.assign((t.fragments.size() + 63) / 64, 0);
+      const std::uint64_t* earlierChanged = before ? before->changed[tile].data() : nullptr;
+      std::uint64_t word = 0;  // the bits of fragments 64 (i / 64) to i
       std::uint32_t begin = 0;
       for (std::size_t j = 0; j < splats.size(); ++j) {
         const std::uint32_t n = splats[j], end = t.ends[j];
@@ -737,20 +744,22 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
           const Fragment& f = t.fragments[i];
           bool fragmentChanged;
           if (before && before->normal[f.pixel]) {
-            fragmentChanged = earlierChanged[i];
+            fragmentChanged = (earlierChanged[i / 64] >> (i % 64)) & 1;
           } else {
             bool normalOnly;
             fragmentChanged = kernel.blendTracked(&now.codes[std::size_t(f.pixel) * 4], colorAlpha, f.alpha,
                                                   (std::uint64_t(f.pixel) << 32) | n, normalOnly);
             if (!normalOnly) now.normal[f.pixel] = 0;
           }
-          changed[i] = fragmentChanged;
+          word |= std::uint64_t(fragmentChanged) << (i % 64);
+          if (i % 64 == 63) changed[i / 64] = word, word = 0;
           splatChanged |= fragmentChanged;
         }
         begin = end;
         if (splatChanged && !modelChanged[n].load(std::memory_order_relaxed))
           modelChanged[n].store(1, std::memory_order_relaxed);
       }
+      if (t.fragments.size() % 64) changed[t.fragments.size() / 64] = word;
       return t.fragments.size();
     });
   };
@@ -773,7 +782,14 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
     for (std::size_t n = 0; n < s.list.items.size(); ++n)
       vanished += s.referenceChanged[n].load() && !modelChanged[n].load();
   const ErrorMetrics error = measureError(result.model, s.reference, vanished);
-  std::swap(s.earlier[key], now);
+  // Keep this run for a wider format, within the memory allowed (it replaces the earlier run
+  // of its key, whose buffers the next run takes over).
+  const auto kept = s.earlier.find(key);
+  const std::size_t replaced = kept != s.earlier.end() ? kept->second.bytes() : 0;
+  if (s.earlierBytes - replaced + now.bytes() <= config.fragmentCacheBytes) {
+    s.earlierBytes = s.earlierBytes - replaced + now.bytes();
+    std::swap(s.earlier[key], now);
+  }
   s.spare = std::move(now);
   return error;
 }
