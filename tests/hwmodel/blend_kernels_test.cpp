@@ -15,10 +15,13 @@
 namespace psplat::hw {
 namespace {
 
+// The two builds' tests need their own names: ctest labels tests by name.
 #ifdef PSPLAT_EXHAUSTIVE
 constexpr int kFragments = 20000;
+#define PSPLAT_KERNELS_SUITE BlendKernelsExhaustive
 #else
 constexpr int kFragments = 400;
+#define PSPLAT_KERNELS_SUITE BlendKernels
 #endif
 
 class Draws {
@@ -122,7 +125,7 @@ std::vector<ChannelFormats> exactCases() {
   return cases;
 }
 
-TEST(BlendKernels, ExactMatchesTheGeneralPathForEveryOperatorFormatAndRoundingMode) {
+TEST(PSPLAT_KERNELS_SUITE, ExactMatchesTheGeneralPathForEveryOperatorFormatAndRoundingMode) {
   const Rounding roundings[] = {{RoundingMode::NearestEven, 0},    {RoundingMode::NearestAway, 0},
                                 {RoundingMode::TowardZero, 0},     {RoundingMode::TowardPositive, 0},
                                 {RoundingMode::TowardNegative, 0}, {RoundingMode::Stochastic, 7}};
@@ -140,7 +143,7 @@ TEST(BlendKernels, ExactMatchesTheGeneralPathForEveryOperatorFormatAndRoundingMo
     }
 }
 
-TEST(BlendKernels, LavapipeUnormMatchesTheGeneralPath) {
+TEST(PSPLAT_KERNELS_SUITE, LavapipeUnormMatchesTheGeneralPath) {
   unsigned seed = 1000;
   for (int bits : {8, 16}) {
     const NumberFormat f = unormFormat(bits);
@@ -161,7 +164,7 @@ TEST(BlendKernels, LavapipeUnormMatchesTheGeneralPath) {
   }
 }
 
-TEST(BlendKernels, CopiedChannelsTakeTheCodeOfTheChannelTheyCopy) {
+TEST(PSPLAT_KERNELS_SUITE, CopiedChannelsTakeTheCodeOfTheChannelTheyCopy) {
   const NumberFormat f = unormFormat(10);
   const BlendUnit unit(BlendOperator::OverPremultiplied, ArithmeticPolicy::Exact, {f, f, f, f}, Rounding{});
   const kernels::ChannelPlan plan = kernels::ChannelPlan::from({3, 1, 1, 3});
