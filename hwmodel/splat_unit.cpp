@@ -384,8 +384,7 @@ std::size_t drawModelTile(const Preparation& p, std::uint32_t tile, const Shader
 // Call `f(shader)` with the fragment stage for the frame: inlined for spheres in the plane
 // mapping, shadeFragment otherwise.
 template <class F>
-std::size_t withShader(const Preparation& p, const SplatUnitConfig& config, F&& f) {
-  (void)config;
+std::size_t withShader(const Preparation& p, F&& f) {
   if (p.inlineShading) return f(SpherePlaneShader{p.frame, p.tableF.data(), std::uint32_t(p.tableF.size()), p.draws});
   return f(GeneralShader{p.frame, p.tableF, p.vertices});
 }
@@ -418,7 +417,7 @@ std::size_t drawModel(const Preparation& p, const BlendUnit& unit, const kernels
                       const SplatUnitConfig& config, TilePool& pool, std::uint32_t* codes,
                       std::atomic<std::uint8_t>* changed) {
   return withBlender(unit, plan, config, [&](const auto& blend) {
-    return withShader(p, config, [&](const auto& shade) {
+    return withShader(p, [&](const auto& shade) {
       return pool.run([&](std::uint32_t tile) { return drawModelTile(p, tile, shade, blend, codes, changed); });
     });
   });
@@ -450,9 +449,9 @@ std::size_t fragmentBound(const Preparation& p) {
   return bound;
 }
 
-std::vector<TileFragments> shadeFragments(const Preparation& p, const SplatUnitConfig& config, TilePool& pool) {
+std::vector<TileFragments> shadeFragments(const Preparation& p, TilePool& pool) {
   std::vector<TileFragments> cache(p.tiles.size());
-  withShader(p, config, [&](const auto& shade) {
+  withShader(p, [&](const auto& shade) {
     return pool.run([&](std::uint32_t tile) {
       const TileRect t = tileRect(p, tile);
       std::vector<float> row(std::size_t(p.ts));
@@ -637,7 +636,7 @@ PreparedSimulation::PreparedSimulation(const DrawList& list, KernelType kernel, 
   }
   if (base.model && fragmentBound(s.p) * sizeof(Fragment) <= base.fragmentCacheBytes) {
     TilePool pool(s.p, quiet, 1);
-    s.fragments = shadeFragments(s.p, base, pool);
+    s.fragments = shadeFragments(s.p, pool);
   }
 }
 
