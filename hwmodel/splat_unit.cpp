@@ -384,8 +384,7 @@ std::size_t drawModelTile(const Preparation& p, std::uint32_t tile, const Shader
 // Call `f(shader)` with the fragment stage for the frame: inlined for spheres in the plane
 // mapping, shadeFragment otherwise.
 template <class F>
-std::size_t withShader(const Preparation& p, const SplatUnitConfig& config, F&& f) {
-  (void)config;
+std::size_t withShader(const Preparation& p, F&& f) {
   if (p.inlineShading) return f(SpherePlaneShader{p.frame, p.tableF.data(), std::uint32_t(p.tableF.size()), p.draws});
   return f(GeneralShader{p.frame, p.tableF, p.vertices});
 }
@@ -418,7 +417,7 @@ std::size_t drawModel(const Preparation& p, const BlendUnit& unit, const kernels
                       const SplatUnitConfig& config, TilePool& pool, std::uint32_t* codes,
                       std::atomic<std::uint8_t>* changed) {
   return withBlender(unit, plan, config, [&](const auto& blend) {
-    return withShader(p, config, [&](const auto& shade) {
+    return withShader(p, [&](const auto& shade) {
       return pool.run([&](std::uint32_t tile) { return drawModelTile(p, tile, shade, blend, codes, changed); });
     });
   });
@@ -450,9 +449,9 @@ std::size_t fragmentBound(const Preparation& p) {
   return bound;
 }
 
-std::vector<TileFragments> shadeFragments(const Preparation& p, const SplatUnitConfig& config, TilePool& pool) {
+std::vector<TileFragments> shadeFragments(const Preparation& p, TilePool& pool) {
   std::vector<TileFragments> cache(p.tiles.size());
-  withShader(p, config, [&](const auto& shade) {
+  withShader(p, [&](const auto& shade) {
     return pool.run([&](std::uint32_t tile) {
       const TileRect t = tileRect(p, tile);
       std::vector<float> row(std::size_t(p.ts));
@@ -610,10 +609,16 @@ struct PreparedSimulation::State {
   struct Earlier {
     ChannelFormats formats;
     std::vector<std::uint32_t> codes;
-    std::vector<std::uint8_t> normal;                // per pixel: every blend there normalOnly
-    std::vector<std::vector<std::uint8_t>> changed;  // per tile, per fragment: its codes changed
+    std::vector<std::uint8_t> normal;                 // per pixel: every blend there normalOnly
+    std::vector<std::vector<std::uint64_t>> changed;  // per tile, a bit per fragment: its codes changed
+    std::size_t bytes() const {
+      std::size_t b = codes.size() * sizeof(std::uint32_t) + normal.size();
+      for (const auto& c : changed) b += c.size() * sizeof(std::uint64_t);
+      return b;
+    }
   };
-  std::map<std::string, Earlier> earlier;
+  std::map<std::string, Earlier> earlier;  // at most config.fragmentCacheBytes together
+  std::size_t earlierBytes = 0;
   Earlier spare;  // the buffers of the run an Earlier replaced, for the next run
 };
 
@@ -631,7 +636,7 @@ PreparedSimulation::PreparedSimulation(const DrawList& list, KernelType kernel, 
   }
   if (base.model && fragmentBound(s.p) * sizeof(Fragment) <= base.fragmentCacheBytes) {
     TilePool pool(s.p, quiet, 1);
-    s.fragments = shadeFragments(s.p, base, pool);
+    s.fragments = shadeFragments(s.p, pool);
   }
 }
 
@@ -724,9 +729,10 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
     return pool.run([&](std::uint32_t tile) {
       const TileFragments& t = s.fragments[tile];
       const std::vector<std::uint32_t>& splats = s.p.tiles[tile];
-      std::vector<std::uint8_t>& changed = now.changed[tile];
-      changed.resize(t.fragments.size());
-      const std::uint8_t* earlierChanged = before ? before->changed[tile].data() : nullptr;
+      std::vector<std::uint64_t>& changed = now.changed[tile];
+      changed.assign((t.fragments.size() + 63) / 64, 0);
+      const std::uint64_t* earlierChanged = before ? before->changed[tile].data() : nullptr;
+      std::uint64_t word = 0;  // the bits of fragments 64 (i / 64) to i
       std::uint32_t begin = 0;
       for (std::size_t j = 0; j < splats.size(); ++j) {
         const std::uint32_t n = splats[j], end = t.ends[j];
@@ -737,20 +743,22 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
           const Fragment& f = t.fragments[i];
           bool fragmentChanged;
           if (before && before->normal[f.pixel]) {
-            fragmentChanged = earlierChanged[i];
+            fragmentChanged = (earlierChanged[i / 64] >> (i % 64)) & 1;
           } else {
             bool normalOnly;
             fragmentChanged = kernel.blendTracked(&now.codes[std::size_t(f.pixel) * 4], colorAlpha, f.alpha,
                                                   (std::uint64_t(f.pixel) << 32) | n, normalOnly);
             if (!normalOnly) now.normal[f.pixel] = 0;
           }
-          changed[i] = fragmentChanged;
+          word |= std::uint64_t(fragmentChanged) << (i % 64);
+          if (i % 64 == 63) changed[i / 64] = word, word = 0;
           splatChanged |= fragmentChanged;
         }
         begin = end;
         if (splatChanged && !modelChanged[n].load(std::memory_order_relaxed))
           modelChanged[n].store(1, std::memory_order_relaxed);
       }
+      if (t.fragments.size() % 64) changed[t.fragments.size() / 64] = word;
       return t.fragments.size();
     });
   };
@@ -773,7 +781,14 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
     for (std::size_t n = 0; n < s.list.items.size(); ++n)
       vanished += s.referenceChanged[n].load() && !modelChanged[n].load();
   const ErrorMetrics error = measureError(result.model, s.reference, vanished);
-  std::swap(s.earlier[key], now);
+  // Keep this run for a wider format, within the memory allowed (it replaces the earlier run
+  // of its key, whose buffers the next run takes over).
+  const auto kept = s.earlier.find(key);
+  const std::size_t replaced = kept != s.earlier.end() ? kept->second.bytes() : 0;
+  if (s.earlierBytes - replaced + now.bytes() <= config.fragmentCacheBytes) {
+    s.earlierBytes = s.earlierBytes - replaced + now.bytes();
+    std::swap(s.earlier[key], now);
+  }
   s.spare = std::move(now);
   return error;
 }
