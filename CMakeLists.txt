@@ -4,12 +4,15 @@ project(psplat VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A parent project that adds psplat with add_subdirectory or FetchContent keeps its own build
+# type, warnings and output folders: psplat sets them only when it is the top-level project.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
 option(PSPLAT_BUILD_ENGINE "Build the Vulkan engine and the psplat program (hwmodel and scenes build without it)" ON)
-option(PSPLAT_BUILD_TESTS "Build the test suite" ON)
+option(PSPLAT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(PSPLAT_INSTALL "Install the engine library, its headers and the psplat package config" ON)
 option(PSPLAT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PSPLAT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
@@ -17,10 +20,12 @@ if(PSPLAT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
-
-# The command-line program lands at build/psplat.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(PROJECT_IS_TOP_LEVEL)
+  add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+  # The command-line program lands at build/psplat (inside a parent project, the psplat target
+  # alone goes to psplat's binary folder: engine/CMakeLists.txt).
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -33,6 +38,10 @@ add_subdirectory(hwmodel)
 if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(shaders)
   add_subdirectory(engine)
+endif()
+
+if(PSPLAT_BUILD_ENGINE AND PSPLAT_INSTALL)
+  include(cmake/install.cmake)
 endif()
 
 if(PSPLAT_BUILD_TESTS)

@@ -7,7 +7,7 @@ add_library(psplat_core STATIC
   draw_order.cpp
   metrics.cpp
 )
-target_include_directories(psplat_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(psplat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(psplat_core PUBLIC psplat_scenes glm::glm Threads::Threads)
 # core/splat_math.glsl must compute in C++ what the GPU computes: no fused multiply-add.
 target_compile_options(psplat_core PUBLIC -ffp-contract=off)

@@ -76,7 +76,8 @@ struct FrameParams {
   vec4 viewport;  // x: width px, y: height px, z: focal length in pixels (D/p), w: k (Eq. 3)
   vec4 lut;       // x: entries per footprint table, y: the scene kernel's radius (k_i = k r_i / y),
                   // z: the kernel's per-axis variance in units of its radius squared, w: 0
-  vec4 filterParams;  // x: the screen filter's variance in px^2 (ewa, mip), yzw: 0
+  vec4 filterParams;  // x: the screen filter's variance in px^2 (ewa, mip); y, z: a host's depth of a
+                      // centre at eye depth d is y + z / d (engine/host_view.h; else 0, 0); w: 0
 };
 
 #ifdef __cplusplus

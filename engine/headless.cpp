@@ -70,11 +70,13 @@ HeadlessTarget::~HeadlessTarget() {
   vkDeviceWaitIdle(ctx_.device());  // then the members destroy their objects
 }
 
-double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& recordInside) {
+double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& recordInside,
+                              const std::function<void(VkCommandBuffer)>& recordBefore) {
   PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+  if (recordBefore) recordBefore(cmd_);
   imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
@@ -99,7 +101,8 @@ double HeadlessTarget::submitAndWait() {
 
 HeadlessTimings HeadlessTarget::draw(SplatRenderer& renderer) {
   HeadlessTimings t;
-  t.gpuMs = submit([&](VkCommandBuffer cmd) { renderer.recordDraws(cmd); });
+  t.gpuMs = submit([&](VkCommandBuffer cmd) { renderer.recordDraws(cmd); },
+                   [&](VkCommandBuffer cmd) { renderer.recordUpload(cmd); });
   return t;
 }
 

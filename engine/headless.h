@@ -49,7 +49,9 @@ class HeadlessTarget {
   VkExtent2D extent() const { return image_.extent; }
 
  private:
-  double submit(const std::function<void(VkCommandBuffer)>& recordInside);
+  // `recordBefore` (optional) records outside the rendering, before it begins (uploads).
+  double submit(const std::function<void(VkCommandBuffer)>& recordInside,
+                const std::function<void(VkCommandBuffer)>& recordBefore = {});
   double submitAndWait();  // the recorded command buffer; milliseconds to the fence
   Context& ctx_;
   TargetFormat format_;

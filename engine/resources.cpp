@@ -4,6 +4,9 @@
 
 #include "engine/vk_check.h"
 
+#include <vulkan/vulkan.hpp>
+#include <vulkan/vulkan_to_string.hpp>
+
 namespace psplat {
 
 std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags required,
@@ -15,7 +18,15 @@ std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemor
               std::to_string(required) + " for the " + purpose);
 }
 
-Buffer createHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose) {
+bool hasMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags flags) {
+  const auto& mem = ctx.memoryProperties();
+  for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i)
+    if ((typeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & flags) == flags) return true;
+  return false;
+}
+
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags required,
+                    const char* purpose) {
   const VkDevice device = ctx.device();
   Buffer b;  // owns each object as soon as it exists: a later failure destroys the earlier ones
   b.size = size;
@@ -30,14 +41,40 @@ Buffer createHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlag
   vkGetBufferMemoryRequirements(device, buffer, &req);
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = findMemoryType(
-      ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, purpose);
+  alloc.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, required, purpose);
   VkDeviceMemory memory = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
   b.memory = UniqueMemory(device, memory);
   PSPLAT_VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
-  PSPLAT_VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));  // freeing unmaps
+  if (required & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
+    PSPLAT_VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));  // freeing unmaps
   return b;
+}
+
+Buffer createHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose) {
+  return createBuffer(ctx, size, usage, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                      purpose);
+}
+
+std::string formatName(VkFormat format) {
+  return "VkFormat " + std::to_string(int(format)) + " (" + vk::to_string(vk::Format(format)) + ")";
+}
+
+bool isDepthFormat(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_D16_UNORM:
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_D16_UNORM_S8_UINT:
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+    case VK_FORMAT_D32_SFLOAT_S8_UINT: return true;
+    default: return false;
+  }
+}
+
+bool hasStencilAspect(VkFormat format) {
+  return format == VK_FORMAT_D16_UNORM_S8_UINT || format == VK_FORMAT_D24_UNORM_S8_UINT ||
+         format == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
 
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) {
@@ -114,6 +151,11 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   raster.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo depthState{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  const bool depth = desc.depthFormat != VK_FORMAT_UNDEFINED;
+  depthState.depthTestEnable = depth ? VK_TRUE : VK_FALSE;
+  depthState.depthWriteEnable = VK_FALSE;
+  depthState.depthCompareOp = desc.depthCompare;
   VkPipelineColorBlendStateCreateInfo blendState{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blendState.attachmentCount = 1;
   blendState.pAttachments = &desc.blend;
@@ -124,6 +166,8 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachmentFormats = &desc.colorFormat;
+  rendering.depthAttachmentFormat = desc.depthFormat;
+  if (hasStencilAspect(desc.depthFormat)) rendering.stencilAttachmentFormat = desc.depthFormat;
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.pNext = &rendering;
   info.stageCount = 2;
@@ -134,6 +178,7 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   info.pRasterizationState = &raster;
   info.pMultisampleState = &multisample;
   info.pColorBlendState = &blendState;
+  if (depth) info.pDepthStencilState = &depthState;
   info.pDynamicState = &dynamicState;
   info.layout = desc.layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
@@ -142,17 +187,32 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
 }
 
 void beginRendering(VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear) {
+  beginRendering(cmd, target, VK_NULL_HANDLE, VK_FORMAT_UNDEFINED, extent, clear);
+}
+
+void beginRendering(VkCommandBuffer cmd, VkImageView target, VkImageView depth, VkFormat depthFormat,
+                    VkExtent2D extent, bool clear) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = target;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   color.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+  VkRenderingAttachmentInfo depthAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depthAttachment.imageView = depth;
+  depthAttachment.imageLayout = hasStencilAspect(depthFormat) ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL
+                                                              : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
   info.renderArea = {{0, 0}, extent};
   info.layerCount = 1;
   info.colorAttachmentCount = 1;
   info.pColorAttachments = &color;
+  if (depth != VK_NULL_HANDLE) {
+    info.pDepthAttachment = &depthAttachment;
+    if (hasStencilAspect(depthFormat)) info.pStencilAttachment = &depthAttachment;
+  }
   vkCmdBeginRendering(cmd, &info);
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};

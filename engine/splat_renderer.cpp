@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <new>
 
 #include "engine/vk_check.h"
 #include "core/draw_order.h"
@@ -11,81 +12,188 @@
 #include "splat_vert_spv.h"
 
 namespace psplat {
-SplatRenderer::SplatRenderer(Context& ctx, VkFormat colorFormat) : ctx_(ctx), format_(colorFormat) {
-  VkDevice device = ctx_.device();
-  vert_ = createShaderModule(ctx_, psplat_splat_vert_spv, sizeof(psplat_splat_vert_spv));
-  frag_ = createShaderModule(ctx_, psplat_splat_frag_spv, sizeof(psplat_splat_frag_spv));
+namespace {
 
-  VkDescriptorSetLayoutBinding bindings[3] = {
-      {PSPLAT_BINDING_SPLATS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-      {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
-  VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  setInfo.bindingCount = 3;
-  setInfo.pBindings = bindings;
-  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-  setLayout_ = UniqueDescriptorSetLayout(device, setLayout);
+// Nothing but psplat::Error leaves the renderer: host memory exhaustion and any other standard
+// exception become an Error naming the call.
+template <class F>
+auto guarded(const char* call, F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw Error(std::string("psplat ran out of host memory in SplatRenderer::") + call);
+  } catch (const std::exception& e) {
+    throw Error(std::string("SplatRenderer::") + call + " failed: " + e.what());
+  }
+}
 
-  VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
-  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  layoutInfo.setLayoutCount = 1;
-  layoutInfo.pSetLayouts = &setLayout;
-  layoutInfo.pushConstantRangeCount = 1;
-  layoutInfo.pPushConstantRanges = &push;
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  layout_ = UniquePipelineLayout(device, layout);
+RendererOptions colourOnly(VkFormat colorFormat) {
+  RendererOptions options;
+  options.colorFormat = colorFormat;
+  return options;
+}
 
-  VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3};
-  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  poolInfo.maxSets = 1;
-  poolInfo.poolSizeCount = 1;
-  poolInfo.pPoolSizes = &poolSize;
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-  pool_ = UniqueDescriptorPool(device, pool);
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = pool;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &setLayout;
-  PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &set_));
+void checkOptions(const Context& ctx, const RendererOptions& options) {
+  VkFormatProperties colour;
+  vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), options.colorFormat, &colour);
+  const VkFormatFeatureFlags blend = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT;
+  if (options.colorFormat == VK_FORMAT_UNDEFINED || (colour.optimalTilingFeatures & blend) != blend)
+    throw Error("device \"" + ctx.deviceName() + "\" cannot blend into " + formatName(options.colorFormat) +
+                " as a colour attachment; psplat needs a format with COLOR_ATTACHMENT and COLOR_ATTACHMENT_BLEND");
+  if (options.depthFormat != VK_FORMAT_UNDEFINED) {
+    if (!isDepthFormat(options.depthFormat))
+      throw Error("the depth format " + formatName(options.depthFormat) +
+                  " is not a depth format; use D16_UNORM, X8_D24_UNORM_PACK32, D32_SFLOAT or one with stencil");
+    VkFormatProperties depth;
+    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), options.depthFormat, &depth);
+    if (!(depth.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+      throw Error("device \"" + ctx.deviceName() + "\" cannot use " + formatName(options.depthFormat) +
+                  " as a depth attachment");
+  }
+  if (options.depthCompare < VK_COMPARE_OP_NEVER || options.depthCompare > VK_COMPARE_OP_ALWAYS)
+    throw Error("the depth compare op " + std::to_string(int(options.depthCompare)) + " is not a VkCompareOp");
+  if (options.framesInFlight < 1 || options.framesInFlight > 8)
+    throw Error("framesInFlight is " + std::to_string(options.framesInFlight) + "; it must lie between 1 and 8");
+}
+
+}  // namespace
+
+SplatRenderer::SplatRenderer(Context& ctx, VkFormat colorFormat) : SplatRenderer(ctx, colourOnly(colorFormat)) {}
+
+SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
+    : ctx_(ctx), options_(options), format_(options.colorFormat) {
+  guarded("SplatRenderer", [&] {
+    checkOptions(ctx_, options_);
+    // Splats live in device-local memory; where the host cannot write that memory (a discrete
+    // GPU without a host-visible device-local heap) they go through a staging buffer.
+    const std::uint32_t anyType = ~0u;
+    const bool deviceLocal = hasMemoryType(ctx_, anyType, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    const bool writable = hasMemoryType(ctx_, anyType,
+                                        VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                            VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    staging_ = options_.forceStaging || (deviceLocal && !writable);
+
+    VkDevice device = ctx_.device();
+    vert_ = createShaderModule(ctx_, psplat_splat_vert_spv, sizeof(psplat_splat_vert_spv));
+    frag_ = createShaderModule(ctx_, psplat_splat_frag_spv, sizeof(psplat_splat_frag_spv));
+
+    VkDescriptorSetLayoutBinding bindings[3] = {
+        {PSPLAT_BINDING_SPLATS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+        {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = 3;
+    setInfo.pBindings = bindings;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
+    setLayout_ = UniqueDescriptorSetLayout(device, setLayout);
+
+    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    layout_ = UniquePipelineLayout(device, layout);
+
+    // One descriptor set per frame slot: a slot's set changes only when that slot's last
+    // submission has completed.
+    const std::uint32_t frames = options_.framesInFlight;
+    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * frames};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = frames;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &poolSize;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+    pool_ = UniqueDescriptorPool(device, pool);
+    const std::vector<VkDescriptorSetLayout> layouts(frames, setLayout);
+    std::vector<VkDescriptorSet> sets(frames);
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pool;
+    alloc.descriptorSetCount = frames;
+    alloc.pSetLayouts = layouts.data();
+    PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, sets.data()));
+    slots_.resize(frames);
+    for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = sets[i];
+  });
 }
 
 SplatRenderer::~SplatRenderer() {
   vkDeviceWaitIdle(ctx_.device());  // then the members destroy their objects
 }
 
-void SplatRenderer::ensureSplatCapacity(std::size_t count, bool shapes) {
+void SplatRenderer::beginFrame(std::uint32_t frameIndex) {
+  guarded("beginFrame", [&] {
+    if (frameIndex >= slots_.size())
+      throw Error("beginFrame(" + std::to_string(frameIndex) + ") on a renderer with " + std::to_string(slots_.size()) +
+                  " frames in flight; the frame index must be below that");
+    FrameSlot& slot = slots_[frameIndex];
+    slot.epoch++;
+    slot.pending = false;
+    // Free the footprint tables that no submission can read any more.
+    std::erase_if(retired_, [&](const Retired& r) {
+      return std::all_of(r.waits.begin(), r.waits.end(),
+                         [&](const auto& wait) { return slots_[wait.first].epoch > wait.second; });
+    });
+    frame_ = frameIndex;
+    frameBegun_ = true;
+    prepared_ = false;
+  });
+}
+
+void SplatRenderer::ensureSplatCapacity(FrameSlot& slot, std::size_t count, bool shapes) {
   count = std::max<std::size_t>(count, 1);
   // Spheres need no shapes, but the binding is always written: one record stands in.
   const std::size_t shapeCount = shapes ? count : 1;
-  if (count <= splatCapacity_ && shapeCount <= shapeCapacity_) return;
-  vkDeviceWaitIdle(ctx_.device());
-  descriptorsDirty_ = true;
+  if (count <= slot.splatCapacity && shapeCount <= slot.shapeCapacity) return;
+  // Only this slot's submissions read its buffers, and the last of them has completed
+  // (beginFrame): the old buffers go at once, with no wait on the device.
+  slot.descriptorsDirty = true;
+  const VkMemoryPropertyFlags hostWrite = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  const bool deviceLocal = hasMemoryType(ctx_, ~0u, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  VkMemoryPropertyFlags memory = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+  if (!staging_) memory = (deviceLocal ? memory : 0u) | hostWrite;
+  VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  if (staging_) usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   // Each old buffer goes before its successor is made (memory), and the capacity with it, so
   // that a failed creation leaves a renderer that allocates again rather than one that writes
   // into no buffer.
-  if (count > splatCapacity_) {
-    const std::size_t capacity = std::max(count, splatCapacity_ * 3 / 2);
-    splats_ = Buffer{};
-    splatCapacity_ = 0;
-    splats_ = createHostBuffer(ctx_, capacity * sizeof(gpu::GpuSplat), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "splat buffer");
-    splatCapacity_ = capacity;
-  }
-  if (shapeCount > shapeCapacity_) {
-    const std::size_t capacity = std::max(shapeCount, shapeCapacity_ * 3 / 2);
-    shapes_ = Buffer{};
-    shapeCapacity_ = 0;
-    shapes_ = createHostBuffer(ctx_, capacity * sizeof(gpu::GpuShape), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "shape buffer");
-    shapeCapacity_ = capacity;
-  }
+  auto grow = [&](Buffer& buffer, Buffer& stage, std::size_t& capacityOut, std::size_t needed, std::size_t record,
+                  const char* purpose, const char* stagingPurpose) {
+    const std::size_t capacity = std::max(needed, capacityOut * 3 / 2);
+    buffer = Buffer{};
+    stage = Buffer{};
+    capacityOut = 0;
+    buffer = createBuffer(ctx_, capacity * record, usage, memory, purpose);
+    if (staging_)
+      stage = createBuffer(ctx_, capacity * record, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, hostWrite, stagingPurpose);
+    capacityOut = capacity;
+  };
+  if (count > slot.splatCapacity)
+    grow(slot.splats, slot.splatStaging, slot.splatCapacity, count, sizeof(gpu::GpuSplat), "splat buffer",
+         "splat staging buffer");
+  if (shapeCount > slot.shapeCapacity)
+    grow(slot.shapes, slot.shapeStaging, slot.shapeCapacity, shapeCount, sizeof(gpu::GpuShape), "shape buffer",
+         "shape staging buffer");
 }
 
 void SplatRenderer::ensureFootprintTables(int entries) {
   if (entries == lutEntries_) return;
-  vkDeviceWaitIdle(ctx_.device());
-  descriptorsDirty_ = true;
+  // Every slot's set reads the table: the old one waits for the slots that may still be on the
+  // device, and each slot's set is rewritten at its next prepare().
+  if (footprint_.buffer) {
+    Retired old;
+    for (std::uint32_t i = 0; i < slots_.size(); ++i)
+      if (i != frame_ && slots_[i].pending) old.waits.push_back({i, slots_[i].epoch});
+    old.buffer = std::move(footprint_);
+    if (!old.waits.empty()) retired_.push_back(std::move(old));
+  }
+  for (FrameSlot& slot : slots_) slot.descriptorsDirty = true;
   footprint_ = Buffer{};
   lutEntries_ = 0;
   footprint_ = createHostBuffer(ctx_, sizeof(float) * entries * PSPLAT_KERNEL_COUNT,
@@ -98,19 +206,66 @@ void SplatRenderer::ensureFootprintTables(int entries) {
   lutEntries_ = entries;
 }
 
+void SplatRenderer::writeDescriptors(FrameSlot& slot) {
+  if (!slot.descriptorsDirty) return;
+  // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
+  VkDescriptorBufferInfo splatInfo{slot.splats.buffer.get(), 0, VK_WHOLE_SIZE};
+  VkDescriptorBufferInfo footprintInfo{footprint_.buffer.get(), 0, VK_WHOLE_SIZE};
+  VkDescriptorBufferInfo shapeInfo{slot.shapes.buffer.get(), 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet writes[3] = {};
+  for (int i = 0; i < 3; ++i) {
+    writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    writes[i].dstSet = slot.set;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  }
+  writes[0].dstBinding = PSPLAT_BINDING_SPLATS;
+  writes[0].pBufferInfo = &splatInfo;
+  writes[1].dstBinding = PSPLAT_BINDING_FOOTPRINT;
+  writes[1].pBufferInfo = &footprintInfo;
+  writes[2].dstBinding = PSPLAT_BINDING_SHAPES;
+  writes[2].pBufferInfo = &shapeInfo;
+  vkUpdateDescriptorSets(ctx_.device(), 3, writes, 0, nullptr);
+  slot.descriptorsDirty = false;
+}
+
 FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
+  return guarded("prepare", [&] { return prepareFrame(scene, settings, nullptr); });
+}
+
+FrameStats SplatRenderer::prepare(Scene& scene, const RenderSettings& settings, const HostView& view) {
+  return guarded("prepare", [&] {
+    const HostCamera host = hostCamera(view);
+    scene.camera = host.camera;
+    scene.image = host.image;
+    return prepareFrame(scene, settings, &host);
+  });
+}
+
+FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings& settings, const HostCamera* host) {
   const auto start = std::chrono::steady_clock::now();
+  // A renderer never told its frame slot (the headless path) reuses its slot, whose last
+  // command buffer the caller has waited for.
+  if (!frameBegun_) beginFrame(frame_);
+  frameBegun_ = false;
+  prepared_ = false;
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
+  if (scene.image.width == 0 || scene.image.height == 0)
+    throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                "; both sides must be at least one pixel");
   settings_ = settings;
   const DrawOrder order = prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
                                            settings.composite, settings.showK, ctx_.maxPointSize());
   const View& view = order.frame.view;
   ellipsoids_ = order.frame.ellipsoids;
 
-  ensureSplatCapacity(order.entries.size(), ellipsoids_);
+  FrameSlot& slot = slots_[frame_];
+  slot.pending = true;  // from here on the host may submit what it records
+  ensureSplatCapacity(slot, order.entries.size(), ellipsoids_);
   ensureFootprintTables(settings.lutEntries);
-  auto* out = static_cast<gpu::GpuSplat*>(splats_.mapped);
-  auto* shapes = static_cast<gpu::GpuShape*>(shapes_.mapped);
+  writeDescriptors(slot);
+  auto* out = static_cast<gpu::GpuSplat*>(staging_ ? slot.splatStaging.mapped : slot.splats.mapped);
+  auto* shapes = static_cast<gpu::GpuShape*>(staging_ ? slot.shapeStaging.mapped : slot.shapes.mapped);
   runs_.clear();
   FrameStats stats;
   for (std::size_t n = 0; n < order.entries.size(); ++n) {
@@ -126,9 +281,20 @@ FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& sett
     else
       runs_.push_back({path, std::uint32_t(n), 1});
   }
+  // Every pipeline the draws need exists before recording starts.
+  runPipelines_.clear();
+  for (const Run& run : runs_) runPipelines_.push_back(ensurePipeline(settings_, run.path, ellipsoids_));
 
   params_ = frameParams(order.frame, settings.lutEntries);
+  if (host) {
+    // The vertex stage's z = filterParams.y + filterParams.z / d: the host's depth of the centre.
+    params_.filterParams.y = float(host->depthScale);
+    params_.filterParams.z = float(host->depthOffset);
+  }
   extent_ = {scene.image.width, scene.image.height};
+  splatCount_ = order.entries.size();
+  prepared_ = true;
+  uploaded_ = !staging_;
 
   stats.splatsInput = scene.splats.size();
   stats.splatsDrawn = order.entries.size();
@@ -139,14 +305,20 @@ FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& sett
   return stats;
 }
 
-VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
-  const std::uint32_t shape = ellipsoids_ ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
-  const auto key = std::make_tuple(std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
-                                   std::uint32_t(settings_.footprint), std::uint32_t(settings_.composite), path, shape);
+SplatRenderer::PipelineKey SplatRenderer::pipelineKey(const RenderSettings& settings, std::uint32_t path,
+                                                      bool ellipsoids) const {
+  const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
+  return std::make_tuple(std::uint32_t(settings.kernel), std::uint32_t(settings.aa), std::uint32_t(settings.footprint),
+                         std::uint32_t(settings.composite), path, shape);
+}
+
+VkPipeline SplatRenderer::ensurePipeline(const RenderSettings& settings, std::uint32_t path, bool ellipsoids) {
+  const auto key = pipelineKey(settings, path, ellipsoids);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
 
-  const std::uint32_t spec[5] = {std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
-                                 std::uint32_t(settings_.footprint), path, shape};
+  const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
+  const std::uint32_t spec[5] = {std::uint32_t(settings.kernel), std::uint32_t(settings.aa),
+                                 std::uint32_t(settings.footprint), path, shape};
   const VkSpecializationMapEntry entries[5] = {{PSPLAT_SPEC_KERNEL, 0, 4},
                                                {PSPLAT_SPEC_AA, 4, 4},
                                                {PSPLAT_SPEC_FOOTPRINT, 8, 4},
@@ -160,9 +332,11 @@ VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
   desc.specialization = &specInfo;
   desc.topology = path == PSPLAT_PATH_POINT ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   desc.colorFormat = format_;
+  desc.depthFormat = options_.depthFormat;
+  desc.depthCompare = options_.depthCompare;
   desc.blend.blendEnable = VK_TRUE;
   // Premultiplied colour: over = src + (1 - src_alpha) dst; xray = src + dst.
-  const VkBlendFactor dst = settings_.composite == Composite::Over ? VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
+  const VkBlendFactor dst = settings.composite == Composite::Over ? VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
   desc.blend.srcColorBlendFactor = desc.blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
   desc.blend.dstColorBlendFactor = desc.blend.dstAlphaBlendFactor = dst;
   desc.blend.colorBlendOp = desc.blend.alphaBlendOp = VK_BLEND_OP_ADD;
@@ -170,48 +344,94 @@ VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
   return pipelines_.emplace(key, createGraphicsPipeline(ctx_, desc)).first->second.get();
 }
 
-void SplatRenderer::recordDraws(VkCommandBuffer cmd) {
-  if (descriptorsDirty_) {
-    // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
-    VkDescriptorBufferInfo splatInfo{splats_.buffer.get(), 0, VK_WHOLE_SIZE};
-    VkDescriptorBufferInfo footprintInfo{footprint_.buffer.get(), 0, VK_WHOLE_SIZE};
-    VkDescriptorBufferInfo shapeInfo{shapes_.buffer.get(), 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet writes[3] = {};
-    for (int i = 0; i < 3; ++i) {
-      writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-      writes[i].dstSet = set_;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+void SplatRenderer::warmUp(const RenderSettings& settings) {
+  guarded("warmUp", [&] {
+    for (std::uint32_t path : {std::uint32_t(PSPLAT_PATH_POINT), std::uint32_t(PSPLAT_PATH_QUAD)}) {
+      ensurePipeline(settings, path, false);
+      if (!settings.spheres) ensurePipeline(settings, path, true);
     }
-    writes[0].dstBinding = PSPLAT_BINDING_SPLATS;
-    writes[0].pBufferInfo = &splatInfo;
-    writes[1].dstBinding = PSPLAT_BINDING_FOOTPRINT;
-    writes[1].pBufferInfo = &footprintInfo;
-    writes[2].dstBinding = PSPLAT_BINDING_SHAPES;
-    writes[2].pBufferInfo = &shapeInfo;
-    vkUpdateDescriptorSets(ctx_.device(), 3, writes, 0, nullptr);
-    descriptorsDirty_ = false;
-  }
-  VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
-  VkRect2D scissor{{0, 0}, extent_};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                     sizeof(params_), &params_);
-  for (const Run& run : runs_) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(run.path));
-    if (run.path == PSPLAT_PATH_POINT)
-      vkCmdDraw(cmd, run.count, 1, run.first, 0);
-    else
-      vkCmdDraw(cmd, 6, run.count, 0, run.first);
-  }
+  });
+}
+
+void SplatRenderer::recordUpload(VkCommandBuffer cmd) {
+  guarded("recordUpload", [&] {
+    if (!prepared_)
+      throw Error("SplatRenderer::recordUpload was called with no prepared frame; call prepare() first");
+    if (uploaded_) return;
+    const FrameSlot& slot = slots_[frame_];
+    if (splatCount_ > 0) {
+      const VkBufferCopy splats{0, 0, splatCount_ * sizeof(gpu::GpuSplat)};
+      vkCmdCopyBuffer(cmd, slot.splatStaging.buffer.get(), slot.splats.buffer.get(), 1, &splats);
+      if (ellipsoids_) {
+        const VkBufferCopy shapes{0, 0, splatCount_ * sizeof(gpu::GpuShape)};
+        vkCmdCopyBuffer(cmd, slot.shapeStaging.buffer.get(), slot.shapes.buffer.get(), 1, &shapes);
+      }
+      VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+      barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+      barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+      barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
+      barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+      dep.memoryBarrierCount = 1;
+      dep.pMemoryBarriers = &barrier;
+      vkCmdPipelineBarrier2(cmd, &dep);
+    }
+    uploaded_ = true;
+  });
+}
+
+void SplatRenderer::recordDraws(VkCommandBuffer cmd) {
+  guarded("recordDraws", [&] {
+    if (!prepared_)
+      throw Error("SplatRenderer::recordDraws was called with no prepared frame; call prepare() (after "
+                  "beginFrame, when frames are in flight) first");
+    if (!uploaded_)
+      throw Error("this renderer uploads its splats through a staging buffer: call recordUpload(cmd) before "
+                  "beginning the rendering that recordDraws draws in");
+    const FrameSlot& slot = slots_[frame_];
+    VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, extent_};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &slot.set, 0, nullptr);
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(params_), &params_);
+    for (std::size_t i = 0; i < runs_.size(); ++i) {
+      const Run& run = runs_[i];
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, runPipelines_[i]);
+      if (run.path == PSPLAT_PATH_POINT)
+        vkCmdDraw(cmd, run.count, 1, run.first, 0);
+      else
+        vkCmdDraw(cmd, 6, run.count, 0, run.first);
+    }
+  });
 }
 
 void SplatRenderer::record(VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear) {
-  beginRendering(cmd, target, extent, clear);
-  recordDraws(cmd);
-  vkCmdEndRendering(cmd);
+  guarded("record", [&] {
+    if (options_.depthFormat != VK_FORMAT_UNDEFINED)
+      throw Error("this renderer was made for a depth attachment; record with the depth view, or recordDraws "
+                  "inside rendering that has one");
+    record(cmd, target, VK_NULL_HANDLE, extent, clear);
+  });
+}
+
+void SplatRenderer::record(VkCommandBuffer cmd, VkImageView target, VkImageView depth, VkExtent2D extent, bool clear) {
+  guarded("record", [&] {
+    if (extent.width == 0 || extent.height == 0)
+      throw Error("the target extent is " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                  "; both sides must be at least one pixel");
+    if (!prepared_)
+      throw Error("SplatRenderer::record was called with no prepared frame; call prepare() first");
+    if ((depth != VK_NULL_HANDLE) != (options_.depthFormat != VK_FORMAT_UNDEFINED))
+      throw Error(depth != VK_NULL_HANDLE ? "this renderer was made without a depth format; it cannot draw with a "
+                                            "depth attachment (RendererOptions::depthFormat)"
+                                          : "this renderer was made for a depth attachment; pass its depth view");
+    recordUpload(cmd);
+    beginRendering(cmd, target, depth, options_.depthFormat, extent, clear);
+    recordDraws(cmd);
+    vkCmdEndRendering(cmd);
+  });
 }
 
 }  // namespace psplat

@@ -18,7 +18,7 @@ add_library(psplat_scenes STATIC
   loaders/mesh_sampling.cpp
   loaders/gltf.cpp
 )
-target_include_directories(psplat_scenes PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(psplat_scenes PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(psplat_scenes PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB TinyGLTF::TinyGLTF)
 
 # Load + classify timings for docs/performance.md: a measuring tool, not a test.

@@ -35,7 +35,11 @@ void main() {
     const vec2 corners[6] = vec2[6](vec2(-1, -1), vec2(1, -1), vec2(-1, 1), vec2(-1, 1), vec2(1, -1), vec2(1, 1));
     position += corners[gl_VertexIndex] * setup.cover;
   }
-  gl_Position = vec4(position / vec2(f.width, f.height) * 2.0 - 1.0, 0.0, 1.0);
+  // Depth: a host's projection depth of the centre, z = a + b / d (HostCamera's depthScale and
+  // depthOffset); the whole footprint is tested at it. Without a host view a = b = 0: z = 0.
+  const float depth = dot(s.relPosition.xyz, f.forward);
+  const float z = frame.filterParams.y + frame.filterParams.z / depth;
+  gl_Position = vec4(position / vec2(f.width, f.height) * 2.0 - 1.0, z, 1.0);
   gl_PointSize = 2.0 * setup.cover;
   outCenter = setup.center;
   outRadius = setup.radius;

@@ -12,7 +12,7 @@ psplat_add_test(test_hwmodel
 
 # Against the Vulkan device (lavapipe in CI): needs the engine.
 if(TARGET psplat_engine)
-  psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_engine)
+  psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_app)
   psplat_add_test(test_hw_cli SOURCES hw_cli_test.cpp LIBS nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
   add_dependencies(test_hw_cli psplat)
 endif()

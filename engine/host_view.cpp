@@ -1,0 +1,105 @@
+#include "engine/host_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace psplat {
+namespace {
+
+std::string number(double v) {
+  std::ostringstream out;
+  out.precision(9);
+  out << v;
+  return out.str();
+}
+
+bool nearlyZero(double v, double scale) { return std::abs(v) <= 1e-9 * scale; }
+
+}  // namespace
+
+HostCamera hostCamera(const HostView& host) {
+  const VkExtent2D extent = host.extent;
+  if (extent.width == 0 || extent.height == 0)
+    throw Error("the host's target extent is " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                "; both sides must be at least one pixel");
+  // glm is column-major: m[column][row].
+  const glm::dmat4& v = host.view;
+  const glm::dmat4& p = host.projection;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(v[c][r]) || !std::isfinite(p[c][r]))
+        throw Error("the host's view or projection matrix has a non-finite element (column " + std::to_string(c) +
+                    ", row " + std::to_string(r) + ")");
+
+  // The view: rows of its rotation are the eye axes in world coordinates.
+  glm::dvec3 axis[3];
+  for (int r = 0; r < 3; ++r) axis[r] = {v[0][r], v[1][r], v[2][r]};
+  bool rigid = v[0][3] == 0.0 && v[1][3] == 0.0 && v[2][3] == 0.0 && v[3][3] == 1.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rigid = rigid && std::abs(glm::dot(axis[i], axis[j]) - (i == j ? 1.0 : 0.0)) <= 1e-6;
+  if (!rigid)
+    throw Error("the host's view matrix is not a rotation and a translation (its upper 3x3 is not orthonormal or "
+                "its last row is not 0 0 0 1); psplat needs a rigid world-to-eye transform");
+  const glm::dvec3 translation{v[3][0], v[3][1], v[3][2]};
+  const glm::dvec3 eye = -(axis[0] * translation.x + axis[1] * translation.y + axis[2] * translation.z);
+
+  // The projection: clip w = p32 z_e (p[2][3]) with nothing else in the last row.
+  const double p00 = p[0][0], p11 = p[1][1], p22 = p[2][2], p23 = p[3][2], p32 = p[2][3];
+  const double scale = std::max({std::abs(p00), std::abs(p11), std::abs(p32)});
+  if (p32 == 0.0 || !nearlyZero(p[0][3], scale) || !nearlyZero(p[1][3], scale) || !nearlyZero(p[3][3], scale))
+    throw Error("the host's projection is not a perspective (its last row must be 0 0 c 0 with c != 0); psplat "
+                "draws only perspective views");
+  if (!nearlyZero(p[1][0], scale) || !nearlyZero(p[0][1], scale) || !nearlyZero(p[0][2], scale) ||
+      !nearlyZero(p[1][2], scale))
+    throw Error("the host's projection is skewed or mixes depth into z (an off-diagonal element of its first two "
+                "columns is not zero); psplat needs a symmetric, unskewed perspective");
+  if (!nearlyZero(p[2][0], scale) || !nearlyZero(p[2][1], scale) || !nearlyZero(p[3][0], scale) ||
+      !nearlyZero(p[3][1], scale))
+    throw Error("the host's projection is off-centre (an asymmetric frustum: elements [2][0], [2][1], [3][0] or "
+                "[3][1] are not zero); psplat needs the view axis through the target's centre");
+  if (p00 == 0.0 || p11 == 0.0)
+    throw Error("the host's projection has a zero focal length ([0][0] or [1][1] is zero)");
+  const double fx = 0.5 * extent.width * std::abs(p00) / std::abs(p32);
+  const double fy = 0.5 * extent.height * std::abs(p11) / std::abs(p32);
+  if (std::abs(fx - fy) > 1e-6 * fy)
+    throw Error("the host's projection has non-square pixels on a " + std::to_string(extent.width) + "x" +
+                std::to_string(extent.height) + " target (focal lengths " + number(fx) + " and " + number(fy) +
+                " px); its aspect ratio must be the extent's width / height");
+
+  // Framebuffer x grows with clip x, framebuffer y with clip y (Vulkan), and w > 0 in front.
+  const glm::dvec3 right = (p00 > 0 ? 1.0 : -1.0) * axis[0];
+  const glm::dvec3 down = (p11 > 0 ? 1.0 : -1.0) * axis[1];
+  const glm::dvec3 forward = (p32 > 0 ? 1.0 : -1.0) * axis[2];
+  if (glm::dot(glm::cross(right, down), forward) < 0.0)
+    throw Error("the host's view and projection mirror the image (framebuffer right, down and the view direction "
+                "are left-handed, as with an OpenGL projection whose y is not flipped for Vulkan); negate "
+                "projection[1][1]");
+
+  HostCamera out;
+  out.focalPx = fy;
+  // A point at eye depth d (along `forward`) has z_e = sign(p32) d and clip w = |p32| d.
+  out.depthScale = p22 / p32;
+  out.depthOffset = p23 / std::abs(p32);
+  // Near depth: the nearest depth whose z lies in [0, 1] (where z = 0 or z = 1 is crossed).
+  double nearDepth = 0.0;
+  for (double z : {0.0, 1.0}) {
+    const double denominator = z - out.depthScale;
+    if (denominator == 0.0) continue;
+    const double d = out.depthOffset / denominator;
+    if (d > 0.0 && (nearDepth == 0.0 || d < nearDepth)) nearDepth = d;
+  }
+  if (!(nearDepth > 0.0))
+    throw Error("the host's projection puts no depth in front of the eye inside the depth range 0..1 ([2][2] = " +
+                number(p22) + ", [3][2] = " + number(p23) + ")");
+  out.camera.eye = eye;
+  out.camera.target = eye + forward;
+  out.camera.up = -down;  // makeView: right = forward x up, down = forward x right
+  out.camera.fovYDeg = 2.0 * std::atan(0.5 * extent.height / fy) * 180.0 / M_PI;
+  out.camera.nearDepth = nearDepth;
+  out.image = {extent.width, extent.height};
+  return out;
+}
+
+}  // namespace psplat
