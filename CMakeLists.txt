@@ -47,4 +47,10 @@ endif()
 if(PSPLAT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The installed package, used by a separate project (examples/host) as a host would use it.
+  if(PSPLAT_BUILD_ENGINE AND PSPLAT_INSTALL)
+    add_test(NAME install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_host_example.sh ${PROJECT_BINARY_DIR})
+    set_tests_properties(install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh PROPERTIES LABELS install)
+  endif()
 endif()
