@@ -73,9 +73,10 @@ HostCamera hostCamera(const HostView& host) {
   const glm::dvec3 down = (p11 > 0 ? 1.0 : -1.0) * axis[1];
   const glm::dvec3 forward = (p32 > 0 ? 1.0 : -1.0) * axis[2];
   if (glm::dot(glm::cross(right, down), forward) < 0.0)
-    throw Error("the host's view and projection mirror the image (framebuffer right, down and the view direction "
-                "are left-handed, as with an OpenGL projection whose y is not flipped for Vulkan); negate "
-                "projection[1][1]");
+    throw Error("the host's view and projection mirror the image against psplat's right-handed eye space "
+                "(framebuffer right x down points away from the view direction, as with a left-handed look-at and a "
+                "y-flipped projection, or an OpenGL projection whose y is not flipped for Vulkan); psplat cannot draw "
+                "a mirrored view");
 
   HostCamera out;
   out.focalPx = fy;

@@ -15,9 +15,10 @@ namespace psplat {
 //   view        world -> the host's eye space; a rigid transform (rotation and translation)
 //   projection  the host's eye space -> Vulkan clip space (x right, y down the framebuffer, z the
 //               depth buffer's value), a perspective with square pixels whose axis passes
-//               through the target's centre: the matrix of glm::perspective (with its [1][1]
-//               negated for Vulkan's y, and depth 0..1 or -1..1 alike), a reverse-Z or
-//               infinite-far perspective, and their right- or left-handed variants all qualify
+//               through the target's centre: glm::perspectiveRH_ZO or _NO with [1][1] negated
+//               for Vulkan's y, with a right-handed look-at, and reverse-Z or infinite-far
+//               variants qualify. Framebuffer right, down and the view direction must be
+//               right-handed (psplat's eye space is): a mirrored view is refused
 //   extent      the target's size in pixels, which is also the viewport the host draws with
 struct HostView {
   glm::dmat4 view{1.0};

@@ -53,6 +53,10 @@ bool hasStencilAspect(VkFormat format);
 // format cannot be blended into on this device.
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent);
 
+// A device-local 2D depth image usable as a depth attachment, with a view of its depth aspect;
+// throws Error when `format` is not a depth format or not a depth attachment on this device.
+Image createDepthTarget(const Context& ctx, VkFormat format, VkExtent2D extent);
+
 UniqueShaderModule createShaderModule(const Context& ctx, const std::uint32_t* code, std::size_t bytes);
 
 // A graphics pipeline for dynamic rendering into one colour attachment, no vertex input (the
@@ -82,5 +86,9 @@ void beginRendering(VkCommandBuffer cmd, VkImageView target, VkImageView depth, 
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout oldLayout, VkImageLayout newLayout,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                   VkAccessFlags2 dstAccess);
+// The same for another aspect (VK_IMAGE_ASPECT_DEPTH_BIT for a depth target).
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+                  VkImageLayout newLayout, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
 }  // namespace psplat

@@ -117,6 +117,8 @@ class SplatRenderer {
   const RendererOptions& options() const { return options_; }
   std::size_t pipelineCount() const { return pipelines_.size(); }
   std::uint32_t currentFrame() const { return frame_; }
+  // Replaced footprint tables kept until every slot that may read them has begun again.
+  std::size_t retiredBuffers() const { return retired_.size(); }
 
  private:
   struct Run {

@@ -1,5 +1,6 @@
 psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.cpp embedding_test.cpp failure_cleanup_test.cpp
   footprint_modes_test.cpp mixed_sizes_test.cpp LIBS psplat_app)
+psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app)
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
 psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_scenes PNG::PNG)

@@ -1,0 +1,470 @@
+// The API a host engine draws with: its own view and projection (HostView), its depth
+// attachment, frames in flight, pipelines made before recording, a staging upload, and a
+// psplat::Error with one sentence for what psplat cannot do.
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/host_view.h"
+#include "engine/resources.h"
+#include "engine/vk_check.h"
+#include "engine_fixture.h"
+
+namespace psplat::test {
+namespace {
+
+// The host's conventional matrices: a right-handed look-at and a Vulkan (depth 0..1) perspective
+// with y flipped for Vulkan's framebuffer.
+glm::dmat4 hostProjection(double fovYDeg, VkExtent2D extent, double nearZ, double farZ) {
+  glm::dmat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDeg), double(extent.width) / extent.height, nearZ, farZ);
+  p[1][1] *= -1.0;
+  return p;
+}
+
+// Where the host's matrices put a world point: framebuffer pixels (x, y) and the depth value.
+glm::dvec3 hostPixel(const HostView& host, glm::dvec3 world) {
+  const glm::dvec4 clip = host.projection * host.view * glm::dvec4(world, 1.0);
+  const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+  return {(ndc.x + 1.0) * 0.5 * host.extent.width, (ndc.y + 1.0) * 0.5 * host.extent.height, ndc.z};
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(HostCamera, PutsEverySplatCentreWhereTheHostsProjectionPutsIt) {
+  const VkExtent2D extent{320, 200};
+  const glm::dmat4 view = glm::lookAtRH(glm::dvec3(1.0, 2.0, -3.0), glm::dvec3(0.5, 0.3, 4.0), glm::dvec3(0, 1, 0));
+  // Vulkan depth, OpenGL depth (-1..1) and reverse-Z: all the same pixels.
+  glm::dmat4 gl = glm::perspectiveRH_NO(glm::radians(50.0), 1.6, 0.5, 50.0);
+  gl[1][1] *= -1.0;
+  glm::dmat4 reverse = hostProjection(50.0, extent, 50.0, 0.5);  // near and far swapped: z = 1 at the eye
+  struct Case {
+    const char* name;
+    glm::dmat4 view, projection;
+  } cases[] = {{"vulkan", view, hostProjection(50.0, extent, 0.5, 50.0)}, {"gl depth", view, gl},
+               {"reverse z", view, reverse}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const HostView host{c.view, c.projection, extent};
+    const HostCamera camera = hostCamera(host);
+    Scene scene;
+    scene.camera = camera.camera;
+    scene.image = camera.image;
+    const PrimitiveFrame frame = makePrimitiveFrame(scene, {});
+    EXPECT_NEAR(frame.view.focalPx, 0.5 * extent.height / std::tan(glm::radians(25.0)), 1e-9);
+    for (int i = 0; i < 20; ++i) {
+      Splat s;
+      s.position = {0.5 + std::sin(i * 1.7) * 3.0, 0.3 + std::cos(i * 0.9) * 2.0, 4.0 + 0.8 * i};
+      scene.splats = {s};
+      const ProjectedSplat projected = projectSplat(frame, scene, 0);
+      const glm::dvec3 expected = hostPixel(host, s.position);
+      EXPECT_NEAR(projected.centerPx.x, expected.x, 1e-9);
+      EXPECT_NEAR(projected.centerPx.y, expected.y, 1e-9);
+      // The depth the splats are tested at is the host's depth of the centre.
+      EXPECT_NEAR(camera.depthScale + camera.depthOffset / projected.depth, expected.z, 1e-12);
+    }
+  }
+}
+
+TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
+  const VkExtent2D extent{64, 48};
+  const glm::dmat4 view = glm::lookAtRH(glm::dvec3(0, 0, 5), glm::dvec3(0, 0, 0), glm::dvec3(0, 1, 0));
+  const glm::dmat4 good = hostProjection(60.0, extent, 0.1, 10.0);
+  glm::dmat4 ortho = glm::orthoRH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0);
+  glm::dmat4 offCentre = glm::frustumRH_ZO(-0.05, 0.1, -0.05, 0.05, 0.1, 10.0);
+  glm::dmat4 skewed = good;
+  skewed[1][0] = 0.2;
+  glm::dmat4 unflipped = good;
+  unflipped[1][1] *= -1.0;
+  const glm::dmat4 stretched = hostProjection(60.0, {64, 64}, 0.1, 10.0);  // the aspect of another target
+  const glm::dmat4 scaledView = glm::scale(view, glm::dvec3(2.0));
+  // A left-handed host (its world's x mirrored against psplat's right-handed eye space).
+  const glm::dmat4 leftView = glm::lookAtLH(glm::dvec3(0, 0, 5), glm::dvec3(0, 0, 0), glm::dvec3(0, 1, 0));
+  glm::dmat4 left = glm::perspectiveLH_ZO(glm::radians(60.0), 64.0 / 48.0, 0.1, 10.0);
+  left[1][1] *= -1.0;
+  struct Case {
+    HostView host;
+    const char* message;
+  } cases[] = {{{view, good, {0, 48}}, "extent is 0x48"},
+               {{view, ortho, extent}, "is not a perspective"},
+               {{view, offCentre, extent}, "off-centre"},
+               {{view, skewed, extent}, "skewed"},
+               {{view, unflipped, extent}, "mirror the image"},
+               {{leftView, left, extent}, "mirror the image"},
+               {{view, stretched, extent}, "non-square pixels"},
+               {{scaledView, good, extent}, "view matrix is not a rotation and a translation"}};
+  for (const Case& c : cases) {
+    const std::string error = errorOf([&] { hostCamera(c.host); });
+    EXPECT_NE(error.find(c.message), std::string::npos) << "expected \"" << c.message << "\", got \"" << error << "\"";
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  EXPECT_EQ(errorOf([&] { hostCamera({view, good, extent}); }), "");
+}
+
+// A host's frame on psplat's shared context: its colour target (and depth target), cleared,
+// psplat's draws recorded inside its own rendering, read back.
+class HostFrame {
+ public:
+  HostFrame(Context& ctx, VkFormat colorFormat, VkFormat depthFormat, VkExtent2D extent)
+      : ctx_(ctx), extent_(extent), depthFormat_(depthFormat) {
+    color_ = createColorTarget(ctx, colorFormat, extent);
+    if (depthFormat != VK_FORMAT_UNDEFINED) depth_ = createDepthTarget(ctx, depthFormat, extent);
+    bytesPerPixel_ = colorFormat == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4;
+    readback_ = createHostBuffer(ctx, VkDeviceSize(extent.width) * extent.height * bytesPerPixel_,
+                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, "test read-back");
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = ctx.queueFamily();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    PSPLAT_VK_CHECK(vkCreateCommandPool(ctx.device(), &poolInfo, nullptr, &pool));
+    pool_ = UniqueCommandPool(ctx.device(), pool);
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = pool;
+    alloc.commandBufferCount = 1;
+    PSPLAT_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    PSPLAT_VK_CHECK(vkCreateFence(ctx.device(), &fenceInfo, nullptr, &fence));
+    fence_ = UniqueFence(ctx.device(), fence);
+  }
+
+  // Record and submit (no wait). The depth target is cleared to `clearDepth`, and then `nearRect`
+  // to `nearDepth`, standing in for the host's opaque geometry.
+  void submit(SplatRenderer& renderer, float clearDepth = 1.0f, std::optional<VkRect2D> nearRect = {},
+              float nearDepth = 0.0f) {
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    renderer.recordUpload(cmd_);
+    imageBarrier(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = color_.view.get();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    info.renderArea = {{0, 0}, extent_};
+    info.layerCount = 1;
+    info.colorAttachmentCount = 1;
+    info.pColorAttachments = &color;
+    if (depth_.image) {
+      imageBarrier(cmd_, depth_.image.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+      depth.imageView = depth_.view.get();
+      depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+      depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+      depth.clearValue.depthStencil = {clearDepth, 0};
+      info.pDepthAttachment = &depth;
+    }
+    vkCmdBeginRendering(cmd_, &info);
+    if (nearRect) {
+      VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT, 0, {}};
+      clear.clearValue.depthStencil = {nearDepth, 0};
+      VkClearRect rect{*nearRect, 0, 1};
+      vkCmdClearAttachments(cmd_, 1, &clear, 1, &rect);
+    }
+    renderer.recordDraws(cmd_);
+    vkCmdEndRendering(cmd_);
+    imageBarrier(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImageToBuffer(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer.get(), 1,
+                           &region);
+    PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
+    VkSubmitInfo submitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submitInfo.commandBufferCount = 1;
+    submitInfo.pCommandBuffers = &cmd_;
+    const VkFence fence = fence_.get();
+    PSPLAT_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
+    PSPLAT_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submitInfo, fence));
+  }
+  // The host's wait for its fence; then the image's bytes.
+  std::vector<std::uint8_t> wait() {
+    const VkFence fence = fence_.get();
+    PSPLAT_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    const auto* bytes = static_cast<const std::uint8_t*>(readback_.mapped);
+    return {bytes, bytes + readback_.size};
+  }
+  // Alpha of pixel (x, y) in the last read-back, for rgba32f or rgba8.
+  float alpha(const std::vector<std::uint8_t>& bytes, std::uint32_t x, std::uint32_t y) const {
+    const std::size_t at = (std::size_t(y) * extent_.width + x) * bytesPerPixel_;
+    if (bytesPerPixel_ == 4) return bytes[at + 3] / 255.0f;
+    float a;
+    std::memcpy(&a, &bytes[at + 12], 4);
+    return a;
+  }
+  ~HostFrame() { vkDeviceWaitIdle(ctx_.device()); }
+
+ private:
+  Context& ctx_;
+  VkExtent2D extent_;
+  VkFormat depthFormat_;
+  std::size_t bytesPerPixel_ = 4;
+  Image color_, depth_;
+  Buffer readback_;
+  UniqueCommandPool pool_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  UniqueFence fence_;
+};
+
+// A scene of splats for the host's camera (scene.camera and scene.image are the host's).
+Scene cloud(int count, double depth) {
+  Scene scene;
+  scene.name = "host cloud";
+  scene.spacing = 0.05;
+  scene.kernel = {KernelType::Gaussian, 0.4};
+  for (int i = 0; i < count; ++i) {
+    Splat s;
+    s.position = {std::sin(i * 1.3) * 1.5, std::cos(i * 0.7) * 1.0, depth + 0.01 * i};
+    s.color = {0.2f, 0.6f, 1.0f};
+    s.alpha = 0.8f;
+    scene.splats.push_back(s);
+  }
+  return scene;
+}
+
+const glm::dmat4 kView = glm::lookAtRH(glm::dvec3(0, 0, 0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+
+// With HostCamera's test above (the same centres as the host's matrices), this is the GPU side:
+// a tilted host camera draws exactly what psplat's own camera built from it draws.
+TEST_F(RenderTest, AHostViewDrawsTheHeadlessImageOfItsCamera) {
+  Scene scene = cloud(40, -3.0);
+  const VkExtent2D extent{48, 40};
+  const HostView host{glm::lookAtRH(glm::dvec3(1.0, 2.0, 3.0), glm::dvec3(0.3, 0.2, -4.0), glm::dvec3(0, 1, 0)),
+                      hostProjection(70.0, extent, 0.01, 100.0), extent};
+  const HostCamera camera = hostCamera(host);
+  scene.camera = camera.camera;
+  scene.image = camera.image;
+  RenderOptions options;
+  const ImageData expected = render(scene, options).image;
+
+  SplatRenderer renderer(sharedContext(), RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+  HostFrame frame(sharedContext(), VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, extent);
+  renderer.prepare(scene, resolveSettings(scene, options), host);
+  frame.submit(renderer);
+  const auto drawn = frame.wait();
+  ASSERT_EQ(drawn.size(), expected.raw.size());
+  EXPECT_GT(channelSum(expected, 3), 1.0);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < drawn.size(); ++i) differing += drawn[i] != expected.raw[i];
+  EXPECT_EQ(differing, 0u);
+}
+
+// The host's opaque geometry stands in as a depth rectangle over the left half at eye depth 3.
+// Splats at depth 5 are hidden there and drawn elsewhere; splats at depth 2 are drawn everywhere.
+void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float clearDepth) {
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{64, 48};
+  const HostView host{kView, hostProjection(60.0, extent, nearZ, farZ), extent};
+  const HostCamera camera = hostCamera(host);
+  const float meshDepth = float(camera.depthScale + camera.depthOffset / 3.0);
+  RendererOptions options;
+  options.colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  options.depthFormat = VK_FORMAT_D32_SFLOAT;
+  options.depthCompare = compare;
+  SplatRenderer renderer(ctx, options);
+  HostFrame frame(ctx, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT, extent);
+  const VkRect2D leftHalf{{0, 0}, {extent.width / 2, extent.height}};
+  for (double depth : {5.0, 2.0}) {
+    SCOPED_TRACE(depth);
+    Scene scene;
+    scene.spacing = 0.01;
+    scene.kernel = {KernelType::Gaussian, 0.08 * depth};
+    for (double x : {-0.25, 0.25}) {  // one splat in each half, well inside it
+      Splat s;
+      s.position = {x * depth, 0.0, -depth};
+      scene.splats.push_back(s);
+    }
+    renderer.prepare(scene, RenderSettings{}, host);
+    frame.submit(renderer, clearDepth, leftHalf, meshDepth);
+    const auto bytes = frame.wait();
+    double left = 0.0, right = 0.0;
+    for (std::uint32_t y = 0; y < extent.height; ++y)
+      for (std::uint32_t x = 0; x < extent.width; ++x) (x < extent.width / 2 ? left : right) += frame.alpha(bytes, x, y);
+    EXPECT_GT(right, 3.0);
+    if (depth > 3.0)
+      EXPECT_EQ(left, 0.0) << "splats behind the host's geometry must be hidden";
+    else
+      EXPECT_NEAR(left, right, 0.02 * right) << "splats in front of the host's geometry must be drawn whole";
+  }
+}
+
+TEST_F(RenderTest, SplatsBehindTheHostsDepthAreHiddenAndThoseInFrontDrawn) {
+  expectDepthTested(VK_COMPARE_OP_LESS_OR_EQUAL, 0.1, 100.0, 1.0f);
+}
+
+TEST_F(RenderTest, ReverseZDepthTestsTheSameWithGreaterOrEqual) {
+  expectDepthTested(VK_COMPARE_OP_GREATER_OR_EQUAL, 100.0, 0.1, 0.0f);  // near and far swapped: 1 at the eye
+}
+
+TEST_F(RenderTest, FramesInFlightGrowAndChangeTablesWithoutTouchingAPendingFrame) {
+  // Two frame slots, each submitted without waiting; the second grows the splat buffers and
+  // changes the footprint table while the first is still pending. Freeing anything the first
+  // reads would be a validation error (RenderTest's check); each frame must equal the headless
+  // rendering of the same splats.
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{40, 30};
+  const HostView host{kView, hostProjection(60.0, extent, 0.01, 100.0), extent};
+  SplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+  HostFrame frames[2] = {{ctx, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, extent},
+                         {ctx, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, extent}};
+  Scene scenes[2] = {cloud(10, -3.0), cloud(400, -2.5)};
+  RenderSettings settings[2];
+  settings[1].lutEntries = 64;
+  for (int round = 0; round < 2; ++round)
+    for (std::uint32_t i = 0; i < 2; ++i) {
+      if (round > 0) frames[i].wait();  // the host's wait for the slot's fence
+      renderer.beginFrame(i);
+      // Slot 0 began again: the table replaced while it was pending is gone.
+      if (i == 0) EXPECT_EQ(renderer.retiredBuffers(), 0u);
+      renderer.prepare(scenes[i], settings[(i + round) % 2], host);
+      // Slot 1 changes the table while slot 0's submission is pending: the old one waits.
+      EXPECT_EQ(renderer.retiredBuffers(), i == 1 ? 1u : 0u) << "round " << round << ", slot " << i;
+      frames[i].submit(renderer);
+    }
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    const auto drawn = frames[i].wait();
+    RenderOptions options;
+    options.lutEntries = settings[(i + 1) % 2].lutEntries;
+    const ImageData expected = render(scenes[i], options).image;
+    EXPECT_GT(channelSum(expected, 3), 0.5);
+    std::size_t differing = 0;
+    for (std::size_t b = 0; b < drawn.size(); ++b) differing += drawn[b] != expected.raw[b];
+    EXPECT_EQ(differing, 0u) << "frame slot " << i;
+  }
+  EXPECT_NE(errorOf([&] { renderer.beginFrame(2); }).find("beginFrame(2) on a renderer with 2 frames in flight"),
+            std::string::npos);
+}
+
+TEST_F(RenderTest, AStagingUploadDrawsWhatADirectWriteDraws) {
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{40, 30};
+  const HostView host{kView, hostProjection(60.0, extent, 0.01, 100.0), extent};
+  Scene scene = cloud(50, -3.0);
+  std::vector<std::uint8_t> images[2];
+  for (bool staging : {false, true}) {
+    RendererOptions options{VK_FORMAT_R8G8B8A8_UNORM};
+    options.forceStaging = staging;
+    SplatRenderer renderer(ctx, options);
+    EXPECT_EQ(renderer.needsUpload(), staging);
+    HostFrame frame(ctx, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, extent);
+    for (int n = 0; n < 2; ++n) {  // the second frame reuses the slot's buffers
+      renderer.prepare(scene, RenderSettings{}, host);
+      frame.submit(renderer);
+      images[staging] = frame.wait();
+    }
+    if (staging) {
+      renderer.prepare(scene, RenderSettings{}, host);
+      EXPECT_NE(errorOf([&] { renderer.recordDraws(VK_NULL_HANDLE); }).find("call recordUpload(cmd) before"),
+                std::string::npos);
+    }
+  }
+  EXPECT_EQ(images[0], images[1]);
+}
+
+TEST_F(RenderTest, WarmedUpPipelinesLeaveNothingToCompileAndRecordingNeverCompiles) {
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{40, 30};
+  const HostView host{kView, hostProjection(60.0, extent, 0.01, 100.0), extent};
+  Scene scene = cloud(30, -3.0);
+  scene.splats[0].radius = 30.0f;  // wider than the largest point: the quad path too
+  RenderSettings settings;
+  settings.kernel = KernelType::Cubic;
+  HostFrame frame(ctx, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, extent);
+  {
+    SplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+    renderer.warmUp(settings);
+    const std::size_t warmed = renderer.pipelineCount();
+    EXPECT_EQ(warmed, 4u);  // point and quad, sphere and ellipsoid
+    const FrameStats stats = renderer.prepare(scene, settings, host);
+    EXPECT_GT(stats.quadPath, 0u);
+    EXPECT_GT(stats.pointPath, 0u);
+    frame.submit(renderer);
+    frame.wait();
+    EXPECT_EQ(renderer.pipelineCount(), warmed);
+  }
+  {
+    SplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+    renderer.prepare(scene, settings, host);  // not warmed up: prepare compiles what it needs
+    const std::size_t prepared = renderer.pipelineCount();
+    EXPECT_EQ(prepared, 2u);
+    frame.submit(renderer);
+    frame.wait();
+    EXPECT_EQ(renderer.pipelineCount(), prepared);
+  }
+}
+
+TEST_F(RenderTest, BadHostInputIsAnErrorWithOneSentence) {
+  Context& ctx = sharedContext();
+  auto expectError = [](const std::function<void()>& f, const std::string& part) {
+    const std::string error = errorOf(f);
+    EXPECT_NE(error.find(part), std::string::npos) << "expected \"" << part << "\", got \"" << error << "\"";
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  };
+  // Formats: an integer format cannot be blended into; a colour format is not a depth format.
+  expectError([&] { SplatRenderer r(ctx, VK_FORMAT_R32G32B32A32_UINT); }, "cannot blend into VkFormat 107");
+  expectError([&] { SplatRenderer r(ctx, VK_FORMAT_UNDEFINED); }, "cannot blend into VkFormat 0");
+  RendererOptions depthNotDepth{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM};
+  expectError([&] { SplatRenderer r(ctx, depthNotDepth); }, "is not a depth format");
+  RendererOptions noFrames{VK_FORMAT_R8G8B8A8_UNORM};
+  noFrames.framesInFlight = 0;
+  expectError([&] { SplatRenderer r(ctx, noFrames); }, "framesInFlight is 0");
+
+  SplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+  // Recording with nothing prepared: refused before anything reaches the command buffer.
+  expectError([&] { renderer.recordDraws(VK_NULL_HANDLE); }, "recordDraws was called with no prepared frame");
+  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {32, 32}, true); }, "no prepared frame");
+  // A zero extent, from the host's view or the target.
+  Scene scene = cloud(5, -3.0);
+  expectError([&] { renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {0, 0}}); },
+              "extent is 0x0");
+  renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {4, 3}});
+  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {0, 3}, true); }, "extent is 0x3");
+  // A depth attachment for a renderer made without one, and none for one made with one.
+  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, VkImageView(1), {4, 3}, true); },
+              "made without a depth format");
+  SplatRenderer depthRenderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT});
+  depthRenderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {4, 3}});
+  expectError([&] { depthRenderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {4, 3}, true); },
+              "made for a depth attachment");
+}
+
+TEST_F(RenderTest, OutOfDeviceMemoryArrivesAsAnErrorAndTheRendererRecovers) {
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{40, 30};
+  const HostView host{kView, hostProjection(60.0, extent, 0.01, 100.0), extent};
+  SplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+  Scene scene = cloud(20, -3.0);
+  injectVulkanFailure(1);  // the first buffer's creation
+  const std::string error = errorOf([&] { renderer.prepare(scene, RenderSettings{}, host); });
+  injectVulkanFailure(0);
+  EXPECT_NE(error.find("failed with VK_ERROR_OUT_OF_DEVICE_MEMORY"), std::string::npos) << error;
+  EXPECT_NE(errorOf([&] { renderer.recordDraws(VK_NULL_HANDLE); }).find("no prepared frame"), std::string::npos);
+  HostFrame frame(ctx, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, extent);
+  renderer.prepare(scene, RenderSettings{}, host);
+  frame.submit(renderer);
+  const auto bytes = frame.wait();
+  double sum = 0.0;
+  for (std::uint32_t y = 0; y < extent.height; ++y)
+    for (std::uint32_t x = 0; x < extent.width; ++x) sum += frame.alpha(bytes, x, y);
+  EXPECT_GT(sum, 1.0);
+}
+
+}  // namespace
+}  // namespace psplat::test
