@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <string>
 
 #include "engine/vk_check.h"
@@ -196,7 +197,21 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
 }
 
 std::unique_ptr<Context> Context::wrap(VkInstance instance, VkPhysicalDevice physicalDevice, VkDevice device,
-                                       VkQueue queue, std::uint32_t queueFamily) {
+                                       VkQueue queue, std::uint32_t queueFamily) try {
+  if (instance == VK_NULL_HANDLE || physicalDevice == VK_NULL_HANDLE || device == VK_NULL_HANDLE || queue == VK_NULL_HANDLE)
+    throw Error(std::string("Context::wrap was given a null ") +
+                (instance == VK_NULL_HANDLE         ? "VkInstance"
+                 : physicalDevice == VK_NULL_HANDLE ? "VkPhysicalDevice"
+                 : device == VK_NULL_HANDLE         ? "VkDevice"
+                                                    : "VkQueue") +
+                "; pass the host's own objects");
+  std::uint32_t familyCount = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &familyCount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(familyCount);
+  vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &familyCount, families.data());
+  if (queueFamily >= familyCount || !(families[queueFamily].queueFlags & VK_QUEUE_GRAPHICS_BIT))
+    throw Error("the host's queue family " + std::to_string(queueFamily) +
+                " has no graphics queue; psplat draws on a graphics queue");
   std::unique_ptr<Context> ctx(new Context);
   ctx->instance_ = instance;
   ctx->physicalDevice_ = physicalDevice;
@@ -209,6 +224,8 @@ std::unique_ptr<Context> Context::wrap(VkInstance instance, VkPhysicalDevice phy
   vkGetPhysicalDeviceProperties(physicalDevice, &ctx->properties_);
   vkGetPhysicalDeviceMemoryProperties(physicalDevice, &ctx->memoryProperties_);
   return ctx;
+} catch (const std::bad_alloc&) {
+  throw Error("psplat ran out of host memory in Context::wrap");
 }
 
 Context::~Context() {

@@ -36,7 +36,9 @@ class Context {
   // Create an instance and pick a device. Throws Error listing each refused device and why.
   static std::unique_ptr<Context> create(const ContextOptions& options);
   // Use a host's objects; nothing is destroyed by psplat. The device must have been created
-  // with the features listed by requiredFeaturesText().
+  // with the features listed by requiredFeaturesText(), and `queueFamily` must have graphics.
+  // Throws Error (one sentence) for a null handle, a queue family without graphics, or a
+  // device that lacks what psplat needs.
   static std::unique_ptr<Context> wrap(VkInstance instance, VkPhysicalDevice physicalDevice,
                                        VkDevice device, VkQueue queue, std::uint32_t queueFamily);
   static const char* requiredFeaturesText();

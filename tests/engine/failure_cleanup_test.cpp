@@ -37,7 +37,7 @@ TEST_F(RenderTest, AVulkanFailureAtAnyCheckedCallLeaksNothing) {
     EXPECT_NE(error.find("failed with VK_ERROR_OUT_OF_DEVICE_MEMORY"), std::string::npos) << error;
   }
   // Target 11 (image 4, read-back buffer 4, pool, command buffer, fence), renderer 6, prepare
-  // 12 (three buffers), draw 7 (with the pipeline), read-back 6.
+  // 13 (three buffers and the pipeline, made before recording), draw 6, read-back 6.
   EXPECT_EQ(failures, 42);
   hostDevice.destroy();
 }

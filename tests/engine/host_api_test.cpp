@@ -426,6 +426,12 @@ TEST_F(RenderTest, BadHostInputIsAnErrorWithOneSentence) {
   noFrames.framesInFlight = 0;
   expectError([&] { SplatRenderer r(ctx, noFrames); }, "framesInFlight is 0");
 
+  // The host's objects: a null handle, a queue family that does not exist.
+  expectError([&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), VK_NULL_HANDLE, ctx.queue(), ctx.queueFamily()); },
+              "was given a null VkDevice");
+  expectError([&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), ctx.device(), ctx.queue(), 99); },
+              "queue family 99 has no graphics queue");
+
   SplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
   // Recording with nothing prepared: refused before anything reaches the command buffer.
   expectError([&] { renderer.recordDraws(VK_NULL_HANDLE); }, "recordDraws was called with no prepared frame");
