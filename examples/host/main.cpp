@@ -1,10 +1,11 @@
 // A host engine in miniature: it creates its own Vulkan instance and device (headless; any
 // Vulkan 1.3 device, lavapipe included), draws an opaque mesh with depth writes, and then has
 // psplat draw a splat cloud into the same dynamic-rendering pass, depth-tested against the
-// mesh. It writes the frame to a PNG and prints three pixels:
-//   left    a near red quad in front of the splats: red, the splats hidden
+// mesh. It writes the frame to a PNG and prints four pixels:
+//   left    a near red quad in front of the band of splats: red, the splats hidden
 //   middle  the splats over the black background: green
-//   right   the splats in front of a far blue quad: green, the quad hidden
+//   right   the splats in front of a far blue quad: green, the quad hidden (blue above and
+//           below the band)
 // Usage: psplat_host_example OUT.png     (exit 0 when the frame was written; 1 with a sentence)
 // With PSPLAT_VALIDATION=1 the Khronos validation layer is on and any message fails the run.
 #include <cstdio>
@@ -311,13 +312,13 @@ void writePng(const char* path, const std::uint8_t* rgba) {
   if (std::fclose(file) != 0) throw std::runtime_error(std::string("cannot finish writing ") + path);
 }
 
-// The splat cloud: a plane of green splats at z = 0, across the whole view.
+// The splat cloud: a band of green splats at z = 0, across the whole width of the view.
 psplat::Scene splatPlane() {
   psplat::Scene scene;
   scene.name = "host example plane";
   scene.spacing = 0.25;
   scene.kernel = {psplat::KernelType::Gaussian, 0.5};
-  for (double y = -7.0; y <= 7.0; y += scene.spacing)
+  for (double y = -3.0; y <= 3.0; y += scene.spacing)
     for (double x = -10.0; x <= 10.0; x += scene.spacing) {
       psplat::Splat s;
       s.position = {x, y, 0.0};
@@ -466,7 +467,7 @@ int run(const char* outPath) {
   const struct {
     const char* name;
     std::uint32_t x, y;
-  } probes[3] = {{"left", 30, 96}, {"middle", 118, 96}, {"right", 210, 96}};
+  } probes[4] = {{"left", 30, 96}, {"middle", 118, 96}, {"right", 210, 96}, {"right, above the band", 210, 20}};
   for (const auto& p : probes) {
     const std::uint8_t* px = pixels + (std::size_t(p.y) * kWidth + p.x) * 4;
     std::printf("%s (%u, %u): %u %u %u %u\n", p.name, p.x, p.y, px[0], px[1], px[2], px[3]);

@@ -138,11 +138,13 @@ class HostFrame {
 
   // Record and submit (no wait). The depth target is cleared to `clearDepth`, and then `nearRect`
   // to `nearDepth`, standing in for the host's opaque geometry.
+  // With `ownPass`, the host ends its rendering after its geometry and psplat draws a pass of its
+  // own on the same images (record with the depth view), as a render-pass host would.
   void submit(SplatRenderer& renderer, float clearDepth = 1.0f, std::optional<VkRect2D> nearRect = {},
-              float nearDepth = 0.0f) {
+              float nearDepth = 0.0f, bool ownPass = false) {
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-    renderer.recordUpload(cmd_);
+    if (!ownPass) renderer.recordUpload(cmd_);
     imageBarrier(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
@@ -165,7 +167,7 @@ class HostFrame {
       depth.imageView = depth_.view.get();
       depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
       depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-      depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+      depth.storeOp = ownPass ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
       depth.clearValue.depthStencil = {clearDepth, 0};
       info.pDepthAttachment = &depth;
     }
@@ -176,8 +178,24 @@ class HostFrame {
       VkClearRect rect{*nearRect, 0, 1};
       vkCmdClearAttachments(cmd_, 1, &clear, 1, &rect);
     }
-    renderer.recordDraws(cmd_);
-    vkCmdEndRendering(cmd_);
+    if (ownPass) {
+      vkCmdEndRendering(cmd_);
+      VkMemoryBarrier2 between{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+      between.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+      between.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+      between.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+                             VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+      between.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+      dep.memoryBarrierCount = 1;
+      dep.pMemoryBarriers = &between;
+      vkCmdPipelineBarrier2(cmd_, &dep);
+      renderer.record(cmd_, color_.view.get(), depth_.view.get(), extent_, /*clear=*/false);
+    } else {
+      renderer.recordDraws(cmd_);
+      vkCmdEndRendering(cmd_);
+    }
     imageBarrier(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
@@ -268,7 +286,7 @@ TEST_F(RenderTest, AHostViewDrawsTheHeadlessImageOfItsCamera) {
 
 // The host's opaque geometry stands in as a depth rectangle over the left half at eye depth 3.
 // Splats at depth 5 are hidden there and drawn elsewhere; splats at depth 2 are drawn everywhere.
-void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float clearDepth) {
+void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float clearDepth, bool ownPass = false) {
   Context& ctx = sharedContext();
   const VkExtent2D extent{64, 48};
   const HostView host{kView, hostProjection(60.0, extent, nearZ, farZ), extent};
@@ -292,7 +310,7 @@ void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float cle
       scene.splats.push_back(s);
     }
     renderer.prepare(scene, RenderSettings{}, host);
-    frame.submit(renderer, clearDepth, leftHalf, meshDepth);
+    frame.submit(renderer, clearDepth, leftHalf, meshDepth, ownPass);
     const auto bytes = frame.wait();
     double left = 0.0, right = 0.0;
     for (std::uint32_t y = 0; y < extent.height; ++y)
@@ -307,6 +325,11 @@ void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float cle
 
 TEST_F(RenderTest, SplatsBehindTheHostsDepthAreHiddenAndThoseInFrontDrawn) {
   expectDepthTested(VK_COMPARE_OP_LESS_OR_EQUAL, 0.1, 100.0, 1.0f);
+}
+
+// A host with a classic render pass: psplat draws its own pass, loading the host's colour and depth.
+TEST_F(RenderTest, ARecordedPassOfItsOwnLoadsAndTestsTheHostsDepth) {
+  expectDepthTested(VK_COMPARE_OP_LESS_OR_EQUAL, 0.1, 100.0, 1.0f, /*ownPass=*/true);
 }
 
 TEST_F(RenderTest, ReverseZDepthTestsTheSameWithGreaterOrEqual) {

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Check the host example's frame (examples/host/main.cpp), read with the standard library only.
 
-The scene, 256x192: a near red quad covers columns 0-72, a far blue quad columns 162-255, and a
-plane of green splats between them in depth covers everything. Where the mesh is nearer the
-splats must be hidden (pure red); elsewhere they must show (green), over the background in the
-middle and over the blue quad on the right. Columns near the quads' edges are left out (the
-splats' soft edge and the quads' rasterisation).
+The scene, 256x192: a near red quad covers columns 0-72, a far blue quad columns 162-255 (both
+the whole height), and a band of green splats between them in depth covers rows 46-146 across
+the whole width. Where the mesh is nearer the splats must be hidden (pure red); elsewhere they
+must show (green), over the background in the middle and over the blue quad on the right,
+which shows above the band. Pixels near the quads' edges and the band's soft edge are left out.
 """
 import struct
 import sys
@@ -54,20 +54,23 @@ def main():
     width, height, rows = read_png(sys.argv[1])
     if (width, height) != (256, 192):
         sys.exit(f"the frame is {width}x{height}, expected 256x192")
-    regions = [  # name, columns, test on (r, g, b), what it means
-        ("left", range(4, 66), lambda r, g, b: r >= 250 and g <= 4 and b <= 4, "the near red mesh hides the splats"),
-        ("middle", range(82, 150), lambda r, g, b: g >= 200 and r <= 4 and b <= 4, "the splats show over the background"),
-        ("right", range(172, 252), lambda r, g, b: g >= 200 and r <= 4 and b <= 40, "the splats show in front of the far blue mesh"),
+    band, above = range(64, 128), range(4, 30)
+    regions = [  # name, columns, rows, test on (r, g, b), what it means
+        ("left", range(4, 66), band, lambda r, g, b: r >= 250 and g <= 4 and b <= 4, "the near red mesh hides the splats"),
+        ("middle", range(82, 150), band, lambda r, g, b: g >= 200 and r <= 4 and b <= 4, "the splats show over the background"),
+        ("right", range(172, 252), band, lambda r, g, b: g >= 200 and r <= 4 and b <= 40, "the splats show in front of the far blue mesh"),
+        ("right, above the band", range(172, 252), above, lambda r, g, b: b >= 250 and r <= 4 and g <= 4, "the far blue mesh shows where no splat is"),
+        ("middle, above the band", range(82, 150), above, lambda r, g, b: r <= 4 and g <= 4 and b <= 4, "the background shows where no splat is"),
     ]
     failed = False
-    for name, columns, test, meaning in regions:
-        bad = [(x, y) for y in range(24, 168) for x in columns if not test(*rows[y][4 * x:4 * x + 3])]
+    for name, columns, rowRange, test, meaning in regions:
+        bad = [(x, y) for y in rowRange for x in columns if not test(*rows[y][4 * x:4 * x + 3])]
         if bad:
             x, y = bad[0]
             print(f"{name}: {len(bad)} pixels break '{meaning}'; the first, ({x}, {y}), is {tuple(rows[y][4 * x:4 * x + 4])}")
             failed = True
         else:
-            print(f"{name}: {meaning} ({len(columns) * 144} pixels)")
+            print(f"{name}: {meaning} ({len(columns) * len(rowRange)} pixels)")
     sys.exit(1 if failed else 0)
 
 
