@@ -132,6 +132,13 @@ void SplatRenderer::beginFrame(std::uint32_t frameIndex) {
     if (frameIndex >= slots_.size())
       throw Error("beginFrame(" + std::to_string(frameIndex) + ") on a renderer with " + std::to_string(slots_.size()) +
                   " frames in flight; the frame index must be below that");
+    explicitFrames_ = true;
+    beginSlot(frameIndex);
+  });
+}
+
+void SplatRenderer::beginSlot(std::uint32_t frameIndex) {
+  {
     FrameSlot& slot = slots_[frameIndex];
     slot.epoch++;
     slot.pending = false;
@@ -143,7 +150,7 @@ void SplatRenderer::beginFrame(std::uint32_t frameIndex) {
     frame_ = frameIndex;
     frameBegun_ = true;
     prepared_ = false;
-  });
+  }
 }
 
 void SplatRenderer::ensureSplatCapacity(FrameSlot& slot, std::size_t count, bool shapes) {
@@ -245,10 +252,15 @@ FrameStats SplatRenderer::prepare(Scene& scene, const RenderSettings& settings, 
 FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings& settings, const HostCamera* host) {
   const auto start = std::chrono::steady_clock::now();
   // A renderer never told its frame slot (the headless path) reuses its slot, whose last
-  // command buffer the caller has waited for.
-  if (!frameBegun_) beginFrame(frame_);
-  frameBegun_ = false;
+  // command buffer the caller has waited for. One that was told must be told every frame.
+  if (!frameBegun_ && explicitFrames_)
+    throw Error("prepare() was called again on frame slot " + std::to_string(frame_) +
+                " without beginFrame; call beginFrame(i) before each frame's prepare()");
+  if (!frameBegun_) beginSlot(frame_);
   prepared_ = false;
+  if (!host && options_.depthFormat != VK_FORMAT_UNDEFINED)
+    throw Error("this renderer tests the host's depth, which needs the host's projection; call "
+                "prepare(scene, settings, hostView)");
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
   if (scene.image.width == 0 || scene.image.height == 0)
     throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
@@ -294,6 +306,7 @@ FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings&
   extent_ = {scene.image.width, scene.image.height};
   splatCount_ = order.entries.size();
   prepared_ = true;
+  frameBegun_ = false;  // a failed prepare() may be retried on the same slot
   uploaded_ = !staging_;
 
   stats.splatsInput = scene.splats.size();

@@ -81,7 +81,8 @@ class SplatRenderer {
   // Frames in flight: the host has waited for the fence of the last submission that used frame
   // slot `frameIndex` (0 <= frameIndex < framesInFlight); the next prepare() writes that slot.
   // A renderer never told (the headless path) uses slot 0 and needs each command buffer
-  // complete before the next prepare().
+  // complete before the next prepare(); one that was told once must be told before every
+  // prepare() (a second prepare() without it is an Error).
   void beginFrame(std::uint32_t frameIndex);
 
   // CPU work for one frame. Call outside any command buffer; the data stays valid until the
@@ -89,7 +90,8 @@ class SplatRenderer {
   // completed by then (beginFrame says so).
   FrameStats prepare(const Scene& scene, const RenderSettings& settings);
   // The same for a host's camera: scene.camera and scene.image are set from `view` (hostCamera),
-  // and the splats' depth is the host projection's depth of their centres.
+  // and the splats' depth is the host projection's depth of their centres. A renderer made
+  // with a depth format needs this form (the first throws Error there).
   FrameStats prepare(Scene& scene, const RenderSettings& settings, const HostView& view);
 
   // Where splats go through a staging buffer (a device whose device-local memory is not
@@ -146,6 +148,7 @@ class SplatRenderer {
   void ensureFootprintTables(int entries);
   void writeDescriptors(FrameSlot& slot);
   FrameStats prepareFrame(const Scene& scene, const RenderSettings& settings, const HostCamera* host);
+  void beginSlot(std::uint32_t frameIndex);
 
   Context& ctx_;
   RendererOptions options_;
@@ -164,6 +167,7 @@ class SplatRenderer {
   std::vector<FrameSlot> slots_;
   std::uint32_t frame_ = 0;
   bool frameBegun_ = false;
+  bool explicitFrames_ = false;  // the host calls beginFrame
 
   // State of the last prepare().
   bool prepared_ = false, uploaded_ = false;

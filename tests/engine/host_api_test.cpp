@@ -373,6 +373,13 @@ TEST_F(RenderTest, FramesInFlightGrowAndChangeTablesWithoutTouchingAPendingFrame
   }
   EXPECT_NE(errorOf([&] { renderer.beginFrame(2); }).find("beginFrame(2) on a renderer with 2 frames in flight"),
             std::string::npos);
+  // A host that manages frames and prepares twice without beginFrame would overwrite a slot
+  // whose submission may be pending: refused.
+  renderer.beginFrame(0);
+  renderer.prepare(scenes[0], settings[0], host);
+  EXPECT_NE(errorOf([&] { renderer.prepare(scenes[0], settings[0], host); })
+                .find("prepare() was called again on frame slot 0 without beginFrame"),
+            std::string::npos);
 }
 
 TEST_F(RenderTest, AStagingUploadDrawsWhatADirectWriteDraws) {
@@ -472,6 +479,10 @@ TEST_F(RenderTest, BadHostInputIsAnErrorWithOneSentence) {
   depthRenderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {4, 3}});
   expectError([&] { depthRenderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {4, 3}, true); },
               "made for a depth attachment");
+  // Depth testing needs the host's projection: the scene's own camera has no depth range.
+  Scene ownCamera = axisScene(4, 3);
+  ownCamera.splats = scene.splats;
+  expectError([&] { depthRenderer.prepare(ownCamera, RenderSettings{}); }, "needs the host's projection");
 }
 
 TEST_F(RenderTest, OutOfDeviceMemoryArrivesAsAnErrorAndTheRendererRecovers) {
