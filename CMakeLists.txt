@@ -49,8 +49,10 @@ if(PSPLAT_BUILD_TESTS)
   add_subdirectory(tests)
   # The installed package, used by a separate project (examples/host) as a host would use it.
   if(PSPLAT_BUILD_ENGINE AND PSPLAT_INSTALL)
+    add_subdirectory(tests/install)
     add_test(NAME install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh
-      COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_host_example.sh ${PROJECT_BINARY_DIR})
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_host_example.sh ${PROJECT_BINARY_DIR}
+              $<TARGET_FILE:psplat_check_host_frame>)
     set_tests_properties(install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh PROPERTIES LABELS install)
   endif()
 endif()

@@ -1,0 +1,4 @@
+# The host example's frame check (tests/install/check_host_example.sh runs it): libpng only.
+find_package(PNG REQUIRED)
+add_executable(psplat_check_host_frame check_frame.cpp)
+target_link_libraries(psplat_check_host_frame PRIVATE PNG::PNG)

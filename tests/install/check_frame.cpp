@@ -1,0 +1,95 @@
+// Check the host example's frame (examples/host/main.cpp), read with libpng.
+//
+// The scene, 256x192: a near red quad covers columns 0-72, a far blue quad columns 162-255 (both
+// the whole height), and a band of green splats between them in depth covers rows 46-146 across
+// the whole width. Where the mesh is nearer the splats must be hidden (pure red); elsewhere they
+// must show (green), over the background in the middle and over the blue quad on the right,
+// which shows above the band. Pixels near the quads' edges and the band's soft edge are left out.
+// Usage: psplat_check_host_frame FRAME.png    (exit 0 when every region holds; 1 otherwise)
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <png.h>
+
+namespace {
+
+struct Frame {
+  std::uint32_t width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+bool readPng(const char* path, Frame& frame) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path)) {
+    std::fprintf(stderr, "%s cannot be read as a PNG: %s\n", path, image.message);
+    return false;
+  }
+  image.format = PNG_FORMAT_RGBA;
+  frame.width = image.width;
+  frame.height = image.height;
+  frame.rgba.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, frame.rgba.data(), 0, nullptr)) {
+    std::fprintf(stderr, "%s cannot be decoded: %s\n", path, image.message);
+    return false;
+  }
+  return true;
+}
+
+struct Region {
+  const char* name;
+  std::uint32_t x0, x1, y0, y1;  // columns [x0, x1), rows [y0, y1)
+  std::function<bool(int r, int g, int b)> holds;
+  const char* meaning;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s FRAME.png\n", argv[0]);
+    return 2;
+  }
+  Frame frame;
+  if (!readPng(argv[1], frame)) return 1;
+  if (frame.width != 256 || frame.height != 192) {
+    std::fprintf(stderr, "the frame is %ux%u, expected 256x192\n", frame.width, frame.height);
+    return 1;
+  }
+  const Region regions[] = {
+      {"left", 4, 66, 64, 128, [](int r, int g, int b) { return r >= 250 && g <= 4 && b <= 4; },
+       "the near red mesh hides the splats"},
+      {"middle", 82, 150, 64, 128, [](int r, int g, int b) { return g >= 200 && r <= 4 && b <= 4; },
+       "the splats show over the background"},
+      {"right", 172, 252, 64, 128, [](int r, int g, int b) { return g >= 200 && r <= 4 && b <= 40; },
+       "the splats show in front of the far blue mesh"},
+      {"right, above the band", 172, 252, 4, 30, [](int r, int g, int b) { return b >= 250 && r <= 4 && g <= 4; },
+       "the far blue mesh shows where no splat is"},
+      {"middle, above the band", 82, 150, 4, 30, [](int r, int g, int b) { return r <= 4 && g <= 4 && b <= 4; },
+       "the background shows where no splat is"},
+  };
+  bool failed = false;
+  for (const Region& region : regions) {
+    std::size_t bad = 0;
+    std::string first;
+    for (std::uint32_t y = region.y0; y < region.y1; ++y)
+      for (std::uint32_t x = region.x0; x < region.x1; ++x) {
+        const std::uint8_t* p = &frame.rgba[(std::size_t(y) * frame.width + x) * 4];
+        if (region.holds(p[0], p[1], p[2])) continue;
+        if (bad++ == 0)
+          first = "(" + std::to_string(x) + ", " + std::to_string(y) + ") is " + std::to_string(p[0]) + " " +
+                  std::to_string(p[1]) + " " + std::to_string(p[2]) + " " + std::to_string(p[3]);
+      }
+    const std::size_t count = std::size_t(region.x1 - region.x0) * (region.y1 - region.y0);
+    if (bad > 0) {
+      std::printf("%s: %zu of %zu pixels break '%s'; the first, %s\n", region.name, bad, count, region.meaning,
+                  first.c_str());
+      failed = true;
+    } else {
+      std::printf("%s: %s (%zu pixels)\n", region.name, region.meaning, count);
+    }
+  }
+  return failed ? 1 : 0;
+}
