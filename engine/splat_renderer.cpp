@@ -66,14 +66,21 @@ SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
     : ctx_(ctx), options_(options), format_(options.colorFormat) {
   guarded("SplatRenderer", [&] {
     checkOptions(ctx_, options_);
-    // Splats live in device-local memory; where the host cannot write that memory (a discrete
-    // GPU without a host-visible device-local heap) they go through a staging buffer.
-    const std::uint32_t anyType = ~0u;
-    const bool deviceLocal = hasMemoryType(ctx_, anyType, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    const bool writable = hasMemoryType(ctx_, anyType,
-                                        VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                            VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    staging_ = options_.forceStaging || (deviceLocal && !writable);
+    // Splats live in device-local memory. Where the host can write it (lavapipe, where all
+    // memory is; integrated GPUs; a discrete GPU with a resizable BAR) psplat writes it directly;
+    // where it cannot, or only through a small window (a discrete GPU's 256 MB BAR heap, less
+    // than half its largest device-local heap), the splats go through a staging buffer.
+    const auto& memory = ctx_.memoryProperties();
+    const VkMemoryPropertyFlags writableFlags =
+        VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    VkDeviceSize largestLocal = 0, largestWritable = 0;
+    for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+      const VkMemoryType& type = memory.memoryTypes[i];
+      const VkDeviceSize heap = memory.memoryHeaps[type.heapIndex].size;
+      if (type.propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) largestLocal = std::max(largestLocal, heap);
+      if ((type.propertyFlags & writableFlags) == writableFlags) largestWritable = std::max(largestWritable, heap);
+    }
+    staging_ = options_.forceStaging || (largestLocal > 0 && largestWritable < largestLocal / 2);
 
     VkDevice device = ctx_.device();
     vert_ = createShaderModule(ctx_, psplat_splat_vert_spv, sizeof(psplat_splat_vert_spv));
