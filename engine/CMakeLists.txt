@@ -49,3 +49,8 @@ target_link_libraries(psplat_footprint_error PRIVATE psplat_engine)
 # A region of a PNG, enlarged: for figures (docs/make_figures.sh).
 add_executable(psplat_png_crop tools/png_crop.cpp)
 target_link_libraries(psplat_png_crop PRIVATE PNG::PNG)
+
+# The interactive viewer (psplat view), built into the program.
+add_subdirectory(viewer)
+target_sources(psplat PRIVATE cli/view_command.cpp)
+target_link_libraries(psplat PRIVATE psplat_viewer)

@@ -91,6 +91,37 @@ DeviceSupport support(VkPhysicalDevice device, std::uint32_t& family) {
 
 std::string refusal(VkPhysicalDevice device, std::uint32_t& family) { return refusalReason(support(device, family)); }
 
+// What `options` asks of a device beyond psplat's needs: its device extensions, and a graphics
+// queue that passes presentSupport (which then becomes `family`). "" when it has them.
+std::string optionsRefusal(const ContextOptions& options, VkInstance instance, VkPhysicalDevice device,
+                           std::uint32_t& family) {
+  std::uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> available(count);
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, available.data());
+  std::vector<std::string> missing;
+  for (const std::string& name : options.deviceExtensions)
+    if (std::none_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) { return name == e.extensionName; }))
+      missing.push_back("the " + name + " extension");
+  if (options.presentSupport) {
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+    bool found = false;
+    for (std::uint32_t i = 0; i < count && !found; ++i)
+      if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && options.presentSupport(instance, device, i)) {
+        family = i;
+        found = true;
+      }
+    if (!found) missing.push_back("a graphics queue that can present to the window system");
+  }
+  if (missing.empty()) return "";
+  std::string sentence = "it lacks ";
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    sentence += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
+  return sentence;
+}
+
 }  // namespace
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
@@ -114,6 +145,7 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
     layers.push_back("VK_LAYER_KHRONOS_validation");
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  for (const std::string& name : options.instanceExtensions) extensions.push_back(name.c_str());
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "psplat";
   app.apiVersion = VK_API_VERSION_1_3;
@@ -135,6 +167,11 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   const VkResult created = vkCreateInstance(&info, nullptr, &ctx->instance_);
   if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
     throw Error("no Vulkan driver is installed (on Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
+  if (created == VK_ERROR_EXTENSION_NOT_PRESENT && !options.instanceExtensions.empty()) {
+    std::string names;
+    for (const std::string& name : options.instanceExtensions) names += (names.empty() ? "" : ", ") + name;
+    throw Error("the Vulkan driver lacks an instance extension among those asked for (" + names + ")");
+  }
   PSPLAT_VK_CHECK(created);
   if (options.validation) {
     auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -158,7 +195,8 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
     available += (available.empty() ? "" : ", ") + ("\"" + name + "\"");
     if (!options.deviceName.empty() && lower(name).find(lower(options.deviceName)) == std::string::npos) continue;
     std::uint32_t family = 0;
-    const std::string why = refusal(device, family);
+    std::string why = refusal(device, family);
+    if (why.empty()) why = optionsRefusal(options, ctx->instance_, device, family);
     if (!why.empty()) {
       refused += (refused.empty() ? "" : "; ") + ("\"" + name + "\" was refused: " + why);
       continue;
@@ -190,6 +228,10 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   deviceInfo.pNext = &features;
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
+  std::vector<const char*> deviceExtensions;
+  for (const std::string& name : options.deviceExtensions) deviceExtensions.push_back(name.c_str());
+  deviceInfo.enabledExtensionCount = std::uint32_t(deviceExtensions.size());
+  deviceInfo.ppEnabledExtensionNames = deviceExtensions.data();
   PSPLAT_VK_CHECK(vkCreateDevice(ctx->physicalDevice_, &deviceInfo, nullptr, &ctx->device_));
   vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
   return ctx;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -16,6 +17,13 @@ namespace psplat {
 struct ContextOptions {
   std::string deviceName;   // case-insensitive substring of the device name; empty: the best one
   bool validation = false;  // enable VK_LAYER_KHRONOS_validation and record its messages
+  // What a program that presents to a window needs beyond psplat's own (the viewer: GLFW's
+  // surface extensions, VK_KHR_swapchain). A device lacking a device extension is refused,
+  // saying which.
+  std::vector<std::string> instanceExtensions, deviceExtensions;
+  // When set, the queue psplat picks must also satisfy this (e.g. it can present to the
+  // window system); a device with no such graphics queue is refused.
+  std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t family)> presentSupport;
 };
 
 // The ContextOptions a command-line program starts from: validation on when the environment

@@ -10,5 +10,6 @@ int runBench(int argc, char** argv);   // psplat bench ...    (engine/cli/bench_
 int runHw(int argc, char** argv);      // psplat hw ...       (engine/cli/hw_command.cpp)
 int runFlythrough(int argc, char** argv);  // psplat flythrough ... (engine/cli/flythrough_command.cpp)
 int runTradeoff(int argc, char** argv);    // psplat tradeoff ...   (engine/cli/tradeoff_command.cpp)
+int runView(int argc, char** argv);        // psplat view ...       (engine/cli/view_command.cpp)
 
 }  // namespace psplat::cli

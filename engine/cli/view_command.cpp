@@ -1,0 +1,96 @@
+#include <cstdio>
+#include <string>
+
+#include "engine/cli/commands.h"
+#include "engine/cli/engine_flags.h"
+#include "engine/image_io.h"
+#include "engine/viewer/camera_path.h"
+#include "engine/viewer/viewer.h"
+#include "engine/viewer/window.h"
+
+namespace psplat::cli {
+
+int runView(int argc, char** argv) {
+  SceneFlags flags;
+  TargetFormat format = TargetFormat::Rgba8;
+  ContextOptions contextOptions = contextOptionsFromEnvironment();
+  std::string scriptPath, cameraPathFile, recordPath;
+  Command command("view", "usage: psplat view SCENE [options]",
+                  "Opens SCENE in a window of its image size and flies through it: every frame is drawn as psplat\n"
+                  "render draws it, so the first frame is render's image of the same camera. Keys switch the\n"
+                  "anti-aliasing, kernel, footprint mapping, compositing and target format, and take screenshots\n"
+                  "(docs/viewer.md). Options override the scene file, as render's do.");
+  CLI::App& app = command.app();
+  // render's scene options, less -o and --stats: the viewer writes screenshots instead.
+  startGroup(app, "Scene options");
+  addSceneArgument(app, flags.scene);
+  addAAFlag(app, flags.aa, "the scene's, swan");
+  addFootprintFlag(app, flags.footprint, "the scene's, plane");
+  addKernelFlag(app, flags.kernel, "the scene's, gaussian");
+  addCompositeFlag(app, flags.composite, "the scene's, over");
+  addSizeFlag(app, flags.size, "the scene's; the window's size");
+  addEyeFlag(app, flags.eye);
+  addTargetFlag(app, flags.target);
+  addFovFlag(app, flags.fov);
+  addShowKFlag(app, flags.showK);
+  addSpheresFlag(app, flags.spheres);
+  addLutEntriesFlag(app, flags.lutEntries);
+  addEngineFlags(app, format, contextOptions);
+  startGroup(app, "Viewer options");
+  addValueOption(app, "--script", "FILE",
+                 "run a scripted input sequence instead of the keyboard and mouse, then quit (docs/viewer.md)",
+                 [&](const std::string& v) { scriptPath = v; });
+  addValueOption(app, "--camera-path", "FILE", "play a recorded camera path, one camera a frame, then fly on from its end",
+                 [&](const std::string& v) { cameraPathFile = v; });
+  addValueOption(app, "--record", "FILE", "write every frame's camera to FILE at the end (a camera path)",
+                 [&](const std::string& v) { recordPath = v; });
+  if (const auto done = command.parse(argc, argv, [&] {
+        if (flags.scene.empty()) throw UsageError("no scene given");
+      }))
+    return *done;
+
+  try {
+    // Everything the files can get wrong is found before a window opens.
+    const Scene scene = loadSceneWithFlags(flags);
+    const RenderOptions renderOptions = renderOptionsFrom(flags, format);
+    ViewerOptions options;
+    options.scene = scene;
+    options.sceneName = flags.scene;
+    options.modes.settings = resolveSettings(scene, renderOptions);
+    options.modes.format = format;
+    options.context = contextOptions;
+    if (!cameraPathFile.empty()) options.cameraPath = readCameraPath(cameraPathFile, scene.camera);
+    if (!scriptPath.empty()) {
+      options.scripted = true;
+      options.script = readScript(scriptPath);
+      options.scriptOrigin = scriptPath;
+      for (const ScriptStep& step : options.script)
+        if (step.kind == ScriptStep::Kind::Screenshot) {
+          try {
+            checkImagePath(step.path);
+          } catch (const Error& e) {
+            throw Error(scriptPath + " line " + std::to_string(step.line) + ": " + e.what());
+          }
+        }
+    }
+    if (!recordPath.empty()) writeTextFile(recordPath, cameraPathText({scene.camera}));  // writable, before the window
+
+    Viewer viewer(options);
+    viewer.run();
+    const std::string summary = viewer.summary();
+    viewer.close();
+    if (reportValidation(viewer.context(), "view")) return 3;
+    if (!recordPath.empty()) {
+      writeTextFile(recordPath, cameraPathText(viewer.cameras()));
+      std::printf("psplat view: wrote the camera path of %zu frames to %s\n", viewer.cameras().size(),
+                  recordPath.c_str());
+    }
+    std::printf("psplat view: %s\n", summary.c_str());
+    return 0;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "psplat view: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace psplat::cli
