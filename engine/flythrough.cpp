@@ -8,7 +8,9 @@
 namespace psplat {
 
 FlythroughResult renderFlythrough(Context& ctx, const Scene& scene, const RenderOptions& options,
-                                  const FlythroughPath& path, const std::function<void(int)>& progress) {
+                                  const FlythroughPath& givenPath, const std::function<void(int)>& progress) {
+  FlythroughPath path = givenPath;
+  if (!path.cameras.empty()) path.frames = int(path.cameras.size());
   if (path.frames < 2) throw Error("a fly-through needs at least 2 frames, not " + std::to_string(path.frames));
   if (path.column >= scene.image.width)
     throw Error("the fly-through column " + std::to_string(path.column) + " lies outside the " +
@@ -29,8 +31,12 @@ FlythroughResult renderFlythrough(Context& ctx, const Scene& scene, const Render
   const RenderSettings settings = resolveSettings(scene, options);
   Scene frame = scene;
   for (int f = 0; f < path.frames; ++f) {
-    frame.camera.eye = scene.camera.eye + double(f) * path.step;
-    frame.camera.target = scene.camera.target + double(f) * path.step;
+    if (!path.cameras.empty()) {
+      frame.camera = path.cameras[std::size_t(f)];
+    } else {
+      frame.camera.eye = scene.camera.eye + double(f) * path.step;
+      frame.camera.target = scene.camera.target + double(f) * path.step;
+    }
     renderer.prepare(frame, settings);
     target.draw(renderer);
     const ImageData image = target.readback();

@@ -3,6 +3,8 @@
 // columns differ at random); anti-aliased ones vary smoothly.
 #pragma once
 
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "engine/render.h"
@@ -14,6 +16,9 @@ struct FlythroughPath {
   glm::dvec3 step{0.0, 0.0, 0.25};  // camera (eye and target) motion per frame, world units
   std::uint32_t column = 0;         // image column cut from each frame
   std::uint32_t rowBegin = 0, rowEnd = 50;  // rows [begin, end) of that column
+  // When not empty: frame f's camera is cameras[f] (a camera path, engine/viewer/camera_path.h),
+  // and `frames` and `step` are not used.
+  std::vector<Camera> cameras;
 };
 
 struct FlythroughResult {

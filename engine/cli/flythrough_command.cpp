@@ -7,6 +7,7 @@
 #include "engine/cli/engine_flags.h"
 #include "engine/flythrough.h"
 #include "engine/image_io.h"
+#include "engine/viewer/camera_path.h"
 
 namespace psplat::cli {
 
@@ -16,6 +17,8 @@ int runFlythrough(int argc, char** argv) {
   FlythroughPath path;
   long column = -1, rowBegin = -1, rowEnd = -1;
   int scale = 5;
+  std::string cameraPathFile;
+  bool framesGiven = false, stepGiven = false;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
   Command command("flythrough", "usage: psplat flythrough SCENE [options] -o STRIP.png|STRIP.exr",
                   "The paper's Fig. 9 and 11: moves the camera by --step every frame, cuts one pixel column\n"
@@ -27,9 +30,18 @@ int runFlythrough(int argc, char** argv) {
   addEngineFlags(app, format, contextOptions);
   startGroup(app, "Fly-through options");
   addValueOption(app, "--frames", "N", "frames (default: 60)",
-                 [&](const std::string& v) { path.frames = int(parseInteger(v, "--frames", 2, 100000)); });
+                 [&](const std::string& v) {
+                   path.frames = int(parseInteger(v, "--frames", 2, 100000));
+                   framesGiven = true;
+                 });
   addValueOption(app, "--step", "x,y,z", "camera motion per frame (default: 0,0,0.25)",
-                 [&](const std::string& v) { path.step = parseVec3(v, "--step"); });
+                 [&](const std::string& v) {
+                   path.step = parseVec3(v, "--step");
+                   stepGiven = true;
+                 });
+  addValueOption(app, "--camera-path", "FILE",
+                 "one camera a frame from a camera path file (psplat view --record writes one), instead of --step",
+                 [&](const std::string& v) { cameraPathFile = v; });
   addValueOption(app, "--column", "X", "image column to cut (default: the middle)",
                  [&](const std::string& v) { column = parseInteger(v, "--column", 0, 16383); });
   addValueOption(app, "--rows", "A:B", "rows [A, B) of that column (default: 50 rows around the middle)",
@@ -44,12 +56,18 @@ int runFlythrough(int argc, char** argv) {
   if (const auto done = command.parse(argc, argv, [&] {
         if (flags.scene.empty()) throw UsageError("no scene given");
         if (flags.output.empty()) throw UsageError("no output file given (-o STRIP.png)");
+        if (!cameraPathFile.empty() && (framesGiven || stepGiven))
+          throw UsageError("--camera-path gives every frame's camera; it cannot be given with --frames or --step");
       }))
     return *done;
   try {
     checkImagePath(flags.output);
     const Scene scene = loadSceneWithFlags(flags);
     const RenderOptions options = renderOptionsFrom(flags, format);
+    if (!cameraPathFile.empty()) {
+      path.cameras = readCameraPath(cameraPathFile, scene.camera);
+      path.frames = int(path.cameras.size());
+    }
     path.column = column >= 0 ? std::uint32_t(column) : scene.image.width / 2;
     path.rowBegin = rowBegin >= 0 ? std::uint32_t(rowBegin) : scene.image.height / 2 - std::min(25u, scene.image.height / 2);
     path.rowEnd = rowEnd >= 0 ? std::uint32_t(rowEnd) : std::min(scene.image.height, path.rowBegin + 50);
