@@ -1,10 +1,12 @@
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "engine/cli/commands.h"
 #include "engine/cli/engine_flags.h"
 #include "engine/image_io.h"
 #include "engine/viewer/camera_path.h"
+#include "engine/viewer/view_modes.h"
 #include "engine/viewer/viewer.h"
 #include "engine/viewer/window.h"
 
@@ -15,11 +17,13 @@ int runView(int argc, char** argv) {
   TargetFormat format = TargetFormat::Rgba8;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
   std::string scriptPath, cameraPathFile, recordPath;
+  std::string modeKeyText;
+  for (const ModeKey& m : modeKeys()) modeKeyText += std::string(modeKeyText.empty() ? "" : ", ") + m.key + " " + m.mode;
   Command command("view", "usage: psplat view SCENE [options]",
                   "Opens SCENE in a window of its image size and flies through it: every frame is drawn as psplat\n"
-                  "render draws it, so the first frame is render's image of the same camera. Keys switch the\n"
-                  "anti-aliasing, kernel, footprint mapping, compositing and target format, and take screenshots\n"
-                  "(docs/viewer.md). Options override the scene file, as render's do.");
+                  "render draws it, so the first frame is render's image of the same camera. Options override the\n"
+                  "scene file, as render's do. Keys (docs/viewer.md): w a s d q e move, left-drag or tab looks,\n"
+                  "the wheel sets the speed; " + modeKeyText + ";\np screenshot, r the scene's camera, escape quit.");
   CLI::App& app = command.app();
   // render's scene options, less -o and --stats: the viewer writes screenshots instead.
   startGroup(app, "Scene options");
@@ -73,7 +77,12 @@ int runView(int argc, char** argv) {
           }
         }
     }
-    if (!recordPath.empty()) writeTextFile(recordPath, cameraPathText({scene.camera}));  // writable, before the window
+    if (!recordPath.empty()) {  // refused before the window opens, leaving nothing behind
+      const std::filesystem::path dir = std::filesystem::path(recordPath).parent_path();
+      std::error_code ec;
+      if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+        throw Error(recordPath + ": cannot be written (its directory " + dir.string() + " does not exist)");
+    }
 
     Viewer viewer(options);
     viewer.run();

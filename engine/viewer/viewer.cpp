@@ -123,6 +123,7 @@ struct Viewer::State {
   long frames = 0;
   bool dirty = false;  // something changed since the last frame drawn
   bool quit = false, shotRequested = false, swapchainStale = false;
+  bool titleStale = true;  // a mode changed: show it in the title at the next frame
   Clock::time_point start = Clock::now(), titleTime = Clock::now();
   long titleFrames = 0;
   double fps = 0.0;
@@ -213,6 +214,7 @@ void Viewer::State::press(char key) {
     if (m.key == key) {
       m.next(modes);
       dirty = true;
+      titleStale = true;
       return;
     }
   if (key == kScreenshotKey) shotRequested = true;
@@ -430,10 +432,13 @@ void Viewer::State::updateTitle(bool force) {
   ++titleFrames;
   const auto now = Clock::now();
   const double seconds = std::chrono::duration<double>(now - titleTime).count();
-  if (!force && seconds < 0.5) return;
-  if (seconds > 0.0) fps = titleFrames / seconds;
-  titleFrames = 0;
-  titleTime = now;
+  if (!force && !titleStale && seconds < 0.5) return;
+  if (seconds >= 0.5 || force) {  // the rate over at least half a second
+    fps = titleFrames / std::max(seconds, 1e-9);
+    titleFrames = 0;
+    titleTime = now;
+  }
+  titleStale = false;
   const FrameStats& stats = slots[last].stats;
   window->setTitle("psplat view " + options.sceneName + ": " + number(fps, "%.1f") + " fps, " +
                    std::to_string(stats.splatsInput) + " splats (" + std::to_string(stats.splatsDrawn) +

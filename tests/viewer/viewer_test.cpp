@@ -197,10 +197,11 @@ TEST_F(ViewerTest, RecordedCameraPathReplaysTheSameFrames) {
 }
 
 TEST_F(ViewerTest, WithoutADisplayItSaysSoInOneSentence) {
-  const Outcome v = viewWithoutDisplay(scene_);
+  const Outcome v = viewWithoutDisplay(scene_ + " --record " + path("path.json"));
   EXPECT_EQ(v.exitCode, 1) << v.output;
   EXPECT_EQ(v.output.rfind("psplat view: there is no display to open a window on (", 0), 0u) << v.output;
   EXPECT_EQ(std::count(v.output.begin(), v.output.end(), '\n'), 1) << v.output;
+  EXPECT_FALSE(fs::exists(path("path.json")));  // a failed run leaves no file
 }
 
 TEST_F(ViewerTest, RefusesWhatRenderRefusesWithTheSameMessages) {
