@@ -133,6 +133,26 @@ TEST_F(ViewerTest, FirstFrameIsRendersImageWithTheSameDefaults) {
   EXPECT_LE(largestDifference(shot, image), 1);
 }
 
+std::string bytesOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_F(ViewerTest, FloatScreenshotsAreRendersExrByteForByte) {
+  REQUIRE_XVFB();
+  const std::string script = write("s.txt", "frames 1\nscreenshot " + path("first.exr") + "\n");
+  const Outcome v = view(scene_ + " --format rgba16f --composite xray --script " + script);
+  ASSERT_EQ(v.exitCode, 0) << v.output;
+  const Outcome r =
+      psplat::test::runPsplat("render " + scene_ + " --format rgba16f --composite xray -o " + path("render.exr"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string shot = bytesOf(path("first.exr"));
+  EXPECT_GT(shot.size(), 96u * 72u * 2u);  // half floats, RGBA
+  EXPECT_TRUE(shot == bytesOf(path("render.exr")));
+}
+
 TEST_F(ViewerTest, EveryScreenshotIsRendersImageAndEveryModeKeyChangesIt) {
   REQUIRE_XVFB();
   // Screenshot 0: the scene's camera; 1: moved and turned; 2-7: after each mode key (aa,
