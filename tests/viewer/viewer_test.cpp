@@ -37,8 +37,12 @@ const std::string kPsplat = std::string(PSPLAT_BINARY_DIR) + "/psplat";
 
 bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
-// psplat view under its own virtual display.
-Outcome view(const std::string& args) { return shell("PSPLAT_VALIDATION=1 xvfb-run -a " + kPsplat + " view " + args); }
+// psplat view under its own virtual display. xvfb-run -a takes the first free display number
+// from -n on; starting each test process elsewhere keeps parallel tests from racing for one.
+Outcome view(const std::string& args) {
+  const std::string from = std::to_string(100 + ::getpid() % 800);
+  return shell("PSPLAT_VALIDATION=1 xvfb-run -a -n " + from + " " + kPsplat + " view " + args);
+}
 // psplat view with no display at all.
 Outcome viewWithoutDisplay(const std::string& args) {
   return shell("env -u DISPLAY -u WAYLAND_DISPLAY PSPLAT_VALIDATION=1 " + kPsplat + " view " + args);
