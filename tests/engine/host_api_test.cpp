@@ -316,10 +316,11 @@ void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float cle
     for (std::uint32_t y = 0; y < extent.height; ++y)
       for (std::uint32_t x = 0; x < extent.width; ++x) (x < extent.width / 2 ? left : right) += frame.alpha(bytes, x, y);
     EXPECT_GT(right, 3.0);
-    if (depth > 3.0)
+    if (depth > 3.0) {
       EXPECT_EQ(left, 0.0) << "splats behind the host's geometry must be hidden";
-    else
+    } else {
       EXPECT_NEAR(left, right, 0.02 * right) << "splats in front of the host's geometry must be drawn whole";
+    }
   }
 }
 
@@ -355,7 +356,9 @@ TEST_F(RenderTest, FramesInFlightGrowAndChangeTablesWithoutTouchingAPendingFrame
       if (round > 0) frames[i].wait();  // the host's wait for the slot's fence
       renderer.beginFrame(i);
       // Slot 0 began again: the table replaced while it was pending is gone.
-      if (i == 0) EXPECT_EQ(renderer.retiredBuffers(), 0u);
+      if (i == 0) {
+        EXPECT_EQ(renderer.retiredBuffers(), 0u);
+      }
       renderer.prepare(scenes[i], settings[(i + round) % 2], host);
       // Slot 1 changes the table while slot 0's submission is pending: the old one waits.
       EXPECT_EQ(renderer.retiredBuffers(), i == 1 ? 1u : 0u) << "round " << round << ", slot " << i;
