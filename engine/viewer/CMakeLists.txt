@@ -14,4 +14,4 @@ add_library(psplat_viewer STATIC
   viewer.cpp
 )
 target_include_directories(psplat_viewer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psplat_viewer PUBLIC psplat_engine PRIVATE glfw Imath::Imath)
+target_link_libraries(psplat_viewer PUBLIC psplat_app PRIVATE glfw Imath::Imath)
