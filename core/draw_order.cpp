@@ -48,11 +48,20 @@ DrawOrder prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings
     std::sort(entries.begin(), entries.end(), [](const DrawOrderEntry& a, const DrawOrderEntry& b) {
       return a.depth != b.depth ? a.depth > b.depth : a.index < b.index;
     });
+  } else if (composite == Composite::Under) {
+    // Front to back: exactly over's order reversed, so that under draws the same image.
+    std::sort(entries.begin(), entries.end(), [](const DrawOrderEntry& a, const DrawOrderEntry& b) {
+      return a.depth != b.depth ? a.depth < b.depth : a.index > b.index;
+    });
   } else {
     // Additive: order does not matter up to rounding; group by path to draw twice at most.
     std::stable_partition(entries.begin(), entries.end(), [](const DrawOrderEntry& a) { return a.path == DrawPath::Point; });
   }
-  if (showK) std::stable_partition(entries.begin(), entries.end(), [](const DrawOrderEntry& a) { return !a.atK; });
+  // The line at k goes on top: last back to front, first front to back.
+  if (showK && composite == Composite::Under)
+    std::stable_partition(entries.begin(), entries.end(), [](const DrawOrderEntry& a) { return a.atK; });
+  else if (showK)
+    std::stable_partition(entries.begin(), entries.end(), [](const DrawOrderEntry& a) { return !a.atK; });
   return order;
 }
 

@@ -10,6 +10,7 @@ add_library(psplat_engine STATIC
   context.cpp
   resources.cpp
   splat_renderer.cpp
+  compute_renderer.cpp
   headless.cpp
   render.cpp
   image_io.cpp

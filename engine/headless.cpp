@@ -5,6 +5,7 @@
 
 #include <Imath/half.h>
 
+#include "engine/compute_renderer.h"
 #include "engine/vk_check.h"
 
 namespace psplat {
@@ -100,6 +101,25 @@ double HeadlessTarget::submitAndWait() {
 HeadlessTimings HeadlessTarget::draw(SplatRenderer& renderer) {
   HeadlessTimings t;
   t.gpuMs = submit([&](VkCommandBuffer cmd) { renderer.recordDraws(cmd); });
+  return t;
+}
+
+HeadlessTimings HeadlessTarget::draw(ComputeSplatRenderer& renderer) {
+  PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  renderer.record(cmd_, image_.image.get(), image_.extent);
+  // Leave the target as the raster path does, so that readback() serves both.
+  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+               VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+  PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
+  HeadlessTimings t;
+  t.gpuMs = submitAndWait();
   return t;
 }
 

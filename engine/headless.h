@@ -12,6 +12,10 @@
 #include "engine/splat_renderer.h"
 
 namespace psplat {
+class ComputeSplatRenderer;
+}
+
+namespace psplat {
 
 enum class TargetFormat { Rgba8, Rgba16, Rgba16f, Rgba32f };
 const char* toString(TargetFormat);
@@ -40,6 +44,8 @@ class HeadlessTarget {
 
   // Clear, record the renderer's prepared draws, submit, wait.
   HeadlessTimings draw(SplatRenderer& renderer);
+  // The same for the compute backend: its passes and copy into this target (no clear needed).
+  HeadlessTimings draw(ComputeSplatRenderer& renderer);
   // Submit a command buffer recorded by `record` inside rendering on this target (baselines).
   template <class F>
   double drawCustom(F&& record);

@@ -1,5 +1,7 @@
 #include "engine/render.h"
 
+#include "engine/compute_renderer.h"
+
 namespace psplat {
 
 RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options) {
@@ -12,6 +14,8 @@ RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options)
   s.showK = options.showK;
   s.filterScale = options.filterScale;
   s.spheres = options.spheres;
+  s.backend = options.backend.value_or(scene.backend);
+  s.tileSize = options.tileSize;
   return s;
 }
 
@@ -20,6 +24,15 @@ RenderResult renderScene(Context& ctx, const Scene& scene, const RenderOptions& 
   result.settings = resolveSettings(scene, options);
   result.device = ctx.deviceName();
   HeadlessTarget target(ctx, options.format, {scene.image.width, scene.image.height});
+  if (result.settings.backend == Backend::Compute) {
+    ComputeSplatRenderer renderer(ctx, vkFormat(options.format));
+    result.stats = renderer.prepare(scene, result.settings);
+    result.timings = target.draw(renderer);
+    renderer.collectFrameStats(result.stats);
+    result.image = target.readback(&result.timings);
+    result.renderMs = result.stats.prepareMs + result.timings.gpuMs;
+    return result;
+  }
   SplatRenderer renderer(ctx, vkFormat(options.format));
   result.stats = renderer.prepare(scene, result.settings);
   result.timings = target.draw(renderer);

@@ -18,11 +18,13 @@ struct RenderOptions {
   std::optional<FootprintMode> footprint;
   std::optional<Composite> composite;
   std::optional<KernelType> kernel;
+  std::optional<Backend> backend;
   TargetFormat format = TargetFormat::Rgba8;
   int lutEntries = kDefaultLutEntries;
   bool showK = false;
   double filterScale = 1.0;  // see PrimitiveSettings::filterScale
   bool spheres = false;      // see PrimitiveSettings::spheres
+  int tileSize = 0;          // see RenderSettings::tileSize
 };
 
 struct RenderResult {

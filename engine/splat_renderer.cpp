@@ -117,7 +117,7 @@ FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& sett
     const DrawOrderEntry& entry = order.entries[n];
     out[n] = gpuSplat(scene, entry.index, view);
     if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
-      out[n].colorAlpha = glm::vec4(glm::vec3(settings.composite == Composite::Over ? 0.0f : 1.0f), 1.0f);
+      out[n].colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
     if (ellipsoids_) shapes[n] = gpuShape(scene, entry.index);
     const std::uint32_t path = entry.path == DrawPath::Point ? PSPLAT_PATH_POINT : PSPLAT_PATH_QUAD;
     (path == PSPLAT_PATH_POINT ? stats.pointPath : stats.quadPath)++;
@@ -161,9 +161,11 @@ VkPipeline SplatRenderer::pipeline(std::uint32_t path) {
   desc.topology = path == PSPLAT_PATH_POINT ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   desc.colorFormat = format_;
   desc.blend.blendEnable = VK_TRUE;
-  // Premultiplied colour: over = src + (1 - src_alpha) dst; xray = src + dst.
+  // Premultiplied colour: over = src + (1 - src_alpha) dst; xray = src + dst; under (front to
+  // back) = (1 - dst_alpha) src + dst.
   const VkBlendFactor dst = settings_.composite == Composite::Over ? VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
-  desc.blend.srcColorBlendFactor = desc.blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+  const VkBlendFactor src = settings_.composite == Composite::Under ? VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA : VK_BLEND_FACTOR_ONE;
+  desc.blend.srcColorBlendFactor = desc.blend.srcAlphaBlendFactor = src;
   desc.blend.dstColorBlendFactor = desc.blend.dstAlphaBlendFactor = dst;
   desc.blend.colorBlendOp = desc.blend.alphaBlendOp = VK_BLEND_OP_ADD;
   desc.blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;

@@ -26,6 +26,8 @@ struct RenderSettings {
   double filterScale = 1.0;  // see PrimitiveSettings::filterScale
   bool spheres = false;      // see PrimitiveSettings::spheres
   bool showK = false;     // draw the splats at depth k black (the paper's line at k)
+  Backend backend = Backend::Raster;  // which renderer draws (render.h's renderScene chooses by it)
+  int tileSize = 0;       // compute backend: tile side in pixels; 0: its default (compute_renderer.h)
 };
 
 struct FrameStats {
@@ -37,6 +39,12 @@ struct FrameStats {
   double k = 0.0;               // Eq. 3, world units
   double focalPx = 0.0;         // D/p
   double prepareMs = 0.0;       // CPU: cull, sort, upload
+  // The compute backend's (engine/compute_renderer.h); zero for the raster backend.
+  std::size_t tiles = 0;                 // screen tiles, one workgroup each
+  std::size_t tileEntries = 0;           // entries of all tiles' splat lists
+  std::uint64_t pixelEvaluations = 0;    // list entries times the tile's pixels: the most the tile pass evaluates
+  std::uint64_t skippedEvaluations = 0;  // under: of those, skipped by early termination (after the frame)
+  bool reusedPrepare = false;            // the view, scene and settings were the last frame's: nothing redone
 };
 
 class SplatRenderer {

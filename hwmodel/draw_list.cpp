@@ -27,7 +27,7 @@ DrawList prepareDrawList(const Scene& scene, bool showK, double maxPointSize) {
       item.alpha = s.alpha;
       if (entry.atK) {
         // The paper's black line at k; white in X-ray mode, where black would add nothing.
-        item.color = glm::dvec3(scene.composite == Composite::Over ? 0.0 : 1.0);
+        item.color = glm::dvec3(scene.composite != Composite::Xray ? 0.0 : 1.0);
         item.alpha = 1.0;
       }
       item.splatF = gpuSplat(scene, entry.index, list.frame.view);

@@ -41,6 +41,7 @@ std::int64_t snapToSubpixel(float x, int subpixelBits) {
 }
 
 BlendOperator blendOperatorFor(Composite composite) {
+  if (composite == Composite::Under) return BlendOperator::Under;
   return composite == Composite::Over ? BlendOperator::OverPremultiplied : BlendOperator::Additive;
 }
 

@@ -72,7 +72,7 @@ std::vector<double> trace(const Scene& scene, const View& view, const std::vecto
   std::atomic<std::size_t> next{0}, done{0}, counted{0};
   std::mutex progressMutex;
   auto lastReport = std::chrono::steady_clock::now();
-  const bool over = scene.composite == Composite::Over;
+  const bool over = scene.composite != Composite::Xray;  // under is the same image
   auto worker = [&] {
     std::vector<Contribution> along;
     std::size_t localEvaluations = 0;

@@ -23,7 +23,8 @@ const char* toString(FootprintMode m) {
   }
   return "?";
 }
-const char* toString(Composite c) { return c == Composite::Over ? "over" : "xray"; }
+const char* toString(Composite c) { return c == Composite::Over ? "over" : c == Composite::Under ? "under" : "xray"; }
+const char* toString(Backend b) { return b == Backend::Raster ? "raster" : "compute"; }
 
 KernelType parseKernelType(const std::string& name, const std::string& what) {
   if (name == "gaussian") return KernelType::Gaussian;
@@ -46,7 +47,13 @@ FootprintMode parseFootprintMode(const std::string& name, const std::string& wha
 Composite parseComposite(const std::string& name, const std::string& what) {
   if (name == "over") return Composite::Over;
   if (name == "xray") return Composite::Xray;
-  throw Error(what + " is \"" + name + "\"; it must be over or xray");
+  if (name == "under") return Composite::Under;
+  throw Error(what + " is \"" + name + "\"; it must be over, under or xray");
+}
+Backend parseBackend(const std::string& name, const std::string& what) {
+  if (name == "raster") return Backend::Raster;
+  if (name == "compute") return Backend::Compute;
+  throw Error(what + " is \"" + name + "\"; it must be raster or compute");
 }
 
 namespace {

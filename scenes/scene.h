@@ -23,17 +23,22 @@ enum class KernelType : std::uint32_t { Gaussian = 0, Cubic = 1 };
 // Anti-aliasing schemes and footprint mappings: core/splat_math.glsl defines each.
 enum class AAMode : std::uint32_t { None = 0, Swan = 1, Ewa = 2, Mip = 3 };
 enum class FootprintMode : std::uint32_t { Plane = 0, Ray = 1, Exact = 2 };
-enum class Composite : std::uint32_t { Over = 0, Xray = 1 };
+// Under: front to back, (1 - dst_alpha) src + dst; the same image as over up to rounding.
+enum class Composite : std::uint32_t { Over = 0, Xray = 1, Under = 2 };
+// The draw backend: point sprites and quads through the rasterizer, or compute-shader tiles.
+enum class Backend : std::uint32_t { Raster = 0, Compute = 1 };
 
 const char* toString(KernelType);
 const char* toString(AAMode);
 const char* toString(Composite);
 const char* toString(FootprintMode);
+const char* toString(Backend);
 // Parse a user-given name; throw Error naming `what` (e.g. "--kernel") and the value.
 KernelType parseKernelType(const std::string& name, const std::string& what);
 AAMode parseAAMode(const std::string& name, const std::string& what);
 Composite parseComposite(const std::string& name, const std::string& what);
 FootprintMode parseFootprintMode(const std::string& name, const std::string& what);
+Backend parseBackend(const std::string& name, const std::string& what);
 
 struct Kernel {
   KernelType type = KernelType::Gaussian;
@@ -85,6 +90,7 @@ struct Scene {
   AAMode aa = AAMode::Swan;
   Composite composite = Composite::Over;
   FootprintMode footprint = FootprintMode::Plane;
+  Backend backend = Backend::Raster;
   // Sentences for the user about a scene that loaded but may not show what they expect (an
   // empty classification, a raised threshold). The program prints them; loading still succeeds.
   std::vector<std::string> warnings;

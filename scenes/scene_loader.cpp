@@ -178,10 +178,11 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
   }
   if (root.has("render")) {
     JsonFields f = root.object("render");
-    f.allowOnly({"aa", "composite", "footprint"});
+    f.allowOnly({"aa", "composite", "footprint", "backend"});
     if (f.has("aa")) scene.aa = parseAAMode(f.string("aa"), f.where("aa"));
     if (f.has("footprint")) scene.footprint = parseFootprintMode(f.string("footprint"), f.where("footprint"));
     if (f.has("composite")) scene.composite = parseComposite(f.string("composite"), f.where("composite"));
+    if (f.has("backend")) scene.backend = parseBackend(f.string("backend"), f.where("backend"));
   }
   if (root.has("splats")) readSplats(root, scene);
   if (root.has("camera")) {

@@ -104,8 +104,13 @@ const Choice<FootprintMode> kFootprint{"--footprint", "plane|ray|exact",
                                        "each pixel's exact line integral",
                                        parseFootprintMode};
 const Choice<KernelType> kKernel{"--kernel", "gaussian|cubic", "reconstruction kernel", parseKernelType};
-const Choice<Composite> kComposite{"--composite", "over|xray", "back-to-front 'over' or additive X-ray projection",
+const Choice<Composite> kComposite{"--composite", "over|under|xray",
+                                   "back-to-front 'over', front-to-back 'under' or additive X-ray projection",
                                    parseComposite};
+const Choice<Backend> kBackend{"--backend", "raster|compute",
+                               "draw with point sprites and quads through the rasterizer, or with compute-shader "
+                               "tiles",
+                               parseBackend};
 
 }  // namespace
 
@@ -145,6 +150,13 @@ void addKernelFlag(CLI::App& app, std::optional<KernelType>& kernel, const std::
 }
 void addCompositeFlag(CLI::App& app, std::optional<Composite>& composite, const std::string& defaultText) {
   kComposite.add(app, composite, defaultText);
+}
+
+void addBackendFlag(CLI::App& app, std::optional<Backend>& backend, const std::string& defaultText) {
+  kBackend.add(app, backend, defaultText);
+}
+void addBackendFlag(CLI::App& app, std::vector<Backend>& list, const std::string& defaultText) {
+  kBackend.add(app, list, defaultText, "B");
 }
 
 void addSizeFlag(CLI::App& app, std::optional<ImageSize>& size, const std::string& defaultText) {
@@ -196,6 +208,7 @@ void addSceneFlags(CLI::App& app, SceneFlags& f, const OutputHelp& output) {
   addFootprintFlag(app, f.footprint, "the scene's, plane");
   addKernelFlag(app, f.kernel, "the scene's, gaussian");
   addCompositeFlag(app, f.composite, "the scene's, over");
+  addBackendFlag(app, f.backend, "the scene's, raster");
   addSizeFlag(app, f.size, "the scene's");
   addEyeFlag(app, f.eye);
   addTargetFlag(app, f.target);
@@ -217,6 +230,7 @@ Scene loadSceneWithFlags(const SceneFlags& f) {
   if (f.spheres) scene.shapes.clear();
   if (f.kernel) scene.kernel.type = *f.kernel;
   if (f.composite) scene.composite = *f.composite;
+  if (f.backend) scene.backend = *f.backend;
   if (f.size) scene.image = *f.size;
   if (f.eye) scene.camera.eye = *f.eye;
   if (f.target) scene.camera.target = *f.target;

@@ -24,6 +24,7 @@ struct SceneFlags {
   std::optional<FootprintMode> footprint;
   std::optional<KernelType> kernel;
   std::optional<Composite> composite;
+  std::optional<Backend> backend;
   std::optional<ImageSize> size;
   std::optional<glm::dvec3> eye, target;
   std::optional<double> fov;
@@ -49,6 +50,8 @@ void addFootprintFlag(CLI::App& app, std::optional<FootprintMode>& footprint, co
 void addFootprintFlag(CLI::App& app, std::vector<FootprintMode>& list, const std::string& defaultText);
 void addKernelFlag(CLI::App& app, std::optional<KernelType>& kernel, const std::string& defaultText);
 void addCompositeFlag(CLI::App& app, std::optional<Composite>& composite, const std::string& defaultText);
+void addBackendFlag(CLI::App& app, std::optional<Backend>& backend, const std::string& defaultText);
+void addBackendFlag(CLI::App& app, std::vector<Backend>& list, const std::string& defaultText);  // a comma list
 void addSizeFlag(CLI::App& app, std::optional<ImageSize>& size, const std::string& defaultText);
 void addEyeFlag(CLI::App& app, std::optional<glm::dvec3>& eye);
 void addTargetFlag(CLI::App& app, std::optional<glm::dvec3>& target);

@@ -1,0 +1,43 @@
+// The compute backend's accumulation and its one rounding to the target, written once in the
+// common subset of GLSL 4.50 and C++ (like core/splat_math.glsl): shaders/splat_tiles.comp
+// includes it as GLSL, core/composite.h into C++ for the hardware model, which must reproduce
+// the shader bit for bit. Every pixel accumulates in float32 registers, one rounding per + or *
+// (`precise`: no fused multiply-add), and is rounded to the target's format once at the end:
+// the paper's high-precision accumulation buffer, in software.
+//
+// Premultiplied source s = (c a, a) and accumulator d:
+//   over  (back to front): d' = s + d (1 - s_a)   (the raster backend's blend, term for term)
+//   under (front to back): d' = d + s (1 - d_a)
+//   xray:                  d' = d + s
+// Each is the float32 arithmetic lavapipe's blend unit performs into an rgba32f target
+// (docs/hwmodel.md), so an rgba32f image matches the raster backend's bit for bit wherever
+// both blend the same fragments in the same order.
+
+PSPLAT_FN vec4 compositeStep(vec4 acc, vec4 src, uint composite) {
+  if (composite == PSPLAT_COMPOSITE_OVER) {
+    precise real t = real(1) - src.w;
+    precise vec4 r = src + acc * t;
+    return r;
+  }
+  if (composite == PSPLAT_COMPOSITE_UNDER) {
+    precise real t = real(1) - acc.w;
+    precise vec4 r = acc + src * t;
+    return r;
+  }
+  precise vec4 r = acc + src;
+  return r;
+}
+
+// Front to back, a pixel stops taking splats once its transmittance is below the threshold.
+PSPLAT_FN bool terminated(vec4 acc) {
+  precise real transmittance = real(1) - acc.w;
+  return transmittance < real(PSPLAT_UNDER_TERMINATION);
+}
+
+// An n-bit unorm code from an accumulated value: clamp to [0, 1], scale by 2^n - 1 (one float32
+// rounding), round to nearest, ties to even.
+PSPLAT_FN real unormCode(real x, real scale) {
+  precise real c = min(max(x, real(0)), real(1));
+  precise real y = c * scale;
+  return roundEven(y);
+}

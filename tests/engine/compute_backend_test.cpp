@@ -1,0 +1,258 @@
+// The compute backend against the raster backend: the same splat primitive, the same pixels,
+// the same draw order, so its rgba32f image equals the raster backend's within 1e-4
+// (premultiplied, max abs; in practice bit for bit, since both blend in the same float32
+// arithmetic) on the checkerboard, random splat sets in every compositing mode, AA scheme,
+// footprint mapping and kernel shape, and the three data scenes; and the cases a tile renderer
+// can get wrong: splats larger than a tile, across tile and image borders, 1e5 splats on one
+// pixel, an empty scene. Front-to-back compositing with early termination stays within its
+// stated bound of over. Validation layer on.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/compute_renderer.h"
+#include "engine_fixture.h"
+#include "scenes/ellipsoid.h"
+#include "scenes/scene_loader.h"
+
+using namespace psplat;
+using namespace psplat::test;
+
+namespace {
+
+// Random splats with both draw paths (quads for splats wider than 255 px or centred off screen),
+// alphas from 1e-4 to 1, radii over three decades.
+Scene randomScene(unsigned seed, int count = 1500) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene;
+  scene.name = "random" + std::to_string(seed);
+  scene.image = {96, 64};
+  scene.camera.eye = {0, 0, 0};
+  scene.camera.target = {0, 0, 1};
+  scene.camera.fovYDeg = 70.0;
+  scene.camera.nearDepth = 0.3;
+  scene.spacing = 0.5;
+  for (int i = 0; i < count; ++i) {
+    Splat s;
+    const double z = 0.5 + 400.0 * unit(random);
+    s.position = {(2 * unit(random) - 1) * 1.2 * z, (2 * unit(random) - 1) * 0.85 * z, z};
+    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
+    s.alpha = float(std::pow(10.0, -4.0 * unit(random)));
+    s.radius = float(unit(random) < 0.97 ? std::pow(10.0, -1.3 + 2.3 * unit(random)) : 5.0 + 35.0 * unit(random));
+    scene.splats.push_back(s);
+  }
+  return scene;
+}
+
+Scene randomEllipsoids(unsigned seed, int count) {
+  Scene scene = randomScene(seed, count);
+  std::mt19937 random(seed + 100);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (Splat& s : scene.splats) {
+    const glm::dquat q(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
+    const double r = s.radius / 3.0;
+    const glm::dvec3 sigma(r * (unit(random) < 0.2 ? 0.01 : 0.3 + unit(random)), r * (0.3 + unit(random)), r * 1.5);
+    const SplatShape shape = *shapeFromScaleRotation(sigma, q, nullptr);
+    s.radius = float(largestRadius(shape));
+    scene.shapes.push_back(shape);
+  }
+  scene.name += "-ellipsoids";
+  return scene;
+}
+
+double maxAbsDifference(const ImageData& a, const ImageData& b) {
+  EXPECT_EQ(a.rgba.size(), b.rgba.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
+    worst = std::max(worst, std::abs(double(a.rgba[i]) - double(b.rgba[i])));
+  return worst;
+}
+
+bool haveSharedData() { return std::filesystem::is_directory(std::string(PSPLAT_SHARED_DIR) + "/data"); }
+
+class ComputeBackend : public RenderTest {
+ protected:
+  // Both backends' rgba32f images of `scene` with its own settings.
+  struct Pair {
+    RenderResult raster, compute;
+  };
+  Pair renderBoth(const Scene& scene, RenderOptions options = {}) {
+    options.format = TargetFormat::Rgba32f;
+    options.footprint = scene.footprint;
+    Pair p;
+    options.backend = Backend::Raster;
+    p.raster = render(scene, options);
+    options.backend = Backend::Compute;
+    p.compute = render(scene, options);
+    return p;
+  }
+  // The acceptance: within 1e-4, premultiplied, max abs.
+  void expectSameImage(const Scene& scene, const std::string& what, RenderOptions options = {}) {
+    const Pair p = renderBoth(scene, options);
+    EXPECT_EQ(p.raster.stats.splatsDrawn, p.compute.stats.splatsDrawn) << what;
+    EXPECT_LE(maxAbsDifference(p.raster.image, p.compute.image), 1e-4) << what;
+  }
+};
+
+TEST_F(ComputeBackend, CheckerboardEqualsRaster) {
+  for (Composite composite : {Composite::Over, Composite::Under, Composite::Xray}) {
+    Scene scene = loadScene("checkerboard");
+    scene.image = {128, 96};
+    scene.composite = composite;
+    const Pair p = renderBoth(scene);
+    EXPECT_GT(channelSum(p.compute.image, 3), 100.0);  // it drew something
+    // Under terminates early; its own bound is tested below against a run that does not.
+    EXPECT_LE(maxAbsDifference(p.raster.image, p.compute.image),
+              composite == Composite::Under ? PSPLAT_UNDER_TERMINATION : 1e-4)
+        << toString(composite);
+  }
+}
+
+TEST_F(ComputeBackend, RandomSplatsEqualRasterInEveryCompositeSchemeAndMapping) {
+  for (bool ellipsoids : {false, true})
+    for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact})
+      for (AAMode aa : {AAMode::None, AAMode::Swan, AAMode::Ewa, AAMode::Mip}) {
+        Scene scene = ellipsoids ? randomEllipsoids(4, 400) : randomScene(4, 600);
+        scene.aa = aa;
+        scene.footprint = mapping;
+        for (Composite composite : {Composite::Over, Composite::Xray}) {
+          scene.composite = composite;
+          expectSameImage(scene, scene.name + " " + toString(mapping) + " " + toString(aa) + " " + toString(composite));
+        }
+      }
+}
+
+TEST_F(ComputeBackend, BothKernelsAndBothPathsEqualRaster) {
+  for (KernelType kernel : {KernelType::Gaussian, KernelType::Cubic}) {
+    Scene scene = randomScene(7);
+    scene.kernel.type = kernel;
+    RenderOptions options;
+    const Pair p = renderBoth(scene, options);
+    EXPECT_GT(p.compute.stats.quadPath, 20u);
+    EXPECT_GT(p.compute.stats.pointPath, 1000u);
+    EXPECT_LE(maxAbsDifference(p.raster.image, p.compute.image), 1e-4) << toString(kernel);
+  }
+}
+
+TEST_F(ComputeBackend, UnderWithoutTerminationEqualsRasterUnder) {
+  // Alphas of at most 0.01: no pixel of these 600 splats comes near opacity, so none
+  // terminates, and the two backends' front-to-back blends agree term for term.
+  Scene scene = randomScene(5, 600);
+  for (Splat& s : scene.splats) s.alpha = std::min(s.alpha, 0.01f);
+  scene.composite = Composite::Under;
+  const Pair p = renderBoth(scene);
+  EXPECT_EQ(p.compute.stats.skippedEvaluations, 0u);
+  EXPECT_LE(maxAbsDifference(p.raster.image, p.compute.image), 1e-4);
+}
+
+TEST_F(ComputeBackend, UnderStaysWithinTheTerminationBoundOfOver) {
+  // Opaque splats stacked deep: most pixels terminate, and what they leave out is bounded by
+  // their transmittance at the stop, below PSPLAT_UNDER_TERMINATION.
+  Scene scene = randomScene(6, 3000);
+  for (Splat& s : scene.splats) s.alpha = 0.3f + 0.7f * s.alpha;
+  RenderOptions options;
+  options.format = TargetFormat::Rgba32f;
+  options.backend = Backend::Compute;
+  options.composite = Composite::Over;
+  const RenderResult over = render(scene, options);
+  options.composite = Composite::Under;
+  const RenderResult under = render(scene, options);
+  EXPECT_GT(under.stats.skippedEvaluations, under.stats.pixelEvaluations / 10);
+  // The bound plus float32 rounding of two orders of summation.
+  EXPECT_LE(maxAbsDifference(over.image, under.image), PSPLAT_UNDER_TERMINATION + 1e-5);
+}
+
+TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
+  Scene scene = axisScene(70, 45);  // not a multiple of any tile size
+  scene.aa = AAMode::None;
+  // At depth 10 with focal 22.5 px, radius r covers 2.25 r px: 1 to 90 px across, centres on
+  // and beyond every border.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 300; ++i) {
+    Splat s;
+    s.position = {(unit(random) - 0.5) * 40.0, (unit(random) - 0.5) * 26.0, 10.0 + unit(random)};
+    s.radius = float(0.5 + 20.0 * unit(random) * unit(random));
+    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
+    s.alpha = float(0.05 + 0.5 * unit(random));
+    scene.splats.push_back(s);
+  }
+  for (int tile : {0, 1, 4, 16, 32}) {
+    RenderOptions options;
+    options.tileSize = tile;
+    expectSameImage(scene, "tile " + std::to_string(tile), options);
+  }
+}
+
+TEST_F(ComputeBackend, HundredThousandSplatsOnOnePixel) {
+  Scene scene = axisScene(16, 16);
+  scene.aa = AAMode::None;
+  scene.kernel.radius = 0.02;  // well under a pixel: each draws one fragment
+  for (int i = 0; i < 100000; ++i) {
+    Splat s;
+    const double z = 10.0 + 1e-4 * i;
+    s.position = {0.5 * z / 8.0, 0.5 * z / 8.0, z};  // on pixel (8, 8)'s centre (focal 8 px)
+    s.radius = 0.02f;
+    s.alpha = 1e-4f;
+    scene.splats.push_back(s);
+  }
+  for (Composite composite : {Composite::Over, Composite::Xray}) {
+    scene.composite = composite;
+    const Pair p = renderBoth(scene);
+    EXPECT_GT(pixel(p.compute.image, 8, 8, 3), 0.5f) << toString(composite);  // they all landed
+    EXPECT_EQ(pixel(p.compute.image, 8, 8, 3), pixel(p.raster.image, 8, 8, 3)) << toString(composite);
+    EXPECT_EQ(pixel(p.compute.image, 8, 8, 0), pixel(p.raster.image, 8, 8, 0)) << toString(composite);
+    EXPECT_LE(maxAbsDifference(p.raster.image, p.compute.image), 1e-4) << toString(composite);
+  }
+}
+
+TEST_F(ComputeBackend, EmptySceneIsTransparentBlack) {
+  Scene scene = axisScene(40, 30);
+  RenderOptions options;
+  options.format = TargetFormat::Rgba32f;
+  options.backend = Backend::Compute;
+  const RenderResult r = render(scene, options);
+  EXPECT_EQ(r.stats.splatsDrawn, 0u);
+  EXPECT_EQ(*std::max_element(r.image.rgba.begin(), r.image.rgba.end()), 0.0f);
+  // And a scene whose every splat is culled (behind the eye).
+  Splat behind;
+  behind.position = {0, 0, -5};
+  behind.radius = 1.0f;
+  scene.splats.push_back(behind);
+  const RenderResult culled = render(scene, options);
+  EXPECT_EQ(culled.stats.splatsDrawn, 0u);
+  EXPECT_EQ(*std::max_element(culled.image.rgba.begin(), culled.image.rgba.end()), 0.0f);
+}
+
+TEST_F(ComputeBackend, StaticViewRedrawsWithoutPreparingAgain) {
+  const Scene scene = randomScene(8);
+  ComputeSplatRenderer renderer(sharedContext(), VK_FORMAT_R32G32B32A32_SFLOAT);
+  RenderSettings settings;
+  settings.backend = Backend::Compute;
+  const FrameStats first = renderer.prepare(scene, settings);
+  const FrameStats again = renderer.prepare(scene, settings);
+  EXPECT_FALSE(first.reusedPrepare);
+  EXPECT_TRUE(again.reusedPrepare);
+  EXPECT_EQ(again.splatsDrawn, first.splatsDrawn);
+  Scene moved = scene;
+  moved.camera.eye.x += 0.01;
+  EXPECT_FALSE(renderer.prepare(moved, settings).reusedPrepare);
+  settings.aa = AAMode::None;
+  EXPECT_FALSE(renderer.prepare(moved, settings).reusedPrepare);
+}
+
+TEST_F(ComputeBackend, DataScenesEqualRaster) {
+  if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << PSPLAT_SHARED_DIR << "/data";
+  for (const char* name : {"head_ct.json", "confocal_nuclei.json", "terrain.json"}) {
+    Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/" + name);
+    scene.image = {96, 96};
+    expectSameImage(scene, name);
+  }
+}
+
+}  // namespace
