@@ -3,94 +3,162 @@
 #include <algorithm>
 #include <cmath>
 #include <thread>
+#include <utility>
 
 #include "core/primitive.h"
 
 namespace psplat {
+namespace {
 
-PixelBox coverBox(const f32::SplatSetup& setup, std::uint32_t width, std::uint32_t height) {
+// Round to the 2^-bits grid, ties away from zero: lavapipe's fixed-point conversion.
+std::int64_t snapToSubpixel(float x, int bits) { return std::int64_t(std::round(double(x) * double(std::int64_t(1) << bits))); }
+
+// The vertex stage's clip coordinate (position / size * 2 - 1) and the viewport transform back.
+std::int64_t snappedWindowCoordinate(float position, float size, int bits) {
+  const float scaled = position / size;
+  const float ndc = scaled * 2.0f - 1.0f;
+  const float half = size * 0.5f;
+  const float product = ndc * half;
+  const float window = product + half;
+  return snapToSubpixel(window, bits);
+}
+
+std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); }
+
+// Pixels i with lo <= (2i + 1) 2^bits < hi (doubled sub-pixel units), clipped to [0, size).
+void coveredRange(std::int64_t lo, std::int64_t hi, int bits, std::uint32_t size, std::int32_t& first,
+                  std::int32_t& last) {
+  const std::int64_t unit = std::int64_t(1) << bits;
+  const std::int64_t a = ceilDiv(lo - unit, 2 * unit), b = ceilDiv(hi - unit, 2 * unit) - 1;
+  first = std::int32_t(std::clamp<std::int64_t>(a, 0, size));
+  last = std::int32_t(std::clamp<std::int64_t>(b, -1, std::int64_t(size) - 1));
+}
+
+}  // namespace
+
+PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::SplatFrame& frame, int bits,
+                       float maxPointSize) {
+  const float cx = setup.center.x, cy = setup.center.y, cover = setup.cover;
+  const float width = frame.width, height = frame.height;
   PixelBox box;
-  const double cx = setup.center.x, cy = setup.center.y;
-  const double reach = std::max(double(setup.cover), 0.5) + 1.0;
-  if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(reach))) {
-    // No finite bound: every tile (the tile pass's own coverage test decides).
-    box = {0, 0, std::int32_t(width) - 1, std::int32_t(height) - 1};
-    return box;
+  if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(cover))) return box;
+  std::int64_t loX, hiX, loY, hiY;
+  if (!quad) {
+    const float size = 2.0f * cover;
+    const std::int64_t s = snapToSubpixel(std::clamp(size, 1.0f, maxPointSize), bits);
+    const std::int64_t sx = snappedWindowCoordinate(cx, width, bits), sy = snappedWindowCoordinate(cy, height, bits);
+    loX = 2 * sx - s, hiX = 2 * sx + s, loY = 2 * sy - s, hiY = 2 * sy + s;
+  } else {
+    const float x0 = cx + -1.0f * cover, x1 = cx + 1.0f * cover;
+    const float y0 = cy + -1.0f * cover, y1 = cy + 1.0f * cover;
+    loX = 2 * snappedWindowCoordinate(x0, width, bits), hiX = 2 * snappedWindowCoordinate(x1, width, bits);
+    loY = 2 * snappedWindowCoordinate(y0, height, bits), hiY = 2 * snappedWindowCoordinate(y1, height, bits);
   }
-  // Pixel i's centre is i + 0.5; a centre in [c - reach, c + reach] has i in this range.
-  auto lo = [](double v, std::uint32_t size) { return std::int32_t(std::clamp(std::ceil(v - 0.5), -1.0, double(size))); };
-  auto hi = [](double v, std::uint32_t size) { return std::int32_t(std::clamp(std::floor(v - 0.5), -1.0, double(size))); };
-  box.x0 = std::max(lo(cx - reach, width), 0);
-  box.x1 = std::min(hi(cx + reach, width), std::int32_t(width) - 1);
-  box.y0 = std::max(lo(cy - reach, height), 0);
-  box.y1 = std::min(hi(cy + reach, height), std::int32_t(height) - 1);
+  coveredRange(loX, hiX, bits, std::uint32_t(width), box.x0, box.x1);
+  coveredRange(loY, hiY, bits, std::uint32_t(height), box.y0, box.y1);
   return box;
 }
 
-std::vector<PixelBox> coverBoxes(const gpu::GpuSplat* splats, const gpu::GpuShape* shapes, std::size_t count,
-                                 const gpu::FrameParams& params, bool ellipsoids, std::uint32_t aa,
-                                 std::uint32_t mapping, unsigned threads) {
-  std::vector<PixelBox> boxes(count);
-  const f32::SplatFrame frame = splatFrame32(params);
-  const std::uint32_t width = std::uint32_t(params.viewport.x), height = std::uint32_t(params.viewport.y);
+void setUpTileSplats(const TileInputs& in, gpu::TileSplat* splats, gpu::TileShape* shapes, PixelBox* covered,
+                     unsigned threads) {
+  const f32::SplatFrame frame = splatFrame32(in.params);
   auto work = [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
-      const glm::vec3 rel(splats[n].relPosition);
+      const gpu::GpuSplat& s = in.splats[n];
+      const glm::vec3 rel(s.relPosition);
       f32::SplatSetup setup;
-      if (ellipsoids) {
-        const gpu::GpuShape& g = shapes[n];
+      if (in.ellipsoids) {
+        const gpu::GpuShape& g = in.shapes[n];
         setup = f32::setupEllipsoid(rel, glm::vec3(g.axis[0]), glm::vec3(g.axis[1]), glm::vec3(g.axis[2]),
-                                    glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame, aa, mapping);
+                                    glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame, in.aa, in.mapping);
       } else {
-        setup = f32::setupSphere(rel, splats[n].relPosition.w, frame, aa, mapping);
+        setup = f32::setupSphere(rel, s.relPosition.w, frame, in.aa, in.mapping);
       }
-      boxes[n] = coverBox(setup, width, height);
+      const float alpha = s.colorAlpha.a * setup.alphaScale;  // splat.vert's outColor.a
+      const PixelBox box = coveredPixels(setup, in.quad[n] != 0, frame, in.subpixelBits, in.maxPointSize);
+      covered[n] = box;
+      gpu::TileSplat& t = splats[n];
+      t.columns = box.empty() ? 0u : std::uint32_t(box.x0) | (std::uint32_t(box.x1) << 16);
+      t.centerX = setup.center.x;
+      t.centerY = setup.center.y;
+      t.radius = setup.radius;
+      t.colorAlpha = glm::vec4(glm::vec3(s.colorAlpha), alpha);
+      t.invDet = setup.invDet;
+      t.unused0 = t.unused1 = t.unused2 = 0;
+      if (in.ellipsoids) {
+        gpu::TileShape& e = shapes[n];
+        e.t01 = glm::vec4(setup.t0, setup.t1);
+        e.t2Extra = glm::vec4(setup.t2, setup.depthOverFocal, setup.lambdaC);
+        e.awc = glm::vec4(setup.awc, 0.0f);
+        e.ar = glm::vec4(setup.ar, 0.0f);
+        e.ad = glm::vec4(setup.ad, 0.0f);
+      }
     }
   };
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = unsigned(std::clamp<std::size_t>(count / 20000, 1, threads));
+  threads = unsigned(std::clamp<std::size_t>(in.count / 20000, 1, threads));
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, count * t / threads, count * (t + 1) / threads);
-  work(0, count / threads);
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, in.count * t / threads, in.count * (t + 1) / threads);
+  work(0, in.count / threads);
   for (auto& t : pool) t.join();
-  return boxes;
 }
 
-void binSplats(const std::vector<PixelBox>& boxes, std::uint32_t width, std::uint32_t height, std::uint32_t tileWidth,
-               std::uint32_t tileHeight, TileBins& bins) {
-  bins.tileWidth = tileWidth;
-  bins.tileHeight = tileHeight;
-  bins.tilesX = (width + tileWidth - 1) / tileWidth;
-  bins.tilesY = (height + tileHeight - 1) / tileHeight;
-  const std::size_t tiles = std::size_t(bins.tilesX) * bins.tilesY;
-  // Counting sort by tile, stable: count, prefix sum, then place in draw order.
-  std::vector<std::uint32_t> counts(tiles + 1, 0);
-  for (const PixelBox& b : boxes) {
-    if (b.x0 > b.x1 || b.y0 > b.y1) continue;
-    for (std::uint32_t ty = std::uint32_t(b.y0) / tileHeight; ty <= std::uint32_t(b.y1) / tileHeight; ++ty)
-      for (std::uint32_t tx = std::uint32_t(b.x0) / tileWidth; tx <= std::uint32_t(b.x1) / tileWidth; ++tx)
-        ++counts[std::size_t(ty) * bins.tilesX + tx];
+void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::uint32_t height,
+               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins) {
+  // Record slots: a stable counting sort by the tile of the first covered pixel.
+  const std::uint32_t tilesX = (width + tileWidth - 1) / tileWidth, tilesY = (height + tileHeight - 1) / tileHeight;
+  {
+    std::vector<std::uint32_t> start(std::size_t(tilesX) * tilesY + 1, 0);
+    for (const PixelBox& b : covered)
+      if (!b.empty()) ++start[std::size_t(std::uint32_t(b.y0) / tileHeight) * tilesX + std::uint32_t(b.x0) / tileWidth];
+    std::uint32_t total = 0;
+    for (std::uint32_t& s : start) total += std::exchange(s, total);
+    bins.records = total;
+    bins.slot.resize(covered.size());
+    for (std::size_t n = 0; n < covered.size(); ++n) {
+      const PixelBox& b = covered[n];
+      bins.slot[n] = b.empty() ? kNoSlot
+                               : start[std::size_t(std::uint32_t(b.y0) / tileHeight) * tilesX + std::uint32_t(b.x0) / tileWidth]++;
+    }
   }
-  bins.ranges.assign(2 * tiles, 0);
+  bins.binWidth = binWidth;
+  bins.binsX = (width + binWidth - 1) / binWidth;
+  bins.rows = height;
+  const std::size_t count = std::size_t(bins.binsX) * bins.rows;
+  // Counting sort by bin, stable: count, prefix sum, then place in draw order.
+  std::vector<std::uint32_t> next(count, 0);
+  for (const PixelBox& b : covered) {
+    if (b.empty()) continue;
+    const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
+    for (std::int32_t y = b.y0; y <= b.y1; ++y) {
+      std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
+      for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
+    }
+  }
+  bins.ranges.assign(2 * count, 0);
   std::uint64_t total = 0;
   bins.pixelEvaluations = 0;
-  for (std::size_t t = 0; t < tiles; ++t) {
+  bins.longestList = 0;
+  for (std::size_t t = 0; t < count; ++t) {
+    const std::uint32_t n = next[t];
     bins.ranges[2 * t] = std::uint32_t(total);
-    bins.ranges[2 * t + 1] = counts[t];
-    const std::uint32_t tx = std::uint32_t(t % bins.tilesX), ty = std::uint32_t(t / bins.tilesX);
-    const std::uint64_t pixels = std::uint64_t(std::min(tileWidth, width - tx * tileWidth)) *
-                                 std::min(tileHeight, height - ty * tileHeight);
-    bins.pixelEvaluations += pixels * counts[t];
-    counts[t] = std::uint32_t(total);  // now the next free slot
-    total += bins.ranges[2 * t + 1];
+    bins.ranges[2 * t + 1] = n;
+    const std::uint32_t bx = std::uint32_t(t % bins.binsX);
+    bins.pixelEvaluations += std::uint64_t(std::min(binWidth, width - bx * binWidth)) * n;
+    bins.longestList = std::max(bins.longestList, n);
+    next[t] = std::uint32_t(total);
+    total += n;
   }
   bins.list.resize(total);
-  for (std::size_t n = 0; n < boxes.size(); ++n) {
-    const PixelBox& b = boxes[n];
-    if (b.x0 > b.x1 || b.y0 > b.y1) continue;
-    for (std::uint32_t ty = std::uint32_t(b.y0) / tileHeight; ty <= std::uint32_t(b.y1) / tileHeight; ++ty)
-      for (std::uint32_t tx = std::uint32_t(b.x0) / tileWidth; tx <= std::uint32_t(b.x1) / tileWidth; ++tx)
-        bins.list[counts[std::size_t(ty) * bins.tilesX + tx]++] = std::uint32_t(n);
+  std::uint32_t* list = bins.list.data();
+  for (std::size_t n = 0; n < covered.size(); ++n) {
+    const PixelBox& b = covered[n];
+    if (b.empty()) continue;
+    const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
+    for (std::int32_t y = b.y0; y <= b.y1; ++y) {
+      std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
+      for (std::uint32_t bx = bx0; bx <= bx1; ++bx) list[row[bx]++] = bins.slot[n];
+    }
   }
 }
 

@@ -1,44 +1,71 @@
-// Binning for the compute backend: which screen tiles each drawn splat may cover, and per tile
-// the list of its splats in draw order (a stable counting sort by tile of the draw order, so
-// every list keeps the draw order's depth order without sorting again). No Vulkan.
+// The compute backend's CPU side (no Vulkan): each drawn splat's float32 set-up, exactly as the
+// raster backend's vertex stage computes it (core/splat_math.glsl), the pixels the raster
+// backend's point sprite or quad covers (lavapipe's rules, as the hardware model states them:
+// hwmodel/splat_unit.h), and the bins: per row of PSPLAT_BIN_WIDTH pixels, the splats that
+// cover any of them, in draw order (a stable counting sort by bin of the draw order, so every
+// list keeps the draw order's depth order without sorting again).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "core/compute_shared.h"
 #include "core/splat_math.h"
 #include "core/splat_shared.h"
 
 namespace psplat {
 
-// An inclusive pixel range; empty when x0 > x1 or y0 > y1.
+// An inclusive pixel range, clipped to the image; empty when x0 > x1 or y0 > y1.
 struct PixelBox {
   std::int32_t x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool empty() const { return x0 > x1 || y0 > y1; }
 };
 
-// The pixels a splat's sprite or quad can cover, from core/splat_math.glsl's float32 set-up (the
-// values the GPU's set-up computes): its centre +- its cover, widened by one pixel for the
-// rasterizer's snapping and the smallest point, clamped to the image. Conservative: a pixel
-// outside it is one the raster backend does not shade.
-PixelBox coverBox(const f32::SplatSetup& setup, std::uint32_t width, std::uint32_t height);
+// What the rasterizer does with a splat's sprite (quad = false: a point of size 2 cover at the
+// centre, clamped to [1, maxPointSize]) or quad ([c - cover, c + cover]^2, two triangles): the
+// vertex stage's clip coordinate and the viewport transform back, snapped to
+// 2^-subpixelBits pixel with ties away from zero, the top-left rule.
+PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::SplatFrame& frame, int subpixelBits,
+                       float maxPointSize);
 
-// The same for splats n = 0..count-1 as uploaded (GpuSplat, GpuShape for ellipsoids), on
-// `threads` threads (0: all cores).
-std::vector<PixelBox> coverBoxes(const gpu::GpuSplat* splats, const gpu::GpuShape* shapes, std::size_t count,
-                                 const gpu::FrameParams& params, bool ellipsoids, std::uint32_t aa,
-                                 std::uint32_t mapping, unsigned threads = 0);
+// The inputs of one frame's splats, in draw order, as the raster backend uploads them.
+struct TileInputs {
+  const gpu::GpuSplat* splats = nullptr;
+  const gpu::GpuShape* shapes = nullptr;  // ellipsoids only
+  const std::uint8_t* quad = nullptr;     // 1 where the draw order chose the quad path
+  std::size_t count = 0;
+  gpu::FrameParams params{};
+  bool ellipsoids = false;
+  std::uint32_t aa = 0, mapping = 0;
+  int subpixelBits = 8;
+  float maxPointSize = 255.0f;
+};
+
+// Set up every splat: its TileSplat (and TileShape for ellipsoids) and its covered pixels, on
+// `threads` threads (0: all cores). `shapes` may be null for spheres.
+void setUpTileSplats(const TileInputs& in, gpu::TileSplat* splats, gpu::TileShape* shapes, PixelBox* covered,
+                     unsigned threads = 0);
 
 struct TileBins {
-  std::uint32_t tileWidth = 16, tileHeight = 16;
-  std::uint32_t tilesX = 0, tilesY = 0;
-  std::vector<std::uint32_t> ranges;  // per tile (row-major): first list entry, count
-  std::vector<std::uint32_t> list;    // splat indices (into the boxes' order), tile by tile
-  std::uint64_t pixelEvaluations = 0; // sum over tiles of list length x the tile's pixels in the image
+  std::uint32_t binWidth = PSPLAT_BIN_WIDTH;
+  std::uint32_t binsX = 0, rows = 0;
+  std::vector<std::uint32_t> ranges;   // per bin (row-major): first list entry, count
+  std::vector<std::uint32_t> list;     // record slots, bin by bin, each bin's in draw order
+  // Where each splat's record goes (kNoSlot for splats that cover no pixel): ordered by the
+  // screen tile of its first covered pixel, and by draw order within a tile, so that the splats
+  // one workgroup reads lie together in memory. (In draw order they are scattered over the whole
+  // record array, and the tile pass measured 3x slower, waiting for memory.)
+  std::vector<std::uint32_t> slot;
+  std::uint32_t records = 0;
+  std::uint64_t pixelEvaluations = 0;  // sum over bins of list length x the bin's pixels
+  std::uint32_t longestList = 0;
 };
 
-// Bin `boxes` (in draw order) into tiles of tileWidth x tileHeight pixels over a width x height
-// image. Every tile's list is in draw order.
-void binSplats(const std::vector<PixelBox>& boxes, std::uint32_t width, std::uint32_t height, std::uint32_t tileWidth,
-               std::uint32_t tileHeight, TileBins& bins);
+constexpr std::uint32_t kNoSlot = 0xffffffffu;
+
+// Bin `covered` (in draw order) into rows of binWidth pixels over a width x height image, and
+// place the records by tiles of tileWidth x tileHeight pixels (the tile pass's workgroups).
+void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::uint32_t height,
+               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins);
 
 }  // namespace psplat

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "engine/resources.h"
+#include "engine/compute_renderer.h"
 #include "engine/splat_renderer.h"
 #include "engine/vk_check.h"
 #include "fill_frag_spv.h"
@@ -44,10 +45,16 @@ double median(std::vector<double> values) {
 }
 }  // namespace
 
-SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,
-                              int repeat) {
+// Nothing to forget: the raster backend prepares every frame anew.
+void forgetPrepared(SplatRenderer&) {}
+// The compute backend would skip the prepare of an unchanged view; the bench times a moving one.
+void forgetPrepared(ComputeSplatRenderer& renderer) { renderer.invalidate(); }
+
+template <class Renderer>
+SplatThroughput measureWith(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,
+                            int repeat) {
   HeadlessTarget target(ctx, format, {scene.image.width, scene.image.height});
-  SplatRenderer renderer(ctx, vkFormat(format));
+  Renderer renderer(ctx, vkFormat(format));
   SplatThroughput out;
   FrameStats stats = renderer.prepare(scene, settings);
   target.draw(renderer);  // warm-up: the driver compiles pipelines on first use
@@ -56,6 +63,7 @@ SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSett
   // frame is prepared again, as a moving camera needs; the medians resist a noisy machine.
   std::vector<double> prepare, draw;
   for (int i = 0; i < repeat; ++i) {
+    forgetPrepared(renderer);
     stats = renderer.prepare(scene, settings);
     prepare.push_back(stats.prepareMs);
     draw.push_back(target.draw(renderer).gpuMs);
@@ -67,6 +75,12 @@ SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSett
   out.splatsPerSecond = stats.splatsDrawn / (out.drawMs * 1e-3);
   out.fragmentsPerSecond = stats.splatsDrawn * side * side / (out.drawMs * 1e-3);
   return out;
+}
+
+SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,
+                              int repeat) {
+  if (settings.backend == Backend::Compute) return measureWith<ComputeSplatRenderer>(ctx, scene, settings, format, repeat);
+  return measureWith<SplatRenderer>(ctx, scene, settings, format, repeat);
 }
 
 FillThroughput measureFill(Context& ctx, TargetFormat format, VkExtent2D extent, int layers) {

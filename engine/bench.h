@@ -21,7 +21,7 @@ struct SplatThroughput {
   double splatsPerSecond = 0.0;
   double fragmentsPerSecond = 0.0;  // fragments shaded: the covered square of each point sprite
 };
-// `settings` chooses the primitive (AA scheme, footprint mapping, kernel) and the compositing.
+// `settings` chooses the primitive (AA scheme, footprint mapping, kernel), the compositing and the backend.
 SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,
                               int repeat);
 

@@ -8,7 +8,6 @@
 #include "core/footprint.h"
 #include "core/primitive.h"
 #include "engine/vk_check.h"
-#include "splat_setup_comp_spv.h"
 #include "splat_tiles_comp_spv.h"
 
 namespace psplat {
@@ -28,6 +27,24 @@ std::uint32_t outputFor(VkFormat format) {
 
 std::size_t outputBytesPerPixel(std::uint32_t output) {
   return output == PSPLAT_OUTPUT_RGBA8 ? 4 : output == PSPLAT_OUTPUT_RGBA32F ? 16 : 8;
+}
+
+// The texel format of a binding read through a texel buffer, or UNDEFINED for a storage buffer.
+VkFormat texelFormat(std::uint32_t binding) {
+  switch (binding) {
+    case PSPLAT_CBINDING_FOOTPRINT: return VK_FORMAT_R32_SFLOAT;
+    case PSPLAT_CBINDING_SPLATS: return VK_FORMAT_R32G32B32A32_UINT;
+    case PSPLAT_CBINDING_SHAPES: return VK_FORMAT_R32G32B32A32_UINT;
+    case PSPLAT_CBINDING_LIST: return VK_FORMAT_R32_UINT;
+    default: return VK_FORMAT_UNDEFINED;
+  }
+}
+
+std::size_t texelBytes(VkFormat format) { return format == VK_FORMAT_R32G32B32A32_UINT ? 16 : 4; }
+
+VkDescriptorType descriptorType(std::uint32_t binding) {
+  return texelFormat(binding) == VK_FORMAT_UNDEFINED ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                                     : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
 }
 
 bool sameSettings(const RenderSettings& a, const RenderSettings& b) {
@@ -72,12 +89,11 @@ void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 dstStage, VkAcces
 ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, VkFormat colorFormat)
     : ctx_(ctx), format_(colorFormat), output_(outputFor(colorFormat)) {
   VkDevice device = ctx_.device();
-  setupShader_ = createShaderModule(ctx_, psplat_splat_setup_comp_spv, sizeof(psplat_splat_setup_comp_spv));
   tileShader_ = createShaderModule(ctx_, psplat_splat_tiles_comp_spv, sizeof(psplat_splat_tiles_comp_spv));
 
   VkDescriptorSetLayoutBinding bindings[PSPLAT_CBINDING_COUNT];
   for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b)
-    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    bindings[b] = {b, descriptorType(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   setInfo.bindingCount = PSPLAT_CBINDING_COUNT;
   setInfo.pBindings = bindings;
@@ -95,11 +111,12 @@ ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, VkFormat colorFormat)
   PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
   layout_ = UniquePipelineLayout(device, layout);
 
-  VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, PSPLAT_CBINDING_COUNT};
+  const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, PSPLAT_CBINDING_COUNT},
+                                             {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, PSPLAT_CBINDING_COUNT}};
   VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolInfo.maxSets = 1;
-  poolInfo.poolSizeCount = 1;
-  poolInfo.pPoolSizes = &poolSize;
+  poolInfo.poolSizeCount = 2;
+  poolInfo.pPoolSizes = poolSizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
   pool_ = UniqueDescriptorPool(device, pool);
@@ -121,7 +138,9 @@ void ComputeSplatRenderer::ensureBuffer(Buffer& buffer, std::size_t bytes, const
   descriptorsDirty_ = true;
   const std::size_t capacity = std::max(bytes, std::size_t(buffer.size) * 3 / 2);
   buffer = Buffer{};  // the old one goes first (memory); a failed creation leaves an empty one
-  buffer = createHostBuffer(ctx_, capacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+  buffer = createHostBuffer(ctx_, capacity,
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                             purpose);
 }
 
@@ -160,59 +179,71 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
   const View& view = order.frame.view;
   ellipsoids_ = order.frame.ellipsoids;
   const std::size_t n = order.entries.size();
-  splatCount_ = n;
-
-  ensureBuffer(buffers_[PSPLAT_CBINDING_SPLATS], n * sizeof(gpu::GpuSplat), "splat buffer");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_SHAPES], (ellipsoids_ ? n : 1) * sizeof(gpu::GpuShape), "shape buffer");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_PATHS], (n + 31) / 32 * sizeof(std::uint32_t), "draw path bits");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_PARAMS], sizeof(gpu::ComputeParams), "compute parameters");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_SETUP], n * sizeof(gpu::TileSplat), "splat set-up buffer");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_SETUP_SHAPES], (ellipsoids_ ? n : 1) * sizeof(gpu::TileShape),
-               "ellipsoid set-up buffer");
-  ensureFootprintTables(settings.lutEntries);
-
-  auto* splats = static_cast<gpu::GpuSplat*>(buffers_[PSPLAT_CBINDING_SPLATS].mapped);
-  auto* shapes = static_cast<gpu::GpuShape*>(buffers_[PSPLAT_CBINDING_SHAPES].mapped);
-  auto* quadBits = static_cast<std::uint32_t*>(buffers_[PSPLAT_CBINDING_PATHS].mapped);
-  std::memset(quadBits, 0, (n + 31) / 32 * sizeof(std::uint32_t));
-  FrameStats stats;
-  for (std::size_t i = 0; i < n; ++i) {
-    const DrawOrderEntry& entry = order.entries[i];
-    splats[i] = gpuSplat(scene, entry.index, view);
-    if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
-      splats[i].colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
-    if (ellipsoids_) shapes[i] = gpuShape(scene, entry.index);
-    if (entry.path == DrawPath::Quad) {
-      quadBits[i >> 5] |= 1u << (i & 31);
-      stats.quadPath++;
-    } else {
-      stats.pointPath++;
-    }
-  }
   params_ = frameParams(order.frame, settings.lutEntries);
   extent_ = {scene.image.width, scene.image.height};
 
-  // Bin by the float32 set-up's cover (the set-up pass computes the exact coverage).
-  const std::vector<PixelBox> boxes =
-      coverBoxes(splats, ellipsoids_ ? shapes : nullptr, n, params_, ellipsoids_, std::uint32_t(settings.aa),
-                 std::uint32_t(settings.footprint));
-  const std::uint32_t tile = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
-  binSplats(boxes, extent_.width, extent_.height, tile, tile, bins_);
-  ensureBuffer(buffers_[PSPLAT_CBINDING_TILES], bins_.ranges.size() * sizeof(std::uint32_t), "tile ranges");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_LIST], bins_.list.size() * sizeof(std::uint32_t), "tile lists");
+  // The raster backend's float32 inputs, in draw order.
+  FrameStats stats;
+  inputs_.resize(n);
+  inputShapes_.resize(ellipsoids_ ? n : 0);
+  quad_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const DrawOrderEntry& entry = order.entries[i];
+    inputs_[i] = gpuSplat(scene, entry.index, view);
+    if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
+      inputs_[i].colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
+    if (ellipsoids_) inputShapes_[i] = gpuShape(scene, entry.index);
+    quad_[i] = entry.path == DrawPath::Quad;
+    (entry.path == DrawPath::Quad ? stats.quadPath : stats.pointPath)++;
+  }
+
+  // Set-up and coverage (what splat.vert and the rasterizer compute), then the bins.
+  ensureFootprintTables(settings.lutEntries);
+  TileInputs in;
+  in.splats = inputs_.data();
+  in.shapes = inputShapes_.data();
+  in.quad = quad_.data();
+  in.count = n;
+  in.params = params_;
+  in.ellipsoids = ellipsoids_;
+  in.aa = std::uint32_t(settings.aa);
+  in.mapping = std::uint32_t(settings.footprint);
+  in.subpixelBits = int(ctx_.properties().limits.subPixelPrecisionBits);
+  in.maxPointSize = ctx_.maxPointSize();
+  covered_.resize(n);
+  records_.resize(n);
+  recordShapes_.resize(ellipsoids_ ? n : 0);
+  setUpTileSplats(in, records_.data(), recordShapes_.data(), covered_.data());
+  const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
+  tileWidth_ = (side + PSPLAT_BIN_WIDTH - 1) / PSPLAT_BIN_WIDTH * PSPLAT_BIN_WIDTH;
+  tileHeight_ = side;
+  binSplats(covered_, extent_.width, extent_.height, PSPLAT_BIN_WIDTH, tileWidth_, tileHeight_, bins_);
+  // The records in the bins' order (splats that cover nothing have none).
+  ensureBuffer(buffers_[PSPLAT_CBINDING_SPLATS], bins_.records * sizeof(gpu::TileSplat), "splat set-up buffer");
+  ensureBuffer(buffers_[PSPLAT_CBINDING_SHAPES], (ellipsoids_ ? bins_.records : 1) * sizeof(gpu::TileShape),
+               "ellipsoid set-up buffer");
+  auto* records = static_cast<gpu::TileSplat*>(buffers_[PSPLAT_CBINDING_SPLATS].mapped);
+  auto* recordShapes = static_cast<gpu::TileShape*>(buffers_[PSPLAT_CBINDING_SHAPES].mapped);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t slot = bins_.slot[i];
+    if (slot == kNoSlot) continue;
+    records[slot] = records_[i];
+    if (ellipsoids_) recordShapes[slot] = recordShapes_[i];
+  }
+  ensureBuffer(buffers_[PSPLAT_CBINDING_TILES], bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
+  ensureBuffer(buffers_[PSPLAT_CBINDING_LIST], bins_.list.size() * sizeof(std::uint32_t), "bin lists");
   std::memcpy(buffers_[PSPLAT_CBINDING_TILES].mapped, bins_.ranges.data(), bins_.ranges.size() * sizeof(std::uint32_t));
   std::memcpy(buffers_[PSPLAT_CBINDING_LIST].mapped, bins_.list.data(), bins_.list.size() * sizeof(std::uint32_t));
+
+  passes_ = std::max<std::uint32_t>(1, (bins_.longestList + PSPLAT_LIST_WINDOW - 1) / PSPLAT_LIST_WINDOW);
   const std::size_t pixels = std::size_t(extent_.width) * extent_.height;
   ensureBuffer(buffers_[PSPLAT_CBINDING_PIXELS], pixels * outputBytesPerPixel(output_), "compute pixels");
   ensureBuffer(buffers_[PSPLAT_CBINDING_SKIPPED],
                (settings.composite == Composite::Under ? pixels : 1) * sizeof(std::uint32_t), "skipped evaluations");
-  std::uint32_t longest = 0;
-  for (std::size_t t = 0; t < bins_.ranges.size(); t += 2) longest = std::max(longest, bins_.ranges[t + 1]);
-  passes_ = std::max<std::uint32_t>(1, (longest + PSPLAT_LIST_WINDOW - 1) / PSPLAT_LIST_WINDOW);
   ensureBuffer(buffers_[PSPLAT_CBINDING_ACCUMULATION], (passes_ > 1 ? pixels : 1) * sizeof(glm::vec4),
                "accumulation between tile passes");
-  const gpu::ComputeParams params{std::uint32_t(n), bins_.tilesX, bins_.tilesY,
-                                  ctx_.properties().limits.subPixelPrecisionBits, passes_, 0, 0, 0};
+  ensureBuffer(buffers_[PSPLAT_CBINDING_PARAMS], sizeof(gpu::ComputeParams), "compute parameters");
+  const gpu::ComputeParams params{bins_.binsX, passes_, 0, 0};
   std::memcpy(buffers_[PSPLAT_CBINDING_PARAMS].mapped, &params, sizeof(params));
 
   stats.splatsInput = scene.splats.size();
@@ -220,7 +251,7 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
   stats.ellipsoids = ellipsoids_;
   stats.k = order.frame.k;
   stats.focalPx = view.focalPx;
-  stats.tiles = std::size_t(bins_.tilesX) * bins_.tilesY;
+  stats.tiles = std::size_t((extent_.width + tileWidth_ - 1) / tileWidth_) * ((extent_.height + tileHeight_ - 1) / tileHeight_);
   stats.tileEntries = bins_.list.size();
   stats.pixelEvaluations = bins_.pixelEvaluations;
   stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -233,22 +264,12 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
   return stats;
 }
 
-VkPipeline ComputeSplatRenderer::setupPipeline() {
-  const std::uint32_t shape = ellipsoids_ ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
-  const std::array<std::uint32_t, 3> key{std::uint32_t(settings_.aa), std::uint32_t(settings_.footprint), shape};
-  if (auto it = setupPipelines_.find(key); it != setupPipelines_.end()) return it->second.get();
-  const VkSpecializationMapEntry entries[3] = {{PSPLAT_SPEC_AA, 0, 4}, {PSPLAT_SPEC_FOOTPRINT, 4, 4}, {PSPLAT_SPEC_SHAPE, 8, 4}};
-  const VkSpecializationInfo spec{3, entries, sizeof(key), key.data()};
-  return setupPipelines_.emplace(key, createComputePipeline(ctx_, layout_.get(), setupShader_.get(), spec))
-      .first->second.get();
-}
-
 VkPipeline ComputeSplatRenderer::tilePipeline() {
   const std::uint32_t shape = ellipsoids_ ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   const std::array<std::uint32_t, 8> key{std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
                                          std::uint32_t(settings_.footprint), shape,
-                                         std::uint32_t(settings_.composite), output_, bins_.tileWidth,
-                                         bins_.tileHeight};
+                                         std::uint32_t(settings_.composite), output_, tileWidth_,
+                                         tileHeight_};
   if (auto it = tilePipelines_.find(key); it != tilePipelines_.end()) return it->second.get();
   const VkSpecializationMapEntry entries[8] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
                                                {PSPLAT_SPEC_FOOTPRINT, 8, 4},  {PSPLAT_SPEC_SHAPE, 12, 4},
@@ -266,32 +287,48 @@ void ComputeSplatRenderer::record(VkCommandBuffer cmd, VkImage target, VkExtent2
   if (descriptorsDirty_) {
     // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
     VkDescriptorBufferInfo infos[PSPLAT_CBINDING_COUNT];
+    VkBufferView views[PSPLAT_CBINDING_COUNT];
     VkWriteDescriptorSet writes[PSPLAT_CBINDING_COUNT] = {};
+    const std::uint32_t maxTexels = ctx_.properties().limits.maxTexelBufferElements;
     for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b) {
-      infos[b] = {buffers_[b].buffer.get(), 0, VK_WHOLE_SIZE};
       writes[b].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
       writes[b].dstSet = set_;
       writes[b].dstBinding = b;
       writes[b].descriptorCount = 1;
-      writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[b].pBufferInfo = &infos[b];
+      writes[b].descriptorType = descriptorType(b);
+      const VkFormat format = texelFormat(b);
+      if (format == VK_FORMAT_UNDEFINED) {
+        infos[b] = {buffers_[b].buffer.get(), 0, VK_WHOLE_SIZE};
+        writes[b].pBufferInfo = &infos[b];
+        continue;
+      }
+      const VkDeviceSize texels = buffers_[b].size / texelBytes(format);
+      if (texels > maxTexels)
+        throw Error("the compute backend needs " + std::to_string(texels) + " texels in one texel buffer; device \"" +
+                    ctx_.deviceName() + "\" allows " + std::to_string(maxTexels));
+      VkBufferViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+      viewInfo.buffer = buffers_[b].buffer.get();
+      viewInfo.format = format;
+      viewInfo.range = texels * texelBytes(format);
+      VkBufferView view = VK_NULL_HANDLE;
+      views_[b] = UniqueBufferView{};
+      PSPLAT_VK_CHECK(vkCreateBufferView(ctx_.device(), &viewInfo, nullptr, &view));
+      views_[b] = UniqueBufferView(ctx_.device(), view);
+      views[b] = view;
+      writes[b].pTexelBufferView = &views[b];
     }
     vkUpdateDescriptorSets(ctx_.device(), PSPLAT_CBINDING_COUNT, writes, 0, nullptr);
     descriptorsDirty_ = false;
   }
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set_, 0, nullptr);
   vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params_), &params_);
-  if (splatCount_ > 0) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, setupPipeline());
-    vkCmdDispatch(cmd, std::uint32_t((splatCount_ + 63) / 64), 1, 1);
-    computeBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-  }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tilePipeline());
   for (std::uint32_t pass = 0; pass < passes_; ++pass) {
     if (pass > 0)
       computeBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    vkCmdDispatchBase(cmd, 0, 0, pass, bins_.tilesX, bins_.tilesY, 1);  // gl_WorkGroupID.z = pass
+    vkCmdDispatchBase(cmd, 0, 0, pass, (extent_.width + tileWidth_ - 1) / tileWidth_,
+                      (extent_.height + tileHeight_ - 1) / tileHeight_, 1);  // gl_WorkGroupID.z = pass
   }
   computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   VkBufferImageCopy region{};

@@ -1,12 +1,11 @@
 // The compute backend: the same splat primitive as SplatRenderer (core/splat_math.glsl's set-up
 // and footprint coordinate, the same kernels, AA schemes, footprint mappings and draw order),
-// drawn by two compute passes instead of the rasterizer. The CPU culls, sorts and bins the
-// splats into screen tiles (core/tile_bins.h); a set-up pass computes each splat's
-// core/splat_math.glsl set-up and the pixels the raster backend would cover; a tile pass, one
-// workgroup per tile and one invocation per pixel, walks the tile's list in draw order,
-// accumulates in float32 registers (core/composite.glsl) and writes each pixel once, rounded to
-// the target's format once. docs/rendering.md ("The compute backend") says why and what it
-// measured.
+// drawn by a compute pass instead of the rasterizer. The CPU culls and sorts (core/draw_order.h),
+// computes each splat's float32 set-up and the pixels the raster backend would cover, and bins
+// the splats per row of 8 pixels in draw order (core/tile_bins.h); the tile pass, one workgroup
+// per screen tile and one invocation per pixel, walks its bin's list, accumulates in float32
+// registers (core/composite.glsl) and writes each pixel once, rounded to the target's format
+// once. docs/rendering.md ("The compute backend") says why and what it measured.
 #pragma once
 
 #include <array>
@@ -26,7 +25,8 @@ namespace psplat {
 
 class ComputeSplatRenderer {
  public:
-  // The tile side when RenderSettings::tileSize is 0 (docs/rendering.md measures the others).
+  // The tile (workgroup) height when RenderSettings::tileSize is 0; its width is the size rounded
+  // up to a multiple of PSPLAT_BIN_WIDTH (docs/rendering.md measures the others).
   static constexpr int kDefaultTileSize = 8;
 
   // `colorFormat`: the format of the targets record() writes; one of engine/headless.h's four
@@ -43,7 +43,7 @@ class ComputeSplatRenderer {
   FrameStats prepare(const Scene& scene, const RenderSettings& settings);
   void invalidate() { cached_ = false; }
 
-  // Record the frame outside any render pass: the two compute passes, then a copy of the
+  // Record the frame outside any render pass: the tile pass, then a copy of the
   // finished pixels into `target`, which must be a 2D colour image of this renderer's format
   // and the scene's image size, created with TRANSFER_DST usage, and in
   // TRANSFER_DST_OPTIMAL layout; it is left in that layout, its copy complete at the
@@ -56,7 +56,6 @@ class ComputeSplatRenderer {
   void collectFrameStats(FrameStats& stats) const;
 
  private:
-  VkPipeline setupPipeline();
   VkPipeline tilePipeline();
   void ensureBuffer(Buffer& buffer, std::size_t bytes, const char* purpose);
   void ensureFootprintTables(int entries);
@@ -68,12 +67,13 @@ class ComputeSplatRenderer {
   UniquePipelineLayout layout_;
   UniqueDescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with the pool
-  UniqueShaderModule setupShader_, tileShader_;
-  std::map<std::array<std::uint32_t, 3>, UniquePipeline> setupPipelines_;
+  UniqueShaderModule tileShader_;
   std::map<std::array<std::uint32_t, 8>, UniquePipeline> tilePipelines_;
   // One buffer per binding (PSPLAT_CBINDING_*), grown as needed; all host-visible (lavapipe's
   // memory is the host's; a discrete GPU would keep setup, lists and pixels device-local).
   std::array<Buffer, PSPLAT_CBINDING_COUNT> buffers_;
+  using UniqueBufferView = DeviceObject<VkBufferView, vkDestroyBufferView>;
+  std::array<UniqueBufferView, PSPLAT_CBINDING_COUNT> views_;  // for the texel-buffer bindings
   int lutEntries_ = 0;
   bool descriptorsDirty_ = true;
 
@@ -82,8 +82,14 @@ class ComputeSplatRenderer {
   bool ellipsoids_ = false;
   gpu::FrameParams params_{};
   VkExtent2D extent_{0, 0};
-  std::size_t splatCount_ = 0;
-  std::uint32_t passes_ = 1;
+  std::uint32_t tileWidth_ = 8, tileHeight_ = 8, passes_ = 1;
+  // The frame's inputs in draw order (the raster backend's float32 values), their coverage, bins.
+  std::vector<gpu::GpuSplat> inputs_;
+  std::vector<gpu::GpuShape> inputShapes_;
+  std::vector<std::uint8_t> quad_;
+  std::vector<PixelBox> covered_;
+  std::vector<gpu::TileSplat> records_;  // in draw order; the buffer holds them in the bins' order
+  std::vector<gpu::TileShape> recordShapes_;
   TileBins bins_;
   FrameStats stats_;
   // What the last prepare() saw, to recognise a frame that needs no new work.

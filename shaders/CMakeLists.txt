@@ -32,7 +32,6 @@ psplat_compile_shader(splat.vert)
 psplat_compile_shader(splat.frag)
 psplat_compile_shader(fill.vert)
 psplat_compile_shader(fill.frag)
-psplat_compile_shader(splat_setup.comp vulkan1.2)
 psplat_compile_shader(splat_tiles.comp vulkan1.2)
 
 add_custom_target(psplat_shaders_spv DEPENDS ${PSPLAT_SPV_HEADERS})

@@ -1,9 +1,11 @@
 #version 450
 // The compute backend's tile pass: one workgroup per screen tile, one invocation per pixel. Each
-// pixel walks its tile's list of splats in draw order, shades the pixels the raster backend's
-// sprite or quad covers with splat.frag's arithmetic (core/splat_math.glsl's footprint
-// coordinate, the footprint table, premultiplied colour), accumulates in float32 registers
-// (core/composite.glsl), and is written once, rounded to the target's format once.
+// pixel walks its bin's list (the splats that cover some pixel of its row of PSPLAT_BIN_WIDTH)
+// in draw order, shades the pixels the raster backend's sprite or quad covers with splat.frag's
+// arithmetic (core/splat_math.glsl's footprint coordinate, the footprint table, premultiplied
+// colour), accumulates in float32 registers (core/composite.glsl), and is written once,
+// rounded to the target's format once. The CPU computed each splat's set-up as splat.vert does
+// (core/tile_bins.h).
 #extension GL_GOOGLE_include_directive : require
 #include "splat_common.glsl"
 #include "core/compute_shared.h"
@@ -12,12 +14,12 @@ layout(constant_id = PSPLAT_SPEC_COMPOSITE) const uint kComposite = PSPLAT_COMPO
 layout(constant_id = PSPLAT_SPEC_OUTPUT) const uint kOutput = PSPLAT_OUTPUT_RGBA8;
 layout(local_size_x_id = PSPLAT_SPEC_TILE_X, local_size_y_id = PSPLAT_SPEC_TILE_Y) in;
 
-layout(std430, set = 0, binding = PSPLAT_CBINDING_FOOTPRINT) readonly buffer Footprint { float table[]; };
+layout(set = 0, binding = PSPLAT_CBINDING_FOOTPRINT) uniform samplerBuffer table;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_PARAMS) readonly buffer Params { ComputeParams params; };
-layout(std430, set = 0, binding = PSPLAT_CBINDING_SETUP) readonly buffer Setup { TileSplat setups[]; };
-layout(std430, set = 0, binding = PSPLAT_CBINDING_SETUP_SHAPES) readonly buffer SetupShapes { TileShape setupShapes[]; };
-layout(std430, set = 0, binding = PSPLAT_CBINDING_TILES) readonly buffer Tiles { uint tileRanges[]; };
-layout(std430, set = 0, binding = PSPLAT_CBINDING_LIST) readonly buffer List { uint list[]; };
+layout(set = 0, binding = PSPLAT_CBINDING_SPLATS) uniform usamplerBuffer splats;  // TileSplat: 3 texels
+layout(set = 0, binding = PSPLAT_CBINDING_SHAPES) uniform usamplerBuffer shapes;  // TileShape: 5 texels
+layout(std430, set = 0, binding = PSPLAT_CBINDING_TILES) readonly buffer Bins { uint binRanges[]; };
+layout(set = 0, binding = PSPLAT_CBINDING_LIST) uniform usamplerBuffer list;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_PIXELS) writeonly buffer Pixels { uint pixels[]; };
 layout(std430, set = 0, binding = PSPLAT_CBINDING_SKIPPED) buffer Skipped { uint skipped[]; };
 layout(std430, set = 0, binding = PSPLAT_CBINDING_ACCUMULATION) buffer Accumulation { vec4 accumulation[]; };
@@ -31,7 +33,7 @@ float sampleFootprint(float u) {
   precise float x = u * float(entries - 1u);
   const uint i = min(uint(x), entries - 2u);
   precise float t = x - float(i);
-  const float a = table[base + i], b = table[base + i + 1u];
+  const float a = texelFetch(table, int(base + i)).x, b = texelFetch(table, int(base + i + 1u)).x;
   precise float value = a + (b - a) * t;
   return value;
 }
@@ -40,60 +42,56 @@ void main() {
   const uint x = gl_GlobalInvocationID.x, y = gl_GlobalInvocationID.y;
   const uint width = uint(frame.viewport.x), height = uint(frame.viewport.y);
   const bool inside = x < width && y < height;
-  const uint tile = gl_WorkGroupID.y * params.tilesX + gl_WorkGroupID.x;
+  const uint bin = y * params.binsX + x / PSPLAT_BIN_WIDTH;
+  const uint p = y * width + x;
   // llvmpipe ends an invocation's loops after 65,535 iterations in all (measured: the 65,536th
   // splat on a pixel was dropped), so a list longer than PSPLAT_LIST_WINDOW takes several
   // passes, gl_WorkGroupID.z = pass, each continuing from the accumulation the last one stored.
   const uint pass = gl_WorkGroupID.z;
-  const uint listLength = tileRanges[2u * tile + 1u];
+  const uint listLength = inside ? binRanges[2u * bin + 1u] : 0u;
   const uint begin = min(listLength, pass * PSPLAT_LIST_WINDOW);
-  const uint first = tileRanges[2u * tile] + begin;
-  const uint count = inside ? min(listLength - begin, PSPLAT_LIST_WINDOW) : 0u;
-  const uint p = y * width + x;
-  // The pixel centre in the doubled sub-pixel units of the coverage, and as gl_FragCoord.
-  const int unit = 1 << params.subpixelBits;
-  const int px2 = (2 * int(x) + 1) * unit, py2 = (2 * int(y) + 1) * unit;
-  const vec2 pixel = vec2(float(x) + 0.5, float(y) + 0.5);
+  const uint first = inside ? binRanges[2u * bin] + begin : 0u;
+  const uint count = min(listLength - begin, PSPLAT_LIST_WINDOW);
+  const vec2 pixel = vec2(float(x) + 0.5, float(y) + 0.5);  // gl_FragCoord
   const SplatFrame f = splatFrame();
 
   vec4 acc = vec4(0.0);
   if (pass > 0u && inside) acc = accumulation[p];
   uint i = 0u;
-  {
-    for (; i < count; ++i) {
-      if (kComposite == PSPLAT_COMPOSITE_UNDER && terminated(acc)) break;
-      const uint n = list[first + i];
-      const ivec4 c = setups[n].coverage;
-      if (px2 < c.x || px2 >= c.y || py2 < c.z || py2 >= c.w) continue;
-      const vec4 centerRadius = setups[n].centerRadius;
-      SplatSetup setup = emptySetup();
-      setup.center = centerRadius.xy;
-      setup.radius = centerRadius.z;
-      vec2 coordinate;
-      if (kShape == PSPLAT_SHAPE_ELLIPSOID) {
-        const TileShape g = setupShapes[n];
-        setup.invDet = centerRadius.w;
-        setup.t0 = g.t01.xy;
-        setup.t1 = g.t01.zw;
-        setup.t2 = g.t2Extra.xy;
-        setup.depthOverFocal = g.t2Extra.z;
-        setup.lambdaC = g.t2Extra.w;
-        setup.awc = g.awc.xyz;
-        setup.ar = g.ar.xyz;
-        setup.ad = g.ad.xyz;
-        coordinate = ellipsoidCoordinate(setup, pixel, f, kFootprint);
-      } else {
-        coordinate = vec2(sphereCoordinate(setup, pixel, f, kFootprint), 1.0);
-      }
-      const float u = coordinate.x;
-      if (u >= 1.0) continue;  // splat.frag's discard
-      precise float value = sampleFootprint(u);
-      if (kShape == PSPLAT_SHAPE_ELLIPSOID) value = value * coordinate.y;
-      const vec4 colorAlpha = setups[n].colorAlpha;
-      precise float alpha = colorAlpha.a * value;
-      precise vec3 premultiplied = colorAlpha.rgb * alpha;
-      acc = compositeStep(acc, vec4(premultiplied, alpha), kComposite);
+  for (; i < count; ++i) {
+    if (kComposite == PSPLAT_COMPOSITE_UNDER && terminated(acc)) break;
+    const int n = int(texelFetch(list, int(first + i)).x);
+    // The bin holds this row; the splat covers columns [first, last] of it.
+    const uvec4 head = texelFetch(splats, 3 * n);
+    if (x < (head.x & 0xffffu) || x > (head.x >> 16u)) continue;
+    SplatSetup setup = emptySetup();
+    setup.center = uintBitsToFloat(head.yz);
+    setup.radius = uintBitsToFloat(head.w);
+    vec2 coordinate;
+    if (kShape == PSPLAT_SHAPE_ELLIPSOID) {
+      setup.invDet = uintBitsToFloat(texelFetch(splats, 3 * n + 2).x);
+      const vec4 t01 = uintBitsToFloat(texelFetch(shapes, 5 * n));
+      const vec4 t2Extra = uintBitsToFloat(texelFetch(shapes, 5 * n + 1));
+      setup.t0 = t01.xy;
+      setup.t1 = t01.zw;
+      setup.t2 = t2Extra.xy;
+      setup.depthOverFocal = t2Extra.z;
+      setup.lambdaC = t2Extra.w;
+      setup.awc = uintBitsToFloat(texelFetch(shapes, 5 * n + 2).xyz);
+      setup.ar = uintBitsToFloat(texelFetch(shapes, 5 * n + 3).xyz);
+      setup.ad = uintBitsToFloat(texelFetch(shapes, 5 * n + 4).xyz);
+      coordinate = ellipsoidCoordinate(setup, pixel, f, kFootprint);
+    } else {
+      coordinate = vec2(sphereCoordinate(setup, pixel, f, kFootprint), 1.0);
     }
+    const float u = coordinate.x;
+    if (u >= 1.0) continue;  // splat.frag's discard
+    precise float value = sampleFootprint(u);
+    if (kShape == PSPLAT_SHAPE_ELLIPSOID) value = value * coordinate.y;
+    const vec4 colorAlpha = uintBitsToFloat(texelFetch(splats, 3 * n + 1));
+    precise float alpha = colorAlpha.a * value;
+    precise vec3 premultiplied = colorAlpha.rgb * alpha;
+    acc = compositeStep(acc, vec4(premultiplied, alpha), kComposite);
   }
   if (!inside) return;
 

@@ -19,6 +19,8 @@ int runBench(int argc, char** argv) {
   std::optional<Composite> compositeFlag;
   std::vector<AAMode> schemes{AAMode::None};
   std::vector<FootprintMode> mappings{FootprintMode::Plane};
+  std::vector<Backend> backends{Backend::Raster};
+  int tileSize = 0;
   std::optional<KernelType> kernelFlag;
   int repeat = 5;
   std::string jsonPath;
@@ -45,6 +47,9 @@ int runBench(int argc, char** argv) {
   addFootprintFlag(app, mappings, "plane");
   addKernelFlag(app, kernelFlag, "gaussian");
   addCompositeFlag(app, compositeFlag, "over; over also sorts, timed separately as prepare");
+  addBackendFlag(app, backends, "raster");
+  addValueOption(app, "--tile", "N", "compute backend: tile side in pixels (default: 8)",
+                 [&](const std::string& v) { tileSize = int(parseInteger(v, "--tile", 1, 32)); });
   addEngineFlags(app, format, contextOptions);
   if (const auto done = command.parse(argc, argv)) return *done;
   const ImageSize size = sizeFlag.value_or(ImageSize{512, 512});
@@ -61,34 +66,44 @@ int runBench(int argc, char** argv) {
     settings.kernel = kernel;
     settings.aa = schemes.front();
     settings.footprint = mappings.front();
-    measureSplats(*ctx, makeBenchScene(std::size_t(counts.front()), diameters.front(), size, 1), settings, format, 1);
+    settings.tileSize = tileSize;
+    for (Backend backend : backends) {  // each backend's pipelines compile outside the timing
+      settings.backend = backend;
+      measureSplats(*ctx, makeBenchScene(std::size_t(counts.front()), diameters.front(), size, 1), settings, format, 1);
+    }
     const FillThroughput fill = measureFill(*ctx, format, {size.width, size.height}, 20 * repeat);
     std::printf("device: %s, target %ux%u %s, composite %s, kernel %s, %d timed frames per case\n\n",
                 ctx->deviceName().c_str(), size.width, size.height, toString(format), toString(composite),
                 toString(kernel), repeat);
-    std::printf("| aa | footprint | splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
-    const std::size_t cases = schemes.size() * mappings.size() * counts.size() * diameters.size();
+    std::printf("| backend | aa | footprint | splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate |\n");
+    std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    const std::size_t cases = schemes.size() * mappings.size() * counts.size() * diameters.size() * backends.size();
     std::size_t done = 0;
     for (AAMode aa : schemes)
       for (FootprintMode mapping : mappings)
         for (double count : counts)
           for (double diameter : diameters) {
-            std::fprintf(stderr, "psplat bench: case %zu of %zu: %s %s, %.0f splats of %g px...\n", ++done, cases,
-                         toString(aa), toString(mapping), count, diameter);
+            // The backends side by side on one scene, in one run.
             const Scene scene = makeBenchScene(std::size_t(count), diameter, size, 1);
-            settings.aa = aa;
-            settings.footprint = mapping;
-            const SplatThroughput t = measureSplats(*ctx, scene, settings, format, repeat);
-            std::printf("| %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", toString(aa), toString(mapping),
-                        count, diameter, t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
-                        100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
-            std::fflush(stdout);
-            results.push_back({{"aa", toString(aa)}, {"footprint", toString(mapping)}, {"splats", count},
-                               {"diameter_px", diameter}, {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs},
-                               {"splats_per_s", t.splatsPerSecond}, {"fragments_per_s", t.fragmentsPerSecond}});
+            for (Backend backend : backends) {
+              std::fprintf(stderr, "psplat bench: case %zu of %zu: %s %s %s, %.0f splats of %g px...\n", ++done, cases,
+                           toString(backend), toString(aa), toString(mapping), count, diameter);
+              settings.aa = aa;
+              settings.footprint = mapping;
+              settings.backend = backend;
+              const SplatThroughput t = measureSplats(*ctx, scene, settings, format, repeat);
+              std::printf("| %s | %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", toString(backend),
+                          toString(aa), toString(mapping), count, diameter, t.prepareMs, t.drawMs,
+                          t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
+                          100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
+              std::fflush(stdout);
+              results.push_back({{"backend", toString(backend)}, {"aa", toString(aa)}, {"footprint", toString(mapping)},
+                                 {"splats", count}, {"diameter_px", diameter}, {"prepare_ms", t.prepareMs},
+                                 {"draw_ms", t.drawMs}, {"splats_per_s", t.splatsPerSecond},
+                                 {"fragments_per_s", t.fragmentsPerSecond}});
+            }
           }
-    std::printf("| | blended fill (baseline) | | full target | | %.2f | | %.1f | 100%% |\n", fill.drawMs,
+    std::printf("| raster | | blended fill (baseline) | | full target | | %.2f | | %.1f | 100%% |\n", fill.drawMs,
                 fill.fragmentsPerSecond * 1e-6);
     if (reportValidation(*ctx, "bench")) return 3;
     if (!jsonPath.empty()) {
