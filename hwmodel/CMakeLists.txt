@@ -9,6 +9,7 @@ add_library(psplat_hwmodel STATIC
   splat_unit.cpp
   error_metrics.cpp
   advisor.cpp
+  compute_model.cpp
 )
 target_include_directories(psplat_hwmodel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_hwmodel PUBLIC psplat_core psplat_scenes Threads::Threads PRIVATE OpenEXR::OpenEXR)

@@ -18,6 +18,7 @@
 #include "engine/image_io.h"
 #include "engine/render.h"
 #include "hwmodel/advisor.h"
+#include "hwmodel/compute_model.h"
 
 namespace psplat::cli {
 namespace {
@@ -28,6 +29,7 @@ struct HwFlags {
   std::string accum, color, tableFormat, attenuationFormat;
   std::optional<hw::Rounding> rounding;
   hw::ArithmeticPolicy policy = hw::ArithmeticPolicy::Exact;
+  bool computePolicy = false;  // --policy compute: the compute backend's float32 accumulation
   std::optional<hw::BlendOperator> op;
   int subpixelBits = 8, threads = 0;
   bool compareGpu = false;
@@ -48,8 +50,13 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                  "nearest-even, nearest-away, toward-zero, toward-positive, toward-negative, stochastic[:SEED] "
                  "(default: nearest-even)",
                  [&](const std::string& v) { f.rounding = hw::parseRounding(v, "--rounding"); });
-  addValueOption(app, "--policy", "NAME", "blend arithmetic: exact, round-each, lavapipe (default: exact)",
-                 [&](const std::string& v) { f.policy = hw::parseArithmeticPolicy(v, "--policy"); });
+  addValueOption(app, "--policy", "NAME",
+                 "blend arithmetic: exact, round-each, lavapipe, or compute (the compute backend: float32 "
+                 "accumulation, one rounding to --accum) (default: exact)",
+                 [&](const std::string& v) {
+                   f.computePolicy = v == "compute";
+                   if (!f.computePolicy) f.policy = hw::parseArithmeticPolicy(v, "--policy");
+                 });
   addValueOption(app, "--operator", "NAME",
                  "over-premultiplied, over-straight, under, additive (default: from --composite)",
                  [&](const std::string& v) { f.op = hw::parseBlendOperator(v, "--operator"); });
@@ -130,7 +137,16 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
   {
     Progress progress("psplat hw");
     config.progress = [&](std::size_t done, std::size_t total) { progress.tiles(done, total); };
-    result = hw::simulate(list, scene.kernel.type, op, config);
+    if (f.computePolicy) {
+      if (!(config.formats[0] == config.formats[3]))
+        throw Error("--policy compute writes one format to every channel; --color " + config.formats[0].name() +
+                    " differs from --accum " + config.formats[3].name());
+      if (f.op && op != hw::blendOperatorFor(scene.composite))
+        throw Error(std::string("--policy compute composites as --composite says; drop --operator ") + toString(op));
+      result = hw::simulateCompute(list, scene.kernel.type, config.formats[3], config);
+    } else {
+      result = hw::simulate(list, scene.kernel.type, op, config);
+    }
   }
   const hw::ErrorMetrics error = hw::measureError(result);
   double nearestVanished = 0.0;
@@ -149,7 +165,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       {"accum", config.formats[3].name()},
       {"color", config.formats[0].name()},
       {"rounding", hw::toString(config.rounding)},
-      {"policy", toString(config.policy)},
+      {"policy", f.computePolicy ? "compute" : toString(config.policy)},
       {"lut_entries", config.lutEntries},
       {"table_format", config.tableFormat.name()},
       {"attenuation_format", config.attenuationFormat.name()},
@@ -172,7 +188,8 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
   std::printf("scene            %s (%ux%u, %zu splats drawn, k = %.4g)\n", scene.name.c_str(), scene.image.width,
               scene.image.height, result.splatsDrawn, result.k);
   std::printf("model            accum %s, color %s, %s, policy %s, %s\n", config.formats[3].name().c_str(),
-              config.formats[0].name().c_str(), hw::toString(config.rounding).c_str(), toString(config.policy), toString(op));
+              config.formats[0].name().c_str(), hw::toString(config.rounding).c_str(),
+              f.computePolicy ? "compute" : toString(config.policy), toString(op));
   std::printf("max_abs_error    %.6g (%.3g steps of 8 bits)\n", error.maxAbsError, error.maxErrorLsb8());
   std::printf("rms_error        %.6g\n", error.rmsError);
   std::printf("psnr_db          %.2f\n", error.psnrDb);
@@ -185,12 +202,15 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
     options.format = *target;
     options.lutEntries = config.lutEntries;
     options.showK = f.scene.showK;
+    // The compute policy is the compute backend's arithmetic; the others model the rasterizer's.
+    options.backend = f.computePolicy ? Backend::Compute : Backend::Raster;
     const RenderResult gpu = renderScene(*ctx, scene, options);
     if (reportValidation(*ctx, "hw")) return 3;
     const hw::TargetComparison cmp =
         hw::compareWithReadback(result, gpu.image.raw, int(bytesPerPixel(*target) / 4), config.formats);
     stats["device"] = gpu.device;
     stats["target_format"] = toString(*target);
+    stats["backend"] = toString(*options.backend);
     stats["gpu_mismatched_pixels"] = cmp.mismatchedPixels;
     stats["gpu_max_lsb_diff"] = cmp.maxLsbDiff;
     std::printf("device           %s (%s target)\n", gpu.device.c_str(), toString(*target));
@@ -266,6 +286,8 @@ int runHw(int argc, char** argv) {
         if (f.advise && f.compareGpu) throw UsageError("--compare-gpu applies to psplat hw, not to advise");
         if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
           throw UsageError("--policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
+        if (f.advise && f.computePolicy)
+          throw UsageError("--policy compute rounds only to the compute backend's four formats; advise sweeps formats");
       }))
     return *done;
   try {

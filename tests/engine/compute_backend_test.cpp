@@ -16,6 +16,9 @@
 
 #include "engine/compute_renderer.h"
 #include "engine_fixture.h"
+#include "hwmodel/advisor.h"
+#include "hwmodel/compute_model.h"
+#include "run_psplat.h"
 #include "scenes/ellipsoid.h"
 #include "scenes/scene_loader.h"
 
@@ -252,6 +255,79 @@ TEST_F(ComputeBackend, DataScenesEqualRaster) {
     Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/" + name);
     scene.image = {96, 96};
     expectSameImage(scene, name);
+  }
+}
+
+// The hardware model's compute policy: core/composite.glsl compiled as C++ reproduces the
+// compute backend's read-back bit for bit, in every target format, for every composite.
+hw::TargetComparison compareComputeModel(const Scene& scene, const char* format, TargetFormat target) {
+  hw::SplatUnitConfig config;
+  config.maxPointSize = sharedContext().maxPointSize();
+  config.reference = false;
+  const hw::DrawList list = hw::prepareDrawList(scene, false, config.maxPointSize);
+  const hw::NumberFormat f = hw::parseNumberFormat(format, "test");
+  const hw::SimulationResult model = hw::simulateCompute(list, scene.kernel.type, f, config);
+  RenderOptions options;
+  options.format = target;
+  options.backend = Backend::Compute;
+  const RenderResult gpu = renderScene(sharedContext(), scene, options);
+  return hw::compareWithReadback(model, gpu.image.raw, int(bytesPerPixel(target) / 4), {f, f, f, f});
+}
+
+TEST_F(ComputeBackend, HardwareModelComputePolicyMatchesEveryBit) {
+  struct Target {
+    const char* format;
+    TargetFormat target;
+  };
+  for (const Target& t : {Target{"unorm8", TargetFormat::Rgba8}, Target{"unorm16", TargetFormat::Rgba16},
+                          Target{"fp16", TargetFormat::Rgba16f}, Target{"fp32", TargetFormat::Rgba32f}}) {
+    Scene checkerboard = loadScene("checkerboard");
+    checkerboard.image = {128, 96};
+    for (Composite composite : {Composite::Over, Composite::Under, Composite::Xray}) {
+      checkerboard.composite = composite;
+      const hw::TargetComparison cmp = compareComputeModel(checkerboard, t.format, t.target);
+      EXPECT_EQ(cmp.mismatchedPixels, 0u) << t.format << " checkerboard " << toString(composite) << ": first at pixel "
+                                          << cmp.firstMismatch << ", max diff " << cmp.maxLsbDiff;
+    }
+    Scene ellipsoids = randomEllipsoids(9, 400);
+    ellipsoids.footprint = FootprintMode::Exact;
+    ellipsoids.composite = Composite::Under;
+    EXPECT_EQ(compareComputeModel(ellipsoids, t.format, t.target).mismatchedPixels, 0u) << t.format << " ellipsoids";
+  }
+}
+
+TEST_F(ComputeBackend, HardwareModelComputePolicyCanFail) {
+  // The comparison sees a difference: the raster backend's rgba8 image (blended in 8 bits at
+  // every fragment) is not the compute backend's (rounded once).
+  Scene scene = randomScene(3);
+  hw::SplatUnitConfig config;
+  config.maxPointSize = sharedContext().maxPointSize();
+  config.reference = false;
+  const hw::DrawList list = hw::prepareDrawList(scene, false, config.maxPointSize);
+  const hw::SimulationResult model = hw::simulateCompute(list, scene.kernel.type, hw::unormFormat(8), config);
+  RenderOptions options;
+  options.format = TargetFormat::Rgba8;
+  const RenderResult raster = renderScene(sharedContext(), scene, options);
+  EXPECT_GT(hw::compareWithReadback(model, raster.image.raw, 1, {hw::unormFormat(8), hw::unormFormat(8),
+                                                                   hw::unormFormat(8), hw::unormFormat(8)})
+                .mismatchedPixels,
+            100u);
+}
+
+TEST(ComputeBackendCli, BadBackendIsOneSentenceNamingOptionAndValue) {
+  for (const std::string command : {"render checkerboard -o never.png", "bench --splats 10"}) {
+    const Outcome out = runPsplat(command + " --backend bogus");
+    EXPECT_EQ(out.exitCode, 2) << out.output;
+    EXPECT_NE(out.output.find("--backend is \"bogus\"; it must be raster or compute"), std::string::npos) << out.output;
+  }
+}
+
+TEST(ComputeBackendCli, HwComparesTheComputeBackendBitForBit) {
+  for (const char* format : {"unorm8", "fp32"}) {
+    const Outcome out =
+        runPsplat(std::string("hw checkerboard --size 96x64 --policy compute --accum ") + format + " --compare-gpu");
+    EXPECT_EQ(out.exitCode, 0) << out.output;
+    EXPECT_NE(out.output.find("gpu_mismatched_pixels 0"), std::string::npos) << out.output;
   }
 }
 

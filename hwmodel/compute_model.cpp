@@ -1,0 +1,91 @@
+#include "hwmodel/compute_model.h"
+
+#include <Imath/half.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/composite.h"
+#include "core/footprint.h"
+
+namespace psplat::hw {
+
+bool computeTargetFormat(const NumberFormat& f) {
+  return f == unormFormat(8) || f == unormFormat(16) || f == binary16Format() || f == binary32Format();
+}
+
+namespace {
+
+// The tile pass's final write: one rounding from the float32 accumulator to the target's code.
+std::uint32_t storeCode(float value, const NumberFormat& target) {
+  if (target.family == FormatFamily::Unorm)
+    return std::uint32_t(f32::unormCode(value, target.unormBits == 8 ? 255.0f : 65535.0f));
+  if (target.exponentBits == 5) return Imath::half(value).bits();  // packHalf2x16: nearest, ties to even
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, 4);
+  return bits;
+}
+
+std::uint32_t compositeId(Composite c) {
+  return c == Composite::Over ? PSPLAT_COMPOSITE_OVER : c == Composite::Under ? PSPLAT_COMPOSITE_UNDER
+                                                                                : PSPLAT_COMPOSITE_XRAY;
+}
+
+}  // namespace
+
+SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const NumberFormat& target,
+                                 const SplatUnitConfig& config) {
+  if (!computeTargetFormat(target))
+    throw Error("--policy compute rounds once to the compute backend's target, unorm8, unorm16, fp16 or fp32, not " +
+                target.name());
+  // The float64 reference and the bookkeeping from the raster model, without its blend.
+  SplatUnitConfig referenceOnly = config;
+  referenceOnly.model = false;
+  referenceOnly.formats = {target, target, target, target};
+  SimulationResult result = simulate(list, kernel, blendOperatorFor(list.composite), referenceOnly);
+
+  const std::uint32_t width = std::uint32_t(list.frame.view.width), height = std::uint32_t(list.frame.view.height);
+  const FrameConstants frame = frameConstants(list, config.lutEntries);
+  const std::vector<double> tableD = footprintTable(kernel, config.lutEntries);
+  std::vector<float> table(tableD.size());
+  for (std::size_t i = 0; i < tableD.size(); ++i)
+    table[i] = float(config.tableFormat.decode(config.tableFormat.encode(double(float(tableD[i])), config.rounding)));
+
+  // Splat-major in draw order gives every pixel its splats in the tile pass's order.
+  const std::uint32_t composite = compositeId(list.composite);
+  std::vector<glm::vec4> acc(std::size_t(width) * height, glm::vec4(0.0f));
+  std::size_t fragments = 0;
+  for (const DrawItem& item : list.items) {
+    const VertexOutput v = shadeVertex(item, frame, config);
+    std::int64_t x0, x1, y0, y1;
+    coveredRange(v.loX, v.hiX, config.subpixelBits, x0, x1);
+    coveredRange(v.loY, v.hiY, config.subpixelBits, y0, y1);
+    x0 = std::max<std::int64_t>(x0, 0), y0 = std::max<std::int64_t>(y0, 0);
+    x1 = std::min<std::int64_t>(x1, width - 1), y1 = std::min<std::int64_t>(y1, height - 1);
+    for (std::int64_t y = y0; y <= y1; ++y)
+      for (std::int64_t x = x0; x <= x1; ++x) {
+        glm::vec4& a = acc[std::size_t(y) * width + x];
+        if (composite == PSPLAT_COMPOSITE_UNDER && f32::terminated(a)) continue;
+        const float alpha = shadeFragment(v, float(x) + 0.5f, float(y) + 0.5f, frame, table);
+        if (alpha < 0.0f) continue;  // discarded
+        const glm::vec3 premultiplied = glm::vec3(v.colorAlpha) * alpha;
+        a = f32::compositeStep(a, glm::vec4(premultiplied, alpha), composite);
+        ++fragments;
+      }
+  }
+  result.codes.resize(acc.size() * 4);
+  result.model.resize(acc.size() * 4);
+  for (std::size_t p = 0; p < acc.size(); ++p)
+    for (int c = 0; c < 4; ++c) {
+      const std::uint32_t code = storeCode(acc[p][c], target);
+      result.codes[p * 4 + c] = code;
+      result.model[p * 4 + c] = target.decode(code);
+    }
+  result.width = width;
+  result.height = height;
+  result.modelFragments = fragments;
+  result.channelsComputed = 4;
+  return result;
+}
+
+}  // namespace psplat::hw
