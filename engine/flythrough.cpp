@@ -1,6 +1,7 @@
 #include "engine/flythrough.h"
 
 #include "core/metrics.h"
+#include "engine/compute_renderer.h"
 
 #include <cmath>
 #include <string>
@@ -25,20 +26,28 @@ FlythroughResult renderFlythrough(Context& ctx, const Scene& scene, const Render
   result.strip.rgba.assign(std::size_t(path.frames) * rows * 4, 0.0f);
 
   HeadlessTarget target(ctx, options.format, {scene.image.width, scene.image.height});
-  SplatRenderer renderer(ctx, vkFormat(options.format));
   const RenderSettings settings = resolveSettings(scene, options);
   Scene frame = scene;
-  for (int f = 0; f < path.frames; ++f) {
-    frame.camera.eye = scene.camera.eye + double(f) * path.step;
-    frame.camera.target = scene.camera.target + double(f) * path.step;
-    renderer.prepare(frame, settings);
-    target.draw(renderer);
-    const ImageData image = target.readback();
-    for (std::uint32_t r = 0; r < rows; ++r)
-      for (int c = 0; c < 4; ++c)
-        result.strip.rgba[(std::size_t(r) * path.frames + f) * 4 + c] =
-            image.rgba[(std::size_t(path.rowBegin + r) * image.width + path.column) * 4 + c];
-    if (progress) progress(f);
+  auto fly = [&](auto& renderer) {
+    for (int f = 0; f < path.frames; ++f) {
+      frame.camera.eye = scene.camera.eye + double(f) * path.step;
+      frame.camera.target = scene.camera.target + double(f) * path.step;
+      renderer.prepare(frame, settings);
+      target.draw(renderer);
+      const ImageData image = target.readback();
+      for (std::uint32_t r = 0; r < rows; ++r)
+        for (int c = 0; c < 4; ++c)
+          result.strip.rgba[(std::size_t(r) * path.frames + f) * 4 + c] =
+              image.rgba[(std::size_t(path.rowBegin + r) * image.width + path.column) * 4 + c];
+      if (progress) progress(f);
+    }
+  };
+  if (settings.backend == Backend::Compute) {
+    ComputeSplatRenderer renderer(ctx, vkFormat(options.format));
+    fly(renderer);
+  } else {
+    SplatRenderer renderer(ctx, vkFormat(options.format));
+    fly(renderer);
   }
   result.temporalVariation =
       metrics::temporalVariation(metrics::toDoubles(result.strip.rgba), std::uint32_t(path.frames), rows);

@@ -1,5 +1,7 @@
 #include "engine/tradeoff.h"
 
+#include "engine/compute_renderer.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -178,14 +180,24 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
     settings.kernel = config.kernel;
     settings.composite = scene.composite;
     settings.lutEntries = config.lutEntries;
+    settings.backend = scene.backend;
     HeadlessTarget target(ctx, config.format, {scene.image.width, scene.image.height});
-    SplatRenderer renderer(ctx, vkFormat(config.format));
-    renderer.prepare(scene, settings);
-    target.draw(renderer);  // warm-up: pipelines compile on first use
     std::vector<double> prepare, draw;
-    for (int i = 0; i < frames; ++i) {
-      prepare.push_back(renderer.prepare(scene, settings).prepareMs);
-      draw.push_back(target.draw(renderer).gpuMs);
+    auto measure = [&](auto& renderer, auto&& forget) {
+      renderer.prepare(scene, settings);
+      target.draw(renderer);  // warm-up: pipelines compile on first use
+      for (int i = 0; i < frames; ++i) {
+        forget(renderer);  // every frame timed as a moving view's
+        prepare.push_back(renderer.prepare(scene, settings).prepareMs);
+        draw.push_back(target.draw(renderer).gpuMs);
+      }
+    };
+    if (settings.backend == Backend::Compute) {
+      ComputeSplatRenderer renderer(ctx, vkFormat(config.format));
+      measure(renderer, [](ComputeSplatRenderer& r) { r.invalidate(); });
+    } else {
+      SplatRenderer renderer(ctx, vkFormat(config.format));
+      measure(renderer, [](SplatRenderer&) {});
     }
     row.prepareMs = median(prepare);
     row.drawMs = median(draw);

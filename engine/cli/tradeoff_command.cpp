@@ -108,6 +108,7 @@ int runTradeoff(int argc, char** argv) {
   addFootprintFlag(command.app(), flags.footprint, "the scene's");
   addKernelFlag(command.app(), flags.kernel, "the scene's");
   addCompositeFlag(command.app(), flags.composite, "the scene's");
+  addBackendFlag(command.app(), flags.backend, "the scene's");
   addSizeFlag(command.app(), flags.size, "the scene's");
   addEyeFlag(command.app(), flags.eye);
   addTargetFlag(command.app(), flags.target);
