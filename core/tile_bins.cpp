@@ -63,19 +63,20 @@ void setUpTileSplats(const TileInputs& in, gpu::TileSplat* splats, gpu::TileShap
                      unsigned threads) {
   const f32::SplatFrame frame = splatFrame32(in.params);
   auto work = [&](std::size_t begin, std::size_t end) {
+    gpu::GpuSplat s;
+    gpu::GpuShape g;
     for (std::size_t n = begin; n < end; ++n) {
-      const gpu::GpuSplat& s = in.splats[n];
+      const bool quad = in.input(n, s, g);
       const glm::vec3 rel(s.relPosition);
       f32::SplatSetup setup;
       if (in.ellipsoids) {
-        const gpu::GpuShape& g = in.shapes[n];
         setup = f32::setupEllipsoid(rel, glm::vec3(g.axis[0]), glm::vec3(g.axis[1]), glm::vec3(g.axis[2]),
                                     glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame, in.aa, in.mapping);
       } else {
         setup = f32::setupSphere(rel, s.relPosition.w, frame, in.aa, in.mapping);
       }
       const float alpha = s.colorAlpha.a * setup.alphaScale;  // splat.vert's outColor.a
-      const PixelBox box = coveredPixels(setup, in.quad[n] != 0, frame, in.subpixelBits, in.maxPointSize);
+      const PixelBox box = coveredPixels(setup, quad, frame, in.subpixelBits, in.maxPointSize);
       covered[n] = box;
       gpu::TileSplat& t = splats[n];
       t.columns = box.empty() ? 0u : std::uint32_t(box.x0) | (std::uint32_t(box.x1) << 16);
@@ -104,7 +105,8 @@ void setUpTileSplats(const TileInputs& in, gpu::TileSplat* splats, gpu::TileShap
 }
 
 void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::uint32_t height,
-               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins) {
+               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins,
+               const std::function<std::uint32_t*(std::size_t)>& listStorage, unsigned threads) {
   // Record slots: a stable counting sort by the tile of the first covered pixel.
   const std::uint32_t tilesX = (width + tileWidth - 1) / tileWidth, tilesY = (height + tileHeight - 1) / tileHeight;
   {
@@ -125,17 +127,34 @@ void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::u
   bins.binsX = (width + binWidth - 1) / binWidth;
   bins.rows = height;
   const std::size_t count = std::size_t(bins.binsX) * bins.rows;
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = unsigned(std::clamp<std::size_t>(covered.size() / 20000, 1, std::min<std::size_t>(threads, height)));
+  // Each thread bins its own band of rows, visiting every splat in draw order: the bands' bins
+  // are disjoint, so the result does not depend on the number of threads.
+  auto band = [&](unsigned t) {
+    return std::pair<std::int32_t, std::int32_t>(std::int32_t(std::size_t(height) * t / threads),
+                                                 std::int32_t(std::size_t(height) * (t + 1) / threads) - 1);
+  };
+  auto parallel = [&](auto&& work) {
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    work(0u);
+    for (auto& th : pool) th.join();
+  };
   // Counting sort by bin, stable: count, prefix sum, then place in draw order.
   std::vector<std::uint32_t> next(count, 0);
-  for (const PixelBox& b : covered) {
-    if (b.empty()) continue;
-    const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
-    for (std::int32_t y = b.y0; y <= b.y1; ++y) {
-      std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
-      for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
+  parallel([&](unsigned t) {
+    const auto [r0, r1] = band(t);
+    for (const PixelBox& b : covered) {
+      if (b.empty() || b.y1 < r0 || b.y0 > r1) continue;
+      const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
+      for (std::int32_t y = std::max(b.y0, r0); y <= std::min(b.y1, r1); ++y) {
+        std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
+        for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
+      }
     }
-  }
-  bins.ranges.assign(2 * count, 0);
+  });
+  bins.ranges.resize(2 * count);
   std::uint64_t total = 0;
   bins.pixelEvaluations = 0;
   bins.longestList = 0;
@@ -149,17 +168,28 @@ void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::u
     next[t] = std::uint32_t(total);
     total += n;
   }
-  bins.list.resize(total);
-  std::uint32_t* list = bins.list.data();
-  for (std::size_t n = 0; n < covered.size(); ++n) {
-    const PixelBox& b = covered[n];
-    if (b.empty()) continue;
-    const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
-    for (std::int32_t y = b.y0; y <= b.y1; ++y) {
-      std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
-      for (std::uint32_t bx = bx0; bx <= bx1; ++bx) list[row[bx]++] = bins.slot[n];
-    }
+  bins.entries = total;
+  std::uint32_t* list = nullptr;
+  if (listStorage) {
+    bins.list.clear();
+    list = listStorage(total);
+  } else {
+    bins.list.resize(total);
+    list = bins.list.data();
   }
+  parallel([&](unsigned t) {
+    const auto [r0, r1] = band(t);
+    for (std::size_t n = 0; n < covered.size(); ++n) {
+      const PixelBox& b = covered[n];
+      if (b.empty() || b.y1 < r0 || b.y0 > r1) continue;
+      const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
+      const std::uint32_t slot = bins.slot[n];
+      for (std::int32_t y = std::max(b.y0, r0); y <= std::min(b.y1, r1); ++y) {
+        std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
+        for (std::uint32_t bx = bx0; bx <= bx1; ++bx) list[row[bx]++] = slot;
+      }
+    }
+  });
 }
 
 }  // namespace psplat

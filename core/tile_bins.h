@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/compute_shared.h"
@@ -28,11 +29,11 @@ struct PixelBox {
 PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::SplatFrame& frame, int subpixelBits,
                        float maxPointSize);
 
-// The inputs of one frame's splats, in draw order, as the raster backend uploads them.
+// The inputs of one frame's splats, in draw order, as the raster backend uploads them:
+// input(n, splat, shape) fills splat n's (and for ellipsoids its shape) and returns whether the
+// draw order chose the quad path for it. Called from several threads at once.
 struct TileInputs {
-  const gpu::GpuSplat* splats = nullptr;
-  const gpu::GpuShape* shapes = nullptr;  // ellipsoids only
-  const std::uint8_t* quad = nullptr;     // 1 where the draw order chose the quad path
+  std::function<bool(std::size_t, gpu::GpuSplat&, gpu::GpuShape&)> input;
   std::size_t count = 0;
   gpu::FrameParams params{};
   bool ellipsoids = false;
@@ -51,6 +52,7 @@ struct TileBins {
   std::uint32_t binsX = 0, rows = 0;
   std::vector<std::uint32_t> ranges;   // per bin (row-major): first list entry, count
   std::vector<std::uint32_t> list;     // record slots, bin by bin, each bin's in draw order
+  std::size_t entries = 0;             // list length (in bins.list or the caller's storage)
   // Where each splat's record goes (kNoSlot for splats that cover no pixel): ordered by the
   // screen tile of its first covered pixel, and by draw order within a tile, so that the splats
   // one workgroup reads lie together in memory. (In draw order they are scattered over the whole
@@ -64,8 +66,11 @@ struct TileBins {
 constexpr std::uint32_t kNoSlot = 0xffffffffu;
 
 // Bin `covered` (in draw order) into rows of binWidth pixels over a width x height image, and
-// place the records by tiles of tileWidth x tileHeight pixels (the tile pass's workgroups).
+// place the records by tiles of tileWidth x tileHeight pixels (the tile pass's workgroups). The
+// list goes where listStorage(entries) says (the caller's upload buffer, say), or into
+// bins.list when it is empty; rows are binned on `threads` threads (0: all cores).
 void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::uint32_t height,
-               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins);
+               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins,
+               const std::function<std::uint32_t*(std::size_t)>& listStorage = {}, unsigned threads = 0);
 
 }  // namespace psplat

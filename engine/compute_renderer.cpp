@@ -182,27 +182,21 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
   params_ = frameParams(order.frame, settings.lutEntries);
   extent_ = {scene.image.width, scene.image.height};
 
-  // The raster backend's float32 inputs, in draw order.
   FrameStats stats;
-  inputs_.resize(n);
-  inputShapes_.resize(ellipsoids_ ? n : 0);
-  quad_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const DrawOrderEntry& entry = order.entries[i];
-    inputs_[i] = gpuSplat(scene, entry.index, view);
-    if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
-      inputs_[i].colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
-    if (ellipsoids_) inputShapes_[i] = gpuShape(scene, entry.index);
-    quad_[i] = entry.path == DrawPath::Quad;
-    (entry.path == DrawPath::Quad ? stats.quadPath : stats.pointPath)++;
-  }
+  for (const DrawOrderEntry& entry : order.entries) (entry.path == DrawPath::Quad ? stats.quadPath : stats.pointPath)++;
 
   // Set-up and coverage (what splat.vert and the rasterizer compute), then the bins.
   ensureFootprintTables(settings.lutEntries);
   TileInputs in;
-  in.splats = inputs_.data();
-  in.shapes = inputShapes_.data();
-  in.quad = quad_.data();
+  // The raster backend's float32 inputs, in draw order.
+  in.input = [&](std::size_t i, gpu::GpuSplat& splat, gpu::GpuShape& shape) {
+    const DrawOrderEntry& entry = order.entries[i];
+    splat = gpuSplat(scene, entry.index, view);
+    if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
+      splat.colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
+    if (ellipsoids_) shape = gpuShape(scene, entry.index);
+    return entry.path == DrawPath::Quad;
+  };
   in.count = n;
   in.params = params_;
   in.ellipsoids = ellipsoids_;
@@ -217,7 +211,11 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
   const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
   tileWidth_ = (side + PSPLAT_BIN_WIDTH - 1) / PSPLAT_BIN_WIDTH * PSPLAT_BIN_WIDTH;
   tileHeight_ = side;
-  binSplats(covered_, extent_.width, extent_.height, PSPLAT_BIN_WIDTH, tileWidth_, tileHeight_, bins_);
+  binSplats(covered_, extent_.width, extent_.height, PSPLAT_BIN_WIDTH, tileWidth_, tileHeight_, bins_,
+            [&](std::size_t entries) {  // straight into the upload buffer
+              ensureBuffer(buffers_[PSPLAT_CBINDING_LIST], entries * sizeof(std::uint32_t), "bin lists");
+              return static_cast<std::uint32_t*>(buffers_[PSPLAT_CBINDING_LIST].mapped);
+            });
   // The records in the bins' order (splats that cover nothing have none).
   ensureBuffer(buffers_[PSPLAT_CBINDING_SPLATS], bins_.records * sizeof(gpu::TileSplat), "splat set-up buffer");
   ensureBuffer(buffers_[PSPLAT_CBINDING_SHAPES], (ellipsoids_ ? bins_.records : 1) * sizeof(gpu::TileShape),
@@ -231,9 +229,7 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
     if (ellipsoids_) recordShapes[slot] = recordShapes_[i];
   }
   ensureBuffer(buffers_[PSPLAT_CBINDING_TILES], bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_LIST], bins_.list.size() * sizeof(std::uint32_t), "bin lists");
   std::memcpy(buffers_[PSPLAT_CBINDING_TILES].mapped, bins_.ranges.data(), bins_.ranges.size() * sizeof(std::uint32_t));
-  std::memcpy(buffers_[PSPLAT_CBINDING_LIST].mapped, bins_.list.data(), bins_.list.size() * sizeof(std::uint32_t));
 
   passes_ = std::max<std::uint32_t>(1, (bins_.longestList + PSPLAT_LIST_WINDOW - 1) / PSPLAT_LIST_WINDOW);
   const std::size_t pixels = std::size_t(extent_.width) * extent_.height;
@@ -252,7 +248,7 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
   stats.k = order.frame.k;
   stats.focalPx = view.focalPx;
   stats.tiles = std::size_t((extent_.width + tileWidth_ - 1) / tileWidth_) * ((extent_.height + tileHeight_ - 1) / tileHeight_);
-  stats.tileEntries = bins_.list.size();
+  stats.tileEntries = bins_.entries;
   stats.pixelEvaluations = bins_.pixelEvaluations;
   stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats_ = stats;

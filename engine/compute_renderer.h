@@ -83,10 +83,7 @@ class ComputeSplatRenderer {
   gpu::FrameParams params_{};
   VkExtent2D extent_{0, 0};
   std::uint32_t tileWidth_ = 8, tileHeight_ = 8, passes_ = 1;
-  // The frame's inputs in draw order (the raster backend's float32 values), their coverage, bins.
-  std::vector<gpu::GpuSplat> inputs_;
-  std::vector<gpu::GpuShape> inputShapes_;
-  std::vector<std::uint8_t> quad_;
+  // The frame's splats' coverage, set-up records and bins.
   std::vector<PixelBox> covered_;
   std::vector<gpu::TileSplat> records_;  // in draw order; the buffer holds them in the bins' order
   std::vector<gpu::TileShape> recordShapes_;
