@@ -190,6 +190,14 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
   TileInputs in;
   // The raster backend's float32 inputs, in draw order.
   in.input = [&](std::size_t i, gpu::GpuSplat& splat, gpu::GpuShape& shape) {
+    // The draw order visits the scene's splats at random: fetch ahead (measured 21% of a
+    // prepare of 400k random splats went to this gather before).
+    constexpr std::size_t kAhead = 16;
+    if (i + kAhead < n) {
+      const std::uint32_t ahead = order.entries[i + kAhead].index;
+      __builtin_prefetch(&scene.splats[ahead]);
+      if (ellipsoids_) __builtin_prefetch(&scene.shapes[ahead]);
+    }
     const DrawOrderEntry& entry = order.entries[i];
     splat = gpuSplat(scene, entry.index, view);
     if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
