@@ -10,7 +10,6 @@
 #include <glm/glm.hpp>
 #include "core/splat_shared.h"
 namespace psplat::gpu {
-using ivec4 = glm::ivec4;
 #endif
 
 // Specialization constants beyond core/splat_shared.h's (ids 0-4). The workgroup is

@@ -194,7 +194,7 @@ TEST_F(CliTest, EveryCommandsHelpNamesItsOptionsAndTheirDefaults) {
   const std::pair<std::string, std::vector<std::string>> commands[] = {
       {"render",
        {"usage: psplat render SCENE [options] -o OUT.png|OUT.exr", "--aa none|swan|ewa|mip", "(default: the scene's, swan)",
-        "--footprint plane|ray|exact", "--kernel gaussian|cubic", "--composite over|xray", "--size WxH", "--eye x,y,z",
+        "--footprint plane|ray|exact", "--kernel gaussian|cubic", "--composite over|under|xray", "--backend raster|compute", "--size WxH", "--eye x,y,z",
         "--target x,y,z", "--fov DEG", "--show-k", "--lut-entries N", "(default: 4096)", "--stats FILE.json",
         "-o, --output FILE", "--format rgba8|rgba16|rgba16f|rgba32f", "(default: rgba8)", "--device NAME", "-h, --help"}},
       {"flythrough",
@@ -204,7 +204,7 @@ TEST_F(CliTest, EveryCommandsHelpNamesItsOptionsAndTheirDefaults) {
       {"bench",
        {"usage: psplat bench [options]", "--splats N,N,...", "(default: 100000,400000,1000000)", "--diameters D,D,...",
         "(default: 2,4,8)", "--size WxH", "(default: 512x512)", "--format rgba8|rgba16|rgba16f|rgba32f",
-        "--composite over|xray", "--aa S,S,...", "(default: none)", "--footprint M,M,...", "(default: plane)",
+        "--composite over|under|xray", "--backend B,B,...", "--aa S,S,...", "(default: none)", "--footprint M,M,...", "(default: plane)",
         "--kernel gaussian|cubic", "(default: gaussian)", "--repeat N", "(default: 5)", "--device NAME", "--json FILE"}},
   };
   for (const auto& [command, texts] : commands) {

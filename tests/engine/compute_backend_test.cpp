@@ -322,6 +322,20 @@ TEST(ComputeBackendCli, BadBackendIsOneSentenceNamingOptionAndValue) {
   }
 }
 
+TEST(ComputeBackendScene, RenderBackendFieldChoosesTheBackendAndRefusesOthers) {
+  nlohmann::json doc = {{"generator", {{"type", "checkerboard"}}}, {"render", {{"backend", "compute"}}}};
+  EXPECT_EQ(parseSceneJson(doc, "scene.json", ".").backend, Backend::Compute);
+  doc["render"]["backend"] = "bogus";
+  try {
+    parseSceneJson(doc, "scene.json", ".");
+    ADD_FAILURE() << "a bogus backend was accepted";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("render.backend"), std::string::npos) << message;
+    EXPECT_NE(message.find("\"bogus\"; it must be raster or compute"), std::string::npos) << message;
+  }
+}
+
 TEST(ComputeBackendCli, HwComparesTheComputeBackendBitForBit) {
   for (const char* format : {"unorm8", "fp32"}) {
     const Outcome out =
