@@ -15,6 +15,7 @@ add_library(psplat_engine STATIC
   resources.cpp
   host_view.cpp
   splat_renderer.cpp
+  compute_renderer.cpp
 )
 target_include_directories(psplat_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # The generated SPIR-V headers are compiled into the library: an installed engine needs no
