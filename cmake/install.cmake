@@ -25,6 +25,7 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/engine/resources.h
   ${PROJECT_SOURCE_DIR}/engine/host_view.h
   ${PROJECT_SOURCE_DIR}/engine/splat_renderer.h
+  ${PROJECT_SOURCE_DIR}/engine/compute_renderer.h
   DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/engine)
 # core/splat_math.glsl is C++ too (core/splat_math.h includes it), and core/splat_shared.h is
 # the layout both sides read.
