@@ -34,6 +34,7 @@ if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(shaders)
   add_subdirectory(engine)
 endif()
+add_subdirectory(bench)
 
 if(PSPLAT_BUILD_TESTS)
   enable_testing()

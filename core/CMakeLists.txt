@@ -5,6 +5,7 @@ add_library(psplat_core STATIC
   primitive.cpp
   footprint.cpp
   draw_order.cpp
+  draw_order_cache.cpp
   metrics.cpp
 )
 target_include_directories(psplat_core PUBLIC ${PROJECT_SOURCE_DIR})

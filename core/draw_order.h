@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/primitive.h"
@@ -29,6 +30,31 @@ struct DrawOrder {
 // `maxPointSize`: the device's largest point (255 on lavapipe); wider splats take the quad path.
 DrawOrder prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
                            double maxPointSize);
+// Working storage for the draw order's projection and sort, kept between frames by a caller
+// that prepares every frame: uninitialised, it grows and never shrinks.
+class DrawOrderScratch {
+ public:
+  DrawOrderEntry* reserve(std::size_t count);  // room for `count` entries, contents undefined
+
+ private:
+  struct Free {
+    void operator()(DrawOrderEntry* p) const;
+  };
+  std::unique_ptr<DrawOrderEntry, Free> storage_;
+  std::size_t capacity_ = 0;
+};
+
+// The same into `order`, reusing its storage and that of `scratch`: a caller that prepares
+// every frame allocates nothing once both are large enough.
+void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
+                      double maxPointSize, DrawOrder& order, DrawOrderScratch& scratch);
+
+// Back to front by depth, equal depths in their present order: the `over` order. A stable
+// least-significant-digit radix sort on the float64 depth's bits (docs/performance.md measures
+// it against std::sort); the result equals std::stable_sort by descending depth for any
+// NaN-free depths, -0 and +0 counting as equal.
+void sortBackToFront(std::vector<DrawOrderEntry>& entries, DrawOrderScratch& scratch);
+void sortBackToFront(std::vector<DrawOrderEntry>& entries);
 
 // A point sprite is clipped by its centre, so splats whose centre lies within this margin of
 // the image border or beyond it take the quad path; the margin covers float32 differences
