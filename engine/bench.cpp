@@ -54,14 +54,16 @@ SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSett
   // One frame per submission, as a renderer submits (frames recorded back to back in one
   // submission overlap in llvmpipe and would report a rate no single frame reaches). Each
   // frame is prepared again, as a moving camera needs; the medians resist a noisy machine.
-  std::vector<double> prepare, draw;
+  std::vector<double> prepare, draw, frame;
   for (int i = 0; i < repeat; ++i) {
     stats = renderer.prepare(scene, settings);
     prepare.push_back(stats.prepareMs);
     draw.push_back(target.draw(renderer).gpuMs);
+    frame.push_back(prepare.back() + draw.back());
   }
   out.prepareMs = median(prepare);
   out.drawMs = median(draw);
+  out.frameMs = median(frame);
   const double diameter = 2.0 * scene.kernel.radius * (0.5 * scene.image.height) / scene.splats.front().position.z;
   const double side = std::max(1.0, diameter);
   out.splatsPerSecond = stats.splatsDrawn / (out.drawMs * 1e-3);

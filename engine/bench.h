@@ -18,6 +18,7 @@ Scene makeBenchScene(std::size_t count, double diameterPx, ImageSize image, std:
 struct SplatThroughput {
   double prepareMs = 0.0;         // CPU: cull, sort, upload; median over the frames
   double drawMs = 0.0;            // GPU: one frame's submission to fence; median over the frames
+  double frameMs = 0.0;           // prepare + draw of one frame; median over the frames
   double splatsPerSecond = 0.0;
   double fragmentsPerSecond = 0.0;  // fragments shaded: the covered square of each point sprite
 };

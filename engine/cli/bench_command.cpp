@@ -17,11 +17,11 @@ int runBench(int argc, char** argv) {
   std::optional<ImageSize> sizeFlag;
   TargetFormat format = TargetFormat::Rgba8;
   std::optional<Composite> compositeFlag;
-  std::vector<AAMode> schemes{AAMode::None};
-  std::vector<FootprintMode> mappings{FootprintMode::Plane};
+  std::vector<AAMode> schemes;  // empty: not given (none, or --scene's own)
+  std::vector<FootprintMode> mappings;
   std::optional<KernelType> kernelFlag;
   int repeat = 5;
-  std::string jsonPath;
+  std::string jsonPath, scenePath;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
   Command command("bench", "usage: psplat bench [options]",
                   "Renders N random splats of a given footprint diameter and reports splats/s and fragments/s\n"
@@ -39,6 +39,11 @@ int runBench(int argc, char** argv) {
                  [&](const std::string& v) { repeat = int(parseInteger(v, "--repeat", 1, 1000)); });
   addValueOption(app, "--json", "FILE", "also write the results as JSON",
                  [&](const std::string& v) { jsonPath = v; });
+  addValueOption(app, "--scene", "SCENE",
+                 "time this scene (a scene file, data file or built-in) instead of random splats: its image "
+                 "size, camera and render options, unless --size, --aa, --footprint, --kernel or --composite "
+                 "are given; --splats and --diameters do not apply",
+                 [&](const std::string& v) { scenePath = v; });
   startGroup(app, "Scene options");
   addSizeFlag(app, sizeFlag, "512x512");
   addAAFlag(app, schemes, "none");
@@ -47,11 +52,32 @@ int runBench(int argc, char** argv) {
   addCompositeFlag(app, compositeFlag, "over; over also sorts, timed separately as prepare");
   addEngineFlags(app, format, contextOptions);
   if (const auto done = command.parse(argc, argv)) return *done;
-  const ImageSize size = sizeFlag.value_or(ImageSize{512, 512});
-  const Composite composite = compositeFlag.value_or(Composite::Over);
-  const KernelType kernel = kernelFlag.value_or(KernelType::Gaussian);
 
   try {
+    // --scene: the scene's own size and render options stand where no flag overrides them.
+    std::optional<Scene> timedScene;
+    if (!scenePath.empty()) {
+      SceneFlags flags;
+      flags.scene = scenePath;
+      flags.size = sizeFlag;
+      timedScene = loadSceneWithFlags(flags);
+      if (timedScene->splats.empty()) throw Error(scenePath + ": the scene has no splats to time");
+      if (schemes.empty()) schemes = {timedScene->aa};
+      if (mappings.empty()) mappings = {timedScene->footprint};
+      if (!kernelFlag) kernelFlag = timedScene->kernel.type;
+      if (!compositeFlag) compositeFlag = timedScene->composite;
+      sizeFlag = timedScene->image;
+      counts = {double(timedScene->splats.size())};
+      diameters = {0.0};
+    }
+    if (schemes.empty()) schemes = {AAMode::None};
+    if (mappings.empty()) mappings = {FootprintMode::Plane};
+    const ImageSize size = sizeFlag.value_or(ImageSize{512, 512});
+    const Composite composite = compositeFlag.value_or(Composite::Over);
+    const KernelType kernel = kernelFlag.value_or(KernelType::Gaussian);
+    auto sceneFor = [&](double count, double diameter) {
+      return timedScene ? *timedScene : makeBenchScene(std::size_t(count), diameter, size, 1);
+    };
     auto ctx = Context::create(contextOptions);
     nlohmann::json results = nlohmann::json::array();
     // An untimed first case: the first renderer of a process runs markedly slower on llvmpipe
@@ -61,11 +87,11 @@ int runBench(int argc, char** argv) {
     settings.kernel = kernel;
     settings.aa = schemes.front();
     settings.footprint = mappings.front();
-    measureSplats(*ctx, makeBenchScene(std::size_t(counts.front()), diameters.front(), size, 1), settings, format, 1);
+    measureSplats(*ctx, sceneFor(counts.front(), diameters.front()), settings, format, 1);
     const FillThroughput fill = measureFill(*ctx, format, {size.width, size.height}, 20 * repeat);
-    std::printf("device: %s, target %ux%u %s, composite %s, kernel %s, %d timed frames per case\n\n",
+    std::printf("device: %s, target %ux%u %s, composite %s, kernel %s, %d timed frames per case%s%s\n\n",
                 ctx->deviceName().c_str(), size.width, size.height, toString(format), toString(composite),
-                toString(kernel), repeat);
+                toString(kernel), repeat, timedScene ? ", scene " : "", timedScene ? timedScene->name.c_str() : "");
     std::printf("| aa | footprint | splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
     const std::size_t cases = schemes.size() * mappings.size() * counts.size() * diameters.size();
@@ -74,19 +100,33 @@ int runBench(int argc, char** argv) {
       for (FootprintMode mapping : mappings)
         for (double count : counts)
           for (double diameter : diameters) {
-            std::fprintf(stderr, "psplat bench: case %zu of %zu: %s %s, %.0f splats of %g px...\n", ++done, cases,
-                         toString(aa), toString(mapping), count, diameter);
-            const Scene scene = makeBenchScene(std::size_t(count), diameter, size, 1);
+            ++done;
+            if (timedScene)
+              std::fprintf(stderr, "psplat bench: case %zu of %zu: %s %s, %s...\n", done, cases, toString(aa),
+                           toString(mapping), timedScene->name.c_str());
+            else
+              std::fprintf(stderr, "psplat bench: case %zu of %zu: %s %s, %.0f splats of %g px...\n", done, cases,
+                           toString(aa), toString(mapping), count, diameter);
+            const Scene scene = sceneFor(count, diameter);
             settings.aa = aa;
             settings.footprint = mapping;
             const SplatThroughput t = measureSplats(*ctx, scene, settings, format, repeat);
-            std::printf("| %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", toString(aa), toString(mapping),
-                        count, diameter, t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
-                        100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
+            nlohmann::json row = {{"aa", toString(aa)}, {"footprint", toString(mapping)}, {"splats", count},
+                                  {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs}, {"frame_ms", t.frameMs},
+                                  {"splats_per_s", t.splatsPerSecond}};
+            if (timedScene) {
+              // A scene's footprints have no one diameter: no fragment count.
+              std::printf("| %s | %s | %.0f | scene | %.1f | %.1f | %.2f | | |\n", toString(aa), toString(mapping), count,
+                          t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6);
+            } else {
+              std::printf("| %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", toString(aa), toString(mapping),
+                          count, diameter, t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
+                          100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
+              row["diameter_px"] = diameter;
+              row["fragments_per_s"] = t.fragmentsPerSecond;
+            }
             std::fflush(stdout);
-            results.push_back({{"aa", toString(aa)}, {"footprint", toString(mapping)}, {"splats", count},
-                               {"diameter_px", diameter}, {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs},
-                               {"splats_per_s", t.splatsPerSecond}, {"fragments_per_s", t.fragmentsPerSecond}});
+            results.push_back(row);
           }
     std::printf("| | blended fill (baseline) | | full target | | %.2f | | %.1f | 100%% |\n", fill.drawMs,
                 fill.fragmentsPerSecond * 1e-6);
@@ -96,6 +136,7 @@ int runBench(int argc, char** argv) {
                             {"format", toString(format)}, {"composite", toString(composite)}, {"kernel", toString(kernel)},
                             {"repeat", repeat},
                             {"fill_fragments_per_s", fill.fragmentsPerSecond}, {"cases", results}};
+      if (timedScene) doc["scene"] = timedScene->name;
       writeTextFile(jsonPath, doc.dump(2) + "\n");
     }
     return 0;

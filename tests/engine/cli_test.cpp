@@ -101,6 +101,38 @@ double checkerboardKRow(int height, double* k) {
   return 0.5 * height - f * up / *k;
 }
 
+// bench --scene: the measurement a side-by-side comparison needs (bench/vtk_compare.py): the
+// scene's own size and options, and prepare + draw of each frame.
+TEST_F(CliTest, BenchTimesASceneWithItsOwnSizeAndOptionsUnlessFlagsOverride) {
+  const std::string scene = write("one.json", kOneSplat);
+  Outcome r = run("bench --scene " + scene + " --repeat 1 --json " + path("b.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto doc = nlohmann::json::parse(std::ifstream(path("b.json")));
+  EXPECT_EQ(doc["scene"], scene);
+  EXPECT_EQ(doc["width"], 32);
+  EXPECT_EQ(doc["height"], 24);
+  ASSERT_EQ(doc["cases"].size(), 1u);
+  const auto& c = doc["cases"][0];
+  EXPECT_EQ(c["aa"], "swan") << "the scene's default, where random splats take none";
+  EXPECT_EQ(c["splats"], 1);
+  // One timed frame: the frame is its prepare plus its draw.
+  EXPECT_DOUBLE_EQ(c["frame_ms"].get<double>(), c["prepare_ms"].get<double>() + c["draw_ms"].get<double>());
+
+  r = run("bench --scene " + scene + " --aa none,ewa --size 16x16 --repeat 1 --json " + path("b.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  doc = nlohmann::json::parse(std::ifstream(path("b.json")));
+  EXPECT_EQ(doc["width"], 16);
+  ASSERT_EQ(doc["cases"].size(), 2u);
+  EXPECT_EQ(doc["cases"][0]["aa"], "none");
+  EXPECT_EQ(doc["cases"][1]["aa"], "ewa");
+
+  const std::string empty = write("empty.json", R"({"camera": {"eye": [0,0,-5], "target": [0,0,0]}, "splats": []})");
+  r = run("bench --scene " + empty + " --json " + path("e.json"));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("empty.json: the scene has no splats to time"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path("e.json")));
+}
+
 TEST_F(CliTest, RendersTheDefaultCheckerboardWithTheKLine) {
   const int width = 128, height = 256;  // k = 128 puts the line at row 173 (at 64 rows it lies below the image)
   const std::string size = " --size " + std::to_string(width) + "x" + std::to_string(height);
@@ -205,7 +237,7 @@ TEST_F(CliTest, EveryCommandsHelpNamesItsOptionsAndTheirDefaults) {
        {"usage: psplat bench [options]", "--splats N,N,...", "(default: 100000,400000,1000000)", "--diameters D,D,...",
         "(default: 2,4,8)", "--size WxH", "(default: 512x512)", "--format rgba8|rgba16|rgba16f|rgba32f",
         "--composite over|xray", "--aa S,S,...", "(default: none)", "--footprint M,M,...", "(default: plane)",
-        "--kernel gaussian|cubic", "(default: gaussian)", "--repeat N", "(default: 5)", "--device NAME", "--json FILE"}},
+        "--kernel gaussian|cubic", "(default: gaussian)", "--repeat N", "(default: 5)", "--device NAME", "--json FILE", "--scene SCENE"}},
   };
   for (const auto& [command, texts] : commands) {
     const Outcome r = run(command + " --help");
