@@ -1,0 +1,490 @@
+#!/usr/bin/python3
+"""psplat and VTK side by side, in one run on one machine.
+
+Renders the same 400,000 random splats at 512x512 with VTK's vtkPointGaussianMapper (unsorted
+blending, and depth peeling) and with `psplat bench` (each backend psplat has), and the head CT
+(ct_head.nrrd) with VTK's vtkFixedPointVolumeRayCastMapper and vtkSmartVolumeMapper and with
+`psplat bench --scene scenes/head_ct.json`; prints Markdown tables with the ratios psplat / VTK
+and the devices. Every time is one frame's, warm, the median over several frames: VTK's
+Render() to completion, psplat's prepare (cull, sort, upload) plus draw (submission to fence).
+
+Run it from anywhere (bench/vtk_compare.sh is the same); it installs python3-vtk9 and xvfb with
+apt-get where they are missing (sudo when not root), and runs itself again under xvfb-run with
+Debian's python3, which python3-vtk9 serves. docs/performance.md shows its output.
+"""
+
+import argparse
+import array
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+PACKAGES = ("python3-vtk9", "xvfb")
+SYSTEM_PYTHON = "/usr/bin/python3"
+UNDER_XVFB = "PSPLAT_VTK_COMPARE_UNDER_XVFB"
+NOT_BUILT = "n/a (not built)"
+
+
+def log(message):
+    print("vtk_compare: " + message, file=sys.stderr, flush=True)
+
+
+# --- set-up ----------------------------------------------------------------------------------
+
+def installed(package):
+    status = subprocess.run(["dpkg-query", "-W", "-f=${Status}", package], capture_output=True, text=True)
+    return status.returncode == 0 and "install ok installed" in status.stdout
+
+
+def ensure_packages():
+    missing = [p for p in PACKAGES if not installed(p)]
+    if not missing:
+        return
+    log("installing " + " ".join(missing))
+    sudo = [] if os.geteuid() == 0 else ["sudo"]
+    subprocess.run(sudo + ["apt-get", "update", "-qq"], check=True)
+    subprocess.run(sudo + ["apt-get", "install", "-y", "-qq", "--no-install-recommends", *missing], check=True,
+                   env={**os.environ, "DEBIAN_FRONTEND": "noninteractive"})
+
+
+def run_under_xvfb():
+    """VTK's offscreen window needs an X display: run this script again under xvfb-run."""
+    env = {**os.environ, UNDER_XVFB: "1"}
+    command = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", SYSTEM_PYTHON, str(Path(__file__).resolve()),
+               *sys.argv[1:]]
+    os.execvpe(command[0], command, env)
+
+
+# --- the bench scene, as psplat bench makes it ----------------------------------------------
+
+def mt19937(seed):
+    """std::mt19937(seed): CPython's generator is the same Mersenne Twister; only the seeding
+    differs, so set its state to the one std::mt19937's constructor computes."""
+    import random
+    state = [seed & 0xFFFFFFFF]
+    for i in range(1, 624):
+        state.append((1812433253 * (state[-1] ^ (state[-1] >> 30)) + i) & 0xFFFFFFFF)
+    generator = random.Random()
+    generator.setstate((3, tuple(state + [624]), None))
+    return generator.getrandbits
+
+
+def bench_splats(count, width, height, seed=1):
+    """The positions of engine/bench.cpp's makeBenchScene(count, d, {width, height}, seed), bit
+    for bit: libstdc++'s uniform_real_distribution<double> takes two 32-bit draws per number
+    (generate_canonical, low word first). Each splat draws x, y, depth, then three colour
+    channels (the order in which C++ evaluates those three is unspecified; they are used here
+    in draw order, which changes no timing). Returns float32 xyz, uint8 rgb, and the depth."""
+    draw = mt19937(seed)
+    below_one = math.nextafter(1.0, 0.0)
+
+    def canonical():
+        c = (draw(32) + draw(32) * 4294967296.0) / 18446744073709551616.0
+        return c if c < 1.0 else below_one
+
+    focal = 0.5 * height
+    depth = 0.5 * focal  # before k: every --aa draws the same
+    xyz = array.array("f", bytes(12 * count))
+    rgb = array.array("B", bytes(3 * count))
+    for i in range(count):
+        x = (canonical() * width - 0.5 * width) * depth / focal
+        y = (canonical() * height - 0.5 * height) * depth / focal
+        z = depth * (1.0 + 1e-3 * canonical())
+        xyz[3 * i:3 * i + 3] = array.array("f", (x, y, z))
+        for c in range(3):
+            rgb[3 * i + c] = min(255, int(canonical() * 256.0))
+    return xyz, rgb, depth, focal
+
+
+# --- VTK -------------------------------------------------------------------------------------
+
+def vtk_modules():
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL implementations)
+    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+    return True
+
+
+def render_window(size):
+    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow
+    renderer = vtkRenderer()
+    renderer.SetBackground(0.0, 0.0, 0.0)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(size, size)
+    window.SetMultiSamples(0)
+    window.AddRenderer(renderer)
+    return renderer, window
+
+
+def gl_renderer(window):
+    for line in window.ReportCapabilities().splitlines():
+        if line.startswith("OpenGL renderer string:"):
+            return line.split(":", 1)[1].strip()
+    return "unknown"
+
+
+def time_frames(window, warmup, frames):
+    """Milliseconds of each timed Render(), to completion (glFinish), after `warmup` frames."""
+    times = []
+    for i in range(warmup + frames):
+        start = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        if i >= warmup:
+            times.append(1e3 * (time.perf_counter() - start))
+    return times
+
+
+def read_pixels(window):
+    """The window's RGB as a flat list."""
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    scalars = grab.GetOutput().GetPointData().GetScalars()
+    return [scalars.GetValue(i) for i in range(scalars.GetNumberOfValues())]
+
+
+def splat_actor(xyz, rgb, sigma_world):
+    """vtkPointGaussianMapper's default splat: exp(-d^2 / (2 sigma^2)), sigma its scale factor,
+    drawn on a triangle around 3 sigma; psplat's Gaussian has sigma = radius / 3 truncated at
+    the radius, so the scale factor is a third of psplat's world radius."""
+    from vtkmodules.vtkCommonCore import vtkFloatArray, vtkPoints, vtkUnsignedCharArray
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkRenderingCore import vtkActor
+    from vtkmodules.vtkRenderingOpenGL2 import vtkOpenGLPointGaussianMapper
+    coordinates = vtkFloatArray()
+    coordinates.SetNumberOfComponents(3)
+    coordinates.SetVoidArray(xyz, len(xyz), 1)
+    points = vtkPoints()
+    points.SetData(coordinates)
+    colours = vtkUnsignedCharArray()
+    colours.SetNumberOfComponents(3)
+    colours.SetVoidArray(rgb, len(rgb), 1)
+    polydata = vtkPolyData()
+    polydata.SetPoints(points)
+    polydata.GetPointData().SetScalars(colours)
+    mapper = vtkOpenGLPointGaussianMapper()
+    mapper.SetInputData(polydata)
+    mapper.SetScaleFactor(sigma_world)
+    mapper.SetEmissive(0)  # alpha blending ("over"), not additive
+    mapper.SetColorModeToDirectScalars()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetOpacity(0.5)  # psplat bench's alpha
+    actor._keep = (xyz, rgb, coordinates, colours)  # the arrays VTK reads without copying
+    return actor
+
+
+def bench_camera(renderer):
+    """psplat bench's camera: at the origin looking along +z, image up -y, 90 degrees."""
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(0.0, 0.0, 0.0)
+    camera.SetFocalPoint(0.0, 0.0, 1.0)
+    camera.SetViewUp(0.0, -1.0, 0.0)
+    camera.SetViewAngle(90.0)
+    camera.SetClippingRange(1.0, 1000.0)
+
+
+def vtk_footprint_check(size):
+    """One white splat of radius 32 px at the centre: its full width at half maximum along the
+    centre row must be a Gaussian's with sigma = 32 / 3 px, 2 sqrt(2 ln 2) 32 / 3 = 25.1 px."""
+    focal, depth, radius_px = 0.5 * size, 0.25 * size, 32.0
+    actor = splat_actor(array.array("f", (0.0, 0.0, depth)), array.array("B", (255, 255, 255)),
+                        radius_px / 3.0 * depth / focal)
+    renderer, window = render_window(size)
+    renderer.AddActor(actor)
+    bench_camera(renderer)
+    window.Render()
+    pixels = read_pixels(window)
+    window.Finalize()
+    row = [pixels[3 * (size // 2 * size + i)] for i in range(size)]
+    peak = max(row)
+    measured = sum(1 for v in row if v >= 0.5 * peak)
+    expected = 2.0 * math.sqrt(2.0 * math.log(2.0)) * radius_px / 3.0
+    return measured, expected, peak
+
+
+def vtk_splats(xyz, rgb, radius_px, depth, focal, size, peeling, warmup, frames, peels):
+    renderer, window = render_window(size)
+    if peeling:
+        window.SetAlphaBitPlanes(1)
+        renderer.SetUseDepthPeeling(1)
+        renderer.SetMaximumNumberOfPeels(peels)
+        renderer.SetOcclusionRatio(0.0)
+    renderer.AddActor(splat_actor(xyz, rgb, radius_px / 3.0 * depth / focal))
+    bench_camera(renderer)
+    times = time_frames(window, warmup, frames)
+    device = gl_renderer(window)
+    used_peeling = bool(renderer.GetLastRenderingUsedDepthPeeling())
+    window.Finalize()
+    return statistics.median(times), device, used_peeling
+
+
+def save_png(window, path):
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    writer = vtkPNGWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+
+
+def vtk_head_ct(nrrd, scene, size, mapper_kind, warmup, frames, images=None):
+    """The head CT with scenes/head_ct.json's camera and transfer functions. VTK's camera is
+    given the same eye, target, up and vertical field of view, which fixes the same pinhole
+    view (both orthogonalise `up` against the view direction); the volume's world is the
+    sample grid scaled by the file's spacings in both."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkIOImage import vtkNrrdReader
+    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkLight, vtkVolume, vtkVolumeProperty
+    from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper
+    from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkSmartVolumeMapper
+    tf = scene["source"]["transfer_function"]
+    shading = scene["source"]["shading"]
+    reader = vtkNrrdReader()
+    reader.SetFileName(str(nrrd))
+    reader.Update()
+    opacity = vtkPiecewiseFunction()
+    for x, y in tf["opacity"]:
+        opacity.AddPoint(x, y)
+    gradient = vtkPiecewiseFunction()
+    for x, y in tf["gradient_opacity"]:
+        gradient.AddPoint(x, y)
+    colour = vtkColorTransferFunction()
+    for x, (r, g, b) in tf["color"]:
+        colour.AddRGBPoint(x, r, g, b)
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(opacity)
+    prop.SetGradientOpacity(gradient)
+    prop.SetColor(colour)
+    prop.SetInterpolationTypeToLinear()
+    prop.ShadeOn()
+    prop.SetAmbient(shading["ambient"])
+    prop.SetDiffuse(shading["diffuse"])
+    prop.SetSpecular(0.0)
+    if mapper_kind == "fixed-point":
+        mapper = vtkFixedPointVolumeRayCastMapper()
+        mapper.SetAutoAdjustSampleDistances(0)  # full quality every frame
+    else:
+        mapper = vtkSmartVolumeMapper()
+        if mapper_kind == "smart-raycast":
+            mapper.SetRequestedRenderModeToRayCast()
+        else:
+            mapper.SetRequestedRenderModeToGPU()
+    mapper.SetInputConnection(reader.GetOutputPort())
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer, window = render_window(size)
+    renderer.AddVolume(volume)
+    cam = scene["camera"]
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(*cam["eye"])
+    camera.SetFocalPoint(*cam["target"])
+    camera.SetViewUp(*cam["up"])
+    camera.SetViewAngle(cam["fov_y_deg"])
+    renderer.ResetCameraClippingRange()
+    light = vtkLight()  # the scene's directional light, in world coordinates
+    light.SetLightTypeToSceneLight()
+    light.SetPositional(0)
+    light.SetFocalPoint(*cam["target"])
+    light.SetPosition(*[t + 1000.0 * l for t, l in zip(cam["target"], shading["light"])])
+    renderer.AddLight(light)
+    times = time_frames(window, warmup, frames)
+    if images:
+        save_png(window, Path(images) / ("vtk_head_%s.png" % mapper_kind))
+    pixels = read_pixels(window)
+    covered = sum(1 for i in range(0, len(pixels), 3) if pixels[i] or pixels[i + 1] or pixels[i + 2]) / (size * size)
+    sample = mapper.GetSampleDistance() if mapper_kind == "fixed-point" else None
+    device = gl_renderer(window)
+    window.Finalize()
+    return statistics.median(times), covered, sample, device
+
+
+# --- psplat ----------------------------------------------------------------------------------
+
+def psplat_bench(psplat, arguments, backend):
+    """`psplat bench ARGUMENTS --json FILE [--backend B]`'s JSON, or None where it fails."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "bench.json"
+        command = [str(psplat), "bench", *arguments, "--json", str(out)] + (["--backend", backend] if backend else [])
+        log("running " + " ".join(command))
+        result = subprocess.run(command, capture_output=True, text=True)
+        if result.returncode != 0:
+            log("psplat bench failed (exit %d): %s" % (result.returncode, result.stderr.strip()[-400:]))
+            return None
+        return json.loads(out.read_text())
+
+
+def backends(psplat):
+    """Which of raster and compute this psplat has: {name: the --backend value, or None for a
+    psplat without the option (raster only)}; compute only where a tiny bench accepts it."""
+    help_text = subprocess.run([str(psplat), "bench", "--help"], capture_output=True, text=True).stdout
+    if "--backend" not in help_text:
+        return {"raster": None}
+    found = {"raster": "raster"}
+    if psplat_bench(psplat, ["--splats", "1000", "--diameters", "2", "--repeat", "1"], "compute") is not None:
+        found["compute"] = "compute"
+    return found
+
+
+def frame_ms(case):
+    return case.get("frame_ms", case["prepare_ms"] + case["draw_ms"])
+
+
+# --- the report ------------------------------------------------------------------------------
+
+def ms(value):
+    return NOT_BUILT if value is None else "%.0f" % value
+
+
+def ratio(a, b):
+    return NOT_BUILT if a is None or b is None else "%.2f" % (a / b)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--psplat", default=str(REPO / "build" / "psplat"), help="the psplat program")
+    parser.add_argument("--splats", type=int, default=400000)
+    parser.add_argument("--radii", default="2,4,8", help="footprint radii in pixels")
+    parser.add_argument("--size", type=int, default=512, help="square image side in pixels")
+    parser.add_argument("--frames", type=int, default=5, help="timed frames per case (median)")
+    parser.add_argument("--peel-frames", type=int, default=3, help="timed frames per depth-peeled case")
+    parser.add_argument("--peels", type=int, default=4, help="VTK's maximum number of depth peels (its default: 4)")
+    parser.add_argument("--ct", default=str(REPO.parent / "shared" / "data" / "ct_head.nrrd"))
+    parser.add_argument("--ct-scene", default=str(REPO / "scenes" / "head_ct.json"))
+    parser.add_argument("--skip-splats", action="store_true")
+    parser.add_argument("--skip-volume", action="store_true")
+    parser.add_argument("--images", help="also write the head CT's images (VTK's and psplat's) to this folder")
+    args = parser.parse_args()
+
+    ensure_packages()
+    if os.environ.get(UNDER_XVFB) != "1":
+        run_under_xvfb()
+    vtk_modules()
+    from vtkmodules.vtkCommonCore import vtkVersion
+
+    psplat = Path(args.psplat)
+    if not psplat.exists():
+        sys.exit("vtk_compare: %s does not exist; build it first (cmake --build build --target psplat)" % psplat)
+    radii = [float(r) for r in args.radii.split(",")]
+    size = args.size
+    kinds = backends(psplat)
+    log("psplat backends: " + ", ".join(kinds))
+    load_before = os.getloadavg()
+    lines = []
+    gl_device = vk_device = None
+
+    measured, expected, peak = vtk_footprint_check(size)
+    checks = ["VTK's footprint, checked: one splat of radius 32 px has a full width at half maximum of "
+              "%d px on its centre row (a Gaussian with sigma = radius / 3: %.1f px)." % (measured, expected)]
+    if abs(measured - expected) > 2.0:
+        checks.append("**The footprint check failed: VTK's splats are not the size psplat's are.**")
+
+    if not args.skip_splats:
+        log("generating psplat bench's %d splats" % args.splats)
+        xyz, rgb, depth, focal = bench_splats(args.splats, size, size)
+        vtk_rows = {}
+        for r in radii:
+            log("VTK, radius %g px: unsorted" % r)
+            unsorted, gl_device, _ = vtk_splats(xyz, rgb, r, depth, focal, size, False, 2, args.frames, args.peels)
+            log("VTK, radius %g px: depth peeling" % r)
+            peeled, _, used = vtk_splats(xyz, rgb, r, depth, focal, size, True, 1, args.peel_frames, args.peels)
+            vtk_rows[r] = (unsorted, peeled, used)
+        psplat_rows = {}
+        for name, flag in kinds.items():
+            doc = psplat_bench(psplat, ["--splats", str(args.splats), "--diameters", ",".join("%g" % (2 * r) for r in radii),
+                                        "--size", "%dx%d" % (size, size), "--repeat", str(args.frames)], flag)
+            if doc is None:
+                continue
+            vk_device = doc["device"]
+            psplat_rows[name] = {c["diameter_px"] / 2.0: c for c in doc["cases"]}
+        lines += ["### %s random splats at %dx%d" % (format(args.splats, ","), size, size), "",
+                  "Milliseconds per frame, median; ratios psplat / VTK (below 1: psplat is faster).", "",
+                  "| footprint radius px | VTK unsorted blend | VTK depth peeling | psplat raster | raster / unsorted | "
+                  "raster / peeling | psplat compute | compute / unsorted | compute / peeling |",
+                  "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+        for r in radii:
+            unsorted, peeled, used = vtk_rows[r]
+            cells = ["%g" % r, ms(unsorted), ms(peeled) + ("" if used else " (no peeling used)")]
+            for name in ("raster", "compute"):
+                case = psplat_rows.get(name, {}).get(r)
+                t = frame_ms(case) if case else None
+                cells += [ms(t), ratio(t, unsorted), ratio(t, peeled)]
+            lines.append("| " + " | ".join(cells) + " |")
+        split = []
+        for name, rows in psplat_rows.items():
+            split.append("%s " % name + ", ".join("%g px %.0f + %.0f" % (r, rows[r]["prepare_ms"], rows[r]["draw_ms"])
+                                                   for r in radii if r in rows))
+        lines += ["", "psplat's frames as prepare + draw ms: " + "; ".join(split) + "."]
+
+    if not args.skip_volume:
+        scene = json.loads(Path(args.ct_scene).read_text())
+        vtk_volume = {}
+        for kind in ("fixed-point", "smart-raycast", "smart-gpu"):
+            log("VTK head CT: " + kind)
+            try:
+                vtk_volume[kind] = vtk_head_ct(args.ct, scene, size, kind, 2, args.frames, args.images)
+            except Exception as e:  # the GPU mode is an extra row; a failure there is reported
+                log("VTK %s failed: %s" % (kind, e))
+                vtk_volume[kind] = None
+        psplat_volume = {}
+        for name, flag in kinds.items():
+            doc = psplat_bench(psplat, ["--scene", args.ct_scene, "--repeat", str(args.frames)], flag)
+            if doc is None:
+                continue
+            vk_device = doc["device"]
+            psplat_volume[name] = doc["cases"][0]
+        if args.images:
+            subprocess.run([str(psplat), "render", args.ct_scene, "-o", str(Path(args.images) / "psplat_head.png")],
+                           check=True, capture_output=True)
+        raster = frame_ms(psplat_volume["raster"]) if "raster" in psplat_volume else None
+        compute = frame_ms(psplat_volume["compute"]) if "compute" in psplat_volume else None
+        names = {"fixed-point": "VTK vtkFixedPointVolumeRayCastMapper",
+                 "smart-raycast": "VTK vtkSmartVolumeMapper, ray cast mode",
+                 "smart-gpu": "VTK vtkSmartVolumeMapper, GPU mode (OpenGL on the same device)"}
+        lines += ["", "### The head CT (ct_head.nrrd, 256x256x108) at %dx%d" % (size, size), "",
+                  "Milliseconds per frame, median; ratios psplat / VTK.", "",
+                  "| renderer | ms | psplat raster / it | psplat compute / it | image covered |",
+                  "|---|---:|---:|---:|---:|"]
+        for kind, label in names.items():
+            row = vtk_volume[kind]
+            if row is None:
+                lines.append("| %s | failed | | | |" % label)
+                continue
+            t, covered, _, gl = row
+            gl_device = gl_device or gl
+            lines.append("| %s | %s | %s | %s | %.0f%% |" % (label, ms(t), ratio(raster, t), ratio(compute, t), 100 * covered))
+        for name, t in (("raster", raster), ("compute", compute)):
+            case = psplat_volume.get(name)
+            detail = " (%.0f + %.0f, %d splats)" % (case["prepare_ms"], case["draw_ms"], case["splats"]) if case else ""
+            lines.append("| psplat %s, prepare + draw%s | %s | %s | %s | |" % (name, detail, ms(t), ratio(raster, t),
+                                                                            ratio(compute, t)))
+        fixed = vtk_volume.get("fixed-point")
+        if fixed and fixed[2] is not None:
+            lines += ["", "VTK's ray casters sample every %g world units along each ray (the default; voxels are "
+                      "0.96 x 0.96 x 1.5), one ray per pixel." % fixed[2]]
+
+    load_after = os.getloadavg()
+    header = ["VTK %s, OpenGL renderer: %s; psplat's Vulkan device: %s." % (vtkVersion.GetVTKVersion(), gl_device,
+                                                                            vk_device),
+              "Load average %.2f before, %.2f after (%d CPUs)." % (load_before[0], load_after[0], os.cpu_count()),
+              ""] + checks + [""]
+    print("\n".join(header + lines))
+
+
+if __name__ == "__main__":
+    main()
