@@ -168,6 +168,20 @@ void headCtCurrent(benchmark::State& state) {
   report(state, scene.splats.size());
 }
 
+// What SplatRenderer::prepare does after the draw order: each entry's GpuSplat, in draw order,
+// into host memory here (mapped device memory there). Not part of prepareDrawOrder; measured to
+// show what is left of the renderer's prepare.
+void gpuSplats(benchmark::State& state) {
+  const Scene& scene = benchScene(std::size_t(state.range(0)));
+  const DrawOrder order = prepareDrawOrder(scene, kSettings, Composite::Over, false, 255.0);
+  std::vector<gpu::GpuSplat> out(order.entries.size());
+  for (auto _ : state) {
+    for (std::size_t n = 0; n < order.entries.size(); ++n) out[n] = gpuSplat(scene, order.entries[n].index, order.frame.view);
+    benchmark::DoNotOptimize(out.data());
+  }
+  report(state, scene.splats.size());
+}
+
 // A static camera: every frame after the first is a hit.
 void cacheHit(benchmark::State& state) {
   const Scene& scene = benchScene(std::size_t(state.range(0)));
@@ -190,6 +204,7 @@ BENCHMARK(sortPrevious)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime
 BENCHMARK(sortRadix)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(headCtPrevious)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(headCtCurrent)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(gpuSplats)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(cacheHit)->Arg(400000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace

@@ -7,18 +7,50 @@
 #include <new>
 #include <thread>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace psplat {
+
+namespace {
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+}  // namespace
 
 DrawOrderEntry* DrawOrderScratch::reserve(std::size_t count) {
   if (count > capacity_) {
-    // Raw storage, never initialised: every entry is written before it is read.
-    storage_.reset(static_cast<DrawOrderEntry*>(::operator new(count * sizeof(DrawOrderEntry))));
+    release();
+    // Raw storage, never initialised: every entry is written before it is read. Large buffers
+    // ask for transparent huge pages: a fresh 16 MB buffer otherwise takes 4096 page faults on
+    // first touch, which measured a fifth of a 1M-splat prepare on this virtual machine.
+    const std::size_t bytes = count * sizeof(DrawOrderEntry);
+    const bool huge = bytes >= kHugePage;
+    const std::size_t size = huge ? (bytes + kHugePage - 1) / kHugePage * kHugePage : bytes;
+    alignment_ = huge ? kHugePage : alignof(DrawOrderEntry);
+    void* p = ::operator new(size, std::align_val_t(alignment_));
+#ifdef __linux__
+    if (huge) madvise(p, size, MADV_HUGEPAGE);  // a hint: ignored where huge pages are off
+#endif
+    storage_ = static_cast<DrawOrderEntry*>(p);
     capacity_ = count;
   }
-  return storage_.get();
+  return storage_;
 }
 
-void DrawOrderScratch::Free::operator()(DrawOrderEntry* p) const { ::operator delete(p); }
+void DrawOrderScratch::release() {
+  if (storage_) ::operator delete(storage_, std::align_val_t(alignment_));
+  storage_ = nullptr;
+  capacity_ = 0;
+}
+
+DrawOrderScratch::~DrawOrderScratch() { release(); }
+
+DrawOrderScratch& DrawOrderScratch::operator=(DrawOrderScratch&& other) noexcept {
+  std::swap(storage_, other.storage_);
+  std::swap(capacity_, other.capacity_);
+  std::swap(alignment_, other.alignment_);
+  return *this;
+}
 
 namespace {
 

@@ -2,8 +2,9 @@
 // backends and the hardware model share (hwmodel/draw_list.h adds the model's per-splat values).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/primitive.h"
@@ -30,18 +31,24 @@ struct DrawOrder {
 // `maxPointSize`: the device's largest point (255 on lavapipe); wider splats take the quad path.
 DrawOrder prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
                            double maxPointSize);
+
 // Working storage for the draw order's projection and sort, kept between frames by a caller
 // that prepares every frame: uninitialised, it grows and never shrinks.
 class DrawOrderScratch {
  public:
+  DrawOrderScratch() = default;
+  DrawOrderScratch(const DrawOrderScratch&) = delete;
+  DrawOrderScratch& operator=(const DrawOrderScratch&) = delete;
+  DrawOrderScratch(DrawOrderScratch&& other) noexcept { *this = std::move(other); }
+  DrawOrderScratch& operator=(DrawOrderScratch&& other) noexcept;
+  ~DrawOrderScratch();
   DrawOrderEntry* reserve(std::size_t count);  // room for `count` entries, contents undefined
 
  private:
-  struct Free {
-    void operator()(DrawOrderEntry* p) const;
-  };
-  std::unique_ptr<DrawOrderEntry, Free> storage_;
+  void release();
+  DrawOrderEntry* storage_ = nullptr;
   std::size_t capacity_ = 0;
+  std::size_t alignment_ = 0;
 };
 
 // The same into `order`, reusing its storage and that of `scratch`: a caller that prepares
