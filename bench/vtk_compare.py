@@ -227,7 +227,7 @@ def vtk_splats(xyz, rgb, radius_px, depth, focal, size, peeling, warmup, frames,
     device = gl_renderer(window)
     used_peeling = bool(renderer.GetLastRenderingUsedDepthPeeling())
     window.Finalize()
-    return statistics.median(times), device, used_peeling
+    return times, device, used_peeling
 
 
 def save_png(window, path):
@@ -361,7 +361,8 @@ def main():
     parser.add_argument("--splats", type=int, default=400000)
     parser.add_argument("--radii", default="2,4,8", help="footprint radii in pixels")
     parser.add_argument("--size", type=int, default=512, help="square image side in pixels")
-    parser.add_argument("--frames", type=int, default=5, help="timed frames per case (median)")
+    parser.add_argument("--frames", type=int, default=5,
+                        help="timed frames per case (median); VTK's unsorted splats twice as many, in two halves")
     parser.add_argument("--peel-frames", type=int, default=3, help="timed frames per depth-peeled case")
     parser.add_argument("--peels", type=int, default=4, help="VTK's maximum number of depth peels (its default: 4)")
     parser.add_argument("--ct", default=str(REPO.parent / "shared" / "data" / "ct_head.nrrd"))
@@ -385,6 +386,7 @@ def main():
     kinds = backends(psplat)
     log("psplat backends: " + ", ".join(kinds))
     load_before = os.getloadavg()
+    started = time.time()
     lines = []
     gl_device = vk_device = None
 
@@ -397,23 +399,27 @@ def main():
     if not args.skip_splats:
         log("generating psplat bench's %d splats" % args.splats)
         xyz, rgb, depth, focal = bench_splats(args.splats, size, size)
-        vtk_rows = {}
+        # Radius by radius, each psplat measurement between two halves of VTK's unsorted one,
+        # so that a machine whose speed drifts (this one's does, 2-5x) drifts for both alike.
+        vtk_rows, psplat_rows = {}, {}
         for r in radii:
             log("VTK, radius %g px: unsorted" % r)
-            unsorted, gl_device, _ = vtk_splats(xyz, rgb, r, depth, focal, size, False, 2, args.frames, args.peels)
+            first, gl_device, _ = vtk_splats(xyz, rgb, r, depth, focal, size, False, 2, args.frames, args.peels)
+            for name, flag in kinds.items():
+                doc = psplat_bench(psplat, ["--splats", str(args.splats), "--diameters", "%g" % (2 * r),
+                                            "--size", "%dx%d" % (size, size), "--repeat", str(args.frames)], flag)
+                if doc is not None:
+                    vk_device = doc["device"]
+                    psplat_rows.setdefault(name, {})[r] = doc["cases"][0]
+            log("VTK, radius %g px: unsorted, again" % r)
+            second, _, _ = vtk_splats(xyz, rgb, r, depth, focal, size, False, 2, args.frames, args.peels)
             log("VTK, radius %g px: depth peeling" % r)
             peeled, _, used = vtk_splats(xyz, rgb, r, depth, focal, size, True, 1, args.peel_frames, args.peels)
-            vtk_rows[r] = (unsorted, peeled, used)
-        psplat_rows = {}
-        for name, flag in kinds.items():
-            doc = psplat_bench(psplat, ["--splats", str(args.splats), "--diameters", ",".join("%g" % (2 * r) for r in radii),
-                                        "--size", "%dx%d" % (size, size), "--repeat", str(args.frames)], flag)
-            if doc is None:
-                continue
-            vk_device = doc["device"]
-            psplat_rows[name] = {c["diameter_px"] / 2.0: c for c in doc["cases"]}
+            vtk_rows[r] = (statistics.median(first + second), statistics.median(peeled), used)
         lines += ["### %s random splats at %dx%d" % (format(args.splats, ","), size, size), "",
-                  "Milliseconds per frame, median; ratios psplat / VTK (below 1: psplat is faster).", "",
+                  "Milliseconds per frame, median; ratios psplat / VTK (below 1: psplat is faster). psplat: "
+                  "`psplat bench --splats %d --diameters D --size %dx%d --repeat %d`, D twice the radius, "
+                  "its frame_ms." % (args.splats, size, size, args.frames), "",
                   "| footprint radius px | VTK unsorted blend | VTK depth peeling | psplat raster | raster / unsorted | "
                   "raster / peeling | psplat compute | compute / unsorted | compute / peeling |",
                   "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
@@ -433,21 +439,25 @@ def main():
 
     if not args.skip_volume:
         scene = json.loads(Path(args.ct_scene).read_text())
-        vtk_volume = {}
-        for kind in ("fixed-point", "smart-raycast", "smart-gpu"):
+        vtk_volume, psplat_volume = {}, {}
+
+        def vtk_row(kind):
             log("VTK head CT: " + kind)
             try:
                 vtk_volume[kind] = vtk_head_ct(args.ct, scene, size, kind, 2, args.frames, args.images)
             except Exception as e:  # the GPU mode is an extra row; a failure there is reported
                 log("VTK %s failed: %s" % (kind, e))
                 vtk_volume[kind] = None
-        psplat_volume = {}
+
+        # psplat between VTK's two CPU ray casters, as the splats are timed between VTK's halves.
+        vtk_row("fixed-point")
         for name, flag in kinds.items():
             doc = psplat_bench(psplat, ["--scene", args.ct_scene, "--repeat", str(args.frames)], flag)
-            if doc is None:
-                continue
-            vk_device = doc["device"]
-            psplat_volume[name] = doc["cases"][0]
+            if doc is not None:
+                vk_device = doc["device"]
+                psplat_volume[name] = doc["cases"][0]
+        vtk_row("smart-raycast")
+        vtk_row("smart-gpu")
         if args.images:
             subprocess.run([str(psplat), "render", args.ct_scene, "-o", str(Path(args.images) / "psplat_head.png")],
                            check=True, capture_output=True)
@@ -457,7 +467,8 @@ def main():
                  "smart-raycast": "VTK vtkSmartVolumeMapper, ray cast mode",
                  "smart-gpu": "VTK vtkSmartVolumeMapper, GPU mode (OpenGL on the same device)"}
         lines += ["", "### The head CT (ct_head.nrrd, 256x256x108) at %dx%d" % (size, size), "",
-                  "Milliseconds per frame, median; ratios psplat / VTK.", "",
+                  "Milliseconds per frame, median; ratios psplat / VTK. psplat: `psplat bench --scene %s --repeat %d`, "
+                  "its frame_ms." % (os.path.relpath(args.ct_scene, REPO), args.frames), "",
                   "| renderer | ms | psplat raster / it | psplat compute / it | image covered |",
                   "|---|---:|---:|---:|---:|"]
         for kind, label in names.items():
@@ -479,7 +490,9 @@ def main():
                       "0.96 x 0.96 x 1.5), one ray per pixel." % fixed[2]]
 
     load_after = os.getloadavg()
-    header = ["VTK %s, OpenGL renderer: %s; psplat's Vulkan device: %s." % (vtkVersion.GetVTKVersion(), gl_device,
+    header = ["Command: `bench/vtk_compare.sh%s`, %s." % ("".join(" " + a for a in sys.argv[1:]),
+                                                       time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime(started))),
+              "VTK %s, OpenGL renderer: %s; psplat's Vulkan device: %s." % (vtkVersion.GetVTKVersion(), gl_device,
                                                                             vk_device),
               "Load average %.2f before, %.2f after (%d CPUs)." % (load_before[0], load_after[0], os.cpu_count()),
               ""] + checks + [""]
