@@ -57,8 +57,9 @@ def ensure_packages():
 def run_under_xvfb():
     """VTK's offscreen window needs an X display: run this script again under xvfb-run."""
     env = {**os.environ, UNDER_XVFB: "1"}
-    command = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", SYSTEM_PYTHON, str(Path(__file__).resolve()),
-               *sys.argv[1:]]
+    # -a finds a free display from -n on: start away from :99, which other xvfb-runs take first.
+    command = ["xvfb-run", "-a", "-n", str(100 + os.getpid() % 800), "-s", "-screen 0 1280x1024x24", SYSTEM_PYTHON,
+               str(Path(__file__).resolve()), *sys.argv[1:]]
     os.execvpe(command[0], command, env)
 
 

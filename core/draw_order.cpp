@@ -103,6 +103,7 @@ void scatterByDigit(const DrawOrderEntry* from, DrawOrderEntry* to, std::size_t 
 // Sort `count` entries at `work` back to front into `out`, equal depths in their order (each
 // pass is stable), `work` serving as the other buffer; `h` counts every digit of every key.
 void radixSortBackToFront(DrawOrderEntry* work, DrawOrderEntry* out, std::size_t count, const Histograms& h) {
+  if (count == 0) return;
   const std::vector<int> digits = activeDigits(h, count);
   // The passes alternate between the buffers: start where an even number of them ends in `out`.
   DrawOrderEntry* from = work;
@@ -189,6 +190,7 @@ void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Com
   }
   auto& entries = order.entries;
   entries.resize(total);
+  if (total == 0) return;
 
   if (sorting) {
     // Back to front by eye depth; equal depths keep input order (the radix sort is stable).

@@ -157,6 +157,15 @@ TEST(PrepareDrawOrder, EqualsTheDefinitionForEveryCompositeWithAndWithoutK) {
       prepareDrawOrder(scene, settings, composite, showK, 12.0, reused, scratch);
       expectSameOrder(reused.entries, want.entries);
     }
+  // An empty scene, and one whose splats are all behind the eye, draw nothing.
+  Scene empty = randomScene(0, 1);
+  for (Composite composite : {Composite::Over, Composite::Xray}) {
+    EXPECT_TRUE(prepareDrawOrder(empty, settings, composite, true, 12.0).entries.empty());
+    Scene behind = randomScene(1000, 2);
+    for (Splat& splat : behind.splats) splat.position.z = -1.0;
+    prepareDrawOrder(behind, settings, composite, false, 12.0, reused, scratch);
+    EXPECT_TRUE(reused.entries.empty());
+  }
   // Storage left from a larger scene serves a smaller one.
   const Scene small = randomScene(1000, 8);
   prepareDrawOrder(small, settings, Composite::Over, false, 255.0, reused, scratch);
