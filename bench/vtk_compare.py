@@ -487,8 +487,8 @@ def main():
                                                                             ratio(compute, t)))
         fixed = vtk_volume.get("fixed-point")
         if fixed and fixed[2] is not None:
-            lines += ["", "VTK's ray casters sample every %g world units along each ray (the default; voxels are "
-                      "0.96 x 0.96 x 1.5), one ray per pixel." % fixed[2]]
+            lines += ["", "VTK's ray casters: a sample distance of %g world units along each ray (the default; voxels "
+                      "are 0.96 x 0.96 x 1.5), one ray per pixel." % fixed[2]]
 
     load_after = os.getloadavg()
     header = ["Command: `bench/vtk_compare.sh%s`, %s." % ("".join(" " + a for a in sys.argv[1:]),
