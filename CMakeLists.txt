@@ -39,6 +39,7 @@ if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(shaders)
   add_subdirectory(engine)
 endif()
+add_subdirectory(bench)
 
 if(PSPLAT_BUILD_ENGINE AND PSPLAT_INSTALL)
   include(cmake/install.cmake)

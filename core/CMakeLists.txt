@@ -6,6 +6,7 @@ add_library(psplat_core STATIC
   footprint.cpp
   draw_order.cpp
   tile_bins.cpp
+  draw_order_cache.cpp
   metrics.cpp
 )
 target_include_directories(psplat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
