@@ -45,10 +45,11 @@ double median(std::vector<double> values) {
 }
 }  // namespace
 
-// Nothing to forget: the raster backend prepares every frame anew.
-void forgetPrepared(SplatRenderer&) {}
-// The compute backend would skip the prepare of an unchanged view; the bench times a moving one.
-void forgetPrepared(ComputeSplatRenderer& renderer) { renderer.invalidate(); }
+// Both backends would skip the prepare of an unchanged view; the bench times a moving one.
+template <class Renderer>
+void forgetPrepared(Renderer& renderer) {
+  renderer.invalidate();
+}
 
 template <class Renderer>
 SplatThroughput measureWith(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,

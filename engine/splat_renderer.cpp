@@ -273,8 +273,11 @@ FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings&
     throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
                 "; both sides must be at least one pixel");
   settings_ = settings;
-  const DrawOrder order = prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
-                                           settings.composite, settings.showK, ctx_.maxPointSize());
+  // An unchanged scene seen from an unchanged camera keeps its order: no cull, projection or
+  // sort (core/draw_order_cache.h says what "unchanged" means; invalidate() after edits in place).
+  const DrawOrder& order =
+      drawOrders_.get(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
+                      settings.composite, settings.showK, ctx_.maxPointSize());
   const View& view = order.frame.view;
   ellipsoids_ = order.frame.ellipsoids;
 
@@ -287,6 +290,7 @@ FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings&
   auto* shapes = static_cast<gpu::GpuShape*>(staging_ ? slot.shapeStaging.mapped : slot.shapes.mapped);
   runs_.clear();
   FrameStats stats;
+  stats.reusedPrepare = drawOrders_.lastWasHit();
   for (std::size_t n = 0; n < order.entries.size(); ++n) {
     const DrawOrderEntry& entry = order.entries[n];
     out[n] = gpuSplat(scene, entry.index, view);

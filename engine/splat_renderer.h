@@ -19,6 +19,7 @@
 #include "engine/context.h"
 #include "engine/host_view.h"
 #include "engine/resources.h"
+#include "core/draw_order_cache.h"
 #include "core/footprint.h"
 #include "scenes/scene.h"
 #include "core/splat_shared.h"
@@ -52,7 +53,7 @@ struct FrameStats {
   std::size_t tileEntries = 0;           // entries of all tiles' splat lists
   std::uint64_t pixelEvaluations = 0;    // list entries times the tile's pixels: the most the tile pass evaluates
   std::uint64_t skippedEvaluations = 0;  // under: of those, skipped by early termination (after the frame)
-  bool reusedPrepare = false;            // the view, scene and settings were the last frame's: nothing redone
+  bool reusedPrepare = false;            // the view, scene and settings were the last frame's: the order (raster) or everything (compute) kept
 };
 
 // What a renderer draws into, fixed for its lifetime (its pipelines are made for it).
@@ -101,6 +102,10 @@ class SplatRenderer {
   // and the splats' depth is the host projection's depth of their centres. A renderer made
   // with a depth format needs this form (the first throws Error there).
   FrameStats prepare(Scene& scene, const RenderSettings& settings, const HostView& view);
+  // prepare() keeps the last draw order (cull, projection, sort) while the scene, its camera and
+  // the settings are unchanged (FrameStats::reusedPrepare); the splats are still uploaded, so
+  // colour and alpha edits show. A host that moves splats in place calls invalidate() first.
+  void invalidate() { drawOrders_.invalidate(); }
 
   // Where splats go through a staging buffer (a device whose device-local memory is not
   // host-visible, or forceStaging), record their copy into device-local memory; otherwise
@@ -184,6 +189,7 @@ class SplatRenderer {
   bool ellipsoids_ = false;
   gpu::FrameParams params_{};
   VkExtent2D extent_{0, 0};
+  DrawOrderCache drawOrders_;
   std::vector<Run> runs_;
   std::vector<VkPipeline> runPipelines_;  // one per run, made at prepare()
 };

@@ -197,7 +197,7 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
       measure(renderer, [](ComputeSplatRenderer& r) { r.invalidate(); });
     } else {
       SplatRenderer renderer(ctx, vkFormat(config.format));
-      measure(renderer, [](SplatRenderer&) {});
+      measure(renderer, [](SplatRenderer& r) { r.invalidate(); });
     }
     row.prepareMs = median(prepare);
     row.drawMs = median(draw);

@@ -166,5 +166,39 @@ TEST_F(RenderTest, EveryTargetFormatAgreesWithFloat32WithinItsPrecision) {
   }
 }
 
+// A static camera redraws without the cull, projection and sort; a moved camera, changed
+// settings or invalidate() prepares again, and a kept order draws the image a fresh one does.
+TEST_F(RenderTest, AnUnchangedViewKeepsItsDrawOrderAndDrawsTheSameImage) {
+  Scene scene = axisScene(32, 32);
+  scene.kernel = {KernelType::Gaussian, 1.0};
+  for (int i = 0; i < 40; ++i) {
+    Splat s;
+    s.position = {std::sin(i * 0.7) * 1.5, std::cos(i * 1.1) * 1.5, 3.0 + 0.1 * (i % 7)};
+    s.color = {0.02f * i, 0.4f, 0.9f};
+    s.alpha = 0.5f;
+    scene.splats.push_back(s);
+  }
+  RenderSettings settings;
+  settings.aa = AAMode::Swan;
+  HeadlessTarget target(sharedContext(), TargetFormat::Rgba32f, {32, 32});
+  SplatRenderer renderer(sharedContext(), vkFormat(TargetFormat::Rgba32f));
+  EXPECT_FALSE(renderer.prepare(scene, settings).reusedPrepare);
+  target.draw(renderer);
+  const ImageData fresh = target.readback();
+  EXPECT_GT(channelSum(fresh, 3), 1.0);
+
+  EXPECT_TRUE(renderer.prepare(scene, settings).reusedPrepare);
+  target.draw(renderer);
+  EXPECT_EQ(target.readback().raw, fresh.raw);
+
+  scene.camera.eye.x += 0.05;
+  EXPECT_FALSE(renderer.prepare(scene, settings).reusedPrepare);
+  EXPECT_TRUE(renderer.prepare(scene, settings).reusedPrepare);
+  settings.kernel = KernelType::Cubic;
+  EXPECT_FALSE(renderer.prepare(scene, settings).reusedPrepare);
+  renderer.invalidate();
+  EXPECT_FALSE(renderer.prepare(scene, settings).reusedPrepare);
+}
+
 }  // namespace
 }  // namespace psplat::test
