@@ -464,6 +464,11 @@ def main():
             if doc is not None:
                 vk_device = doc["device"]
                 psplat_volume[name] = doc["cases"][0]
+        if "compute" in kinds:  # front to back with early termination: the same image within 2^-10
+            doc = psplat_bench(psplat, ["--scene", args.ct_scene, "--repeat", str(args.frames), "--composite", "under"],
+                               kinds["compute"])
+            if doc is not None:
+                psplat_volume["compute, under"] = doc["cases"][0]
         vtk_row("smart-raycast")
         vtk_row("smart-gpu")
         if args.images:
@@ -471,27 +476,29 @@ def main():
                            check=True, capture_output=True)
         raster = frame_ms(psplat_volume["raster"]) if "raster" in psplat_volume else None
         compute = frame_ms(psplat_volume["compute"]) if "compute" in psplat_volume else None
+        under = frame_ms(psplat_volume["compute, under"]) if "compute, under" in psplat_volume else None
         names = {"fixed-point": "VTK vtkFixedPointVolumeRayCastMapper",
                  "smart-raycast": "VTK vtkSmartVolumeMapper, ray cast mode",
                  "smart-gpu": "VTK vtkSmartVolumeMapper, GPU mode (OpenGL on the same device)"}
         lines += ["", "### The head CT (ct_head.nrrd, 256x256x108) at %dx%d" % (size, size), "",
                   "Milliseconds per frame, median; ratios psplat / VTK. psplat: `psplat bench --scene %s --repeat %d`, "
                   "its frame_ms." % (os.path.relpath(args.ct_scene, REPO), args.frames), "",
-                  "| renderer | ms | psplat raster / it | psplat compute / it | image covered |",
-                  "|---|---:|---:|---:|---:|"]
+                  "| renderer | ms | psplat raster / it | psplat compute / it | psplat compute under / it | image covered |",
+                  "|---|---:|---:|---:|---:|---:|"]
         for kind, label in names.items():
             row = vtk_volume[kind]
             if row is None:
-                lines.append("| %s | failed | | | |" % label)
+                lines.append("| %s | failed | | | | |" % label)
                 continue
             t, covered, _, gl = row
             gl_device = gl_device or gl
-            lines.append("| %s | %s | %s | %s | %.0f%% |" % (label, ms(t), ratio(raster, t), ratio(compute, t), 100 * covered))
-        for name, t in (("raster", raster), ("compute", compute)):
+            lines.append("| %s | %s | %s | %s | %s | %.0f%% |" % (label, ms(t), ratio(raster, t), ratio(compute, t),
+                                                           ratio(under, t), 100 * covered))
+        for name, t in (("raster", raster), ("compute", compute), ("compute, under", under)):
             case = psplat_volume.get(name)
             detail = " (%.0f + %.0f, %d splats)" % (case["prepare_ms"], case["draw_ms"], case["splats"]) if case else ""
-            lines.append("| psplat %s, prepare + draw%s | %s | %s | %s | |" % (name, detail, ms(t), ratio(raster, t),
-                                                                            ratio(compute, t)))
+            lines.append("| psplat %s, prepare + draw%s | %s | %s | %s | %s | |" % (name, detail, ms(t), ratio(raster, t),
+                                                                                 ratio(compute, t), ratio(under, t)))
         fixed = vtk_volume.get("fixed-point")
         if fixed and fixed[2] is not None:
             lines += ["", "VTK's ray casters: a sample distance of %g world units along each ray (the default; voxels "
