@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <new>
 
 #include "core/draw_order.h"
 #include "core/footprint.h"
@@ -84,10 +85,49 @@ void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 dstStage, VkAcces
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+// Nothing but psplat::Error leaves the renderer, as for SplatRenderer: host memory exhaustion
+// and any other standard exception become an Error naming the call.
+template <class F>
+auto guarded(const char* call, F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw Error(std::string("psplat ran out of host memory in ComputeSplatRenderer::") + call);
+  } catch (const std::exception& e) {
+    throw Error(std::string("ComputeSplatRenderer::") + call + " failed: " + e.what());
+  }
+}
+
+RendererOptions colourOnly(VkFormat colorFormat) {
+  RendererOptions options;
+  options.colorFormat = colorFormat;
+  return options;
+}
+
+const RendererOptions& checkOptions(const RendererOptions& options) {
+  if (options.depthFormat != VK_FORMAT_UNDEFINED)
+    throw Error("the compute backend has no depth test against a host's depth attachment (depth format " +
+                formatName(options.depthFormat) + "); draw with the raster backend (SplatRenderer) to test depth");
+  if (options.forceStaging)
+    throw Error("the compute backend has no staging upload (its buffers are host-visible); forceStaging is for "
+                "the raster backend");
+  if (options.framesInFlight < 1 || options.framesInFlight > 8)
+    throw Error("framesInFlight is " + std::to_string(options.framesInFlight) + "; it must lie between 1 and 8");
+  return options;
+}
+
 }  // namespace
 
 ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, VkFormat colorFormat)
-    : ctx_(ctx), format_(colorFormat), output_(outputFor(colorFormat)) {
+    : ComputeSplatRenderer(ctx, colourOnly(colorFormat)) {}
+
+ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, const RendererOptions& options)
+    : ctx_(ctx),
+      format_(checkOptions(options).colorFormat),
+      output_(guarded("ComputeSplatRenderer", [&] { return outputFor(options.colorFormat); })) {
+  guarded("ComputeSplatRenderer", [&] {
   VkDevice device = ctx_.device();
   tileShader_ = createShaderModule(ctx_, psplat_splat_tiles_comp_spv, sizeof(psplat_splat_tiles_comp_spv));
 
@@ -111,32 +151,46 @@ ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, VkFormat colorFormat)
   PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
   layout_ = UniquePipelineLayout(device, layout);
 
-  const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, PSPLAT_CBINDING_COUNT},
-                                             {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, PSPLAT_CBINDING_COUNT}};
+  // One descriptor set per frame slot: a slot's set changes only when that slot's last
+  // submission has completed.
+  const std::uint32_t frames = options.framesInFlight;
+  const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, PSPLAT_CBINDING_COUNT * frames},
+                                             {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, PSPLAT_CBINDING_COUNT * frames}};
   VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  poolInfo.maxSets = 1;
+  poolInfo.maxSets = frames;
   poolInfo.poolSizeCount = 2;
   poolInfo.pPoolSizes = poolSizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
   pool_ = UniqueDescriptorPool(device, pool);
+  const std::vector<VkDescriptorSetLayout> layouts(frames, setLayout);
+  std::vector<VkDescriptorSet> sets(frames);
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   alloc.descriptorPool = pool;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &setLayout;
-  PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &set_));
+  alloc.descriptorSetCount = frames;
+  alloc.pSetLayouts = layouts.data();
+  PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, sets.data()));
+  slots_.resize(frames);
+  for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = sets[i];
+  });
 }
 
 ComputeSplatRenderer::~ComputeSplatRenderer() {
   vkDeviceWaitIdle(ctx_.device());  // then the members destroy their objects
 }
 
-void ComputeSplatRenderer::ensureBuffer(Buffer& buffer, std::size_t bytes, const char* purpose) {
+void ComputeSplatRenderer::ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes,
+                                        const char* purpose) {
+  Buffer& buffer = slot.buffers[binding];
   bytes = std::max<std::size_t>(bytes, 16);  // every binding is written, so none is empty
   if (bytes <= buffer.size) return;
-  vkDeviceWaitIdle(ctx_.device());
-  descriptorsDirty_ = true;
+  // Only this slot's submissions read its buffers, and the last of them has completed
+  // (beginFrame, or the headless caller's wait): the old buffer goes at once, with no wait on
+  // the device, and its view with it.
+  slot.descriptorsDirty = true;
+  slot.cached = false;
   const std::size_t capacity = std::max(bytes, std::size_t(buffer.size) * 3 / 2);
+  slot.views[binding] = UniqueBufferView{};
   buffer = Buffer{};  // the old one goes first (memory); a failed creation leaves an empty one
   buffer = createHostBuffer(ctx_, capacity,
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
@@ -144,49 +198,90 @@ void ComputeSplatRenderer::ensureBuffer(Buffer& buffer, std::size_t bytes, const
                             purpose);
 }
 
-void ComputeSplatRenderer::ensureFootprintTables(int entries) {
-  if (entries == lutEntries_) return;
-  Buffer& table = buffers_[PSPLAT_CBINDING_FOOTPRINT];
-  lutEntries_ = 0;
-  ensureBuffer(table, sizeof(float) * entries * PSPLAT_KERNEL_COUNT, "footprint tables");
-  float* out = static_cast<float*>(table.mapped);
+void ComputeSplatRenderer::ensureFootprintTables(FrameSlot& slot, int entries) {
+  if (entries == slot.lutEntries) return;
+  slot.lutEntries = 0;
+  ensureBuffer(slot, PSPLAT_CBINDING_FOOTPRINT, sizeof(float) * entries * PSPLAT_KERNEL_COUNT, "footprint tables");
+  float* out = static_cast<float*>(slot.buffers[PSPLAT_CBINDING_FOOTPRINT].mapped);
   for (KernelType type : {KernelType::Gaussian, KernelType::Cubic}) {
     const std::vector<double> values = footprintTable(type, entries);
     for (int i = 0; i < entries; ++i) out[std::size_t(type) * entries + i] = float(values[i]);
   }
-  lutEntries_ = entries;
+  slot.lutEntries = entries;
+}
+
+void ComputeSplatRenderer::beginFrame(std::uint32_t frameIndex) {
+  guarded("beginFrame", [&] {
+    if (frameIndex >= slots_.size())
+      throw Error("beginFrame(" + std::to_string(frameIndex) + ") on a renderer with " + std::to_string(slots_.size()) +
+                  " frames in flight; the frame index must be below that");
+    explicitFrames_ = true;
+    frame_ = frameIndex;
+    frameBegun_ = true;
+    slots_[frame_].prepared = false;
+  });
+}
+
+void ComputeSplatRenderer::invalidate() {
+  for (FrameSlot& slot : slots_) slot.cached = false;
 }
 
 FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
+  return guarded("prepare", [&] { return prepareFrame(scene, settings); });
+}
+
+FrameStats ComputeSplatRenderer::prepare(Scene& scene, const RenderSettings& settings, const HostView& view) {
+  return guarded("prepare", [&] {
+    const HostCamera host = hostCamera(view);
+    scene.camera = host.camera;
+    scene.image = host.image;
+    return prepareFrame(scene, settings);
+  });
+}
+
+FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
+  // A renderer never told its frame slot (the headless path) reuses its slot, whose last
+  // command buffer the caller has waited for. One that was told must be told every frame.
+  if (!frameBegun_ && explicitFrames_)
+    throw Error("prepare() was called again on frame slot " + std::to_string(frame_) +
+                " without beginFrame; call beginFrame(i) before each frame's prepare()");
+  FrameSlot& slot = slots_[frame_];
+  slot.prepared = false;
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
   if (settings.tileSize < 0 || settings.tileSize > 32)
     throw Error("the compute backend's tile size is " + std::to_string(settings.tileSize) +
                 " pixels; it must be 1 to 32 (or 0 for the default)");
-  if (cached_ && scene_ == &scene && sceneSplats_ == scene.splats.size() && sameCamera(camera_, scene.camera) &&
-      image_.width == scene.image.width && image_.height == scene.image.height && sameSettings(settings_, settings)) {
-    FrameStats stats = stats_;
+  if (scene.image.width == 0 || scene.image.height == 0)
+    throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                "; both sides must be at least one pixel");
+  if (slot.cached && slot.scene == &scene && slot.sceneSplats == scene.splats.size() &&
+      sameCamera(slot.camera, scene.camera) && slot.image.width == scene.image.width &&
+      slot.image.height == scene.image.height && sameSettings(slot.settings, settings)) {
+    FrameStats stats = slot.stats;
     stats.reusedPrepare = true;
     stats.skippedEvaluations = 0;
     stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    slot.prepared = true;
+    frameBegun_ = false;
     return stats;
   }
-  cached_ = false;
-  settings_ = settings;
+  slot.cached = false;
+  slot.settings = settings;
   const DrawOrder order =
       prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
                        settings.composite, settings.showK, ctx_.maxPointSize());
   const View& view = order.frame.view;
-  ellipsoids_ = order.frame.ellipsoids;
+  slot.ellipsoids = order.frame.ellipsoids;
   const std::size_t n = order.entries.size();
-  params_ = frameParams(order.frame, settings.lutEntries);
-  extent_ = {scene.image.width, scene.image.height};
+  slot.params = frameParams(order.frame, settings.lutEntries);
+  slot.extent = {scene.image.width, scene.image.height};
 
   FrameStats stats;
   for (const DrawOrderEntry& entry : order.entries) (entry.path == DrawPath::Quad ? stats.quadPath : stats.pointPath)++;
 
   // Set-up and coverage (what splat.vert and the rasterizer compute), then the bins.
-  ensureFootprintTables(settings.lutEntries);
+  ensureFootprintTables(slot, settings.lutEntries);
   TileInputs in;
   // The raster backend's float32 inputs, in draw order.
   in.input = [&](std::size_t i, gpu::GpuSplat& splat, gpu::GpuShape& shape) {
@@ -196,84 +291,94 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
     if (i + kAhead < n) {
       const std::uint32_t ahead = order.entries[i + kAhead].index;
       __builtin_prefetch(&scene.splats[ahead]);
-      if (ellipsoids_) __builtin_prefetch(&scene.shapes[ahead]);
+      if (slot.ellipsoids) __builtin_prefetch(&scene.shapes[ahead]);
     }
     const DrawOrderEntry& entry = order.entries[i];
     splat = gpuSplat(scene, entry.index, view);
     if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
       splat.colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
-    if (ellipsoids_) shape = gpuShape(scene, entry.index);
+    if (slot.ellipsoids) shape = gpuShape(scene, entry.index);
     return entry.path == DrawPath::Quad;
   };
   in.count = n;
-  in.params = params_;
-  in.ellipsoids = ellipsoids_;
+  in.params = slot.params;
+  in.ellipsoids = slot.ellipsoids;
   in.aa = std::uint32_t(settings.aa);
   in.mapping = std::uint32_t(settings.footprint);
   in.subpixelBits = int(ctx_.properties().limits.subPixelPrecisionBits);
   in.maxPointSize = ctx_.maxPointSize();
   covered_.resize(n);
   records_.resize(n);
-  recordShapes_.resize(ellipsoids_ ? n : 0);
+  recordShapes_.resize(slot.ellipsoids ? n : 0);
   setUpTileSplats(in, records_.data(), recordShapes_.data(), covered_.data());
   const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
-  tileWidth_ = (side + PSPLAT_BIN_WIDTH - 1) / PSPLAT_BIN_WIDTH * PSPLAT_BIN_WIDTH;
-  tileHeight_ = side;
-  binSplats(covered_, extent_.width, extent_.height, PSPLAT_BIN_WIDTH, tileWidth_, tileHeight_, bins_,
+  slot.tileWidth = (side + PSPLAT_BIN_WIDTH - 1) / PSPLAT_BIN_WIDTH * PSPLAT_BIN_WIDTH;
+  slot.tileHeight = side;
+  binSplats(covered_, slot.extent.width, slot.extent.height, PSPLAT_BIN_WIDTH, slot.tileWidth, slot.tileHeight, bins_,
             [&](std::size_t entries) {  // straight into the upload buffer
-              ensureBuffer(buffers_[PSPLAT_CBINDING_LIST], entries * sizeof(std::uint32_t), "bin lists");
-              return static_cast<std::uint32_t*>(buffers_[PSPLAT_CBINDING_LIST].mapped);
+              ensureBuffer(slot, PSPLAT_CBINDING_LIST, entries * sizeof(std::uint32_t), "bin lists");
+              return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
             });
   // The records in the bins' order (splats that cover nothing have none).
-  ensureBuffer(buffers_[PSPLAT_CBINDING_SPLATS], bins_.records * sizeof(gpu::TileSplat), "splat set-up buffer");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_SHAPES], (ellipsoids_ ? bins_.records : 1) * sizeof(gpu::TileShape),
+  ensureBuffer(slot, PSPLAT_CBINDING_SPLATS, bins_.records * sizeof(gpu::TileSplat), "splat set-up buffer");
+  ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, (slot.ellipsoids ? bins_.records : 1) * sizeof(gpu::TileShape),
                "ellipsoid set-up buffer");
-  auto* records = static_cast<gpu::TileSplat*>(buffers_[PSPLAT_CBINDING_SPLATS].mapped);
-  auto* recordShapes = static_cast<gpu::TileShape*>(buffers_[PSPLAT_CBINDING_SHAPES].mapped);
+  auto* records = static_cast<gpu::TileSplat*>(slot.buffers[PSPLAT_CBINDING_SPLATS].mapped);
+  auto* recordShapes = static_cast<gpu::TileShape*>(slot.buffers[PSPLAT_CBINDING_SHAPES].mapped);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t slot = bins_.slot[i];
-    if (slot == kNoSlot) continue;
-    records[slot] = records_[i];
-    if (ellipsoids_) recordShapes[slot] = recordShapes_[i];
+    const std::uint32_t at = bins_.slot[i];
+    if (at == kNoSlot) continue;
+    records[at] = records_[i];
+    if (slot.ellipsoids) recordShapes[at] = recordShapes_[i];
   }
-  ensureBuffer(buffers_[PSPLAT_CBINDING_TILES], bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
-  std::memcpy(buffers_[PSPLAT_CBINDING_TILES].mapped, bins_.ranges.data(), bins_.ranges.size() * sizeof(std::uint32_t));
+  ensureBuffer(slot, PSPLAT_CBINDING_TILES, bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
+  std::memcpy(slot.buffers[PSPLAT_CBINDING_TILES].mapped, bins_.ranges.data(), bins_.ranges.size() * sizeof(std::uint32_t));
 
-  passes_ = std::max<std::uint32_t>(1, (bins_.longestList + PSPLAT_LIST_WINDOW - 1) / PSPLAT_LIST_WINDOW);
-  const std::size_t pixels = std::size_t(extent_.width) * extent_.height;
-  ensureBuffer(buffers_[PSPLAT_CBINDING_PIXELS], pixels * outputBytesPerPixel(output_), "compute pixels");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_SKIPPED],
+  slot.passes = std::max<std::uint32_t>(1, (bins_.longestList + PSPLAT_LIST_WINDOW - 1) / PSPLAT_LIST_WINDOW);
+  const std::size_t pixels = std::size_t(slot.extent.width) * slot.extent.height;
+  ensureBuffer(slot, PSPLAT_CBINDING_PIXELS, pixels * outputBytesPerPixel(output_), "compute pixels");
+  ensureBuffer(slot, PSPLAT_CBINDING_SKIPPED,
                (settings.composite == Composite::Under ? pixels : 1) * sizeof(std::uint32_t), "skipped evaluations");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_ACCUMULATION], (passes_ > 1 ? pixels : 1) * sizeof(glm::vec4),
+  ensureBuffer(slot, PSPLAT_CBINDING_ACCUMULATION, (slot.passes > 1 ? pixels : 1) * sizeof(glm::vec4),
                "accumulation between tile passes");
-  ensureBuffer(buffers_[PSPLAT_CBINDING_PARAMS], sizeof(gpu::ComputeParams), "compute parameters");
-  const gpu::ComputeParams params{bins_.binsX, passes_, 0, 0};
-  std::memcpy(buffers_[PSPLAT_CBINDING_PARAMS].mapped, &params, sizeof(params));
+  ensureBuffer(slot, PSPLAT_CBINDING_PARAMS, sizeof(gpu::ComputeParams), "compute parameters");
+  const gpu::ComputeParams params{bins_.binsX, slot.passes, 0, 0};
+  std::memcpy(slot.buffers[PSPLAT_CBINDING_PARAMS].mapped, &params, sizeof(params));
 
   stats.splatsInput = scene.splats.size();
   stats.splatsDrawn = n;
-  stats.ellipsoids = ellipsoids_;
+  stats.ellipsoids = slot.ellipsoids;
   stats.k = order.frame.k;
   stats.focalPx = view.focalPx;
-  stats.tiles = std::size_t((extent_.width + tileWidth_ - 1) / tileWidth_) * ((extent_.height + tileHeight_ - 1) / tileHeight_);
+  stats.tiles = std::size_t((slot.extent.width + slot.tileWidth - 1) / slot.tileWidth) * ((slot.extent.height + slot.tileHeight - 1) / slot.tileHeight);
   stats.tileEntries = bins_.entries;
   stats.pixelEvaluations = bins_.pixelEvaluations;
   stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  stats_ = stats;
-  cached_ = true;
-  scene_ = &scene;
-  sceneSplats_ = scene.splats.size();
-  camera_ = scene.camera;
-  image_ = scene.image;
+  slot.stats = stats;
+  slot.cached = true;
+  slot.scene = &scene;
+  slot.sceneSplats = scene.splats.size();
+  slot.camera = scene.camera;
+  slot.image = scene.image;
+  writeDescriptors(slot);
+  // Every pipeline the frame needs exists before recording starts.
+  slot.pipeline = ensurePipeline(settings, slot.ellipsoids);
+  slot.prepared = true;
+  frameBegun_ = false;  // a failed prepare() may be retried on the same slot
   return stats;
 }
 
-VkPipeline ComputeSplatRenderer::tilePipeline() {
-  const std::uint32_t shape = ellipsoids_ ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
-  const std::array<std::uint32_t, 8> key{std::uint32_t(settings_.kernel), std::uint32_t(settings_.aa),
-                                         std::uint32_t(settings_.footprint), shape,
-                                         std::uint32_t(settings_.composite), output_, tileWidth_,
-                                         tileHeight_};
+ComputeSplatRenderer::PipelineKey ComputeSplatRenderer::pipelineKey(const RenderSettings& settings,
+                                                                    bool ellipsoids) const {
+  const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
+  const std::uint32_t tileWidth = (side + PSPLAT_BIN_WIDTH - 1) / PSPLAT_BIN_WIDTH * PSPLAT_BIN_WIDTH;
+  const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
+  return {std::uint32_t(settings.kernel), std::uint32_t(settings.aa), std::uint32_t(settings.footprint), shape,
+          std::uint32_t(settings.composite), output_, tileWidth, side};
+}
+
+VkPipeline ComputeSplatRenderer::ensurePipeline(const RenderSettings& settings, bool ellipsoids) {
+  const PipelineKey key = pipelineKey(settings, ellipsoids);
   if (auto it = tilePipelines_.find(key); it != tilePipelines_.end()) return it->second.get();
   const VkSpecializationMapEntry entries[8] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
                                                {PSPLAT_SPEC_FOOTPRINT, 8, 4},  {PSPLAT_SPEC_SHAPE, 12, 4},
@@ -284,69 +389,95 @@ VkPipeline ComputeSplatRenderer::tilePipeline() {
       .first->second.get();
 }
 
-void ComputeSplatRenderer::record(VkCommandBuffer cmd, VkImage target, VkExtent2D extent) {
-  if (extent.width != extent_.width || extent.height != extent_.height)
-    throw Error("the compute backend's target is " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
-                " but the prepared scene is " + std::to_string(extent_.width) + "x" + std::to_string(extent_.height));
-  if (descriptorsDirty_) {
-    // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
-    VkDescriptorBufferInfo infos[PSPLAT_CBINDING_COUNT];
-    VkBufferView views[PSPLAT_CBINDING_COUNT];
-    VkWriteDescriptorSet writes[PSPLAT_CBINDING_COUNT] = {};
-    const std::uint32_t maxTexels = ctx_.properties().limits.maxTexelBufferElements;
-    for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b) {
-      writes[b].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-      writes[b].dstSet = set_;
-      writes[b].dstBinding = b;
-      writes[b].descriptorCount = 1;
-      writes[b].descriptorType = descriptorType(b);
-      const VkFormat format = texelFormat(b);
-      if (format == VK_FORMAT_UNDEFINED) {
-        infos[b] = {buffers_[b].buffer.get(), 0, VK_WHOLE_SIZE};
-        writes[b].pBufferInfo = &infos[b];
-        continue;
-      }
-      const VkDeviceSize texels = buffers_[b].size / texelBytes(format);
-      if (texels > maxTexels)
-        throw Error("the compute backend needs " + std::to_string(texels) + " texels in one texel buffer; device \"" +
-                    ctx_.deviceName() + "\" allows " + std::to_string(maxTexels));
-      VkBufferViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-      viewInfo.buffer = buffers_[b].buffer.get();
-      viewInfo.format = format;
-      viewInfo.range = texels * texelBytes(format);
-      VkBufferView view = VK_NULL_HANDLE;
-      views_[b] = UniqueBufferView{};
-      PSPLAT_VK_CHECK(vkCreateBufferView(ctx_.device(), &viewInfo, nullptr, &view));
-      views_[b] = UniqueBufferView(ctx_.device(), view);
-      views[b] = view;
-      writes[b].pTexelBufferView = &views[b];
+void ComputeSplatRenderer::warmUp(const RenderSettings& settings) {
+  guarded("warmUp", [&] {
+    if (settings.tileSize < 0 || settings.tileSize > 32)
+      throw Error("the compute backend's tile size is " + std::to_string(settings.tileSize) +
+                  " pixels; it must be 1 to 32 (or 0 for the default)");
+    ensurePipeline(settings, false);
+    if (!settings.spheres) ensurePipeline(settings, true);
+  });
+}
+
+void ComputeSplatRenderer::writeDescriptors(FrameSlot& slot) {
+  if (!slot.descriptorsDirty) return;
+  // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
+  VkDescriptorBufferInfo infos[PSPLAT_CBINDING_COUNT];
+  VkBufferView views[PSPLAT_CBINDING_COUNT];
+  VkWriteDescriptorSet writes[PSPLAT_CBINDING_COUNT] = {};
+  const std::uint32_t maxTexels = ctx_.properties().limits.maxTexelBufferElements;
+  for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b) {
+    writes[b].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    writes[b].dstSet = slot.set;
+    writes[b].dstBinding = b;
+    writes[b].descriptorCount = 1;
+    writes[b].descriptorType = descriptorType(b);
+    const VkFormat format = texelFormat(b);
+    if (format == VK_FORMAT_UNDEFINED) {
+      infos[b] = {slot.buffers[b].buffer.get(), 0, VK_WHOLE_SIZE};
+      writes[b].pBufferInfo = &infos[b];
+      continue;
     }
-    vkUpdateDescriptorSets(ctx_.device(), PSPLAT_CBINDING_COUNT, writes, 0, nullptr);
-    descriptorsDirty_ = false;
+    const VkDeviceSize texels = slot.buffers[b].size / texelBytes(format);
+    if (texels > maxTexels)
+      throw Error("the compute backend needs " + std::to_string(texels) + " texels in one texel buffer; device \"" +
+                  ctx_.deviceName() + "\" allows " + std::to_string(maxTexels));
+    VkBufferViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    viewInfo.buffer = slot.buffers[b].buffer.get();
+    viewInfo.format = format;
+    viewInfo.range = texels * texelBytes(format);
+    VkBufferView view = VK_NULL_HANDLE;
+    slot.views[b] = UniqueBufferView{};
+    PSPLAT_VK_CHECK(vkCreateBufferView(ctx_.device(), &viewInfo, nullptr, &view));
+    slot.views[b] = UniqueBufferView(ctx_.device(), view);
+    views[b] = view;
+    writes[b].pTexelBufferView = &views[b];
   }
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set_, 0, nullptr);
-  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params_), &params_);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tilePipeline());
-  for (std::uint32_t pass = 0; pass < passes_; ++pass) {
+  vkUpdateDescriptorSets(ctx_.device(), PSPLAT_CBINDING_COUNT, writes, 0, nullptr);
+  slot.descriptorsDirty = false;
+}
+
+void ComputeSplatRenderer::record(VkCommandBuffer cmd, VkImage target, VkExtent2D extent) {
+  guarded("record", [&] { recordFrame(cmd, target, extent); });
+}
+
+void ComputeSplatRenderer::recordFrame(VkCommandBuffer cmd, VkImage target, VkExtent2D extent) {
+  if (extent.width == 0 || extent.height == 0)
+    throw Error("the target extent is " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                "; both sides must be at least one pixel");
+  const FrameSlot& slot = slots_[frame_];
+  if (!slot.prepared)
+    throw Error("ComputeSplatRenderer::record was called with no prepared frame; call prepare() (after "
+                "beginFrame, when frames are in flight) first");
+  if (extent.width != slot.extent.width || extent.height != slot.extent.height)
+    throw Error("the compute backend's target is " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                " but the prepared scene is " + std::to_string(slot.extent.width) + "x" +
+                std::to_string(slot.extent.height));
+  if (target == VK_NULL_HANDLE) throw Error("ComputeSplatRenderer::record was given a null target image");
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &slot.set, 0, nullptr);
+  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(slot.params), &slot.params);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, slot.pipeline);
+  for (std::uint32_t pass = 0; pass < slot.passes; ++pass) {
     if (pass > 0)
       computeBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    vkCmdDispatchBase(cmd, 0, 0, pass, (extent_.width + tileWidth_ - 1) / tileWidth_,
-                      (extent_.height + tileHeight_ - 1) / tileHeight_, 1);  // gl_WorkGroupID.z = pass
+    vkCmdDispatchBase(cmd, 0, 0, pass, (slot.extent.width + slot.tileWidth - 1) / slot.tileWidth,
+                      (slot.extent.height + slot.tileHeight - 1) / slot.tileHeight, 1);  // gl_WorkGroupID.z = pass
   }
   computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {extent.width, extent.height, 1};
-  vkCmdCopyBufferToImage(cmd, buffers_[PSPLAT_CBINDING_PIXELS].buffer.get(), target,
+  vkCmdCopyBufferToImage(cmd, slot.buffers[PSPLAT_CBINDING_PIXELS].buffer.get(), target,
                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 }
 
 void ComputeSplatRenderer::collectFrameStats(FrameStats& stats) const {
   stats.skippedEvaluations = 0;
-  if (settings_.composite != Composite::Under) return;
-  const auto* skipped = static_cast<const std::uint32_t*>(buffers_[PSPLAT_CBINDING_SKIPPED].mapped);
-  const std::size_t pixels = std::size_t(extent_.width) * extent_.height;
+  const FrameSlot& slot = slots_[frame_];
+  if (slot.settings.composite != Composite::Under || !slot.buffers[PSPLAT_CBINDING_SKIPPED].mapped) return;
+  const auto* skipped = static_cast<const std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_SKIPPED].mapped);
+  const std::size_t pixels = std::size_t(slot.extent.width) * slot.extent.height;
   std::uint64_t sum = 0;
   for (std::size_t p = 0; p < pixels; ++p) sum += skipped[p];
   stats.skippedEvaluations = sum;

@@ -17,6 +17,7 @@
 #include "core/compute_shared.h"
 #include "core/tile_bins.h"
 #include "engine/context.h"
+#include "engine/host_view.h"
 #include "engine/resources.h"
 #include "engine/splat_renderer.h"
 #include "scenes/scene.h"
@@ -32,33 +33,92 @@ class ComputeSplatRenderer {
   // `colorFormat`: the format of the targets record() writes; one of engine/headless.h's four
   // (R8G8B8A8_UNORM, R16G16B16A16_UNORM, R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT).
   ComputeSplatRenderer(Context& ctx, VkFormat colorFormat);
-  ~ComputeSplatRenderer();
+  // The host form (docs/embedding.md, "Either backend"): colorFormat and framesInFlight as for
+  // SplatRenderer. The compute backend has no depth test: a depth format is refused with an
+  // Error (the raster backend has one), and so is forceStaging (its buffers are host-visible).
+  ComputeSplatRenderer(Context& ctx, const RendererOptions& options);
+  ~ComputeSplatRenderer();  // waits for the device to be idle: destroy it between frames
   ComputeSplatRenderer(const ComputeSplatRenderer&) = delete;
   ComputeSplatRenderer& operator=(const ComputeSplatRenderer&) = delete;
 
-  // CPU work for one frame: cull, sort, bin, upload. Call outside any command buffer; the
-  // previous frame's commands must have completed. When the scene (the same object, the same
-  // splat count), its camera and image and the settings equal the last call's, nothing is
-  // redone and stats.reusedPrepare is set; a host that edits splats in place calls invalidate().
+  // Compile the tile pipelines `settings` can need (spheres, and ellipsoids unless
+  // settings.spheres, at settings' tile size), outside any command buffer. A frame whose
+  // settings were warmed up never compiles; one that was not compiles at prepare(), never in
+  // record().
+  void warmUp(const RenderSettings& settings);
+
+  // Frames in flight, as SplatRenderer::beginFrame: the host has waited for the fence of the
+  // last submission that used slot `frameIndex`; the next prepare() writes only that slot's
+  // buffers. Never told (the headless path), the renderer uses slot 0 and needs each command
+  // buffer complete before the next prepare(); once told, it must be told before every prepare().
+  void beginFrame(std::uint32_t frameIndex);
+
+  // CPU work for one frame: cull, sort, bin, upload. Call outside any command buffer. When the
+  // slot last prepared this scene (the same object, the same splat count), camera, image and
+  // settings, nothing is redone and stats.reusedPrepare is set; a host that edits splats in
+  // place calls invalidate().
   FrameStats prepare(const Scene& scene, const RenderSettings& settings);
-  void invalidate() { cached_ = false; }
+  // The same for a host's camera: scene.camera and scene.image are set from `view` (hostCamera,
+  // with its refusals), as SplatRenderer's form does. There is no depth test.
+  FrameStats prepare(Scene& scene, const RenderSettings& settings, const HostView& view);
+  void invalidate();
 
   // Record the frame outside any render pass: the tile pass, then a copy of the
   // finished pixels into `target`, which must be a 2D colour image of this renderer's format
   // and the scene's image size, created with TRANSFER_DST usage, and in
   // TRANSFER_DST_OPTIMAL layout; it is left in that layout, its copy complete at the
   // COPY stage (the caller's barrier takes it from there). Every pixel is written: no clear is
-  // needed.
+  // needed, and nothing the image held before survives. Throws Error before prepare(), for a
+  // zero extent, or an extent other than the prepared image size.
   void record(VkCommandBuffer cmd, VkImage target, VkExtent2D extent);
 
   // After the frame's commands have completed: the compute path's counters that only the
   // device knows (FrameStats::skippedEvaluations, with --composite under).
   void collectFrameStats(FrameStats& stats) const;
 
+  VkFormat colorFormat() const { return format_; }
+  std::size_t pipelineCount() const { return tilePipelines_.size(); }
+  std::uint32_t currentFrame() const { return frame_; }
+  std::uint32_t framesInFlight() const { return std::uint32_t(slots_.size()); }
+
  private:
-  VkPipeline tilePipeline();
-  void ensureBuffer(Buffer& buffer, std::size_t bytes, const char* purpose);
-  void ensureFootprintTables(int entries);
+  using UniqueBufferView = DeviceObject<VkBufferView, vkDestroyBufferView>;
+  // One frame slot's buffers, views and descriptor set, and what it last prepared; only the
+  // slot's own submissions read them, so replacing one never waits on the device.
+  struct FrameSlot {
+    // One buffer per binding (PSPLAT_CBINDING_*), grown as needed; all host-visible (lavapipe's
+    // memory is the host's; a discrete GPU would keep setup, lists and pixels device-local).
+    // The footprint tables are per slot too: a few kilobytes, and no slot's change of table
+    // can touch what another slot's pending submission reads.
+    std::array<Buffer, PSPLAT_CBINDING_COUNT> buffers;
+    std::array<UniqueBufferView, PSPLAT_CBINDING_COUNT> views;  // for the texel-buffer bindings
+    VkDescriptorSet set = VK_NULL_HANDLE;  // freed with the pool
+    bool descriptorsDirty = true;
+    int lutEntries = 0;
+    // The slot's prepared frame.
+    bool prepared = false;
+    RenderSettings settings;
+    bool ellipsoids = false;
+    gpu::FrameParams params{};
+    VkExtent2D extent{0, 0};
+    std::uint32_t tileWidth = 8, tileHeight = 8, passes = 1;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    FrameStats stats;
+    // What the slot's last prepare() saw, to recognise a frame that needs no new work.
+    bool cached = false;
+    const Scene* scene = nullptr;
+    std::size_t sceneSplats = 0;
+    Camera camera;
+    ImageSize image;
+  };
+  using PipelineKey = std::array<std::uint32_t, 8>;
+  PipelineKey pipelineKey(const RenderSettings& settings, bool ellipsoids) const;
+  VkPipeline ensurePipeline(const RenderSettings& settings, bool ellipsoids);
+  void ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes, const char* purpose);
+  void ensureFootprintTables(FrameSlot& slot, int entries);
+  void writeDescriptors(FrameSlot& slot);
+  FrameStats prepareFrame(const Scene& scene, const RenderSettings& settings);
+  void recordFrame(VkCommandBuffer cmd, VkImage target, VkExtent2D extent);
 
   Context& ctx_;
   VkFormat format_;
@@ -66,35 +126,18 @@ class ComputeSplatRenderer {
   UniqueDescriptorSetLayout setLayout_;
   UniquePipelineLayout layout_;
   UniqueDescriptorPool pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with the pool
   UniqueShaderModule tileShader_;
-  std::map<std::array<std::uint32_t, 8>, UniquePipeline> tilePipelines_;
-  // One buffer per binding (PSPLAT_CBINDING_*), grown as needed; all host-visible (lavapipe's
-  // memory is the host's; a discrete GPU would keep setup, lists and pixels device-local).
-  std::array<Buffer, PSPLAT_CBINDING_COUNT> buffers_;
-  using UniqueBufferView = DeviceObject<VkBufferView, vkDestroyBufferView>;
-  std::array<UniqueBufferView, PSPLAT_CBINDING_COUNT> views_;  // for the texel-buffer bindings
-  int lutEntries_ = 0;
-  bool descriptorsDirty_ = true;
+  std::map<PipelineKey, UniquePipeline> tilePipelines_;
+  std::vector<FrameSlot> slots_;
+  std::uint32_t frame_ = 0;
+  bool frameBegun_ = false;
+  bool explicitFrames_ = false;  // the host calls beginFrame
 
-  // State of the last prepare().
-  RenderSettings settings_;
-  bool ellipsoids_ = false;
-  gpu::FrameParams params_{};
-  VkExtent2D extent_{0, 0};
-  std::uint32_t tileWidth_ = 8, tileHeight_ = 8, passes_ = 1;
-  // The frame's splats' coverage, set-up records and bins.
+  // CPU scratch of prepare(): the frame's splats' coverage, set-up records and bins.
   std::vector<PixelBox> covered_;
   std::vector<gpu::TileSplat> records_;  // in draw order; the buffer holds them in the bins' order
   std::vector<gpu::TileShape> recordShapes_;
   TileBins bins_;
-  FrameStats stats_;
-  // What the last prepare() saw, to recognise a frame that needs no new work.
-  bool cached_ = false;
-  const Scene* scene_ = nullptr;
-  std::size_t sceneSplats_ = 0;
-  Camera camera_;
-  ImageSize image_;
 };
 
 }  // namespace psplat

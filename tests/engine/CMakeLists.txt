@@ -9,5 +9,5 @@ psplat_add_test(test_tradeoff SOURCES tradeoff_test.cpp LIBS nlohmann_json::nloh
 add_dependencies(test_tradeoff psplat)
 psplat_add_test(test_image_io SOURCES image_io_test.cpp LIBS psplat_app OpenEXR::OpenEXR PNG::PNG)
 psplat_add_test(test_context SOURCES context_test.cpp LIBS psplat_app)
-psplat_add_test(test_compute SOURCES compute_backend_test.cpp LIBS psplat_app psplat_hwmodel)
+psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp LIBS psplat_app psplat_hwmodel)
 add_dependencies(test_compute psplat)

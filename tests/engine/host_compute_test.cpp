@@ -1,0 +1,308 @@
+// The compute backend through the embedding API: a host's view and projection (HostView),
+// frames in flight, pipelines made before recording, and a psplat::Error with one sentence for
+// what it cannot do, with the raster backend's contract where it applies (docs/embedding.md,
+// "Either backend").
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/compute_renderer.h"
+#include "engine/host_view.h"
+#include "engine/resources.h"
+#include "engine/vk_check.h"
+#include "engine_fixture.h"
+
+namespace psplat::test {
+namespace {
+
+glm::dmat4 hostProjection(double fovYDeg, VkExtent2D extent, double nearZ, double farZ) {
+  glm::dmat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDeg), double(extent.width) / extent.height, nearZ, farZ);
+  p[1][1] *= -1.0;
+  return p;
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A host's frame: its colour target, psplat's commands (either backend) and a read-back,
+// submitted with the frame's fence and waited for only in wait().
+class HostTarget {
+ public:
+  HostTarget(Context& ctx, VkFormat format, VkExtent2D extent) : ctx_(ctx), extent_(extent) {
+    color_ = createColorTarget(ctx, format, extent);
+    readback_ = createHostBuffer(ctx, VkDeviceSize(extent.width) * extent.height * bytesPerPixel(format),
+                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, "test read-back");
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = ctx.queueFamily();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    PSPLAT_VK_CHECK(vkCreateCommandPool(ctx.device(), &poolInfo, nullptr, &pool));
+    pool_ = UniqueCommandPool(ctx.device(), pool);
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = pool;
+    alloc.commandBufferCount = 1;
+    PSPLAT_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    PSPLAT_VK_CHECK(vkCreateFence(ctx.device(), &fenceInfo, nullptr, &fence));
+    fence_ = UniqueFence(ctx.device(), fence);
+  }
+  ~HostTarget() { vkDeviceWaitIdle(ctx_.device()); }
+
+  // The raster backend: psplat's own rendering pass, cleared.
+  void submit(SplatRenderer& renderer) {
+    submitWith([&](VkCommandBuffer cmd) {
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+      renderer.record(cmd, color_.view.get(), extent_, /*clear=*/true);
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    });
+  }
+  // The compute backend: outside any rendering, into the image in TRANSFER_DST_OPTIMAL.
+  void submit(ComputeSplatRenderer& renderer) {
+    submitWith([&](VkCommandBuffer cmd) {
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_WRITE_BIT);
+      renderer.record(cmd, color_.image.get(), extent_);
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_READ_BIT);
+    });
+  }
+  std::vector<std::uint8_t> wait() {
+    const VkFence fence = fence_.get();
+    PSPLAT_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    const auto* bytes = static_cast<const std::uint8_t*>(readback_.mapped);
+    return {bytes, bytes + readback_.size};
+  }
+
+ private:
+  static std::size_t bytesPerPixel(VkFormat format) { return format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4; }
+  void submitWith(const std::function<void(VkCommandBuffer)>& draw) {
+    PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    draw(cmd_);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImageToBuffer(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer.get(), 1,
+                           &region);
+    PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
+    VkSubmitInfo submitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submitInfo.commandBufferCount = 1;
+    submitInfo.pCommandBuffers = &cmd_;
+    const VkFence fence = fence_.get();
+    PSPLAT_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
+    PSPLAT_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submitInfo, fence));
+  }
+
+  Context& ctx_;
+  VkExtent2D extent_;
+  Image color_;
+  Buffer readback_;
+  UniqueCommandPool pool_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  UniqueFence fence_;
+};
+
+Scene cloud(int count, double depth) {
+  Scene scene;
+  scene.name = "host cloud";
+  scene.spacing = 0.05;
+  scene.kernel = {KernelType::Gaussian, 0.4};
+  for (int i = 0; i < count; ++i) {
+    Splat s;
+    s.position = {std::sin(i * 1.3) * 1.5, std::cos(i * 0.7) * 1.0, depth + 0.01 * i};
+    s.color = {0.2f + 0.02f * (i % 30), 0.6f, 1.0f - 0.01f * (i % 50)};
+    s.alpha = 0.8f;
+    scene.splats.push_back(s);
+  }
+  return scene;
+}
+
+double maxAbsDifference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i + 4 <= std::min(a.size(), b.size()); i += 4) {
+    float x, y;
+    std::memcpy(&x, &a[i], 4);
+    std::memcpy(&y, &b[i], 4);
+    worst = std::max(worst, double(std::fabs(x - y)));
+  }
+  return worst;
+}
+
+double alphaSum(const std::vector<std::uint8_t>& rgba32f) {
+  double sum = 0.0;
+  for (std::size_t i = 12; i + 4 <= rgba32f.size(); i += 16) {
+    float a;
+    std::memcpy(&a, &rgba32f[i], 4);
+    sum += a;
+  }
+  return sum;
+}
+
+const glm::dmat4 kView = glm::lookAtRH(glm::dvec3(0, 0, 0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+
+// The tolerance for the two backends (premultiplied rgba32f, max abs): the same float32
+// set-up, the same order, the blend in the shader's float32 against the rasterizer's.
+TEST_F(RenderTest, AHostViewDrawsTheSameImageWithEitherBackend) {
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{48, 40};
+  const HostView host{glm::lookAtRH(glm::dvec3(1.0, 2.0, 3.0), glm::dvec3(0.3, 0.2, -4.0), glm::dvec3(0, 1, 0)),
+                      hostProjection(70.0, extent, 0.01, 100.0), extent};
+  Scene scene = cloud(60, -3.0);
+  scene.splats[0].radius = 30.0f;  // wider than the largest point: the raster's quad path too
+  for (Composite composite : {Composite::Over, Composite::Xray}) {
+    SCOPED_TRACE(int(composite));
+    RenderSettings settings;
+    settings.composite = composite;
+    SplatRenderer raster(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
+    ComputeSplatRenderer compute(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
+    HostTarget rasterFrame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent), computeFrame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent);
+    raster.prepare(scene, settings, host);
+    rasterFrame.submit(raster);
+    settings.backend = Backend::Compute;
+    const FrameStats stats = compute.prepare(scene, settings, host);
+    EXPECT_EQ(stats.splatsDrawn, scene.splats.size());
+    computeFrame.submit(compute);
+    const auto expected = rasterFrame.wait();
+    const auto drawn = computeFrame.wait();
+    EXPECT_GT(alphaSum(expected), 5.0);
+    EXPECT_LE(maxAbsDifference(drawn, expected), 1e-4);
+  }
+}
+
+TEST_F(RenderTest, ComputeFrameSlotsAlternateWithoutWaitingAndDrawWhatOneSlotDraws) {
+  // Two frame slots, each submitted without waiting; the second grows every buffer and changes
+  // the footprint table while the first is still pending. Freeing anything the first reads
+  // would be a validation error (RenderTest's check). Each frame must equal, byte for byte, what
+  // a one-slot renderer that waits after every frame draws.
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{40, 30};
+  const HostView host{kView, hostProjection(60.0, extent, 0.01, 100.0), extent};
+  RendererOptions options{VK_FORMAT_R32G32B32A32_SFLOAT};
+  ComputeSplatRenderer renderer(ctx, options);
+  EXPECT_EQ(renderer.framesInFlight(), 2u);
+  HostTarget frames[2] = {{ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent}, {ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent}};
+  Scene scenes[2] = {cloud(10, -3.0), cloud(400, -2.5)};
+  RenderSettings settings[2];
+  settings[1].lutEntries = 64;
+  std::vector<std::uint8_t> drawn[2][2];  // [round][slot]
+  for (int round = 0; round < 2; ++round)
+    for (std::uint32_t i = 0; i < 2; ++i) {
+      if (round > 0) drawn[round - 1][i] = frames[i].wait();  // the host's wait for the slot's fence
+      renderer.beginFrame(i);
+      EXPECT_EQ(renderer.currentFrame(), i);
+      renderer.prepare(scenes[i], settings[(i + round) % 2], host);
+      frames[i].submit(renderer);
+    }
+  for (std::uint32_t i = 0; i < 2; ++i) drawn[1][i] = frames[i].wait();
+
+  options.framesInFlight = 1;
+  ComputeSplatRenderer oneSlot(ctx, options);
+  HostTarget frame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent);
+  for (int round = 0; round < 2; ++round)
+    for (std::uint32_t i = 0; i < 2; ++i) {
+      oneSlot.prepare(scenes[i], settings[(i + round) % 2], host);
+      frame.submit(oneSlot);
+      const auto expected = frame.wait();
+      EXPECT_GT(alphaSum(expected), 0.5);
+      EXPECT_EQ(drawn[round][i], expected) << "round " << round << ", slot " << i;
+    }
+  EXPECT_NE(errorOf([&] { renderer.beginFrame(2); }).find("beginFrame(2) on a renderer with 2 frames in flight"),
+            std::string::npos);
+  // A host that manages frames and prepares twice without beginFrame would overwrite a slot
+  // whose submission may be pending: refused.
+  renderer.beginFrame(0);
+  renderer.prepare(scenes[0], settings[0], host);
+  EXPECT_NE(errorOf([&] { renderer.prepare(scenes[0], settings[0], host); })
+                .find("prepare() was called again on frame slot 0 without beginFrame"),
+            std::string::npos);
+}
+
+TEST_F(RenderTest, ComputeWarmUpLeavesNothingToCompileAndRecordingNeverCompiles) {
+  Context& ctx = sharedContext();
+  const VkExtent2D extent{40, 30};
+  const HostView host{kView, hostProjection(60.0, extent, 0.01, 100.0), extent};
+  Scene scene = cloud(30, -3.0);
+  RenderSettings settings;
+  settings.kernel = KernelType::Cubic;
+  settings.backend = Backend::Compute;
+  HostTarget frame(ctx, VK_FORMAT_R8G8B8A8_UNORM, extent);
+  {
+    ComputeSplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+    renderer.warmUp(settings);
+    const std::size_t warmed = renderer.pipelineCount();
+    EXPECT_EQ(warmed, 2u);  // spheres and ellipsoids
+    renderer.prepare(scene, settings, host);
+    EXPECT_EQ(renderer.pipelineCount(), warmed);
+    frame.submit(renderer);
+    frame.wait();
+    EXPECT_EQ(renderer.pipelineCount(), warmed);
+  }
+  {
+    ComputeSplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+    renderer.prepare(scene, settings, host);  // not warmed up: prepare compiles what it needs
+    EXPECT_EQ(renderer.pipelineCount(), 1u);
+    frame.submit(renderer);
+    frame.wait();
+    EXPECT_EQ(renderer.pipelineCount(), 1u);
+  }
+}
+
+TEST_F(RenderTest, BadComputeHostInputIsAnErrorWithOneSentence) {
+  Context& ctx = sharedContext();
+  auto expectError = [](const std::function<void()>& f, const std::string& part) {
+    const std::string error = errorOf(f);
+    EXPECT_NE(error.find(part), std::string::npos) << "expected \"" << part << "\", got \"" << error << "\"";
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  };
+  // A format it cannot write; a depth attachment, which only the raster backend tests against.
+  expectError([&] { ComputeSplatRenderer r(ctx, VK_FORMAT_R32G32B32A32_UINT); },
+              "the compute backend writes rgba8, rgba16, rgba16f or rgba32f targets, not VkFormat 107");
+  const RendererOptions depth{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT};
+  expectError([&] { ComputeSplatRenderer r(ctx, depth); },
+              "the compute backend has no depth test against a host's depth attachment (depth format VkFormat 126");
+  expectError([&] { ComputeSplatRenderer r(ctx, depth); },
+              "; draw with the raster backend (SplatRenderer) to test depth");
+  RendererOptions noFrames{VK_FORMAT_R8G8B8A8_UNORM};
+  noFrames.framesInFlight = 0;
+  expectError([&] { ComputeSplatRenderer r(ctx, noFrames); }, "framesInFlight is 0");
+  RendererOptions staging{VK_FORMAT_R8G8B8A8_UNORM};
+  staging.forceStaging = true;
+  expectError([&] { ComputeSplatRenderer r(ctx, staging); }, "the compute backend has no staging upload");
+
+  ComputeSplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
+  // Recording with nothing prepared: refused before anything reaches the command buffer.
+  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {4, 3}); },
+              "ComputeSplatRenderer::record was called with no prepared frame");
+  Scene scene = cloud(5, -3.0);
+  // A zero extent, from the host's view or the target; a target of another size.
+  expectError([&] { renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {0, 0}}); },
+              "extent is 0x0");
+  renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {4, 3}});
+  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {0, 3}); }, "the target extent is 0x3");
+  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {8, 6}); },
+              "the compute backend's target is 8x6 but the prepared scene is 4x3");
+  // What hostCamera refuses, the compute backend refuses with the same sentence.
+  expectError([&] {
+    renderer.prepare(scene, RenderSettings{}, {kView, glm::orthoRH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0), {4, 3}});
+  }, "is not a perspective");
+}
+
+}  // namespace
+}  // namespace psplat::test
