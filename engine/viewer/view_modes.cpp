@@ -34,11 +34,11 @@ const std::vector<ModeKey>& modeKeys() {
                              {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact}),
       // Another compositing operator is one more value here.
       cycling<Composite>('4', "composite", [](ViewModes& m) -> Composite& { return m.settings.composite; },
-                         {Composite::Over, Composite::Xray}),
+                         {Composite::Over, Composite::Xray, Composite::Under}),
       cycling<TargetFormat>('5', "format", [](ViewModes& m) -> TargetFormat& { return m.format; },
                             {TargetFormat::Rgba8, TargetFormat::Rgba16, TargetFormat::Rgba16f, TargetFormat::Rgba32f}),
-      // A backend, once RenderSettings has one, is one more entry:
-      //   cycling<Backend>('6', "backend", [](ViewModes& m) -> Backend& { return m.settings.backend; }, {...}),
+      cycling<Backend>('6', "backend", [](ViewModes& m) -> Backend& { return m.settings.backend; },
+                       {Backend::Raster, Backend::Compute}),
       {'k', "k line", "off, on", [](ViewModes& m) { m.settings.showK = !m.settings.showK; },
        [](const ViewModes& m) { return std::string(m.settings.showK ? "on" : "off"); },
        [](const ViewModes& m) { return std::string(m.settings.showK ? "--show-k" : ""); }},

@@ -11,6 +11,7 @@
 
 #include "engine/image_io.h"
 #include "engine/resources.h"
+#include "engine/compute_renderer.h"
 #include "engine/splat_renderer.h"
 #include "engine/viewer/fly_camera.h"
 #include "engine/viewer/swapchain.h"
@@ -43,7 +44,9 @@ struct FrameSlot {
   UniqueFence done;  // signalled when the slot's last frame has finished on the device
   UniqueSemaphore acquired;
   VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool
+  // The slot's renderer for the current backend (the other is null).
   std::unique_ptr<SplatRenderer> renderer;
+  std::unique_ptr<ComputeSplatRenderer> computeRenderer;
   TargetFormat rendererFormat = TargetFormat::Rgba8;
   Image target;  // offscreen, as HeadlessTarget's: the image psplat render reads back
   TargetFormat targetFormat = TargetFormat::Rgba8;
@@ -199,6 +202,7 @@ void Viewer::State::closeAll() {
   shotFence.reset();
   for (FrameSlot& slot : slots) {
     slot.renderer.reset();
+    slot.computeRenderer.reset();
     { Image old = std::move(slot.target); }
     slot.acquired.reset();
     slot.done.reset();
@@ -247,9 +251,14 @@ void Viewer::State::moveHeld(double seconds, const std::function<bool(char)>& he
 }
 
 void Viewer::State::ensureSlot(FrameSlot& slot) {
-  if (!slot.renderer || slot.rendererFormat != modes.format) {
+  const bool compute = modes.settings.backend == Backend::Compute;
+  if ((compute ? !slot.computeRenderer : !slot.renderer) || slot.rendererFormat != modes.format) {
     slot.renderer.reset();  // its draws have finished: the slot's fence was waited for
-    slot.renderer = std::make_unique<SplatRenderer>(*ctx, vkFormat(modes.format));
+    slot.computeRenderer.reset();
+    if (compute)
+      slot.computeRenderer = std::make_unique<ComputeSplatRenderer>(*ctx, vkFormat(modes.format));
+    else
+      slot.renderer = std::make_unique<SplatRenderer>(*ctx, vkFormat(modes.format));
     slot.rendererFormat = modes.format;
   }
   if (!slot.target.image || slot.targetFormat != modes.format || slot.target.extent.width != size.width ||
@@ -271,16 +280,27 @@ void Viewer::State::record(FrameSlot& slot, std::uint32_t imageIndex) {
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-  // The frame, as HeadlessTarget draws it: cleared to transparent black, then the splats.
+  // The frame, as HeadlessTarget draws it: cleared to transparent black, then the splats; or the
+  // compute backend's pixels copied in (every pixel written, outside any rendering).
   const VkImage target = slot.target.image.get();
-  imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-  slot.renderer->record(cmd, slot.target.view.get(), slot.target.extent, /*clear=*/true);
-  // Read by the blit now and by a screenshot's copy later.
-  imageBarrier(cmd, target, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-               VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  if (slot.computeRenderer) {
+    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    slot.computeRenderer->record(cmd, target, slot.target.extent);
+    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT);
+  } else {
+    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    slot.renderer->record(cmd, slot.target.view.get(), slot.target.extent, /*clear=*/true);
+    // Read by the blit now and by a screenshot's copy later.
+    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  }
   // Into the window: the blit converts the target's format to the swapchain's 8-bit UNORM
   // (clamping to [0, 1], as the PNG writer does) and scales if the window's size differs.
   const VkImage shown = swapchain->image(imageIndex);
@@ -308,7 +328,8 @@ void Viewer::State::drawFrame() {
   ensureSlot(slot);
   frameScene.camera = fly.camera();
   frameScene.image = size;
-  slot.stats = slot.renderer->prepare(frameScene, modes.settings);
+  slot.stats = slot.computeRenderer ? slot.computeRenderer->prepare(frameScene, modes.settings)
+                                    : slot.renderer->prepare(frameScene, modes.settings);
 
   std::optional<std::uint32_t> index;
   for (int attempt = 0; !index; ++attempt) {

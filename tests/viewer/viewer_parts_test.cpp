@@ -150,9 +150,15 @@ TEST(ViewerModes, RenderFlagsNameEveryModeAsRenderSpellsIt) {
   modes.settings.aa = AAMode::Ewa;
   modes.settings.showK = true;
   modes.format = TargetFormat::Rgba16f;
-  EXPECT_EQ(renderFlags(modes), "--aa ewa --kernel gaussian --footprint plane --composite over --format rgba16f --show-k");
+  EXPECT_EQ(renderFlags(modes),
+            "--aa ewa --kernel gaussian --footprint plane --composite over --format rgba16f --backend raster --show-k");
   EXPECT_EQ(describeModes(modes),
-            "aa ewa, kernel gaussian, footprint plane, composite over, format rgba16f, k line on");
+            "aa ewa, kernel gaussian, footprint plane, composite over, format rgba16f, backend raster, k line on");
+  modes.settings.backend = Backend::Compute;
+  modes.settings.composite = Composite::Under;
+  EXPECT_NE(renderFlags(modes).find("--composite under --format rgba16f --backend compute"), std::string::npos)
+      << renderFlags(modes);
+  EXPECT_NE(describeModes(modes).find("backend compute"), std::string::npos);
 }
 
 TEST(FlyCamera, MovesAlongTheViewAndTurnsAsTheScreenDoes) {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <png.h>
 
 #include "../engine/run_psplat.h"
@@ -189,6 +193,74 @@ TEST_F(ViewerTest, EveryScreenshotIsRendersImageAndEveryModeKeyChangesIt) {
   for (const char* mode : {"--aa ewa", "--kernel cubic", "--footprint ray", "--composite xray", "--format rgba16",
                            "--show-k"})
     EXPECT_NE(shots[7].renderArgs.find(mode), std::string::npos) << mode << " in " << shots[7].renderArgs;
+}
+
+// Premultiplied RGBA floats of an EXR screenshot or render.
+std::vector<float> readExr(const std::string& path) {
+  Imf::InputFile file(path.c_str());
+  const auto window = file.header().dataWindow();
+  const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+  std::vector<float> rgba(std::size_t(width) * height * 4);
+  Imf::FrameBuffer fb;
+  const char* names[4] = {"R", "G", "B", "A"};
+  for (int c = 0; c < 4; ++c)
+    fb.insert(names[c], Imf::Slice(Imf::FLOAT, (char*)(rgba.data() + c), 4 * sizeof(float), width * 4 * sizeof(float)));
+  file.setFrameBuffer(fb);
+  file.readPixels(window.min.y, window.max.y);
+  return rgba;
+}
+
+double largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return 1e9;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, double(std::fabs(a[i] - b[i])));
+  return worst;
+}
+
+// The backend key: each backend's screenshot is the image of the render command printed with it
+// (which names the backend), and switching backend changes nothing beyond the two backends'
+// documented agreement. That is checked in rgba32f, where both accumulate in float32: 1e-4 for
+// over and xray, plus the early-termination bound 2^-10 (PSPLAT_UNDER_TERMINATION) for under,
+// where only the compute backend stops. In rgba8 the raster backend rounds to 8 bits at every
+// blend and the compute backend once, so there the images differ by the raster backend's
+// rounding (docs/rendering.md, "Precision"), and each is only compared with its own render.
+TEST_F(ViewerTest, TheBackendKeyDrawsRendersComputeImageAndChangesNothingBeyondTheTolerance) {
+  REQUIRE_XVFB();
+  std::string script = "frames 1\nscreenshot " + path("raster.png") + "\nkey 6\nframes 1\nscreenshot " +
+                       path("compute.png") + "\nkey 6\nkey 5\nkey 5\nkey 5\n";  // rgba8 -> rgba32f
+  for (int composite = 0; composite < 3; ++composite) {  // over, xray, under
+    const std::string n = std::to_string(composite);
+    if (composite > 0) script += "key 4\n";
+    script += "frames 1\nscreenshot " + path("raster" + n + ".exr") + "\nkey 6\nframes 1\nscreenshot " +
+              path("compute" + n + ".exr") + "\nkey 6\n";
+  }
+  const Outcome v = view(scene_ + " --script " + write("s.txt", script));
+  ASSERT_EQ(v.exitCode, 0) << v.output;
+  const std::vector<Shot> shots = shotsIn(v.output);
+  ASSERT_EQ(shots.size(), 8u) << v.output;
+  const char* composites[3] = {"--composite over", "--composite xray", "--composite under"};
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    const bool compute = i % 2 == 1, exr = i >= 2;
+    EXPECT_NE(shots[i].renderArgs.find(compute ? "--backend compute" : "--backend raster"), std::string::npos)
+        << shots[i].renderArgs;
+    const std::string reference = path("r" + std::to_string(i) + (exr ? ".exr" : ".png"));
+    const Outcome r = psplat::test::runPsplat("render " + shots[i].renderArgs + " -o " + reference);
+    ASSERT_EQ(r.exitCode, 0) << shots[i].renderArgs << "\n" << r.output;
+    if (!exr) {
+      EXPECT_LE(largestDifference(readPng(shots[i].path), readPng(reference)), 1) << shots[i].renderArgs;
+      continue;
+    }
+    EXPECT_NE(shots[i].renderArgs.find(composites[(i - 2) / 2]), std::string::npos) << shots[i].renderArgs;
+    EXPECT_NE(shots[i].renderArgs.find("--format rgba32f"), std::string::npos) << shots[i].renderArgs;
+    EXPECT_EQ(largestDifference(readExr(shots[i].path), readExr(reference)), 0.0) << shots[i].renderArgs;
+  }
+  for (int composite = 0; composite < 3; ++composite) {
+    const std::vector<float> raster = readExr(shots[2 + 2 * composite].path),
+                             compute = readExr(shots[3 + 2 * composite].path);
+    EXPECT_GT(*std::max_element(raster.begin(), raster.end()), 0.1f) << "the sheet must be visible";
+    const double tolerance = 1e-4 + (composite == 2 ? 0.0009765625 : 0.0);
+    EXPECT_LE(largestDifference(raster, compute), tolerance) << composites[composite];
+  }
 }
 
 TEST_F(ViewerTest, RecordedCameraPathReplaysTheSameFrames) {
