@@ -32,6 +32,7 @@ int runView(int argc, char** argv) {
   addFootprintFlag(app, flags.footprint, "the scene's, plane");
   addKernelFlag(app, flags.kernel, "the scene's, gaussian");
   addCompositeFlag(app, flags.composite, "the scene's, over");
+  addBackendFlag(app, flags.backend, "the scene's, raster");
   addSizeFlag(app, flags.size, "the scene's; the window's size");
   addEyeFlag(app, flags.eye);
   addTargetFlag(app, flags.target);

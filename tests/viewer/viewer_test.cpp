@@ -305,7 +305,7 @@ TEST_F(ViewerTest, RefusesWhatRenderRefusesWithTheSameMessages) {
   const std::string bad = write("bad.json", "{\"camera\": {\"eye\": [0, 0, 0], \"target\": [0, 0, 0]}, \"splats\": []}");
   const std::string broken = write("broken.json", "{\"image\": {\"width\": 32,");
   for (const std::string& args : {path("missing.json"), bad, broken, scene_ + " --size 0x5", scene_ + " --fov 200",
-                                  scene_ + " --aa fancy", std::string("")}) {
+                                  scene_ + " --aa fancy", scene_ + " --backend gpu", std::string("")}) {
     const Outcome v = viewWithoutDisplay(args);
     const Outcome r = psplat::test::runPsplat("render " + args + " -o " + path("never.png"));
     EXPECT_NE(v.exitCode, 0) << args;
