@@ -172,7 +172,8 @@ TEST_F(RenderTest, AHostViewDrawsTheSameImageWithEitherBackend) {
     settings.composite = composite;
     SplatRenderer raster(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
     ComputeSplatRenderer compute(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
-    HostTarget rasterFrame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent), computeFrame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent);
+    HostTarget rasterFrame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent);
+    HostTarget computeFrame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent);
     raster.prepare(scene, settings, host);
     rasterFrame.submit(raster);
     settings.backend = Backend::Compute;
