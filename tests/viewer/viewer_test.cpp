@@ -43,9 +43,16 @@ bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0
 
 // psplat view under its own virtual display. xvfb-run -a takes the first free display number
 // from -n on; starting each test process elsewhere keeps parallel tests from racing for one.
+// Its own X authority file (-f) too: without one, xvfb-run makes and removes a temporary
+// folder, and a failed removal there (seen once under parallel tests) exits 5 whatever psplat did.
 Outcome view(const std::string& args) {
   const std::string from = std::to_string(100 + ::getpid() % 800);
-  return shell("PSPLAT_VALIDATION=1 xvfb-run -a -n " + from + " " + kPsplat + " view " + args);
+  const std::string auth = (std::filesystem::temp_directory_path() /
+                            ("psplat_view_test_" + std::to_string(::getpid()) + ".xauth")).string();
+  Outcome out = shell("PSPLAT_VALIDATION=1 xvfb-run -a -n " + from + " -f " + auth + " " + kPsplat + " view " + args);
+  std::error_code ignored;
+  std::filesystem::remove(auth, ignored);
+  return out;
 }
 // psplat view with no display at all.
 Outcome viewWithoutDisplay(const std::string& args) {
