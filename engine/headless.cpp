@@ -46,6 +46,37 @@ std::size_t bytesPerPixel(TargetFormat f) {
   return 0;
 }
 
+ImageData toImageData(const std::uint8_t* raw, VkExtent2D extent, TargetFormat format) {
+  ImageData out;
+  out.width = extent.width;
+  out.height = extent.height;
+  out.format = format;
+  const std::size_t pixels = std::size_t(out.width) * out.height;
+  out.raw.assign(raw, raw + pixels * bytesPerPixel(format));
+  out.rgba.resize(pixels * 4);
+  for (std::size_t i = 0; i < pixels * 4; ++i) {
+    switch (format) {
+      case TargetFormat::Rgba8: out.rgba[i] = out.raw[i] / 255.0f; break;
+      case TargetFormat::Rgba16: {
+        std::uint16_t v;
+        std::memcpy(&v, &out.raw[2 * i], 2);
+        out.rgba[i] = v / 65535.0f;
+        break;
+      }
+      case TargetFormat::Rgba16f: {
+        Imath::half h;
+        std::uint16_t bits;
+        std::memcpy(&bits, &out.raw[2 * i], 2);
+        h.setBits(bits);
+        out.rgba[i] = float(h);
+        break;
+      }
+      case TargetFormat::Rgba32f: std::memcpy(&out.rgba[i], &out.raw[4 * i], 4); break;
+    }
+  }
+  return out;
+}
+
 HeadlessTarget::HeadlessTarget(Context& ctx, TargetFormat format, VkExtent2D extent) : ctx_(ctx), format_(format) {
   image_ = createColorTarget(ctx_, vkFormat(format), extent);
   readback_ = createHostBuffer(ctx_, VkDeviceSize(extent.width) * extent.height * bytesPerPixel(format),
@@ -155,34 +186,8 @@ ImageData HeadlessTarget::readback(HeadlessTimings* timings) {
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
   submitAndWait();
 
-  ImageData out;
-  out.width = image_.extent.width;
-  out.height = image_.extent.height;
-  out.format = format_;
-  const std::size_t pixels = std::size_t(out.width) * out.height;
-  out.raw.resize(pixels * bytesPerPixel(format_));
-  std::memcpy(out.raw.data(), readback_.mapped, out.raw.size());  // coherent memory: no invalidate needed
-  out.rgba.resize(pixels * 4);
-  for (std::size_t i = 0; i < pixels * 4; ++i) {
-    switch (format_) {
-      case TargetFormat::Rgba8: out.rgba[i] = out.raw[i] / 255.0f; break;
-      case TargetFormat::Rgba16: {
-        std::uint16_t v;
-        std::memcpy(&v, &out.raw[2 * i], 2);
-        out.rgba[i] = v / 65535.0f;
-        break;
-      }
-      case TargetFormat::Rgba16f: {
-        Imath::half h;
-        std::uint16_t bits;
-        std::memcpy(&bits, &out.raw[2 * i], 2);
-        h.setBits(bits);
-        out.rgba[i] = float(h);
-        break;
-      }
-      case TargetFormat::Rgba32f: std::memcpy(&out.rgba[i], &out.raw[4 * i], 4); break;
-    }
-  }
+  // Coherent memory: no invalidate needed.
+  ImageData out = toImageData(static_cast<const std::uint8_t*>(readback_.mapped), image_.extent, format_);
   if (timings)
     timings->readbackMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;

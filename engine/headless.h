@@ -35,6 +35,11 @@ struct HeadlessTimings {
   double readbackMs = 0.0;  // copy, map and convert
 };
 
+// A target's bytes (rows tightly packed, row 0 the top) as ImageData: `raw` a copy of them,
+// `rgba` each channel as a float (unorm scaled to [0, 1], half widened). readback() and the
+// viewer's screenshots use it.
+ImageData toImageData(const std::uint8_t* raw, VkExtent2D extent, TargetFormat format);
+
 class HeadlessTarget {
  public:
   HeadlessTarget(Context& ctx, TargetFormat format, VkExtent2D extent);

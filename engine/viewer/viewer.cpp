@@ -4,10 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 
-#include <Imath/half.h>
 
 #include "engine/image_io.h"
 #include "engine/resources.h"
@@ -56,38 +54,6 @@ struct FrameSlot {
   FrameStats stats;
   long frame = -1;
 };
-
-// The target's bytes as ImageData, converted as HeadlessTarget::readback converts them.
-ImageData toImageData(const std::uint8_t* raw, VkExtent2D extent, TargetFormat format) {
-  ImageData out;
-  out.width = extent.width;
-  out.height = extent.height;
-  out.format = format;
-  const std::size_t pixels = std::size_t(out.width) * out.height;
-  out.raw.assign(raw, raw + pixels * bytesPerPixel(format));
-  out.rgba.resize(pixels * 4);
-  for (std::size_t i = 0; i < pixels * 4; ++i) {
-    switch (format) {
-      case TargetFormat::Rgba8: out.rgba[i] = out.raw[i] / 255.0f; break;
-      case TargetFormat::Rgba16: {
-        std::uint16_t v;
-        std::memcpy(&v, &out.raw[2 * i], 2);
-        out.rgba[i] = v / 65535.0f;
-        break;
-      }
-      case TargetFormat::Rgba16f: {
-        Imath::half h;
-        std::uint16_t bits;
-        std::memcpy(&bits, &out.raw[2 * i], 2);
-        h.setBits(bits);
-        out.rgba[i] = float(h);
-        break;
-      }
-      case TargetFormat::Rgba32f: std::memcpy(&out.rgba[i], &out.raw[4 * i], 4); break;
-    }
-  }
-  return out;
-}
 
 std::string triple(const glm::dvec3& v) {
   char text[128];
