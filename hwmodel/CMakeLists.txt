@@ -6,6 +6,7 @@ add_library(psplat_hwmodel STATIC
   exact_sum.cpp
   blend_unit.cpp
   draw_list.cpp
+  splat_stages.cpp
   splat_unit.cpp
   error_metrics.cpp
   advisor.cpp
