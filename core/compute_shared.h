@@ -30,7 +30,7 @@ namespace psplat::gpu {
 #define PSPLAT_OUTPUT_RGBA32F 3
 
 // Descriptor bindings of the tile pass (set 0); every one is always written.
-#define PSPLAT_CBINDING_FOOTPRINT 0     // texel buffer R32F: the footprint tables, as the raster backend's
+#define PSPLAT_CBINDING_FOOTPRINT 0     // texel buffer RG32F: the raster backend's footprint tables, entries i and i + 1 in texel i
 #define PSPLAT_CBINDING_PARAMS 1        // ComputeParams
 #define PSPLAT_CBINDING_SPLATS 2        // texel buffer RGBA32UI: TileSplat[], in draw order
 #define PSPLAT_CBINDING_SHAPES 3        // texel buffer RGBA32UI: TileShape[] (one stand-in for spheres)

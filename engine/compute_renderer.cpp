@@ -33,7 +33,7 @@ std::size_t outputBytesPerPixel(std::uint32_t output) {
 // The texel format of a binding read through a texel buffer, or UNDEFINED for a storage buffer.
 VkFormat texelFormat(std::uint32_t binding) {
   switch (binding) {
-    case PSPLAT_CBINDING_FOOTPRINT: return VK_FORMAT_R32_SFLOAT;
+    case PSPLAT_CBINDING_FOOTPRINT: return VK_FORMAT_R32G32_SFLOAT;
     case PSPLAT_CBINDING_SPLATS: return VK_FORMAT_R32G32B32A32_UINT;
     case PSPLAT_CBINDING_SHAPES: return VK_FORMAT_R32G32B32A32_UINT;
     case PSPLAT_CBINDING_LIST: return VK_FORMAT_R32_UINT;
@@ -41,7 +41,9 @@ VkFormat texelFormat(std::uint32_t binding) {
   }
 }
 
-std::size_t texelBytes(VkFormat format) { return format == VK_FORMAT_R32G32B32A32_UINT ? 16 : 4; }
+std::size_t texelBytes(VkFormat format) {
+  return format == VK_FORMAT_R32G32B32A32_UINT ? 16 : format == VK_FORMAT_R32G32_SFLOAT ? 8 : 4;
+}
 
 VkDescriptorType descriptorType(std::uint32_t binding) {
   return texelFormat(binding) == VK_FORMAT_UNDEFINED ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
@@ -201,11 +203,17 @@ void ComputeSplatRenderer::ensureBuffer(FrameSlot& slot, std::uint32_t binding, 
 void ComputeSplatRenderer::ensureFootprintTables(FrameSlot& slot, int entries) {
   if (entries == slot.lutEntries) return;
   slot.lutEntries = 0;
-  ensureBuffer(slot, PSPLAT_CBINDING_FOOTPRINT, sizeof(float) * entries * PSPLAT_KERNEL_COUNT, "footprint tables");
+  // Texel i of a kernel's table holds its entries i and i + 1: the tile pass interpolates
+  // between the two with one fetch where two cost 12 of 65 ms (400k splats, llvmpipe).
+  ensureBuffer(slot, PSPLAT_CBINDING_FOOTPRINT, 2 * sizeof(float) * entries * PSPLAT_KERNEL_COUNT, "footprint tables");
   float* out = static_cast<float*>(slot.buffers[PSPLAT_CBINDING_FOOTPRINT].mapped);
   for (KernelType type : {KernelType::Gaussian, KernelType::Cubic}) {
     const std::vector<double> values = footprintTable(type, entries);
-    for (int i = 0; i < entries; ++i) out[std::size_t(type) * entries + i] = float(values[i]);
+    float* pairs = out + 2 * std::size_t(type) * entries;
+    for (int i = 0; i < entries; ++i) {
+      pairs[2 * i] = float(values[i]);
+      pairs[2 * i + 1] = float(values[std::min(i + 1, entries - 1)]);
+    }
   }
   slot.lutEntries = entries;
 }

@@ -26,14 +26,16 @@ layout(std430, set = 0, binding = PSPLAT_CBINDING_ACCUMULATION) buffer Accumulat
 
 #include "core/composite.glsl"
 
-// splat.frag's linear interpolation in the kernel's table, operation for operation.
+// splat.frag's linear interpolation in the kernel's table, operation for operation; texel i
+// holds entries i and i + 1.
 float sampleFootprint(float u) {
   const uint entries = uint(frame.lut.x);
   const uint base = kKernel * entries;
   precise float x = u * float(entries - 1u);
   const uint i = min(uint(x), entries - 2u);
   precise float t = x - float(i);
-  const float a = texelFetch(table, int(base + i)).x, b = texelFetch(table, int(base + i + 1u)).x;
+  const vec2 ab = texelFetch(table, int(base + i)).xy;
+  const float a = ab.x, b = ab.y;
   precise float value = a + (b - a) * t;
   return value;
 }
