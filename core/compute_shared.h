@@ -13,11 +13,12 @@ namespace psplat::gpu {
 #endif
 
 // Specialization constants beyond core/splat_shared.h's (ids 0-4). The workgroup is
-// TILE_X x TILE_Y pixels; TILE_X is a multiple of PSPLAT_BIN_WIDTH.
+// TILE_X x TILE_Y pixels, a whole number of bins.
 #define PSPLAT_SPEC_COMPOSITE 5  // 0 over, 1 xray, 2 under (scenes/scene.h's Composite)
 #define PSPLAT_SPEC_OUTPUT 6     // PSPLAT_OUTPUT_*: how the tile pass packs its pixels
 #define PSPLAT_SPEC_TILE_X 7     // tile width = workgroup width, pixels
 #define PSPLAT_SPEC_TILE_Y 8     // tile height
+#define PSPLAT_SPEC_BIN_WIDTH 9  // bin width (its height is PSPLAT_BIN_PIXELS / width)
 
 #define PSPLAT_COMPOSITE_OVER 0
 #define PSPLAT_COMPOSITE_XRAY 1
@@ -32,20 +33,29 @@ namespace psplat::gpu {
 // Descriptor bindings of the tile pass (set 0); every one is always written.
 #define PSPLAT_CBINDING_FOOTPRINT 0     // texel buffer RG32F: the raster backend's footprint tables, entries i and i + 1 in texel i
 #define PSPLAT_CBINDING_PARAMS 1        // ComputeParams
-#define PSPLAT_CBINDING_SPLATS 2        // texel buffer RGBA32UI: TileSplat[], in draw order
+#define PSPLAT_CBINDING_SPLATS 2        // texel buffer RGBA32UI: TileSplat[], by tile
 #define PSPLAT_CBINDING_SHAPES 3        // texel buffer RGBA32UI: TileShape[] (one stand-in for spheres)
 #define PSPLAT_CBINDING_TILES 4         // per bin: first list entry, count
-#define PSPLAT_CBINDING_LIST 5          // texel buffer R32UI: per bin, its splats' draw-order indices
+#define PSPLAT_CBINDING_LIST 5          // texel buffer R32UI: per bin, its list entries in draw order
 #define PSPLAT_CBINDING_PIXELS 6        // the packed output image, rows tightly packed, row 0 at the top
 #define PSPLAT_CBINDING_SKIPPED 7       // under: per pixel, the list entries early termination skipped
 #define PSPLAT_CBINDING_ACCUMULATION 8  // per pixel float32 RGBA between passes (one record with one pass)
 #define PSPLAT_CBINDING_COUNT 9
 
-// Splats are binned per row of PSPLAT_BIN_WIDTH pixels: the width of llvmpipe's SIMD (8 lanes
-// of 32 bits in 256 bits), whose lanes run the pixels of one row of a workgroup together and
-// execute every entry of the list that any lane takes. A bin is exact: each of its splats
-// covers at least one of its pixels.
-#define PSPLAT_BIN_WIDTH 8u
+// Splats are binned per bin of PSPLAT_BIN_PIXELS pixels, a rectangle of binWidth x binHeight:
+// the width of llvmpipe's SIMD (8 lanes of 32 bits in 256 bits), whose lanes run 8 consecutive
+// invocations of a workgroup together and execute every entry of the list that any lane takes;
+// the tile pass maps each 8 consecutive invocations to one bin. A bin is exact: each of its
+// splats covers at least one of its pixels. docs/rendering.md measures the shapes.
+#define PSPLAT_BIN_PIXELS 8u
+#define PSPLAT_BIN_WIDTH 4u   // the default shape
+#define PSPLAT_BIN_HEIGHT 2u
+
+// A list entry: the record's slot in its low PSPLAT_LIST_SLOT_BITS bits, and in the six above
+// them the rectangle of the bin's pixels the splat covers: its first and last column
+// (log2 binWidth bits each), then its first and last row (log2 binHeight bits each).
+#define PSPLAT_LIST_SLOT_BITS 26u
+#define PSPLAT_LIST_SLOT_MASK 0x3ffffffu
 
 // List entries one tile pass walks per pixel: llvmpipe stops an invocation's loops after 65,535
 // iterations in all, so longer lists take several passes (ComputeParams::passes).
@@ -63,23 +73,17 @@ struct ComputeParams {
   uint unused1;
 };
 
-// One splat as the tile pass reads it: three RGBA32UI texels of a texel buffer (48 bytes).
-// core/splat_math.glsl's set-up in float32, as splat.vert computes it (and the hardware model),
-// with the columns the raster backend's point sprite or quad covers in the splat's rows. The
-// tile pass reads texel 0 for every list entry, texel 1 for the pixels covered, texel 2 for
-// ellipsoids in the plane mapping. (Texel fetches, not storage-buffer loads: llvmpipe gathers a
-// texel for 8 lanes at once, but loads a storage buffer at a per-lane offset lane by lane,
-// measured 5x slower per word; docs/rendering.md.)
+// One splat as the tile pass reads it: two RGBA32UI texels of a texel buffer (32 bytes).
+// core/splat_math.glsl's set-up in float32, as splat.vert computes it (and the hardware model).
+// The tile pass reads both for every list entry, and an ellipsoid's TileShape too. (Texel fetches, not storage-buffer loads: llvmpipe gathers a texel for
+// 8 lanes at once, but loads a storage buffer at a per-lane offset lane by lane, measured 5x
+// slower per word; docs/rendering.md.)
 struct TileSplat {
-  uint columns;       // first and last covered column, 16 bits each (first | last << 16)
   float centerX;      // sub-pixel centre, pixels
   float centerY;
   float radius;       // sphere: screen radius R; ellipsoid: its bounding radius
-  vec4 colorAlpha;    // straight colour, alpha after Eq. 12 or the filter's compensation
   float invDet;       // ellipsoid, plane mapping: 1 / det of the conic
-  uint unused0;
-  uint unused1;
-  uint unused2;
+  vec4 colorAlpha;    // straight colour, alpha after Eq. 12 or the filter's compensation
 };
 
 // An ellipsoid's set-up, five RGBA32UI texels (80 bytes): the plane mapping's conic, the ray and
@@ -94,7 +98,7 @@ struct TileShape {
 
 #ifdef __cplusplus
 static_assert(sizeof(ComputeParams) == 16, "ComputeParams must match std430");
-static_assert(sizeof(TileSplat) == 48, "TileSplat must match std430");
+static_assert(sizeof(TileSplat) == 32, "TileSplat must match std430");
 static_assert(sizeof(TileShape) == 80, "TileShape must match std430");
 }  // namespace psplat::gpu
 #endif

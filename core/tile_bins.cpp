@@ -1,17 +1,27 @@
 #include "core/tile_bins.h"
 
 #include <algorithm>
+#include <bit>
+#include <chrono>
 #include <cmath>
+#include <string>
 #include <thread>
-#include <utility>
 
 #include "core/primitive.h"
 
 namespace psplat {
 namespace {
 
-// Round to the 2^-bits grid, ties away from zero: lavapipe's fixed-point conversion.
-std::int64_t snapToSubpixel(float x, int bits) { return std::int64_t(std::round(double(x) * double(std::int64_t(1) << bits))); }
+// Round x 2^bits to an integer, ties away from zero: lavapipe's fixed-point conversion. x is a
+// float, so x 2^bits is exact in double and so is its fraction; values beyond +-2^62 (far
+// outside any image) are clamped first so that the conversion is defined.
+std::int64_t snapToSubpixel(float x, int bits) {
+  double v = double(x) * double(std::int64_t(1) << bits);
+  v = std::clamp(v, -4.0e18, 4.0e18);
+  const std::int64_t t = std::int64_t(v);  // toward zero
+  const double fraction = v - double(t);
+  return fraction >= 0.5 ? t + 1 : fraction <= -0.5 ? t - 1 : t;
+}
 
 // The vertex stage's clip coordinate (position / size * 2 - 1) and the viewport transform back.
 std::int64_t snappedWindowCoordinate(float position, float size, int bits) {
@@ -32,6 +42,17 @@ void coveredRange(std::int64_t lo, std::int64_t hi, int bits, std::uint32_t size
   const std::int64_t a = ceilDiv(lo - unit, 2 * unit), b = ceilDiv(hi - unit, 2 * unit) - 1;
   first = std::int32_t(std::clamp<std::int64_t>(a, 0, size));
   last = std::int32_t(std::clamp<std::int64_t>(b, -1, std::int64_t(size) - 1));
+}
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+template <class Work>
+void onThreads(unsigned threads, Work&& work) {
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0u);
+  for (auto& th : pool) th.join();
 }
 
 }  // namespace
@@ -59,137 +80,156 @@ PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::Splat
   return box;
 }
 
-void setUpTileSplats(const TileInputs& in, gpu::TileSplat* splats, gpu::TileShape* shapes, PixelBox* covered,
+void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
                      unsigned threads) {
+  const auto start = Clock::now();
+  const std::size_t n = in.entries->size();
+  const Scene& scene = *in.scene;
+  const std::vector<DrawOrderEntry>& entries = *in.entries;
   const f32::SplatFrame frame = splatFrame32(in.params);
-  auto work = [&](std::size_t begin, std::size_t end) {
-    gpu::GpuSplat s;
-    gpu::GpuShape g;
-    for (std::size_t n = begin; n < end; ++n) {
-      const bool quad = in.input(n, s, g);
+  const std::uint32_t binW = layout.binWidth, binH = layout.binHeight;
+  const std::uint32_t binsX = layout.binsX(), binsY = layout.binsY();
+  const std::uint32_t tilesX = (layout.width + layout.tileWidth - 1) / layout.tileWidth;
+  const std::uint32_t tilesY = (layout.height + layout.tileHeight - 1) / layout.tileHeight;
+  const std::size_t tileCount = std::size_t(tilesX) * tilesY, binCount = std::size_t(binsX) * binsY;
+  const int columnBits = std::countr_zero(binW), rowBits = std::countr_zero(binH);
+  // Divisions by the frame's constants cost more than the rest of a splat's binning: bins are
+  // powers of two (shifts), and tiles come from a table per column and per row.
+  tileOfColumn_.resize(layout.width);
+  tileOfRow_.resize(layout.height);
+  for (std::uint32_t x = 0; x < layout.width; ++x) tileOfColumn_[x] = x / layout.tileWidth;
+  for (std::uint32_t y = 0; y < layout.height; ++y) tileOfRow_[y] = y / layout.tileHeight * tilesX;
+  const std::uint32_t* tileOfColumn = tileOfColumn_.data();
+  const std::uint32_t* tileOfRow = tileOfRow_.data();
+  const int binShiftX = columnBits, binShiftY = rowBits;
+
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = unsigned(std::clamp<std::size_t>(n / 20000, 1, threads));
+  auto chunk = [&](unsigned t) { return std::pair<std::size_t, std::size_t>(n * t / threads, n * (t + 1) / threads); };
+  covered_.resize(n);
+  records_.resize(n);
+  shapes_.resize(in.ellipsoids ? n : 0);
+  tileCounts_.assign(tileCount * threads, 0);
+  binCounts_.assign(binCount * threads, 0);
+
+  // 1. Each chunk: set up its splats as splat.vert does, find their pixels, count per tile and bin.
+  onThreads(threads, [&](unsigned t) {
+    const auto [begin, end] = chunk(t);
+    std::uint32_t* tiles = &tileCounts_[tileCount * t];
+    std::uint32_t* binCounts = &binCounts_[binCount * t];
+    // The draw order visits the scene at random, and the gather waits for memory: fetch ahead,
+    // both cache lines a splat can straddle.
+    constexpr std::size_t kAhead = 24;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (i + kAhead < end) {
+        const std::uint32_t ahead = entries[i + kAhead].index;
+        const char* splat = reinterpret_cast<const char*>(&scene.splats[ahead]);
+        __builtin_prefetch(splat);
+        __builtin_prefetch(splat + sizeof(Splat) - 1);
+        if (in.ellipsoids) {
+          const char* shape = reinterpret_cast<const char*>(&scene.shapes[ahead]);
+          __builtin_prefetch(shape);
+          __builtin_prefetch(shape + sizeof(SplatShape) - 1);
+        }
+      }
+      const DrawOrderEntry& entry = entries[i];
+      gpu::GpuSplat s = gpuSplat(scene, entry.index, in.view);
+      if (entry.atK) s.colorAlpha = glm::vec4(in.kColour, 1.0f);
       const glm::vec3 rel(s.relPosition);
       f32::SplatSetup setup;
       if (in.ellipsoids) {
+        const gpu::GpuShape g = gpuShape(scene, entry.index);
         setup = f32::setupEllipsoid(rel, glm::vec3(g.axis[0]), glm::vec3(g.axis[1]), glm::vec3(g.axis[2]),
                                     glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame, in.aa, in.mapping);
-      } else {
-        setup = f32::setupSphere(rel, s.relPosition.w, frame, in.aa, in.mapping);
-      }
-      const float alpha = s.colorAlpha.a * setup.alphaScale;  // splat.vert's outColor.a
-      const PixelBox box = coveredPixels(setup, quad, frame, in.subpixelBits, in.maxPointSize);
-      covered[n] = box;
-      gpu::TileSplat& t = splats[n];
-      t.columns = box.empty() ? 0u : std::uint32_t(box.x0) | (std::uint32_t(box.x1) << 16);
-      t.centerX = setup.center.x;
-      t.centerY = setup.center.y;
-      t.radius = setup.radius;
-      t.colorAlpha = glm::vec4(glm::vec3(s.colorAlpha), alpha);
-      t.invDet = setup.invDet;
-      t.unused0 = t.unused1 = t.unused2 = 0;
-      if (in.ellipsoids) {
-        gpu::TileShape& e = shapes[n];
+        gpu::TileShape& e = shapes_[i];
         e.t01 = glm::vec4(setup.t0, setup.t1);
         e.t2Extra = glm::vec4(setup.t2, setup.depthOverFocal, setup.lambdaC);
         e.awc = glm::vec4(setup.awc, 0.0f);
         e.ar = glm::vec4(setup.ar, 0.0f);
         e.ad = glm::vec4(setup.ad, 0.0f);
+      } else {
+        setup = f32::setupSphere(rel, s.relPosition.w, frame, in.aa, in.mapping);
       }
-    }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = unsigned(std::clamp<std::size_t>(in.count / 20000, 1, threads));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, in.count * t / threads, in.count * (t + 1) / threads);
-  work(0, in.count / threads);
-  for (auto& t : pool) t.join();
-}
-
-void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::uint32_t height,
-               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins,
-               const std::function<std::uint32_t*(std::size_t)>& listStorage, unsigned threads) {
-  // Record slots: a stable counting sort by the tile of the first covered pixel.
-  const std::uint32_t tilesX = (width + tileWidth - 1) / tileWidth, tilesY = (height + tileHeight - 1) / tileHeight;
-  {
-    std::vector<std::uint32_t> start(std::size_t(tilesX) * tilesY + 1, 0);
-    for (const PixelBox& b : covered)
-      if (!b.empty()) ++start[std::size_t(std::uint32_t(b.y0) / tileHeight) * tilesX + std::uint32_t(b.x0) / tileWidth];
-    std::uint32_t total = 0;
-    for (std::uint32_t& s : start) total += std::exchange(s, total);
-    bins.records = total;
-    bins.slot.resize(covered.size());
-    for (std::size_t n = 0; n < covered.size(); ++n) {
-      const PixelBox& b = covered[n];
-      bins.slot[n] = b.empty() ? kNoSlot
-                               : start[std::size_t(std::uint32_t(b.y0) / tileHeight) * tilesX + std::uint32_t(b.x0) / tileWidth]++;
-    }
-  }
-  bins.binWidth = binWidth;
-  bins.binsX = (width + binWidth - 1) / binWidth;
-  bins.rows = height;
-  const std::size_t count = std::size_t(bins.binsX) * bins.rows;
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = unsigned(std::clamp<std::size_t>(covered.size() / 20000, 1, std::min<std::size_t>(threads, height)));
-  // Each thread bins its own band of rows, visiting every splat in draw order: the bands' bins
-  // are disjoint, so the result does not depend on the number of threads.
-  auto band = [&](unsigned t) {
-    return std::pair<std::int32_t, std::int32_t>(std::int32_t(std::size_t(height) * t / threads),
-                                                 std::int32_t(std::size_t(height) * (t + 1) / threads) - 1);
-  };
-  auto parallel = [&](auto&& work) {
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    work(0u);
-    for (auto& th : pool) th.join();
-  };
-  // Counting sort by bin, stable: count, prefix sum, then place in draw order.
-  std::vector<std::uint32_t> next(count, 0);
-  parallel([&](unsigned t) {
-    const auto [r0, r1] = band(t);
-    for (const PixelBox& b : covered) {
-      if (b.empty() || b.y1 < r0 || b.y0 > r1) continue;
-      const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
-      for (std::int32_t y = std::max(b.y0, r0); y <= std::min(b.y1, r1); ++y) {
-        std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
+      const float alpha = s.colorAlpha.a * setup.alphaScale;  // splat.vert's outColor.a
+      const PixelBox box =
+          coveredPixels(setup, entry.path == DrawPath::Quad, frame, in.subpixelBits, in.maxPointSize);
+      covered_[i] = box;
+      records_[i] = {setup.center.x, setup.center.y, setup.radius, setup.invDet,
+                     glm::vec4(glm::vec3(s.colorAlpha), alpha)};
+      if (box.empty()) continue;
+      ++tiles[tileOfRow[box.y0] + tileOfColumn[box.x0]];
+      const std::uint32_t bx0 = std::uint32_t(box.x0) >> binShiftX, bx1 = std::uint32_t(box.x1) >> binShiftX;
+      const std::uint32_t by1 = std::uint32_t(box.y1) >> binShiftY;
+      for (std::uint32_t by = std::uint32_t(box.y0) >> binShiftY; by <= by1; ++by) {
+        std::uint32_t* row = binCounts + std::size_t(by) * binsX;
         for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
       }
     }
   });
-  bins.ranges.resize(2 * count);
-  std::uint64_t total = 0;
+  bins.setupMs = msSince(start);
+  const auto binStart = Clock::now();
+
+  // 2. Prefix sums over tiles and bins, chunk by chunk: where each chunk writes.
+  std::uint32_t records = 0;
+  for (std::size_t tile = 0; tile < tileCount; ++tile)
+    for (unsigned t = 0; t < threads; ++t) records += std::exchange(tileCounts_[tileCount * t + tile], records);
+  if (records > PSPLAT_LIST_SLOT_MASK + 1u)
+    throw Error("the compute backend draws at most " + std::to_string(PSPLAT_LIST_SLOT_MASK + 1u) +
+                " splats that cover pixels in one frame, and this frame has " + std::to_string(records) +
+                "; draw it with the raster backend (--backend raster)");
+  bins.layout = layout;
+  bins.records = records;
+  bins.ranges.resize(2 * binCount);
   bins.pixelEvaluations = 0;
   bins.longestList = 0;
-  for (std::size_t t = 0; t < count; ++t) {
-    const std::uint32_t n = next[t];
-    bins.ranges[2 * t] = std::uint32_t(total);
-    bins.ranges[2 * t + 1] = n;
-    const std::uint32_t bx = std::uint32_t(t % bins.binsX);
-    bins.pixelEvaluations += std::uint64_t(std::min(binWidth, width - bx * binWidth)) * n;
-    bins.longestList = std::max(bins.longestList, n);
-    next[t] = std::uint32_t(total);
-    total += n;
+  std::uint64_t total = 0;
+  for (std::size_t b = 0; b < binCount; ++b) {
+    const std::uint64_t first = total;
+    for (unsigned t = 0; t < threads; ++t) total += std::exchange(binCounts_[binCount * t + b], std::uint32_t(total));
+    const std::uint32_t count = std::uint32_t(total - first);
+    bins.ranges[2 * b] = std::uint32_t(first);
+    bins.ranges[2 * b + 1] = count;
+    const std::uint32_t bx = std::uint32_t(b % binsX), by = std::uint32_t(b / binsX);  // once per bin
+    const std::uint64_t pixels = std::uint64_t(std::min(binW, layout.width - bx * binW)) *
+                                 std::min(binH, layout.height - by * binH);
+    bins.pixelEvaluations += pixels * count;
+    bins.longestList = std::max(bins.longestList, count);
   }
+  if (total > 0xffffffffu)
+    throw Error("the compute backend's bin lists would hold " + std::to_string(total) +
+                " entries in one frame, more than 2^32; draw it with the raster backend (--backend raster)");
   bins.entries = total;
-  std::uint32_t* list = nullptr;
-  if (listStorage) {
-    bins.list.clear();
-    list = listStorage(total);
-  } else {
-    bins.list.resize(total);
-    list = bins.list.data();
-  }
-  parallel([&](unsigned t) {
-    const auto [r0, r1] = band(t);
-    for (std::size_t n = 0; n < covered.size(); ++n) {
-      const PixelBox& b = covered[n];
-      if (b.empty() || b.y1 < r0 || b.y0 > r1) continue;
-      const std::uint32_t bx0 = std::uint32_t(b.x0) / binWidth, bx1 = std::uint32_t(b.x1) / binWidth;
-      const std::uint32_t slot = bins.slot[n];
-      for (std::int32_t y = std::max(b.y0, r0); y <= std::min(b.y1, r1); ++y) {
-        std::uint32_t* row = &next[std::size_t(y) * bins.binsX];
-        for (std::uint32_t bx = bx0; bx <= bx1; ++bx) list[row[bx]++] = slot;
+  gpu::TileSplat* outRecords = storage.records(records);
+  gpu::TileShape* outShapes = in.ellipsoids ? storage.shapes(records) : nullptr;
+  std::uint32_t* list = storage.list(total);
+
+  // 3. Each chunk writes its records and list entries where the prefix sums put them.
+  onThreads(threads, [&](unsigned t) {
+    const auto [begin, end] = chunk(t);
+    std::uint32_t* tiles = &tileCounts_[tileCount * t];
+    std::uint32_t* next = &binCounts_[binCount * t];
+    for (std::size_t i = begin; i < end; ++i) {
+      const PixelBox b = covered_[i];
+      if (b.empty()) continue;
+      const std::uint32_t slot = tiles[tileOfRow[b.y0] + tileOfColumn[b.x0]]++;
+      outRecords[slot] = records_[i];
+      if (outShapes) outShapes[slot] = shapes_[i];
+      const std::uint32_t x0 = std::uint32_t(b.x0), x1 = std::uint32_t(b.x1);
+      const std::uint32_t y0 = std::uint32_t(b.y0), y1 = std::uint32_t(b.y1);
+      const std::uint32_t bx0 = x0 >> binShiftX, bx1 = x1 >> binShiftX, by0 = y0 >> binShiftY, by1 = y1 >> binShiftY;
+      for (std::uint32_t by = by0; by <= by1; ++by) {
+        // The rows of this bin the splat covers, then per bin its columns.
+        const std::uint32_t r0 = by == by0 ? y0 & (binH - 1) : 0, r1 = by == by1 ? y1 & (binH - 1) : binH - 1;
+        const std::uint32_t rows = (r0 | (r1 << rowBits)) << (2 * columnBits);
+        std::uint32_t* row = next + std::size_t(by) * binsX;
+        for (std::uint32_t bx = bx0; bx <= bx1; ++bx) {
+          const std::uint32_t c0 = bx == bx0 ? x0 & (binW - 1) : 0, c1 = bx == bx1 ? x1 & (binW - 1) : binW - 1;
+          list[row[bx]++] = slot | ((rows | c0 | (c1 << columnBits)) << PSPLAT_LIST_SLOT_BITS);
+        }
       }
     }
   });
+  bins.binMs = msSince(binStart);
 }
 
 }  // namespace psplat

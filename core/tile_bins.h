@@ -1,9 +1,15 @@
 // The compute backend's CPU side (no Vulkan): each drawn splat's float32 set-up, exactly as the
 // raster backend's vertex stage computes it (core/splat_math.glsl), the pixels the raster
 // backend's point sprite or quad covers (lavapipe's rules, as the hardware model states them:
-// hwmodel/splat_unit.h), and the bins: per row of PSPLAT_BIN_WIDTH pixels, the splats that
-// cover any of them, in draw order (a stable counting sort by bin of the draw order, so every
-// list keeps the draw order's depth order without sorting again).
+// hwmodel/splat_unit.h), and the bins: per bin of PSPLAT_BIN_PIXELS pixels (a rectangle, one
+// SIMD vector of the tile pass), the splats that cover any of them, in draw order.
+//
+// One call does it all on every core: each thread sets up a contiguous chunk of the draw
+// order and counts, per screen tile and per bin, what its chunk adds; prefix sums over the
+// chunks give every thread its own place in each tile's records and each bin's list; each
+// thread then writes its chunk's records and list entries there. Every list keeps the draw
+// order (the chunks are in draw order and each writes in order) without sorting again, and the
+// result does not depend on the number of threads.
 #pragma once
 
 #include <cstdint>
@@ -11,8 +17,10 @@
 #include <vector>
 
 #include "core/compute_shared.h"
+#include "core/draw_order.h"
 #include "core/splat_math.h"
 #include "core/splat_shared.h"
+#include "scenes/scene.h"
 
 namespace psplat {
 
@@ -29,12 +37,12 @@ struct PixelBox {
 PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::SplatFrame& frame, int subpixelBits,
                        float maxPointSize);
 
-// The inputs of one frame's splats, in draw order, as the raster backend uploads them:
-// input(n, splat, shape) fills splat n's (and for ellipsoids its shape) and returns whether the
-// draw order chose the quad path for it. Called from several threads at once.
+// The splats of one frame, in draw order, as the raster backend uploads them.
 struct TileInputs {
-  std::function<bool(std::size_t, gpu::GpuSplat&, gpu::GpuShape&)> input;
-  std::size_t count = 0;
+  const Scene* scene = nullptr;
+  const std::vector<DrawOrderEntry>* entries = nullptr;  // the draw order
+  View view{};                                            // the frame's (gpuSplat's positions are relative to its eye)
+  glm::vec3 kColour{0.0f};                                // --show-k: the colour of the splats at k (opaque)
   gpu::FrameParams params{};
   bool ellipsoids = false;
   std::uint32_t aa = 0, mapping = 0;
@@ -42,35 +50,51 @@ struct TileInputs {
   float maxPointSize = 255.0f;
 };
 
-// Set up every splat: its TileSplat (and TileShape for ellipsoids) and its covered pixels, on
-// `threads` threads (0: all cores). `shapes` may be null for spheres.
-void setUpTileSplats(const TileInputs& in, gpu::TileSplat* splats, gpu::TileShape* shapes, PixelBox* covered,
-                     unsigned threads = 0);
-
-struct TileBins {
-  std::uint32_t binWidth = PSPLAT_BIN_WIDTH;
-  std::uint32_t binsX = 0, rows = 0;
-  std::vector<std::uint32_t> ranges;   // per bin (row-major): first list entry, count
-  std::vector<std::uint32_t> list;     // record slots, bin by bin, each bin's in draw order
-  std::size_t entries = 0;             // list length (in bins.list or the caller's storage)
-  // Where each splat's record goes (kNoSlot for splats that cover no pixel): ordered by the
-  // screen tile of its first covered pixel, and by draw order within a tile, so that the splats
-  // one workgroup reads lie together in memory. (In draw order they are scattered over the whole
-  // record array, and the tile pass measured 3x slower, waiting for memory.)
-  std::vector<std::uint32_t> slot;
-  std::uint32_t records = 0;
-  std::uint64_t pixelEvaluations = 0;  // sum over bins of list length x the bin's pixels
-  std::uint32_t longestList = 0;
+// The image, its bins and the tile pass's workgroups. binWidth x binHeight is
+// PSPLAT_BIN_PIXELS; tiles are whole numbers of bins.
+struct BinLayout {
+  std::uint32_t width = 0, height = 0;
+  std::uint32_t binWidth = PSPLAT_BIN_WIDTH, binHeight = PSPLAT_BIN_HEIGHT;
+  std::uint32_t tileWidth = 8, tileHeight = 8;
+  std::uint32_t binsX() const { return (width + binWidth - 1) / binWidth; }
+  std::uint32_t binsY() const { return (height + binHeight - 1) / binHeight; }
 };
 
-constexpr std::uint32_t kNoSlot = 0xffffffffu;
+// Where the results go (the upload buffers, say), each asked for once its size is known.
+struct TileStorage {
+  std::function<gpu::TileSplat*(std::size_t records)> records;
+  std::function<gpu::TileShape*(std::size_t records)> shapes;  // asked for ellipsoids only
+  std::function<std::uint32_t*(std::size_t entries)> list;
+};
 
-// Bin `covered` (in draw order) into rows of binWidth pixels over a width x height image, and
-// place the records by tiles of tileWidth x tileHeight pixels (the tile pass's workgroups). The
-// list goes where listStorage(entries) says (the caller's upload buffer, say), or into
-// bins.list when it is empty; rows are binned on `threads` threads (0: all cores).
-void binSplats(const std::vector<PixelBox>& covered, std::uint32_t width, std::uint32_t height,
-               std::uint32_t binWidth, std::uint32_t tileWidth, std::uint32_t tileHeight, TileBins& bins,
-               const std::function<std::uint32_t*(std::size_t)>& listStorage = {}, unsigned threads = 0);
+struct TileBins {
+  BinLayout layout;
+  std::vector<std::uint32_t> ranges;   // per bin (row-major): first list entry, count
+  std::size_t entries = 0;             // list length
+  // Records: one per splat that covers a pixel, ordered by the screen tile of its first covered
+  // pixel, and by draw order within a tile, so that the splats one workgroup reads lie together
+  // in memory. (In draw order they are scattered over the whole record array, and the tile
+  // pass measured 3x slower, waiting for memory.)
+  std::uint32_t records = 0;
+  std::uint64_t pixelEvaluations = 0;  // sum over bins of list length x the bin's pixels in the image
+  std::uint32_t longestList = 0;
+  double setupMs = 0.0, binMs = 0.0;   // wall time of the set-up and of counting, placing and writing
+};
+
+// Working storage kept between frames: it grows and never shrinks.
+class TileBinner {
+ public:
+  // Set up, bin and write every splat of `in` on `threads` threads (0: all cores). Throws
+  // Error when a frame has more records than a list entry can name (PSPLAT_LIST_SLOT_BITS).
+  void run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
+           unsigned threads = 0);
+
+ private:
+  std::vector<PixelBox> covered_;
+  std::vector<gpu::TileSplat> records_;  // in draw order
+  std::vector<gpu::TileShape> shapes_;
+  std::vector<std::uint32_t> tileCounts_, binCounts_;  // per chunk, then each chunk's next place
+  std::vector<std::uint32_t> tileOfColumn_, tileOfRow_;
+};
 
 }  // namespace psplat

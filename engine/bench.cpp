@@ -62,17 +62,23 @@ SplatThroughput measureWith(Context& ctx, const Scene& scene, const RenderSettin
   // One frame per submission, as a renderer submits (frames recorded back to back in one
   // submission overlap in llvmpipe and would report a rate no single frame reaches). Each
   // frame is prepared again, as a moving camera needs; the medians resist a noisy machine.
-  std::vector<double> prepare, draw, frame;
+  std::vector<double> prepare, draw, frame, order, setup, bin;
   for (int i = 0; i < repeat; ++i) {
     forgetPrepared(renderer);
     stats = renderer.prepare(scene, settings);
     prepare.push_back(stats.prepareMs);
+    order.push_back(stats.orderMs);
+    setup.push_back(stats.setupMs);
+    bin.push_back(stats.binMs);
     draw.push_back(target.draw(renderer).gpuMs);
     frame.push_back(prepare.back() + draw.back());
   }
   out.prepareMs = median(prepare);
   out.drawMs = median(draw);
   out.frameMs = median(frame);
+  out.orderMs = median(order);
+  out.setupMs = median(setup);
+  out.binMs = median(bin);
   const double diameter = 2.0 * scene.kernel.radius * (0.5 * scene.image.height) / scene.splats.front().position.z;
   const double side = std::max(1.0, diameter);
   out.splatsPerSecond = stats.splatsDrawn / (out.drawMs * 1e-3);

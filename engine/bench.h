@@ -19,6 +19,8 @@ struct SplatThroughput {
   double prepareMs = 0.0;         // CPU: cull, sort, upload; median over the frames
   double drawMs = 0.0;            // GPU: one frame's submission to fence; median over the frames
   double frameMs = 0.0;           // prepare + draw of one frame; median over the frames
+  // The compute backend's prepare by stage (FrameStats::orderMs, setupMs, binMs), medians.
+  double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
   double splatsPerSecond = 0.0;
   double fragmentsPerSecond = 0.0;  // fragments shaded: the covered square of each point sprite
 };

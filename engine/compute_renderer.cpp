@@ -53,7 +53,7 @@ VkDescriptorType descriptorType(std::uint32_t binding) {
 bool sameSettings(const RenderSettings& a, const RenderSettings& b) {
   return a.aa == b.aa && a.footprint == b.footprint && a.kernel == b.kernel && a.composite == b.composite &&
          a.lutEntries == b.lutEntries && a.filterScale == b.filterScale && a.spheres == b.spheres &&
-         a.showK == b.showK && a.backend == b.backend && a.tileSize == b.tileSize;
+         a.showK == b.showK && a.backend == b.backend && a.tileSize == b.tileSize && a.binWidth == b.binWidth;
 }
 
 bool sameCamera(const Camera& a, const Camera& b) {
@@ -257,9 +257,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   FrameSlot& slot = slots_[frame_];
   slot.prepared = false;
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
-  if (settings.tileSize < 0 || settings.tileSize > 32)
-    throw Error("the compute backend's tile size is " + std::to_string(settings.tileSize) +
-                " pixels; it must be 1 to 32 (or 0 for the default)");
+  binLayout(settings, {1, 1});  // its refusals of a bad tile size or bin width
   if (scene.image.width == 0 || scene.image.height == 0)
     throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
                 "; both sides must be at least one pixel");
@@ -276,9 +274,10 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   }
   slot.cached = false;
   slot.settings = settings;
-  const DrawOrder order =
-      prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
-                       settings.composite, settings.showK, ctx_.maxPointSize());
+  const auto orderStart = std::chrono::steady_clock::now();
+  prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
+                   settings.composite, settings.showK, ctx_.maxPointSize(), order_, orderScratch_);
+  const DrawOrder& order = order_;
   const View& view = order.frame.view;
   slot.ellipsoids = order.frame.ellipsoids;
   const std::size_t n = order.entries.size();
@@ -287,58 +286,43 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
 
   FrameStats stats;
   for (const DrawOrderEntry& entry : order.entries) (entry.path == DrawPath::Quad ? stats.quadPath : stats.pointPath)++;
+  stats.orderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - orderStart).count();
 
-  // Set-up and coverage (what splat.vert and the rasterizer compute), then the bins.
+  // Set-up and coverage (what splat.vert and the rasterizer compute), then the bins, written
+  // straight into the upload buffers.
   ensureFootprintTables(slot, settings.lutEntries);
   TileInputs in;
-  // The raster backend's float32 inputs, in draw order.
-  in.input = [&](std::size_t i, gpu::GpuSplat& splat, gpu::GpuShape& shape) {
-    // The draw order visits the scene's splats at random: fetch ahead (measured 21% of a
-    // prepare of 400k random splats went to this gather before).
-    constexpr std::size_t kAhead = 16;
-    if (i + kAhead < n) {
-      const std::uint32_t ahead = order.entries[i + kAhead].index;
-      __builtin_prefetch(&scene.splats[ahead]);
-      if (slot.ellipsoids) __builtin_prefetch(&scene.shapes[ahead]);
-    }
-    const DrawOrderEntry& entry = order.entries[i];
-    splat = gpuSplat(scene, entry.index, view);
-    if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
-      splat.colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
-    if (slot.ellipsoids) shape = gpuShape(scene, entry.index);
-    return entry.path == DrawPath::Quad;
-  };
-  in.count = n;
+  in.scene = &scene;
+  in.entries = &order.entries;
+  in.view = view;
+  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
+  in.kColour = glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f);
   in.params = slot.params;
   in.ellipsoids = slot.ellipsoids;
   in.aa = std::uint32_t(settings.aa);
   in.mapping = std::uint32_t(settings.footprint);
   in.subpixelBits = int(ctx_.properties().limits.subPixelPrecisionBits);
   in.maxPointSize = ctx_.maxPointSize();
-  covered_.resize(n);
-  records_.resize(n);
-  recordShapes_.resize(slot.ellipsoids ? n : 0);
-  setUpTileSplats(in, records_.data(), recordShapes_.data(), covered_.data());
-  const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
-  slot.tileWidth = (side + PSPLAT_BIN_WIDTH - 1) / PSPLAT_BIN_WIDTH * PSPLAT_BIN_WIDTH;
-  slot.tileHeight = side;
-  binSplats(covered_, slot.extent.width, slot.extent.height, PSPLAT_BIN_WIDTH, slot.tileWidth, slot.tileHeight, bins_,
-            [&](std::size_t entries) {  // straight into the upload buffer
-              ensureBuffer(slot, PSPLAT_CBINDING_LIST, entries * sizeof(std::uint32_t), "bin lists");
-              return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
-            });
-  // The records in the bins' order (splats that cover nothing have none).
-  ensureBuffer(slot, PSPLAT_CBINDING_SPLATS, bins_.records * sizeof(gpu::TileSplat), "splat set-up buffer");
-  ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, (slot.ellipsoids ? bins_.records : 1) * sizeof(gpu::TileShape),
-               "ellipsoid set-up buffer");
-  auto* records = static_cast<gpu::TileSplat*>(slot.buffers[PSPLAT_CBINDING_SPLATS].mapped);
-  auto* recordShapes = static_cast<gpu::TileShape*>(slot.buffers[PSPLAT_CBINDING_SHAPES].mapped);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t at = bins_.slot[i];
-    if (at == kNoSlot) continue;
-    records[at] = records_[i];
-    if (slot.ellipsoids) recordShapes[at] = recordShapes_[i];
-  }
+  const BinLayout layout = binLayout(settings, slot.extent);
+  slot.tileWidth = layout.tileWidth;
+  slot.tileHeight = layout.tileHeight;
+  TileStorage storage;
+  storage.records = [&](std::size_t records) {
+    ensureBuffer(slot, PSPLAT_CBINDING_SPLATS, records * sizeof(gpu::TileSplat), "splat set-up buffer");
+    return static_cast<gpu::TileSplat*>(slot.buffers[PSPLAT_CBINDING_SPLATS].mapped);
+  };
+  storage.shapes = [&](std::size_t records) {
+    ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, records * sizeof(gpu::TileShape), "ellipsoid set-up buffer");
+    return static_cast<gpu::TileShape*>(slot.buffers[PSPLAT_CBINDING_SHAPES].mapped);
+  };
+  storage.list = [&](std::size_t entries) {
+    ensureBuffer(slot, PSPLAT_CBINDING_LIST, entries * sizeof(std::uint32_t), "bin lists");
+    return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
+  };
+  binner_.run(in, layout, storage, bins_);
+  if (!slot.ellipsoids) ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, sizeof(gpu::TileShape), "ellipsoid set-up buffer");
+  stats.setupMs = bins_.setupMs;
+  stats.binMs = bins_.binMs;
   ensureBuffer(slot, PSPLAT_CBINDING_TILES, bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
   std::memcpy(slot.buffers[PSPLAT_CBINDING_TILES].mapped, bins_.ranges.data(), bins_.ranges.size() * sizeof(std::uint32_t));
 
@@ -350,7 +334,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   ensureBuffer(slot, PSPLAT_CBINDING_ACCUMULATION, (slot.passes > 1 ? pixels : 1) * sizeof(glm::vec4),
                "accumulation between tile passes");
   ensureBuffer(slot, PSPLAT_CBINDING_PARAMS, sizeof(gpu::ComputeParams), "compute parameters");
-  const gpu::ComputeParams params{bins_.binsX, slot.passes, 0, 0};
+  const gpu::ComputeParams params{layout.binsX(), slot.passes, 0, 0};
   std::memcpy(slot.buffers[PSPLAT_CBINDING_PARAMS].mapped, &params, sizeof(params));
 
   stats.splatsInput = scene.splats.size();
@@ -377,32 +361,49 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   return stats;
 }
 
+BinLayout ComputeSplatRenderer::binLayout(const RenderSettings& settings, VkExtent2D extent) {
+  if (settings.tileSize < 0 || settings.tileSize > 32)
+    throw Error("the compute backend's tile size is " + std::to_string(settings.tileSize) +
+                " pixels; it must be 1 to 32 (or 0 for the default)");
+  if (settings.binWidth != 0 && settings.binWidth != 2 && settings.binWidth != 4 && settings.binWidth != 8)
+    throw Error("the compute backend's bin width is " + std::to_string(settings.binWidth) +
+                " pixels; it must be 8, 4 or 2 (or 0 for the default, " + std::to_string(PSPLAT_BIN_WIDTH) + ")");
+  BinLayout layout;
+  layout.width = extent.width;
+  layout.height = extent.height;
+  layout.binWidth = settings.binWidth ? std::uint32_t(settings.binWidth) : PSPLAT_BIN_WIDTH;
+  layout.binHeight = PSPLAT_BIN_PIXELS / layout.binWidth;
+  // The tile is the requested side rounded up to whole bins.
+  const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
+  layout.tileWidth = (side + layout.binWidth - 1) / layout.binWidth * layout.binWidth;
+  layout.tileHeight = (side + layout.binHeight - 1) / layout.binHeight * layout.binHeight;
+  return layout;
+}
+
 ComputeSplatRenderer::PipelineKey ComputeSplatRenderer::pipelineKey(const RenderSettings& settings,
                                                                     bool ellipsoids) const {
-  const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
-  const std::uint32_t tileWidth = (side + PSPLAT_BIN_WIDTH - 1) / PSPLAT_BIN_WIDTH * PSPLAT_BIN_WIDTH;
+  const BinLayout layout = binLayout(settings, {1, 1});
   const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   return {std::uint32_t(settings.kernel), std::uint32_t(settings.aa), std::uint32_t(settings.footprint), shape,
-          std::uint32_t(settings.composite), output_, tileWidth, side};
+          std::uint32_t(settings.composite), output_, layout.tileWidth, layout.tileHeight, layout.binWidth};
 }
 
 VkPipeline ComputeSplatRenderer::ensurePipeline(const RenderSettings& settings, bool ellipsoids) {
   const PipelineKey key = pipelineKey(settings, ellipsoids);
   if (auto it = tilePipelines_.find(key); it != tilePipelines_.end()) return it->second.get();
-  const VkSpecializationMapEntry entries[8] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
+  const VkSpecializationMapEntry entries[9] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
                                                {PSPLAT_SPEC_FOOTPRINT, 8, 4},  {PSPLAT_SPEC_SHAPE, 12, 4},
                                                {PSPLAT_SPEC_COMPOSITE, 16, 4}, {PSPLAT_SPEC_OUTPUT, 20, 4},
-                                               {PSPLAT_SPEC_TILE_X, 24, 4},    {PSPLAT_SPEC_TILE_Y, 28, 4}};
-  const VkSpecializationInfo spec{8, entries, sizeof(key), key.data()};
+                                               {PSPLAT_SPEC_TILE_X, 24, 4},    {PSPLAT_SPEC_TILE_Y, 28, 4},
+                                               {PSPLAT_SPEC_BIN_WIDTH, 32, 4}};
+  const VkSpecializationInfo spec{9, entries, sizeof(key), key.data()};
   return tilePipelines_.emplace(key, createComputePipeline(ctx_, layout_.get(), tileShader_.get(), spec))
       .first->second.get();
 }
 
 void ComputeSplatRenderer::warmUp(const RenderSettings& settings) {
   guarded("warmUp", [&] {
-    if (settings.tileSize < 0 || settings.tileSize > 32)
-      throw Error("the compute backend's tile size is " + std::to_string(settings.tileSize) +
-                  " pixels; it must be 1 to 32 (or 0 for the default)");
+    binLayout(settings, {1, 1});  // its refusals
     ensurePipeline(settings, false);
     if (!settings.spheres) ensurePipeline(settings, true);
   });

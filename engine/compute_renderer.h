@@ -111,7 +111,8 @@ class ComputeSplatRenderer {
     Camera camera;
     ImageSize image;
   };
-  using PipelineKey = std::array<std::uint32_t, 8>;
+  using PipelineKey = std::array<std::uint32_t, 9>;
+  static BinLayout binLayout(const RenderSettings& settings, VkExtent2D extent);
   PipelineKey pipelineKey(const RenderSettings& settings, bool ellipsoids) const;
   VkPipeline ensurePipeline(const RenderSettings& settings, bool ellipsoids);
   void ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes, const char* purpose);
@@ -133,10 +134,10 @@ class ComputeSplatRenderer {
   bool frameBegun_ = false;
   bool explicitFrames_ = false;  // the host calls beginFrame
 
-  // CPU scratch of prepare(): the frame's splats' coverage, set-up records and bins.
-  std::vector<PixelBox> covered_;
-  std::vector<gpu::TileSplat> records_;  // in draw order; the buffer holds them in the bins' order
-  std::vector<gpu::TileShape> recordShapes_;
+  // CPU scratch of prepare(), kept between frames: the draw order, set-up and bins.
+  DrawOrder order_;
+  DrawOrderScratch orderScratch_;
+  TileBinner binner_;
   TileBins bins_;
 };
 

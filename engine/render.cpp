@@ -16,6 +16,7 @@ RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options)
   s.spheres = options.spheres;
   s.backend = options.backend.value_or(scene.backend);
   s.tileSize = options.tileSize;
+  s.binWidth = options.binWidth;
   return s;
 }
 

@@ -37,6 +37,7 @@ struct RenderSettings {
   bool showK = false;     // draw the splats at depth k black (the paper's line at k)
   Backend backend = Backend::Raster;  // which renderer draws (render.h's renderScene chooses by it)
   int tileSize = 0;       // compute backend: tile side in pixels; 0: its default (compute_renderer.h)
+  int binWidth = 0;       // compute backend: bin width 8, 4 or 2 pixels, its height 8 / width; 0: the default (4)
 };
 
 struct FrameStats {
@@ -48,6 +49,9 @@ struct FrameStats {
   double k = 0.0;               // Eq. 3, world units
   double focalPx = 0.0;         // D/p
   double prepareMs = 0.0;       // CPU: cull, sort, upload
+  // The compute backend's prepare by stage (CPU, ms; zero for the raster backend): cull and
+  // sort, each splat's set-up and coverage, binning and writing the upload buffers.
+  double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
   // The compute backend's (engine/compute_renderer.h); zero for the raster backend.
   std::size_t tiles = 0;                 // screen tiles, one workgroup each
   std::size_t tileEntries = 0;           // entries of all tiles' splat lists

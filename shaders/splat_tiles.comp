@@ -1,6 +1,6 @@
 #version 450
 // The compute backend's tile pass: one workgroup per screen tile, one invocation per pixel. Each
-// pixel walks its bin's list (the splats that cover some pixel of its row of PSPLAT_BIN_WIDTH)
+// pixel walks its bin's list (the splats that cover some pixel of its bin of PSPLAT_BIN_PIXELS)
 // in draw order, shades the pixels the raster backend's sprite or quad covers with splat.frag's
 // arithmetic (core/splat_math.glsl's footprint coordinate, the footprint table, premultiplied
 // colour), accumulates in float32 registers (core/composite.glsl), and is written once,
@@ -12,11 +12,13 @@
 
 layout(constant_id = PSPLAT_SPEC_COMPOSITE) const uint kComposite = PSPLAT_COMPOSITE_OVER;
 layout(constant_id = PSPLAT_SPEC_OUTPUT) const uint kOutput = PSPLAT_OUTPUT_RGBA8;
+layout(constant_id = PSPLAT_SPEC_BIN_WIDTH) const uint kBinWidth = PSPLAT_BIN_WIDTH;
 layout(local_size_x_id = PSPLAT_SPEC_TILE_X, local_size_y_id = PSPLAT_SPEC_TILE_Y) in;
+const uint kBinHeight = PSPLAT_BIN_PIXELS / kBinWidth;
 
 layout(set = 0, binding = PSPLAT_CBINDING_FOOTPRINT) uniform samplerBuffer table;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_PARAMS) readonly buffer Params { ComputeParams params; };
-layout(set = 0, binding = PSPLAT_CBINDING_SPLATS) uniform usamplerBuffer splats;  // TileSplat: 3 texels
+layout(set = 0, binding = PSPLAT_CBINDING_SPLATS) uniform usamplerBuffer splats;  // TileSplat: 2 texels
 layout(set = 0, binding = PSPLAT_CBINDING_SHAPES) uniform usamplerBuffer shapes;  // TileShape: 5 texels
 layout(std430, set = 0, binding = PSPLAT_CBINDING_TILES) readonly buffer Bins { uint binRanges[]; };
 layout(set = 0, binding = PSPLAT_CBINDING_LIST) uniform usamplerBuffer list;
@@ -41,47 +43,68 @@ float sampleFootprint(float u) {
 }
 
 void main() {
-  const uint x = gl_GlobalInvocationID.x, y = gl_GlobalInvocationID.y;
+  // Each PSPLAT_BIN_PIXELS consecutive invocations (one SIMD vector on llvmpipe) are one bin's
+  // pixels, row by row; the tile's bins are row by row too.
+  const uint local = gl_LocalInvocationIndex;
+  const uint lane = local % PSPLAT_BIN_PIXELS, binInTile = local / PSPLAT_BIN_PIXELS;
+  const uint binsPerTileRow = gl_WorkGroupSize.x / kBinWidth;
+  const uint column = lane % kBinWidth, row = lane / kBinWidth;
+  const uint binX = gl_WorkGroupID.x * binsPerTileRow + binInTile % binsPerTileRow;
+  const uint binY = gl_WorkGroupID.y * (gl_WorkGroupSize.y / kBinHeight) + binInTile / binsPerTileRow;
+  const uint x = binX * kBinWidth + column, y = binY * kBinHeight + row;
   const uint width = uint(frame.viewport.x), height = uint(frame.viewport.y);
   const bool inside = x < width && y < height;
-  const uint bin = y * params.binsX + x / PSPLAT_BIN_WIDTH;
+  const uint binsY = (height + kBinHeight - 1u) / kBinHeight;
+  const bool binInside = binX < params.binsX && binY < binsY;
+  const uint bin = binY * params.binsX + binX;
   const uint p = y * width + x;
   // llvmpipe ends an invocation's loops after 65,535 iterations in all (measured: the 65,536th
   // splat on a pixel was dropped), so a list longer than PSPLAT_LIST_WINDOW takes several
   // passes, gl_WorkGroupID.z = pass, each continuing from the accumulation the last one stored.
   const uint pass = gl_WorkGroupID.z;
-  const uint listLength = inside ? binRanges[2u * bin + 1u] : 0u;
+  const uint listLength = binInside ? binRanges[2u * bin + 1u] : 0u;
   const uint begin = min(listLength, pass * PSPLAT_LIST_WINDOW);
-  const uint first = inside ? binRanges[2u * bin] + begin : 0u;
+  const uint first = binInside ? binRanges[2u * bin] + begin : 0u;
   const uint count = min(listLength - begin, PSPLAT_LIST_WINDOW);
   const vec2 pixel = vec2(float(x) + 0.5, float(y) + 0.5);  // gl_FragCoord
   const SplatFrame f = splatFrame();
+  // The entry's rectangle of the bin (compute_shared.h): this pixel's column and row in it.
+  const uint columnBits = findLSB(kBinWidth), rowBits = findLSB(kBinHeight);
+  const uint columnMask = kBinWidth - 1u, rowMask = kBinHeight - 1u;
 
   vec4 acc = vec4(0.0);
   if (pass > 0u && inside) acc = accumulation[p];
   uint i = 0u;
   for (; i < count; ++i) {
     if (kComposite == PSPLAT_COMPOSITE_UNDER && terminated(acc)) break;
-    const int n = int(texelFetch(list, int(first + i)).x);
-    // The bin holds this row; the splat covers columns [first, last] of it.
-    const uvec4 head = texelFetch(splats, 3 * n);
-    if (x < (head.x & 0xffffu) || x > (head.x >> 16u)) continue;
+    const uint entry = texelFetch(list, int(first + i)).x;
+    const uint rect = entry >> PSPLAT_LIST_SLOT_BITS;
+    if (column < (rect & columnMask) || column > ((rect >> columnBits) & columnMask)) continue;
+    if (kBinHeight > 1u) {
+      const uint rows = rect >> (2u * columnBits);
+      if (row < (rows & rowMask) || row > ((rows >> rowBits) & rowMask)) continue;
+    }
+    const int n = int(entry & PSPLAT_LIST_SLOT_MASK);
+    const vec4 head = uintBitsToFloat(texelFetch(splats, 2 * n));
     SplatSetup setup = emptySetup();
-    setup.center = uintBitsToFloat(head.yz);
-    setup.radius = uintBitsToFloat(head.w);
+    setup.center = head.xy;
+    setup.radius = head.z;
     vec2 coordinate;
     if (kShape == PSPLAT_SHAPE_ELLIPSOID) {
-      setup.invDet = uintBitsToFloat(texelFetch(splats, 3 * n + 2).x);
-      const vec4 t01 = uintBitsToFloat(texelFetch(shapes, 5 * n));
+      setup.invDet = head.w;
       const vec4 t2Extra = uintBitsToFloat(texelFetch(shapes, 5 * n + 1));
-      setup.t0 = t01.xy;
-      setup.t1 = t01.zw;
       setup.t2 = t2Extra.xy;
       setup.depthOverFocal = t2Extra.z;
       setup.lambdaC = t2Extra.w;
-      setup.awc = uintBitsToFloat(texelFetch(shapes, 5 * n + 2).xyz);
-      setup.ar = uintBitsToFloat(texelFetch(shapes, 5 * n + 3).xyz);
-      setup.ad = uintBitsToFloat(texelFetch(shapes, 5 * n + 4).xyz);
+      if (kFootprint == PSPLAT_FOOTPRINT_PLANE) {  // the conic
+        const vec4 t01 = uintBitsToFloat(texelFetch(shapes, 5 * n));
+        setup.t0 = t01.xy;
+        setup.t1 = t01.zw;
+      } else {  // the whitened frame
+        setup.awc = uintBitsToFloat(texelFetch(shapes, 5 * n + 2).xyz);
+        setup.ar = uintBitsToFloat(texelFetch(shapes, 5 * n + 3).xyz);
+        setup.ad = uintBitsToFloat(texelFetch(shapes, 5 * n + 4).xyz);
+      }
       coordinate = ellipsoidCoordinate(setup, pixel, f, kFootprint);
     } else {
       coordinate = vec2(sphereCoordinate(setup, pixel, f, kFootprint), 1.0);
@@ -90,7 +113,7 @@ void main() {
     if (u >= 1.0) continue;  // splat.frag's discard
     precise float value = sampleFootprint(u);
     if (kShape == PSPLAT_SHAPE_ELLIPSOID) value = value * coordinate.y;
-    const vec4 colorAlpha = uintBitsToFloat(texelFetch(splats, 3 * n + 1));
+    const vec4 colorAlpha = uintBitsToFloat(texelFetch(splats, 2 * n + 1));
     precise float alpha = colorAlpha.a * value;
     precise vec3 premultiplied = colorAlpha.rgb * alpha;
     acc = compositeStep(acc, vec4(premultiplied, alpha), kComposite);

@@ -20,7 +20,7 @@ int runBench(int argc, char** argv) {
   std::vector<AAMode> schemes;  // empty: not given (none, or --scene's own)
   std::vector<FootprintMode> mappings;
   std::vector<Backend> backends;  // empty: not given (raster, or --scene's own)
-  int tileSize = 0;
+  int tileSize = 0, binWidth = 0;
   std::optional<KernelType> kernelFlag;
   int repeat = 5;
   std::string jsonPath, scenePath;
@@ -55,6 +55,13 @@ int runBench(int argc, char** argv) {
   addBackendFlag(app, backends, "raster");
   addValueOption(app, "--tile", "N", "compute backend: tile side in pixels (default: 8)",
                  [&](const std::string& v) { tileSize = int(parseInteger(v, "--tile", 1, 32)); });
+  addValueOption(app, "--bin-width", "W",
+                 "compute backend: bin width in pixels, 8, 4 or 2; its height is 8 / W (default: 4)",
+                 [&](const std::string& v) {
+                   binWidth = int(parseInteger(v, "--bin-width", 2, 8));
+                   if (binWidth != 2 && binWidth != 4 && binWidth != 8)
+                     throw UsageError("--bin-width is " + v + "; it must be 8, 4 or 2");
+                 });
   addEngineFlags(app, format, contextOptions);
   if (const auto done = command.parse(argc, argv)) return *done;
 
@@ -95,6 +102,7 @@ int runBench(int argc, char** argv) {
     settings.aa = schemes.front();
     settings.footprint = mappings.front();
     settings.tileSize = tileSize;
+    settings.binWidth = binWidth;
     for (Backend backend : backends) {  // each backend's pipelines compile outside the timing
       settings.backend = backend;
       measureSplats(*ctx, sceneFor(counts.front(), diameters.front()), settings, format, 1);
@@ -128,6 +136,8 @@ int runBench(int argc, char** argv) {
               nlohmann::json row = {{"backend", toString(backend)}, {"aa", toString(aa)}, {"footprint", toString(mapping)},
                                     {"splats", count}, {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs},
                                     {"frame_ms", t.frameMs}, {"splats_per_s", t.splatsPerSecond}};
+              if (backend == Backend::Compute)
+                row["prepare_stages_ms"] = {{"order", t.orderMs}, {"setup", t.setupMs}, {"bin", t.binMs}};
               if (timedScene) {
                 // A scene's footprints have no one diameter: no fragment count.
                 std::printf("| %s | %s | %s | %.0f | scene | %.1f | %.1f | %.2f | | |\n", toString(backend), toString(aa),
