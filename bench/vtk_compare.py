@@ -56,18 +56,23 @@ def ensure_packages():
 
 def run_under_xvfb():
     """VTK's offscreen window needs an X display: run this script again under xvfb-run. On this
-    machine the X server has twice vanished in the middle of a run (VTK then aborts: "bad X
-    server connection"); the run starts again, up to twice, on a fresh server."""
+    machine the X server has vanished in the middle of runs (VTK then aborts: "bad X server
+    connection"), once three runs in a row within two minutes, then not again; the run starts
+    again on a fresh server, up to five times, and says what the X server last wrote."""
     env = {**os.environ, UNDER_XVFB: "1"}
-    for attempt in range(3):
-        # -a finds a free display from -n on: start away from :99, which other xvfb-runs take first.
-        command = ["xvfb-run", "-a", "-n", str(100 + (os.getpid() + 37 * attempt) % 800), "-s",
-                   "-screen 0 1280x1024x24", SYSTEM_PYTHON, str(Path(__file__).resolve()), *sys.argv[1:]]
-        result = subprocess.run(command, env=env)
-        if result.returncode not in (-6, 134):  # not SIGABRT: done, or a failure of another kind
-            sys.exit(result.returncode)
-        log("the run aborted (its X server went away?); starting it again")
-    sys.exit("vtk_compare: three runs aborted")
+    attempts = 5
+    for attempt in range(attempts):
+        with tempfile.NamedTemporaryFile(prefix="vtk_compare_xvfb", suffix=".log") as xlog:
+            # -a finds a free display from -n on: start away from :99, which other xvfb-runs take first.
+            command = ["xvfb-run", "-a", "-n", str(100 + (os.getpid() + 37 * attempt) % 800), "-e", xlog.name, "-s",
+                       "-screen 0 1280x1024x24", SYSTEM_PYTHON, str(Path(__file__).resolve()), *sys.argv[1:]]
+            result = subprocess.run(command, env=env)
+            if result.returncode not in (-6, 134):  # not SIGABRT: done, or a failure of another kind
+                sys.exit(result.returncode)
+            server = Path(xlog.name).read_text(errors="replace").strip().splitlines()[-3:]
+        log("run %d of %d aborted (its X server went away?)%s" %
+            (attempt + 1, attempts, "; the X server last wrote: " + " | ".join(server) if server else ""))
+    sys.exit("vtk_compare: %d runs aborted" % attempts)
 
 
 # --- the bench scene, as psplat bench makes it ----------------------------------------------

@@ -31,7 +31,7 @@ namespace psplat::gpu {
 #define PSPLAT_OUTPUT_RGBA32F 3
 
 // Descriptor bindings of the tile pass (set 0); every one is always written.
-#define PSPLAT_CBINDING_FOOTPRINT 0     // texel buffer RG32F: the raster backend's footprint tables, entries i and i + 1 in texel i
+#define PSPLAT_CBINDING_FOOTPRINT 0     // texel buffer RG32F: the footprint tables, entries i and i + 1 in texel i
 #define PSPLAT_CBINDING_PARAMS 1        // ComputeParams
 #define PSPLAT_CBINDING_SPLATS 2        // texel buffer RGBA32UI: TileSplat[], by tile
 #define PSPLAT_CBINDING_SHAPES 3        // texel buffer RGBA32UI: TileShape[] (one stand-in for spheres)
@@ -75,9 +75,10 @@ struct ComputeParams {
 
 // One splat as the tile pass reads it: two RGBA32UI texels of a texel buffer (32 bytes).
 // core/splat_math.glsl's set-up in float32, as splat.vert computes it (and the hardware model).
-// The tile pass reads both for every list entry, and an ellipsoid's TileShape too. (Texel fetches, not storage-buffer loads: llvmpipe gathers a texel for
-// 8 lanes at once, but loads a storage buffer at a per-lane offset lane by lane, measured 5x
-// slower per word; docs/rendering.md.)
+// The tile pass reads both for every list entry, and an ellipsoid's TileShape too. (Texel
+// fetches, not storage-buffer loads: llvmpipe gathers a texel for 8 lanes at once, but loads a
+// storage buffer at a per-lane offset lane by lane, measured 5x slower per word;
+// docs/rendering.md.)
 struct TileSplat {
   float centerX;      // sub-pixel centre, pixels
   float centerY;

@@ -45,7 +45,9 @@ void coveredRange(std::int64_t lo, std::int64_t hi, int bits, std::uint32_t size
 }
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
 
 template <class Work>
 void onThreads(unsigned threads, Work&& work) {

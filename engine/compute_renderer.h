@@ -2,10 +2,10 @@
 // and footprint coordinate, the same kernels, AA schemes, footprint mappings and draw order),
 // drawn by a compute pass instead of the rasterizer. The CPU culls and sorts (core/draw_order.h),
 // computes each splat's float32 set-up and the pixels the raster backend would cover, and bins
-// the splats per row of 8 pixels in draw order (core/tile_bins.h); the tile pass, one workgroup
-// per screen tile and one invocation per pixel, walks its bin's list, accumulates in float32
-// registers (core/composite.glsl) and writes each pixel once, rounded to the target's format
-// once. docs/rendering.md ("The compute backend") says why and what it measured.
+// the splats per bin of 8 pixels (4x2) in draw order (core/tile_bins.h); the tile pass, one
+// workgroup per screen tile and one invocation per pixel, walks its bin's list, accumulates in
+// float32 registers (core/composite.glsl) and writes each pixel once, rounded to the target's
+// format once. docs/rendering.md ("The compute backend") says why and what it measured.
 #pragma once
 
 #include <array>
@@ -26,8 +26,8 @@ namespace psplat {
 
 class ComputeSplatRenderer {
  public:
-  // The tile (workgroup) height when RenderSettings::tileSize is 0; its width is the size rounded
-  // up to a multiple of PSPLAT_BIN_WIDTH (docs/rendering.md measures the others).
+  // The tile (workgroup) side when RenderSettings::tileSize is 0; each side is rounded up to
+  // whole bins (docs/rendering.md measures the others).
   static constexpr int kDefaultTileSize = 8;
 
   // `colorFormat`: the format of the targets record() writes; one of engine/headless.h's four
