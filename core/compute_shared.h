@@ -1,6 +1,6 @@
 // One header for GLSL and C++: what the compute backend's tile pass (shaders/splat_tiles.comp)
 // reads from the CPU that sets up and bins the splats (core/tile_bins.h,
-// engine/compute_renderer.cpp): one TileSplat (and, for ellipsoids, one TileShape) per drawn
+// engine/compute_renderer.cpp): one TileSplat (and, for ellipsoids, its shape texels) per drawn
 // splat, and per bin the list of its splats in draw order.
 #ifndef PSPLAT_COMPUTE_SHARED_H
 #define PSPLAT_COMPUTE_SHARED_H
@@ -34,7 +34,7 @@ namespace psplat::gpu {
 #define PSPLAT_CBINDING_FOOTPRINT 0     // texel buffer RG32F: the footprint tables, entries i and i + 1 in texel i
 #define PSPLAT_CBINDING_PARAMS 1        // ComputeParams
 #define PSPLAT_CBINDING_SPLATS 2        // texel buffer RGBA32UI: TileSplat[], by tile
-#define PSPLAT_CBINDING_SHAPES 3        // texel buffer RGBA32UI: TileShape[] (one stand-in for spheres)
+#define PSPLAT_CBINDING_SHAPES 3        // texel buffer RGBA32UI: ellipsoids' shape texels (one stand-in for spheres)
 #define PSPLAT_CBINDING_TILES 4         // per bin: first list entry, count
 #define PSPLAT_CBINDING_LIST 5          // texel buffer R32UI: per bin, its list entries in draw order
 #define PSPLAT_CBINDING_PIXELS 6        // the packed output image, rows tightly packed, row 0 at the top
@@ -75,32 +75,28 @@ struct ComputeParams {
 
 // One splat as the tile pass reads it: two RGBA32UI texels of a texel buffer (32 bytes).
 // core/splat_math.glsl's set-up in float32, as splat.vert computes it (and the hardware model).
-// The tile pass reads both for every list entry, and an ellipsoid's TileShape too. (Texel
+// The tile pass reads both for every list entry, and an ellipsoid's shape texels too. (Texel
 // fetches, not storage-buffer loads: llvmpipe gathers a texel for 8 lanes at once, but loads a
 // storage buffer at a per-lane offset lane by lane, measured 5x slower per word;
 // docs/rendering.md.)
 struct TileSplat {
   float centerX;      // sub-pixel centre, pixels
   float centerY;
-  float radius;       // sphere: screen radius R; ellipsoid: its bounding radius
-  float invDet;       // ellipsoid, plane mapping: 1 / det of the conic
+  float shape0;       // sphere: screen radius R; ellipsoid: t0.x of the plane mapping's conic
+  float shape1;       // sphere: unused; ellipsoid: t0.y
   vec4 colorAlpha;    // straight colour, alpha after Eq. 12 or the filter's compensation
 };
 
-// An ellipsoid's set-up, five RGBA32UI texels (80 bytes): the plane mapping's conic, the ray and
-// exact mappings' whitened frame.
-struct TileShape {
-  vec4 t01;        // t0, t1
-  vec4 t2Extra;    // t2, depth / focal, lambda_c
-  vec4 awc;        // xyz
-  vec4 ar;         // xyz
-  vec4 ad;         // xyz
-};
+// An ellipsoid's further set-up, RGBA32UI texels after its TileSplat's: in the plane mapping one,
+// (t1, t2), the rest of the conic, whose 1 / det the tile pass recomputes
+// (conicInverseDeterminant: one texel fewer to fetch per entry); in the ray and exact mappings
+// four, (depth / focal, lambda_c, 0, 0) and the whitened frame's A w_c, A right, A down.
+#define PSPLAT_SHAPE_TEXELS_PLANE 1
+#define PSPLAT_SHAPE_TEXELS_WHITENED 4
 
 #ifdef __cplusplus
 static_assert(sizeof(ComputeParams) == 16, "ComputeParams must match std430");
 static_assert(sizeof(TileSplat) == 32, "TileSplat must match std430");
-static_assert(sizeof(TileShape) == 80, "TileShape must match std430");
 }  // namespace psplat::gpu
 #endif
 

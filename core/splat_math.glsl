@@ -103,6 +103,18 @@ PSPLAT_FN real cross2(vec2 a, vec2 b) {
   return r;
 }
 
+// 1 / det(sum t_i t_i^T) of the plane mapping's conic, det by Cauchy-Binet: a sum of squares,
+// nothing cancels for thin footprints. The compute backend's tile pass recomputes it from the
+// t_i, bit for bit, rather than read it.
+PSPLAT_FN real conicInverseDeterminant(vec2 t0, vec2 t1, vec2 t2) {
+  precise real c01 = cross2(t0, t1);
+  precise real c02 = cross2(t0, t2);
+  precise real c12 = cross2(t1, t2);
+  precise real det = c01 * c01 + c02 * c02 + c12 * c12;
+  precise real inverse = real(1) / det;
+  return inverse;
+}
+
 // Depth and sub-pixel centre (the paper's primitive centred at a sub-pixel position).
 PSPLAT_FN SplatSetup placeSplat(vec3 rel, SplatFrame f) {
   SplatSetup s = emptySetup();
@@ -269,12 +281,7 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
   s.t0 = vec2(dot3(jx, a0), dot3(jy, a0)) * widenedRadii.x;
   s.t1 = vec2(dot3(jx, a1), dot3(jy, a1)) * widenedRadii.y;
   s.t2 = vec2(dot3(jx, a2), dot3(jy, a2)) * widenedRadii.z;
-  // det(sum t_i t_i^T) by Cauchy-Binet: a sum of squares, nothing cancels for thin footprints.
-  precise real c01 = cross2(s.t0, s.t1);
-  precise real c02 = cross2(s.t0, s.t2);
-  precise real c12 = cross2(s.t1, s.t2);
-  precise real det = c01 * c01 + c02 * c02 + c12 * c12;
-  s.invDet = real(1) / det;
+  s.invDet = conicInverseDeterminant(s.t0, s.t1, s.t2);
   // sqrt of the conic's trace bounds its largest semi-axis.
   precise real trace = s.t0.x * s.t0.x + s.t0.y * s.t0.y + s.t1.x * s.t1.x + s.t1.y * s.t1.y + s.t2.x * s.t2.x +
                        s.t2.y * s.t2.y;

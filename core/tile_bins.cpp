@@ -110,7 +110,10 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   auto chunk = [&](unsigned t) { return std::pair<std::size_t, std::size_t>(n * t / threads, n * (t + 1) / threads); };
   covered_.resize(n);
   records_.resize(n);
-  shapes_.resize(in.ellipsoids ? n : 0);
+  const std::size_t shapeTexels = !in.ellipsoids                                      ? 0
+                                  : in.mapping == std::uint32_t(FootprintMode::Plane) ? PSPLAT_SHAPE_TEXELS_PLANE
+                                                                                      : PSPLAT_SHAPE_TEXELS_WHITENED;
+  shapes_.resize(n * shapeTexels);
   tileCounts_.assign(tileCount * threads, 0);
   binCounts_.assign(binCount * threads, 0);
 
@@ -143,12 +146,15 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
         const gpu::GpuShape g = gpuShape(scene, entry.index);
         setup = f32::setupEllipsoid(rel, glm::vec3(g.axis[0]), glm::vec3(g.axis[1]), glm::vec3(g.axis[2]),
                                     glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame, in.aa, in.mapping);
-        gpu::TileShape& e = shapes_[i];
-        e.t01 = glm::vec4(setup.t0, setup.t1);
-        e.t2Extra = glm::vec4(setup.t2, setup.depthOverFocal, setup.lambdaC);
-        e.awc = glm::vec4(setup.awc, 0.0f);
-        e.ar = glm::vec4(setup.ar, 0.0f);
-        e.ad = glm::vec4(setup.ad, 0.0f);
+        glm::vec4* e = &shapes_[i * shapeTexels];  // compute_shared.h's shape texels
+        if (in.mapping == std::uint32_t(FootprintMode::Plane)) {
+          e[0] = glm::vec4(setup.t1, setup.t2);
+        } else {
+          e[0] = glm::vec4(setup.depthOverFocal, setup.lambdaC, 0.0f, 0.0f);
+          e[1] = glm::vec4(setup.awc, 0.0f);
+          e[2] = glm::vec4(setup.ar, 0.0f);
+          e[3] = glm::vec4(setup.ad, 0.0f);
+        }
       } else {
         setup = f32::setupSphere(rel, s.relPosition.w, frame, in.aa, in.mapping);
       }
@@ -156,8 +162,8 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
       const PixelBox box =
           coveredPixels(setup, entry.path == DrawPath::Quad, frame, in.subpixelBits, in.maxPointSize);
       covered_[i] = box;
-      records_[i] = {setup.center.x, setup.center.y, setup.radius, setup.invDet,
-                     glm::vec4(glm::vec3(s.colorAlpha), alpha)};
+      const glm::vec2 shape = in.ellipsoids ? setup.t0 : glm::vec2(setup.radius, 0.0f);
+      records_[i] = {setup.center.x, setup.center.y, shape.x, shape.y, glm::vec4(glm::vec3(s.colorAlpha), alpha)};
       if (box.empty()) continue;
       ++tiles[tileOfRow[box.y0] + tileOfColumn[box.x0]];
       const std::uint32_t bx0 = std::uint32_t(box.x0) >> binShiftX, bx1 = std::uint32_t(box.x1) >> binShiftX;
@@ -202,7 +208,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
                 " entries in one frame, more than 2^32; draw it with the raster backend (--backend raster)");
   bins.entries = total;
   gpu::TileSplat* outRecords = storage.records(records);
-  gpu::TileShape* outShapes = in.ellipsoids ? storage.shapes(records) : nullptr;
+  glm::vec4* outShapes = shapeTexels ? storage.shapes(records * shapeTexels) : nullptr;
   std::uint32_t* list = storage.list(total);
 
   // 3. Each chunk writes its records and list entries where the prefix sums put them.
@@ -215,7 +221,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
       if (b.empty()) continue;
       const std::uint32_t slot = tiles[tileOfRow[b.y0] + tileOfColumn[b.x0]]++;
       outRecords[slot] = records_[i];
-      if (outShapes) outShapes[slot] = shapes_[i];
+      for (std::size_t k = 0; k < shapeTexels; ++k) outShapes[slot * shapeTexels + k] = shapes_[i * shapeTexels + k];
       const std::uint32_t x0 = std::uint32_t(b.x0), x1 = std::uint32_t(b.x1);
       const std::uint32_t y0 = std::uint32_t(b.y0), y1 = std::uint32_t(b.y1);
       const std::uint32_t bx0 = x0 >> binShiftX, bx1 = x1 >> binShiftX, by0 = y0 >> binShiftY, by1 = y1 >> binShiftY;

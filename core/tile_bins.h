@@ -63,7 +63,7 @@ struct BinLayout {
 // Where the results go (the upload buffers, say), each asked for once its size is known.
 struct TileStorage {
   std::function<gpu::TileSplat*(std::size_t records)> records;
-  std::function<gpu::TileShape*(std::size_t records)> shapes;  // asked for ellipsoids only
+  std::function<glm::vec4*(std::size_t texels)> shapes;  // ellipsoids' shape texels (compute_shared.h); asked for ellipsoids only
   std::function<std::uint32_t*(std::size_t entries)> list;
 };
 
@@ -92,7 +92,7 @@ class TileBinner {
  private:
   std::vector<PixelBox> covered_;
   std::vector<gpu::TileSplat> records_;  // in draw order
-  std::vector<gpu::TileShape> shapes_;
+  std::vector<glm::vec4> shapes_;  // in draw order, each splat's shape texels
   std::vector<std::uint32_t> tileCounts_, binCounts_;  // per chunk, then each chunk's next place
   std::vector<std::uint32_t> tileOfColumn_, tileOfRow_;
 };

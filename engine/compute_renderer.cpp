@@ -311,16 +311,16 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
     ensureBuffer(slot, PSPLAT_CBINDING_SPLATS, records * sizeof(gpu::TileSplat), "splat set-up buffer");
     return static_cast<gpu::TileSplat*>(slot.buffers[PSPLAT_CBINDING_SPLATS].mapped);
   };
-  storage.shapes = [&](std::size_t records) {
-    ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, records * sizeof(gpu::TileShape), "ellipsoid set-up buffer");
-    return static_cast<gpu::TileShape*>(slot.buffers[PSPLAT_CBINDING_SHAPES].mapped);
+  storage.shapes = [&](std::size_t texels) {
+    ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, texels * sizeof(glm::vec4), "ellipsoid set-up buffer");
+    return static_cast<glm::vec4*>(slot.buffers[PSPLAT_CBINDING_SHAPES].mapped);
   };
   storage.list = [&](std::size_t entries) {
     ensureBuffer(slot, PSPLAT_CBINDING_LIST, entries * sizeof(std::uint32_t), "bin lists");
     return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
   };
   binner_.run(in, layout, storage, bins_);
-  if (!slot.ellipsoids) ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, sizeof(gpu::TileShape), "ellipsoid set-up buffer");
+  if (!slot.ellipsoids) ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, sizeof(glm::vec4), "ellipsoid set-up buffer");
   stats.setupMs = bins_.setupMs;
   stats.binMs = bins_.binMs;
   ensureBuffer(slot, PSPLAT_CBINDING_TILES, bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");

@@ -88,25 +88,26 @@ void main() {
     const vec4 head = uintBitsToFloat(texelFetch(splats, 2 * n));
     SplatSetup setup = emptySetup();
     setup.center = head.xy;
-    setup.radius = head.z;
     vec2 coordinate;
     if (kShape == PSPLAT_SHAPE_ELLIPSOID) {
-      setup.invDet = head.w;
-      const vec4 t2Extra = uintBitsToFloat(texelFetch(shapes, 5 * n + 1));
-      setup.t2 = t2Extra.xy;
-      setup.depthOverFocal = t2Extra.z;
-      setup.lambdaC = t2Extra.w;
-      if (kFootprint == PSPLAT_FOOTPRINT_PLANE) {  // the conic
-        const vec4 t01 = uintBitsToFloat(texelFetch(shapes, 5 * n));
-        setup.t0 = t01.xy;
-        setup.t1 = t01.zw;
+      if (kFootprint == PSPLAT_FOOTPRINT_PLANE) {  // the conic (compute_shared.h)
+        const vec4 t12 = uintBitsToFloat(texelFetch(shapes, PSPLAT_SHAPE_TEXELS_PLANE * n));
+        setup.t0 = head.zw;
+        setup.t1 = t12.xy;
+        setup.t2 = t12.zw;
+        setup.invDet = conicInverseDeterminant(setup.t0, setup.t1, setup.t2);
       } else {  // the whitened frame
-        setup.awc = uintBitsToFloat(texelFetch(shapes, 5 * n + 2).xyz);
-        setup.ar = uintBitsToFloat(texelFetch(shapes, 5 * n + 3).xyz);
-        setup.ad = uintBitsToFloat(texelFetch(shapes, 5 * n + 4).xyz);
+        const int at = PSPLAT_SHAPE_TEXELS_WHITENED * n;
+        const vec4 scales = uintBitsToFloat(texelFetch(shapes, at));
+        setup.depthOverFocal = scales.x;
+        setup.lambdaC = scales.y;
+        setup.awc = uintBitsToFloat(texelFetch(shapes, at + 1).xyz);
+        setup.ar = uintBitsToFloat(texelFetch(shapes, at + 2).xyz);
+        setup.ad = uintBitsToFloat(texelFetch(shapes, at + 3).xyz);
       }
       coordinate = ellipsoidCoordinate(setup, pixel, f, kFootprint);
     } else {
+      setup.radius = head.z;
       coordinate = vec2(sphereCoordinate(setup, pixel, f, kFootprint), 1.0);
     }
     const float u = coordinate.x;
