@@ -95,15 +95,14 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   const std::uint32_t tilesY = (layout.height + layout.tileHeight - 1) / layout.tileHeight;
   const std::size_t tileCount = std::size_t(tilesX) * tilesY, binCount = std::size_t(binsX) * binsY;
   const int columnBits = std::countr_zero(binW), rowBits = std::countr_zero(binH);
-  // Divisions by the frame's constants cost more than the rest of a splat's binning: bins are
-  // powers of two (shifts), and tiles come from a table per column and per row.
+  // No division per splat: bin sides are powers of two (shifts), and tiles come from a table per
+  // column and per row.
   tileOfColumn_.resize(layout.width);
   tileOfRow_.resize(layout.height);
   for (std::uint32_t x = 0; x < layout.width; ++x) tileOfColumn_[x] = x / layout.tileWidth;
   for (std::uint32_t y = 0; y < layout.height; ++y) tileOfRow_[y] = y / layout.tileHeight * tilesX;
   const std::uint32_t* tileOfColumn = tileOfColumn_.data();
   const std::uint32_t* tileOfRow = tileOfRow_.data();
-  const int binShiftX = columnBits, binShiftY = rowBits;
 
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::clamp<std::size_t>(n / 20000, 1, threads));
@@ -166,9 +165,9 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
       records_[i] = {setup.center.x, setup.center.y, shape.x, shape.y, glm::vec4(glm::vec3(s.colorAlpha), alpha)};
       if (box.empty()) continue;
       ++tiles[tileOfRow[box.y0] + tileOfColumn[box.x0]];
-      const std::uint32_t bx0 = std::uint32_t(box.x0) >> binShiftX, bx1 = std::uint32_t(box.x1) >> binShiftX;
-      const std::uint32_t by1 = std::uint32_t(box.y1) >> binShiftY;
-      for (std::uint32_t by = std::uint32_t(box.y0) >> binShiftY; by <= by1; ++by) {
+      const std::uint32_t bx0 = std::uint32_t(box.x0) >> columnBits, bx1 = std::uint32_t(box.x1) >> columnBits;
+      const std::uint32_t by1 = std::uint32_t(box.y1) >> rowBits;
+      for (std::uint32_t by = std::uint32_t(box.y0) >> rowBits; by <= by1; ++by) {
         std::uint32_t* row = binCounts + std::size_t(by) * binsX;
         for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
       }
@@ -224,7 +223,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
       for (std::size_t k = 0; k < shapeTexels; ++k) outShapes[slot * shapeTexels + k] = shapes_[i * shapeTexels + k];
       const std::uint32_t x0 = std::uint32_t(b.x0), x1 = std::uint32_t(b.x1);
       const std::uint32_t y0 = std::uint32_t(b.y0), y1 = std::uint32_t(b.y1);
-      const std::uint32_t bx0 = x0 >> binShiftX, bx1 = x1 >> binShiftX, by0 = y0 >> binShiftY, by1 = y1 >> binShiftY;
+      const std::uint32_t bx0 = x0 >> columnBits, bx1 = x1 >> columnBits, by0 = y0 >> rowBits, by1 = y1 >> rowBits;
       for (std::uint32_t by = by0; by <= by1; ++by) {
         // The rows of this bin the splat covers, then per bin its columns.
         const std::uint32_t r0 = by == by0 ? y0 & (binH - 1) : 0, r1 = by == by1 ? y1 & (binH - 1) : binH - 1;
