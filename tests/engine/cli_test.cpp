@@ -101,6 +101,32 @@ double checkerboardKRow(int height, double* k) {
   return 0.5 * height - f * up / *k;
 }
 
+// The compute backend's prepare by stage, for the reader of docs/rendering.md's breakdown: the
+// three stages are parts of the prepare (which also uploads tables and parameters), and the
+// raster backend, which has none of them, reports none.
+TEST_F(CliTest, BenchSplitsTheComputePrepareIntoItsStages) {
+  const Outcome r = run("bench --splats 30000 --diameters 4 --size 64x64 --backend raster,compute --repeat 1 --json " +
+                        path("stages.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto doc = nlohmann::json::parse(std::ifstream(path("stages.json")));
+  ASSERT_EQ(doc["cases"].size(), 2u);
+  for (const auto& c : doc["cases"]) {
+    if (c["backend"] == "raster") {
+      EXPECT_FALSE(c.contains("prepare_stages_ms")) << c.dump();
+      continue;
+    }
+    ASSERT_TRUE(c.contains("prepare_stages_ms")) << c.dump();
+    const auto& stages = c["prepare_stages_ms"];
+    double sum = 0.0;
+    for (const char* stage : {"order", "setup", "bin"}) {
+      ASSERT_TRUE(stages.contains(stage)) << stage;
+      EXPECT_GT(stages[stage].get<double>(), 0.0) << stage;
+      sum += stages[stage].get<double>();
+    }
+    EXPECT_LE(sum, c["prepare_ms"].get<double>()) << c.dump();
+  }
+}
+
 // bench --scene: the measurement a side-by-side comparison needs (bench/vtk_compare.py): the
 // scene's own size and options, and prepare + draw of each frame.
 TEST_F(CliTest, BenchTimesASceneWithItsOwnSizeAndOptionsUnlessFlagsOverride) {
