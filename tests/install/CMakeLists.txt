@@ -1,4 +1,6 @@
-# The host example's frame check (tests/install/check_host_example.sh runs it): libpng only.
+# The host example's frame check (tests/install/check_host_example.sh runs it): libpng and
+# GoogleTest.
 find_package(PNG REQUIRED)
+find_package(GTest REQUIRED)
 add_executable(psplat_check_host_frame check_frame.cpp)
-target_link_libraries(psplat_check_host_frame PRIVATE PNG::PNG)
+target_link_libraries(psplat_check_host_frame PRIVATE PNG::PNG GTest::gtest)

@@ -5,12 +5,13 @@
 // the whole width. Where the mesh is nearer the splats must be hidden (pure red); elsewhere they
 // must show (green), over the background in the middle and over the blue quad on the right,
 // which shows above the band. Pixels near the quads' edges and the band's soft edge are left out.
-// Usage: psplat_check_host_frame FRAME.png    (exit 0 when every region holds; 1 otherwise)
+// Usage: psplat_check_host_frame [gtest options] FRAME.png    (exit 0 when every region holds; 1 otherwise)
 #include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <png.h>
 
 namespace {
@@ -47,17 +48,15 @@ struct Region {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s FRAME.png\n", argv[0]);
-    return 2;
-  }
+const char* framePath = nullptr;  // the frame to check, from the command line
+
+// Each region's rule on every one of its pixels.
+TEST(HostExampleFrame, SplatsAreHiddenBehindTheNearMeshAndShowElsewhere) {
+  ASSERT_NE(framePath, nullptr) << "usage: psplat_check_host_frame [gtest options] FRAME.png";
   Frame frame;
-  if (!readPng(argv[1], frame)) return 1;
-  if (frame.width != 256 || frame.height != 192) {
-    std::fprintf(stderr, "the frame is %ux%u, expected 256x192\n", frame.width, frame.height);
-    return 1;
-  }
+  ASSERT_TRUE(readPng(framePath, frame));
+  ASSERT_EQ(frame.width, 256u);
+  ASSERT_EQ(frame.height, 192u);
   const Region regions[] = {
       {"left", 4, 66, 64, 128, [](int r, int g, int b) { return r >= 250 && g <= 4 && b <= 4; },
        "the near red mesh hides the splats"},
@@ -70,7 +69,6 @@ int main(int argc, char** argv) {
       {"middle, above the band", 82, 150, 4, 30, [](int r, int g, int b) { return r <= 4 && g <= 4 && b <= 4; },
        "the background shows where no splat is"},
   };
-  bool failed = false;
   for (const Region& region : regions) {
     std::size_t bad = 0;
     std::string first;
@@ -83,13 +81,13 @@ int main(int argc, char** argv) {
                   std::to_string(p[1]) + " " + std::to_string(p[2]) + " " + std::to_string(p[3]);
       }
     const std::size_t count = std::size_t(region.x1 - region.x0) * (region.y1 - region.y0);
-    if (bad > 0) {
-      std::printf("%s: %zu of %zu pixels break '%s'; the first, %s\n", region.name, bad, count, region.meaning,
-                  first.c_str());
-      failed = true;
-    } else {
-      std::printf("%s: %s (%zu pixels)\n", region.name, region.meaning, count);
-    }
+    EXPECT_EQ(bad, 0u) << region.name << ": " << bad << " of " << count << " pixels break '" << region.meaning
+                       << "'; the first, " << first;
   }
-  return failed ? 1 : 0;
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);  // leaves the arguments that are not its own
+  if (argc == 2) framePath = argv[1];
+  return RUN_ALL_TESTS();
 }
