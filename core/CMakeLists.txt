@@ -5,6 +5,7 @@ add_library(psplat_core STATIC
   primitive.cpp
   footprint.cpp
   draw_order.cpp
+  raster_rules.cpp
   tile_bins.cpp
   draw_order_cache.cpp
   metrics.cpp

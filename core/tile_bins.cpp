@@ -8,41 +8,10 @@
 #include <thread>
 
 #include "core/primitive.h"
+#include "core/raster_rules.h"
 
 namespace psplat {
 namespace {
-
-// Round x 2^bits to an integer, ties away from zero: lavapipe's fixed-point conversion. x is a
-// float, so x 2^bits is exact in double and so is its fraction; values beyond +-2^62 (far
-// outside any image) are clamped first so that the conversion is defined.
-std::int64_t snapToSubpixel(float x, int bits) {
-  double v = double(x) * double(std::int64_t(1) << bits);
-  v = std::clamp(v, -4.0e18, 4.0e18);
-  const std::int64_t t = std::int64_t(v);  // toward zero
-  const double fraction = v - double(t);
-  return fraction >= 0.5 ? t + 1 : fraction <= -0.5 ? t - 1 : t;
-}
-
-// The vertex stage's clip coordinate (position / size * 2 - 1) and the viewport transform back.
-std::int64_t snappedWindowCoordinate(float position, float size, int bits) {
-  const float scaled = position / size;
-  const float ndc = scaled * 2.0f - 1.0f;
-  const float half = size * 0.5f;
-  const float product = ndc * half;
-  const float window = product + half;
-  return snapToSubpixel(window, bits);
-}
-
-std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); }
-
-// Pixels i with lo <= (2i + 1) 2^bits < hi (doubled sub-pixel units), clipped to [0, size).
-void coveredRange(std::int64_t lo, std::int64_t hi, int bits, std::uint32_t size, std::int32_t& first,
-                  std::int32_t& last) {
-  const std::int64_t unit = std::int64_t(1) << bits;
-  const std::int64_t a = ceilDiv(lo - unit, 2 * unit), b = ceilDiv(hi - unit, 2 * unit) - 1;
-  first = std::int32_t(std::clamp<std::int64_t>(a, 0, size));
-  last = std::int32_t(std::clamp<std::int64_t>(b, -1, std::int64_t(size) - 1));
-}
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) {
@@ -61,24 +30,18 @@ void onThreads(unsigned threads, Work&& work) {
 
 PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::SplatFrame& frame, int bits,
                        float maxPointSize) {
-  const float cx = setup.center.x, cy = setup.center.y, cover = setup.cover;
-  const float width = frame.width, height = frame.height;
   PixelBox box;
-  if (!(std::isfinite(cx) && std::isfinite(cy) && std::isfinite(cover))) return box;
-  std::int64_t loX, hiX, loY, hiY;
-  if (!quad) {
-    const float size = 2.0f * cover;
-    const std::int64_t s = snapToSubpixel(std::clamp(size, 1.0f, maxPointSize), bits);
-    const std::int64_t sx = snappedWindowCoordinate(cx, width, bits), sy = snappedWindowCoordinate(cy, height, bits);
-    loX = 2 * sx - s, hiX = 2 * sx + s, loY = 2 * sy - s, hiY = 2 * sy + s;
-  } else {
-    const float x0 = cx + -1.0f * cover, x1 = cx + 1.0f * cover;
-    const float y0 = cy + -1.0f * cover, y1 = cy + 1.0f * cover;
-    loX = 2 * snappedWindowCoordinate(x0, width, bits), hiX = 2 * snappedWindowCoordinate(x1, width, bits);
-    loY = 2 * snappedWindowCoordinate(y0, height, bits), hiY = 2 * snappedWindowCoordinate(y1, height, bits);
-  }
-  coveredRange(loX, hiX, bits, std::uint32_t(width), box.x0, box.x1);
-  coveredRange(loY, hiY, bits, std::uint32_t(height), box.y0, box.y1);
+  if (!(std::isfinite(setup.center.x) && std::isfinite(setup.center.y) && std::isfinite(setup.cover))) return box;
+  const SpriteCoverage c = spriteCoverage(setup, quad, frame.width, frame.height, bits, maxPointSize);
+  // The covered range, clipped to the image.
+  auto clipped = [&](std::int64_t lo, std::int64_t hi, float size, std::int32_t& first, std::int32_t& last) {
+    std::int64_t a, b;
+    coveredRange(lo, hi, bits, a, b);
+    first = std::int32_t(std::clamp<std::int64_t>(a, 0, std::int64_t(size)));
+    last = std::int32_t(std::clamp<std::int64_t>(b, -1, std::int64_t(size) - 1));
+  };
+  clipped(c.loX, c.hiX, frame.width, box.x0, box.x1);
+  clipped(c.loY, c.hiY, frame.height, box.y0, box.y1);
   return box;
 }
 

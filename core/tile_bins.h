@@ -1,7 +1,7 @@
 // The compute backend's CPU side (no Vulkan): each drawn splat's float32 set-up, exactly as the
 // raster backend's vertex stage computes it (core/splat_math.glsl), the pixels the raster
-// backend's point sprite or quad covers (lavapipe's rules, as the hardware model states them:
-// hwmodel/splat_unit.h), and the bins: per bin of PSPLAT_BIN_PIXELS pixels (a rectangle, one
+// backend's point sprite or quad covers (lavapipe's rules, core/raster_rules.h, which the
+// hardware model's vertex stage calls too), and the bins: per bin of PSPLAT_BIN_PIXELS pixels (a rectangle, one
 // SIMD vector of the tile pass), the splats that cover any of them, in draw order.
 //
 // One call does it all on every core: each thread sets up a contiguous chunk of the draw

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hwmodel/blend_unit.h"
+#include "core/raster_rules.h"
 #include "hwmodel/draw_list.h"
 #include "hwmodel/number_format.h"
 
@@ -70,14 +71,9 @@ struct VertexOutput {
 
 VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, const SplatUnitConfig& config);
 
-// A window coordinate or point size in units of 2^-subpixelBits pixel, rounded to nearest with
-// ties away from zero: lavapipe's fixed-point conversion (a centre at exactly half a unit
-// rounds up, found on the terrain scene, where nearest-even dropped one fragment).
-std::int64_t snapToSubpixel(float x, int subpixelBits);
-
-// The pixel index range [first, last] on one axis that a coverage interval [lo, hi) (doubled
-// units, see VertexOutput) covers; first > last when none.
-void coveredRange(std::int64_t lo, std::int64_t hi, int subpixelBits, std::int64_t& first, std::int64_t& last);
+// The rasterizer's rules are core/raster_rules.h's, shared with the compute backend.
+using psplat::coveredRange;
+using psplat::snapToSubpixel;
 
 // The fragment stage: alpha at a pixel centre, or a negative value when the fragment is
 // discarded (u >= 1). `table` holds the entries as float32 after rounding to the entry format.
