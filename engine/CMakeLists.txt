@@ -14,6 +14,7 @@ add_library(psplat_engine STATIC
   context.cpp
   resources.cpp
   host_view.cpp
+  renderer_parts.cpp
   splat_renderer.cpp
   compute_renderer.cpp
 )

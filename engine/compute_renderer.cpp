@@ -1,4 +1,5 @@
 #include "engine/compute_renderer.h"
+#include "engine/renderer_parts.h"
 
 #include <algorithm>
 #include <chrono>
@@ -87,25 +88,9 @@ void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 dstStage, VkAcces
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-// Nothing but psplat::Error leaves the renderer, as for SplatRenderer: host memory exhaustion
-// and any other standard exception become an Error naming the call.
 template <class F>
 auto guarded(const char* call, F&& body) -> decltype(body()) {
-  try {
-    return body();
-  } catch (const Error&) {
-    throw;
-  } catch (const std::bad_alloc&) {
-    throw Error(std::string("psplat ran out of host memory in ComputeSplatRenderer::") + call);
-  } catch (const std::exception& e) {
-    throw Error(std::string("ComputeSplatRenderer::") + call + " failed: " + e.what());
-  }
-}
-
-RendererOptions colourOnly(VkFormat colorFormat) {
-  RendererOptions options;
-  options.colorFormat = colorFormat;
-  return options;
+  return guardedCall("ComputeSplatRenderer", call, std::forward<F>(body));
 }
 
 const RendererOptions& checkOptions(const RendererOptions& options) {
@@ -130,50 +115,19 @@ ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, const RendererOptions& 
       format_(checkOptions(options).colorFormat),
       output_(guarded("ComputeSplatRenderer", [&] { return outputFor(options.colorFormat); })) {
   guarded("ComputeSplatRenderer", [&] {
-    VkDevice device = ctx_.device();
     tileShader_ = createShaderModule(ctx_, psplat_splat_tiles_comp_spv, sizeof(psplat_splat_tiles_comp_spv));
 
-    VkDescriptorSetLayoutBinding bindings[PSPLAT_CBINDING_COUNT];
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b)
-      bindings[b] = {b, descriptorType(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = PSPLAT_CBINDING_COUNT;
-    setInfo.pBindings = bindings;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-    setLayout_ = UniqueDescriptorSetLayout(device, setLayout);
-
-    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FrameParams)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-    layout_ = UniquePipelineLayout(device, layout);
-
-    // One descriptor set per frame slot: a slot's set changes only when that slot's last
-    // submission has completed.
+      bindings.push_back({b, descriptorType(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FrameParams)};
+    FrameDescriptors descriptors = createFrameDescriptors(ctx_, bindings, push, options.framesInFlight);
+    setLayout_ = std::move(descriptors.setLayout);
+    layout_ = std::move(descriptors.layout);
+    pool_ = std::move(descriptors.pool);
     const std::uint32_t frames = options.framesInFlight;
-    const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, PSPLAT_CBINDING_COUNT * frames},
-                                               {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, PSPLAT_CBINDING_COUNT * frames}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = frames;
-    poolInfo.poolSizeCount = 2;
-    poolInfo.pPoolSizes = poolSizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    pool_ = UniqueDescriptorPool(device, pool);
-    const std::vector<VkDescriptorSetLayout> layouts(frames, setLayout);
-    std::vector<VkDescriptorSet> sets(frames);
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = pool;
-    alloc.descriptorSetCount = frames;
-    alloc.pSetLayouts = layouts.data();
-    PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, sets.data()));
     slots_.resize(frames);
-    for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = sets[i];
+    for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = descriptors.sets[i];
   });
 }
 

@@ -1,4 +1,5 @@
 #include "engine/splat_renderer.h"
+#include "engine/renderer_parts.h"
 
 #include <algorithm>
 #include <chrono>
@@ -14,25 +15,9 @@
 namespace psplat {
 namespace {
 
-// Nothing but psplat::Error leaves the renderer: host memory exhaustion and any other standard
-// exception become an Error naming the call.
 template <class F>
 auto guarded(const char* call, F&& body) -> decltype(body()) {
-  try {
-    return body();
-  } catch (const Error&) {
-    throw;
-  } catch (const std::bad_alloc&) {
-    throw Error(std::string("psplat ran out of host memory in SplatRenderer::") + call);
-  } catch (const std::exception& e) {
-    throw Error(std::string("SplatRenderer::") + call + " failed: " + e.what());
-  }
-}
-
-RendererOptions colourOnly(VkFormat colorFormat) {
-  RendererOptions options;
-  options.colorFormat = colorFormat;
-  return options;
+  return guardedCall("SplatRenderer", call, std::forward<F>(body));
 }
 
 void checkOptions(const Context& ctx, const RendererOptions& options) {
@@ -82,51 +67,21 @@ SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
     }
     staging_ = options_.forceStaging || (largestLocal > 0 && largestWritable < largestLocal / 2);
 
-    VkDevice device = ctx_.device();
     vert_ = createShaderModule(ctx_, psplat_splat_vert_spv, sizeof(psplat_splat_vert_spv));
     frag_ = createShaderModule(ctx_, psplat_splat_frag_spv, sizeof(psplat_splat_frag_spv));
 
-    VkDescriptorSetLayoutBinding bindings[3] = {
+    const std::vector<VkDescriptorSetLayoutBinding> bindings = {
         {PSPLAT_BINDING_SPLATS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = 3;
-    setInfo.pBindings = bindings;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-    setLayout_ = UniqueDescriptorSetLayout(device, setLayout);
-
-    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-    layout_ = UniquePipelineLayout(device, layout);
-
-    // One descriptor set per frame slot: a slot's set changes only when that slot's last
-    // submission has completed.
+    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
+    FrameDescriptors descriptors = createFrameDescriptors(ctx_, bindings, push, options_.framesInFlight);
+    setLayout_ = std::move(descriptors.setLayout);
+    layout_ = std::move(descriptors.layout);
+    pool_ = std::move(descriptors.pool);
     const std::uint32_t frames = options_.framesInFlight;
-    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * frames};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = frames;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    pool_ = UniqueDescriptorPool(device, pool);
-    const std::vector<VkDescriptorSetLayout> layouts(frames, setLayout);
-    std::vector<VkDescriptorSet> sets(frames);
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = pool;
-    alloc.descriptorSetCount = frames;
-    alloc.pSetLayouts = layouts.data();
-    PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, sets.data()));
     slots_.resize(frames);
-    for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = sets[i];
+    for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = descriptors.sets[i];
   });
 }
 

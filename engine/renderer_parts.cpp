@@ -1,0 +1,58 @@
+#include "engine/renderer_parts.h"
+
+#include <map>
+
+#include "engine/vk_check.h"
+
+namespace psplat {
+
+RendererOptions colourOnly(VkFormat colorFormat) {
+  RendererOptions options;
+  options.colorFormat = colorFormat;
+  return options;
+}
+
+FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                        const VkPushConstantRange& push, std::uint32_t frames) {
+  VkDevice device = ctx.device();
+  FrameDescriptors d;
+  VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  setInfo.bindingCount = std::uint32_t(bindings.size());
+  setInfo.pBindings = bindings.data();
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
+  d.setLayout = UniqueDescriptorSetLayout(device, setLayout);
+
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = 1;
+  layoutInfo.pSetLayouts = &setLayout;
+  layoutInfo.pushConstantRangeCount = 1;
+  layoutInfo.pPushConstantRanges = &push;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  d.layout = UniquePipelineLayout(device, layout);
+
+  // The pool holds each frame's descriptors, by type.
+  std::map<VkDescriptorType, std::uint32_t> perType;
+  for (const VkDescriptorSetLayoutBinding& b : bindings) perType[b.descriptorType] += b.descriptorCount * frames;
+  std::vector<VkDescriptorPoolSize> poolSizes;
+  for (const auto& [type, count] : perType) poolSizes.push_back({type, count});
+  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolInfo.maxSets = frames;
+  poolInfo.poolSizeCount = std::uint32_t(poolSizes.size());
+  poolInfo.pPoolSizes = poolSizes.data();
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+  d.pool = UniqueDescriptorPool(device, pool);
+
+  const std::vector<VkDescriptorSetLayout> layouts(frames, setLayout);
+  d.sets.resize(frames);
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool;
+  alloc.descriptorSetCount = frames;
+  alloc.pSetLayouts = layouts.data();
+  PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, d.sets.data()));
+  return d;
+}
+
+}  // namespace psplat

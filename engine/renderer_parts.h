@@ -1,0 +1,50 @@
+// What the raster and compute renderers (splat_renderer.cpp, compute_renderer.cpp) build the
+// same way: their error boundary and their descriptor objects. Internal: not installed.
+#pragma once
+
+#include <cstdint>
+#include <exception>
+#include <new>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/context.h"
+#include "engine/resources.h"
+#include "engine/splat_renderer.h"
+
+namespace psplat {
+
+// Nothing but psplat::Error leaves a renderer: host memory exhaustion and any other standard
+// exception become an Error naming the renderer and the call.
+template <class F>
+auto guardedCall(const char* renderer, const char* call, F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw Error(std::string("psplat ran out of host memory in ") + renderer + "::" + call);
+  } catch (const std::exception& e) {
+    throw Error(std::string(renderer) + "::" + call + " failed: " + e.what());
+  }
+}
+
+// The options of a renderer that draws into `colorFormat` alone.
+RendererOptions colourOnly(VkFormat colorFormat);
+
+// One descriptor set layout of `bindings`, a pipeline layout of it and `push`, and a pool with
+// one set per frame slot: a slot's set changes only when that slot's last submission has
+// completed.
+struct FrameDescriptors {
+  UniqueDescriptorSetLayout setLayout;
+  UniquePipelineLayout layout;
+  UniqueDescriptorPool pool;
+  std::vector<VkDescriptorSet> sets;  // one per frame slot, freed with the pool
+};
+FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                        const VkPushConstantRange& push, std::uint32_t frames);
+
+}  // namespace psplat
