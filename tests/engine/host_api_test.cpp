@@ -11,33 +11,17 @@
 #include "engine/resources.h"
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
+#include "host_frame.h"
 
 namespace psplat::test {
 namespace {
 
-// The host's conventional matrices: a right-handed look-at and a Vulkan (depth 0..1) perspective
-// with y flipped for Vulkan's framebuffer.
-glm::dmat4 hostProjection(double fovYDeg, VkExtent2D extent, double nearZ, double farZ) {
-  glm::dmat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDeg), double(extent.width) / extent.height, nearZ, farZ);
-  p[1][1] *= -1.0;
-  return p;
-}
-
-// Where the host's matrices put a world point: framebuffer pixels (x, y) and the depth value.
 glm::dvec3 hostPixel(const HostView& host, glm::dvec3 world) {
   const glm::dvec4 clip = host.projection * host.view * glm::dvec4(world, 1.0);
   const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
   return {(ndc.x + 1.0) * 0.5 * host.extent.width, (ndc.y + 1.0) * 0.5 * host.extent.height, ndc.z};
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(HostCamera, PutsEverySplatCentreWhereTheHostsProjectionPutsIt) {
   const VkExtent2D extent{320, 200};
@@ -109,31 +93,13 @@ TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
   EXPECT_EQ(errorOf([&] { hostCamera({view, good, extent}); }), "");
 }
 
-// A host's frame on psplat's shared context: its colour target (and depth target), cleared,
-// psplat's draws recorded inside its own rendering, read back.
-class HostFrame {
+// A host's frame (host_frame.h) with its depth target, cleared, psplat's draws recorded inside
+// its own rendering.
+class HostFrame : public HostSubmission {
  public:
   HostFrame(Context& ctx, VkFormat colorFormat, VkFormat depthFormat, VkExtent2D extent)
-      : ctx_(ctx), extent_(extent), depthFormat_(depthFormat) {
-    color_ = createColorTarget(ctx, colorFormat, extent);
+      : HostSubmission(ctx, colorFormat, extent) {
     if (depthFormat != VK_FORMAT_UNDEFINED) depth_ = createDepthTarget(ctx, depthFormat, extent);
-    bytesPerPixel_ = colorFormat == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4;
-    readback_ = createHostBuffer(ctx, VkDeviceSize(extent.width) * extent.height * bytesPerPixel_,
-                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, "test read-back");
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    poolInfo.queueFamilyIndex = ctx.queueFamily();
-    VkCommandPool pool = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateCommandPool(ctx.device(), &poolInfo, nullptr, &pool));
-    pool_ = UniqueCommandPool(ctx.device(), pool);
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = pool;
-    alloc.commandBufferCount = 1;
-    PSPLAT_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateFence(ctx.device(), &fenceInfo, nullptr, &fence));
-    fence_ = UniqueFence(ctx.device(), fence);
   }
 
   // Record and submit (no wait). The depth target is cleared to `clearDepth`, and then `nearRect`
@@ -142,82 +108,65 @@ class HostFrame {
   // own on the same images (record with the depth view), as a render-pass host would.
   void submit(SplatRenderer& renderer, float clearDepth = 1.0f, std::optional<VkRect2D> nearRect = {},
               float nearDepth = 0.0f, bool ownPass = false) {
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-    if (!ownPass) renderer.recordUpload(cmd_);
-    imageBarrier(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = color_.view.get();
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    info.renderArea = {{0, 0}, extent_};
-    info.layerCount = 1;
-    info.colorAttachmentCount = 1;
-    info.pColorAttachments = &color;
-    if (depth_.image) {
-      imageBarrier(cmd_, depth_.image.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-      depth.imageView = depth_.view.get();
-      depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-      depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-      depth.storeOp = ownPass ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
-      depth.clearValue.depthStencil = {clearDepth, 0};
-      info.pDepthAttachment = &depth;
-    }
-    vkCmdBeginRendering(cmd_, &info);
-    if (nearRect) {
-      VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT, 0, {}};
-      clear.clearValue.depthStencil = {nearDepth, 0};
-      VkClearRect rect{*nearRect, 0, 1};
-      vkCmdClearAttachments(cmd_, 1, &clear, 1, &rect);
-    }
-    if (ownPass) {
-      vkCmdEndRendering(cmd_);
-      VkMemoryBarrier2 between{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-      between.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-      between.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-      between.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
-                             VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-      between.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
-      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-      dep.memoryBarrierCount = 1;
-      dep.pMemoryBarriers = &between;
-      vkCmdPipelineBarrier2(cmd_, &dep);
-      renderer.record(cmd_, color_.view.get(), depth_.view.get(), extent_, /*clear=*/false);
-    } else {
-      renderer.recordDraws(cmd_);
-      vkCmdEndRendering(cmd_);
-    }
-    imageBarrier(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {extent_.width, extent_.height, 1};
-    vkCmdCopyImageToBuffer(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer.get(), 1,
-                           &region);
-    PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
-    VkSubmitInfo submitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submitInfo.commandBufferCount = 1;
-    submitInfo.pCommandBuffers = &cmd_;
-    const VkFence fence = fence_.get();
-    PSPLAT_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
-    PSPLAT_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submitInfo, fence));
-  }
-  // The host's wait for its fence; then the image's bytes.
-  std::vector<std::uint8_t> wait() {
-    const VkFence fence = fence_.get();
-    PSPLAT_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
-    const auto* bytes = static_cast<const std::uint8_t*>(readback_.mapped);
-    return {bytes, bytes + readback_.size};
+    submitWith([&](VkCommandBuffer cmd) {
+      if (!ownPass) renderer.recordUpload(cmd);
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+      VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+      color.imageView = color_.view.get();
+      color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+      color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+      VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+      VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+      info.renderArea = {{0, 0}, extent_};
+      info.layerCount = 1;
+      info.colorAttachmentCount = 1;
+      info.pColorAttachments = &color;
+      if (depth_.image) {
+        imageBarrier(cmd, depth_.image.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+        depth.imageView = depth_.view.get();
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        depth.storeOp = ownPass ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        depth.clearValue.depthStencil = {clearDepth, 0};
+        info.pDepthAttachment = &depth;
+      }
+      vkCmdBeginRendering(cmd, &info);
+      if (nearRect) {
+        VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT, 0, {}};
+        clear.clearValue.depthStencil = {nearDepth, 0};
+        VkClearRect rect{*nearRect, 0, 1};
+        vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
+      }
+      if (ownPass) {
+        vkCmdEndRendering(cmd);
+        VkMemoryBarrier2 between{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        between.srcStageMask =
+            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+        between.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        between.dstStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                               VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+        between.dstAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &between;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        renderer.record(cmd, color_.view.get(), depth_.view.get(), extent_, /*clear=*/false);
+      } else {
+        renderer.recordDraws(cmd);
+        vkCmdEndRendering(cmd);
+      }
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    });
   }
   // Alpha of pixel (x, y) in the last read-back, for rgba32f or rgba8.
   float alpha(const std::vector<std::uint8_t>& bytes, std::uint32_t x, std::uint32_t y) const {
@@ -227,18 +176,9 @@ class HostFrame {
     std::memcpy(&a, &bytes[at + 12], 4);
     return a;
   }
-  ~HostFrame() { vkDeviceWaitIdle(ctx_.device()); }
 
  private:
-  Context& ctx_;
-  VkExtent2D extent_;
-  VkFormat depthFormat_;
-  std::size_t bytesPerPixel_ = 4;
-  Image color_, depth_;
-  Buffer readback_;
-  UniqueCommandPool pool_;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  UniqueFence fence_;
+  Image depth_;
 };
 
 // A scene of splats for the host's camera (scene.camera and scene.image are the host's).
