@@ -9,19 +9,16 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
-
-#include <glm/gtc/quaternion.hpp>
 
 #include "engine/compute_renderer.h"
 #include "engine_fixture.h"
 #include "hwmodel/advisor.h"
-#include <optional>
-
 #include "hwmodel/compute_model.h"
+#include "../hwmodel/test_scenes.h"
 #include "run_psplat.h"
-#include "scenes/ellipsoid.h"
 #include "scenes/scene_loader.h"
 
 using namespace psplat;
@@ -54,21 +51,7 @@ Scene randomScene(unsigned seed, int count = 1500) {
   return scene;
 }
 
-Scene randomEllipsoids(unsigned seed, int count) {
-  Scene scene = randomScene(seed, count);
-  std::mt19937 random(seed + 100);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (Splat& s : scene.splats) {
-    const glm::dquat q(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
-    const double r = s.radius / 3.0;
-    const glm::dvec3 sigma(r * (unit(random) < 0.2 ? 0.01 : 0.3 + unit(random)), r * (0.3 + unit(random)), r * 1.5);
-    const SplatShape shape = *shapeFromScaleRotation(sigma, q, nullptr);
-    s.radius = float(largestRadius(shape));
-    scene.shapes.push_back(shape);
-  }
-  scene.name += "-ellipsoids";
-  return scene;
-}
+Scene randomEllipsoids(unsigned seed, int count) { return withRandomShapes(randomScene(seed, count), seed + 100); }
 
 double maxAbsDifference(const ImageData& a, const ImageData& b) {
   EXPECT_EQ(a.rgba.size(), b.rgba.size());

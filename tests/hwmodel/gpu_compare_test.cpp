@@ -7,12 +7,10 @@
 #include <filesystem>
 #include <random>
 
-#include <glm/gtc/quaternion.hpp>
-
 #include "engine/render.h"
 #include "hwmodel/advisor.h"
-#include "scenes/ellipsoid.h"
 #include "scenes/scene_loader.h"
+#include "test_scenes.h"
 
 namespace psplat::hw {
 namespace {
@@ -89,21 +87,7 @@ TEST_P(GpuCompare, RandomSplatsMatchEveryBit) {
 
 // randomScene's splats as ellipsoids: random rotations, semi-axes from 0.01 to 1.5 times the
 // splat's radius (some a hundred times thinner than they are long).
-Scene randomEllipsoids(unsigned seed) {
-  Scene scene = randomScene(seed);
-  std::mt19937 random(seed + 100);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (Splat& s : scene.splats) {
-    const glm::dquat q(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
-    const double r = s.radius / 3.0;
-    const glm::dvec3 sigma(r * (unit(random) < 0.2 ? 0.01 : 0.3 + unit(random)), r * (0.3 + unit(random)), r * 1.5);
-    const SplatShape shape = *shapeFromScaleRotation(sigma, q, nullptr);
-    s.radius = float(largestRadius(shape));
-    scene.shapes.push_back(shape);
-  }
-  scene.name += "-ellipsoids";
-  return scene;
-}
+Scene randomEllipsoids(unsigned seed) { return test::withRandomShapes(randomScene(seed), seed + 100); }
 
 TEST_P(GpuCompare, EveryMappingAndSchemeMatchesEveryBitForSpheresAndEllipsoids) {
   for (bool ellipsoids : {false, true})

@@ -62,4 +62,22 @@ inline Scene randomSplats(unsigned seed, int count, bool ellipsoids = false) {
   return scene;
 }
 
+// `scene`'s splats as ellipsoids (drawn from their own generator, seeded `seed`): random
+// rotations, semi-axes from 0.01 to 1.5 times each splat's radius (some a hundred times thinner
+// than they are long), each radius then the ellipsoid's largest.
+inline Scene withRandomShapes(Scene scene, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (Splat& s : scene.splats) {
+    const glm::dquat q(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5);
+    const double r = s.radius / 3.0;
+    const glm::dvec3 sigma(r * (unit(random) < 0.2 ? 0.01 : 0.3 + unit(random)), r * (0.3 + unit(random)), r * 1.5);
+    const SplatShape shape = *shapeFromScaleRotation(sigma, q, nullptr);
+    s.radius = float(largestRadius(shape));
+    scene.shapes.push_back(shape);
+  }
+  scene.name += "-ellipsoids";
+  return scene;
+}
+
 }  // namespace psplat::test
