@@ -77,6 +77,50 @@ bool hasStencilAspect(VkFormat format) {
          format == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
 
+namespace {
+// A device-local 2D image of one level and layer, optimal tiling, with its memory and a view of
+// `aspect`: what a colour or depth target is.
+Image createTargetImage(const Context& ctx, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+                        VkImageAspectFlags aspect, const char* purpose) {
+  const VkDevice device = ctx.device();
+  Image img;
+  img.format = format;
+  img.extent = extent;
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {extent.width, extent.height, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkImage image = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
+  img.image = UniqueImage(device, image);
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device, image, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, purpose);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
+  img.memory = UniqueMemory(device, memory);
+  PSPLAT_VK_CHECK(vkBindImageMemory(device, image, memory, 0));
+  VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  viewInfo.image = image;
+  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = format;
+  viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkImageView view = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
+  img.view = UniqueImageView(device, view);
+  return img;
+}
+
+}  // namespace
+
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) {
   VkFormatProperties fp;
   vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &fp);
@@ -84,45 +128,13 @@ Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) 
                                       VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
                                       VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
   if ((fp.optimalTilingFeatures & needed) != needed)
-    throw Error("device \"" + ctx.deviceName() + "\" cannot blend into or read back VkFormat " +
-                std::to_string(int(format)) + "; choose another --format");
-  const VkDevice device = ctx.device();
-  Image img;
-  img.format = format;
-  img.extent = extent;
-  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = format;
-  info.extent = {extent.width, extent.height, 1};
-  info.mipLevels = 1;
-  info.arrayLayers = 1;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    throw Error("device \"" + ctx.deviceName() + "\" cannot blend into or read back " + formatName(format) +
+                "; choose another --format");
   // TRANSFER_DST: the compute backend copies its finished pixels in.
-  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VkImage image = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
-  img.image = UniqueImage(device, image);
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(device, image, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex =
-      findMemoryType(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "colour target");
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-  img.memory = UniqueMemory(device, memory);
-  PSPLAT_VK_CHECK(vkBindImageMemory(device, image, memory, 0));
-  VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  viewInfo.image = image;
-  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  viewInfo.format = format;
-  viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  VkImageView view = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
-  img.view = UniqueImageView(device, view);
-  return img;
+  return createTargetImage(ctx, format, extent,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                               VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT, "colour target");
 }
 
 Image createDepthTarget(const Context& ctx, VkFormat format, VkExtent2D extent) {
@@ -130,41 +142,8 @@ Image createDepthTarget(const Context& ctx, VkFormat format, VkExtent2D extent) 
   vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &fp);
   if (!isDepthFormat(format) || !(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
     throw Error("device \"" + ctx.deviceName() + "\" cannot use " + formatName(format) + " as a depth attachment");
-  const VkDevice device = ctx.device();
-  Image img;
-  img.format = format;
-  img.extent = extent;
-  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = format;
-  info.extent = {extent.width, extent.height, 1};
-  info.mipLevels = 1;
-  info.arrayLayers = 1;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.tiling = VK_IMAGE_TILING_OPTIMAL;
-  info.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VkImage image = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
-  img.image = UniqueImage(device, image);
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(device, image, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "depth target");
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-  img.memory = UniqueMemory(device, memory);
-  PSPLAT_VK_CHECK(vkBindImageMemory(device, image, memory, 0));
-  VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  viewInfo.image = image;
-  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  viewInfo.format = format;
-  viewInfo.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  VkImageView view = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
-  img.view = UniqueImageView(device, view);
-  return img;
+  return createTargetImage(ctx, format, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                           "depth target");
 }
 
 UniqueShaderModule createShaderModule(const Context& ctx, const std::uint32_t* code, std::size_t bytes) {
