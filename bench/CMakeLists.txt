@@ -1,9 +1,26 @@
-# Benchmarks and the side-by-side comparison with VTK (vtk_compare.py); docs/performance.md
-# gives their output. Built when Google Benchmark (Debian libbenchmark-dev) is installed.
+# Benchmarks, measuring tools and the side-by-side comparison with VTK (vtk_compare.sh);
+# docs/performance.md gives their output. The Google Benchmark programs are built when Debian's
+# libbenchmark-dev is installed.
 find_package(benchmark QUIET)
+
+# Load + classify timings of the data sets (reads ../shared/data beside the clone, where it is).
+get_filename_component(PSPLAT_SHARED_DIR_FOR_TIMING "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+add_executable(psplat_loader_timing loader_timing.cpp)
+target_link_libraries(psplat_loader_timing PRIVATE psplat_loaders)
+target_compile_definitions(psplat_loader_timing PRIVATE PSPLAT_SHARED_DIR="${PSPLAT_SHARED_DIR_FOR_TIMING}"
+  PSPLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(benchmark_FOUND)
+  # Throughput of the hardware model and the reference.
+  add_executable(psplat_hw_bench hw_bench.cpp)
+  target_link_libraries(psplat_hw_bench PRIVATE psplat_hwmodel psplat_loaders benchmark::benchmark)
+  psplat_exact_float(psplat_hw_bench)
+endif()
+
 if(benchmark_FOUND AND TARGET psplat_app)
   # The CPU prepare of a frame: cull, project, sort, and the draw-order cache.
   add_executable(psplat_prepare_bench prepare_bench.cpp)
   target_link_libraries(psplat_prepare_bench PRIVATE psplat_core psplat_app benchmark::benchmark)
+  psplat_exact_float(psplat_prepare_bench)
   target_compile_definitions(psplat_prepare_bench PRIVATE PSPLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

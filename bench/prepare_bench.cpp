@@ -9,7 +9,7 @@
 
 #include "core/draw_order.h"
 #include "core/draw_order_cache.h"
-#include "engine/bench.h"
+#include "app/bench.h"
 #include "scenes/scene_loader.h"
 
 namespace psplat {

@@ -90,7 +90,7 @@ def mt19937(seed):
 
 
 def bench_splats(count, width, height, seed=1):
-    """The positions of engine/bench.cpp's makeBenchScene(count, d, {width, height}, seed), bit
+    """The positions of app/bench.cpp's makeBenchScene(count, d, {width, height}, seed), bit
     for bit: libstdc++'s uniform_real_distribution<double> takes two 32-bit draws per number
     (generate_canonical, low word first). Each splat draws x, y, depth, then three colour
     channels (the order in which C++ evaluates those three is unspecified; they are used here

@@ -1,20 +1,26 @@
 # `cmake --install build --prefix P`: what a host needs to embed psplat's renderer, found by
 # find_package(psplat CONFIG REQUIRED) and linked as psplat::engine (docs/embedding.md).
-#   P/include/psplat/{engine,core,scenes}/...   the headers, with the include paths they use
-#   P/lib/libpsplat_{engine,core,scenes}.a       the libraries; the SPIR-V is compiled into engine
-#   P/lib/cmake/psplat/                         psplatConfig.cmake, its version and targets
-# The application layer (headless targets, image files, bench, fly-through) and the psplat
-# program are not part of the package.
+#   P/include/psplat/{engine,core,model}/...   the engine's headers and the ones they include
+#   P/include/psplat/scenes/...                the loaders' headers (component loaders)
+#   P/lib/libpsplat_{engine,core,model}.a      the libraries; the SPIR-V is compiled into engine
+#   P/lib/libpsplat_loaders.a                  the data loaders (component loaders)
+#   P/lib/cmake/psplat/                        psplatConfig.cmake, its version and targets
+# The engine component needs Vulkan, GLM and Threads only; the optional component `loaders`
+# (find_package(psplat COMPONENTS loaders)) brings nlohmann_json, ZLIB and TinyGLTF with it. The
+# application (app/: headless targets, image files, bench, fly-through, the psplat program) is
+# not part of the package.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(PSPLAT_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/psplat)
 set(PSPLAT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/psplat)
 
-set_target_properties(psplat_core PROPERTIES EXPORT_NAME core)
-set_target_properties(psplat_scenes PROPERTIES EXPORT_NAME scenes)
-install(TARGETS psplat_engine psplat_core psplat_scenes
+install(TARGETS psplat_engine psplat_core psplat_model
   EXPORT psplatTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR})
+install(TARGETS psplat_loaders
+  EXPORT psplatLoadersTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR})
 
@@ -31,10 +37,13 @@ install(FILES
 # the layout both sides read.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/core
   FILES_MATCHING PATTERN "*.h" PATTERN "*.glsl")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/model/ DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/model
+  FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/scenes
-  FILES_MATCHING PATTERN "*.h" PATTERN "bench" EXCLUDE PATTERN "images" EXCLUDE)
+  FILES_MATCHING PATTERN "*.h" PATTERN "images" EXCLUDE)
 
 install(EXPORT psplatTargets NAMESPACE psplat:: DESTINATION ${PSPLAT_INSTALL_CMAKEDIR})
+install(EXPORT psplatLoadersTargets NAMESPACE psplat:: DESTINATION ${PSPLAT_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/psplatConfig.cmake.in
   ${PROJECT_BINARY_DIR}/psplatConfig.cmake
   INSTALL_DESTINATION ${PSPLAT_INSTALL_CMAKEDIR})

@@ -11,6 +11,6 @@ add_library(psplat_core STATIC
   metrics.cpp
 )
 target_include_directories(psplat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(psplat_core PUBLIC psplat_scenes glm::glm Threads::Threads)
-# core/splat_math.glsl must compute in C++ what the GPU computes: no fused multiply-add.
-target_compile_options(psplat_core PUBLIC -ffp-contract=off)
+target_link_libraries(psplat_core PUBLIC psplat_model glm::glm Threads::Threads)
+psplat_exact_float(psplat_core)
+set_target_properties(psplat_core PROPERTIES EXPORT_NAME core)

@@ -15,29 +15,29 @@
 
 PSPLAT_FN vec4 compositeStep(vec4 acc, vec4 src, uint composite) {
   if (composite == PSPLAT_COMPOSITE_OVER) {
-    precise real t = real(1) - src.w;
-    precise vec4 r = src + acc * t;
+    PSPLAT_PRECISE real t = real(1) - src.w;
+    PSPLAT_PRECISE vec4 r = src + acc * t;
     return r;
   }
   if (composite == PSPLAT_COMPOSITE_UNDER) {
-    precise real t = real(1) - acc.w;
-    precise vec4 r = acc + src * t;
+    PSPLAT_PRECISE real t = real(1) - acc.w;
+    PSPLAT_PRECISE vec4 r = acc + src * t;
     return r;
   }
-  precise vec4 r = acc + src;
+  PSPLAT_PRECISE vec4 r = acc + src;
   return r;
 }
 
 // Front to back, a pixel stops taking splats once its transmittance is below the threshold.
 PSPLAT_FN bool terminated(vec4 acc) {
-  precise real transmittance = real(1) - acc.w;
+  PSPLAT_PRECISE real transmittance = real(1) - acc.w;
   return transmittance < real(PSPLAT_UNDER_TERMINATION);
 }
 
 // An n-bit unorm code from an accumulated value: clamp to [0, 1], scale by 2^n - 1 (one float32
 // rounding), round to nearest, ties to even.
 PSPLAT_FN real unormCode(real x, real scale) {
-  precise real c = min(max(x, real(0)), real(1));
-  precise real y = c * scale;
+  PSPLAT_PRECISE real c = min(max(x, real(0)), real(1));
+  PSPLAT_PRECISE real y = c * scale;
   return roundEven(y);
 }

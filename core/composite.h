@@ -11,7 +11,7 @@
 
 #include "core/compute_shared.h"
 
-#define precise
+#define PSPLAT_PRECISE
 #define PSPLAT_FN inline
 namespace psplat::f32 {
 namespace compositing {
@@ -27,5 +27,5 @@ using compositing::compositeStep;
 using compositing::terminated;
 using compositing::unormCode;
 }  // namespace psplat::f32
-#undef precise
+#undef PSPLAT_PRECISE
 #undef PSPLAT_FN

@@ -14,7 +14,7 @@ namespace psplat::gpu {
 
 // Specialization constants beyond core/splat_shared.h's (ids 0-4). The workgroup is
 // TILE_X x TILE_Y pixels, a whole number of bins.
-#define PSPLAT_SPEC_COMPOSITE 5  // 0 over, 1 xray, 2 under (scenes/scene.h's Composite)
+#define PSPLAT_SPEC_COMPOSITE 5  // 0 over, 1 xray, 2 under (model/scene.h's Composite)
 #define PSPLAT_SPEC_OUTPUT 6     // PSPLAT_OUTPUT_*: how the tile pass packs its pixels
 #define PSPLAT_SPEC_TILE_X 7     // tile width = workgroup width, pixels
 #define PSPLAT_SPEC_TILE_Y 8     // tile height
@@ -24,7 +24,7 @@ namespace psplat::gpu {
 #define PSPLAT_COMPOSITE_XRAY 1
 #define PSPLAT_COMPOSITE_UNDER 2
 
-// The target formats the tile pass packs to (engine/headless.h's TargetFormat, in order).
+// The target formats the tile pass packs to (app/headless.h's TargetFormat, in order).
 #define PSPLAT_OUTPUT_RGBA8 0
 #define PSPLAT_OUTPUT_RGBA16 1
 #define PSPLAT_OUTPUT_RGBA16F 2

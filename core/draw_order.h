@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/primitive.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

@@ -10,7 +10,7 @@
 
 #include "core/splat_math.h"
 #include "core/splat_shared.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

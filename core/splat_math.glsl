@@ -6,11 +6,12 @@
 // shaders/splat.vert and splat.frag include it as GLSL with real = float; core/splat_math.h
 // includes it twice into C++, with real = float for the hardware model (which must reproduce the
 // GPU bit for bit) and with real = double for the reference. The includer defines `real`,
-// `vec2`, `vec3`, `uint` and the qualifier `precise` (empty in C++), and makes sqrt, min, max and
-// abs visible, and PSPLAT_FN (`inline` in C++, empty in GLSL). Rules that keep the two
-// languages' float32 results identical: only + - * / and
-// sqrt (correctly rounded on both sides), no dot() or length() (their order of summation is the
-// implementation's), every intermediate `precise` (no fused multiply-add), constants written
+// `vec2`, `vec3`, `uint`, PSPLAT_PRECISE (GLSL's qualifier `precise`; empty in C++, so no
+// header defines or undefines a host's `precise`) and PSPLAT_FN (`inline` in C++, empty in GLSL),
+// and makes sqrt, min, max and abs visible. Rules that keep the two languages' float32 results
+// identical: only + - * / and sqrt (correctly rounded on both sides), no dot() or length() (their
+// order of summation is the implementation's), every intermediate PSPLAT_PRECISE (no fused
+// multiply-add; in C++, -ffp-contract=off on every psplat target: psplat_exact_float), constants written
 // real(x) with x exact in binary. docs/kernels.md derives every formula.
 
 // What one splat hands the rasterizer and the fragment stage.
@@ -72,34 +73,34 @@ PSPLAT_FN SplatSetup emptySetup() {
 }
 
 PSPLAT_FN real dot3(vec3 a, vec3 b) {
-  precise real xx = a.x * b.x;
-  precise real yy = a.y * b.y;
-  precise real zz = a.z * b.z;
-  precise real sum = xx + yy;
-  precise real result = sum + zz;
+  PSPLAT_PRECISE real xx = a.x * b.x;
+  PSPLAT_PRECISE real yy = a.y * b.y;
+  PSPLAT_PRECISE real zz = a.z * b.z;
+  PSPLAT_PRECISE real sum = xx + yy;
+  PSPLAT_PRECISE real result = sum + zz;
   return result;
 }
 
 PSPLAT_FN vec3 cross3(vec3 a, vec3 b) {
-  precise real x = a.y * b.z - a.z * b.y;
-  precise real y = a.z * b.x - a.x * b.z;
-  precise real z = a.x * b.y - a.y * b.x;
+  PSPLAT_PRECISE real x = a.y * b.z - a.z * b.y;
+  PSPLAT_PRECISE real y = a.z * b.x - a.x * b.z;
+  PSPLAT_PRECISE real z = a.x * b.y - a.y * b.x;
   return vec3(x, y, z);
 }
 
 PSPLAT_FN real norm3(vec3 a) {
-  precise real xx = a.x * a.x;
-  precise real yy = a.y * a.y;
-  precise real zz = a.z * a.z;
-  precise real sum = xx + yy + zz;
+  PSPLAT_PRECISE real xx = a.x * a.x;
+  PSPLAT_PRECISE real yy = a.y * a.y;
+  PSPLAT_PRECISE real zz = a.z * a.z;
+  PSPLAT_PRECISE real sum = xx + yy + zz;
   return sqrt(sum);
 }
 
 // 2D cross product a.x b.y - a.y b.x.
 PSPLAT_FN real cross2(vec2 a, vec2 b) {
-  precise real p = a.x * b.y;
-  precise real q = a.y * b.x;
-  precise real r = p - q;
+  PSPLAT_PRECISE real p = a.x * b.y;
+  PSPLAT_PRECISE real q = a.y * b.x;
+  PSPLAT_PRECISE real r = p - q;
   return r;
 }
 
@@ -107,26 +108,26 @@ PSPLAT_FN real cross2(vec2 a, vec2 b) {
 // nothing cancels for thin footprints. The compute backend's tile pass recomputes it from the
 // t_i, bit for bit, rather than read it.
 PSPLAT_FN real conicInverseDeterminant(vec2 t0, vec2 t1, vec2 t2) {
-  precise real c01 = cross2(t0, t1);
-  precise real c02 = cross2(t0, t2);
-  precise real c12 = cross2(t1, t2);
-  precise real det = c01 * c01 + c02 * c02 + c12 * c12;
-  precise real inverse = real(1) / det;
+  PSPLAT_PRECISE real c01 = cross2(t0, t1);
+  PSPLAT_PRECISE real c02 = cross2(t0, t2);
+  PSPLAT_PRECISE real c12 = cross2(t1, t2);
+  PSPLAT_PRECISE real det = c01 * c01 + c02 * c02 + c12 * c12;
+  PSPLAT_PRECISE real inverse = real(1) / det;
   return inverse;
 }
 
 // Depth and sub-pixel centre (the paper's primitive centred at a sub-pixel position).
 PSPLAT_FN SplatSetup placeSplat(vec3 rel, SplatFrame f) {
   SplatSetup s = emptySetup();
-  precise real depth = dot3(f.forward, rel);
-  precise real ex = dot3(f.right, rel);
-  precise real ey = dot3(f.down, rel);
-  precise real halfWidth = real(0.5) * f.width;
-  precise real halfHeight = real(0.5) * f.height;
-  precise real px = f.focal * ex;
-  precise real py = f.focal * ey;
-  precise real qx = px / depth;
-  precise real qy = py / depth;
+  PSPLAT_PRECISE real depth = dot3(f.forward, rel);
+  PSPLAT_PRECISE real ex = dot3(f.right, rel);
+  PSPLAT_PRECISE real ey = dot3(f.down, rel);
+  PSPLAT_PRECISE real halfWidth = real(0.5) * f.width;
+  PSPLAT_PRECISE real halfHeight = real(0.5) * f.height;
+  PSPLAT_PRECISE real px = f.focal * ex;
+  PSPLAT_PRECISE real py = f.focal * ey;
+  PSPLAT_PRECISE real qx = px / depth;
+  PSPLAT_PRECISE real qy = py / depth;
   s.depth = depth;
   s.center = vec2(halfWidth + qx, halfHeight + qy);
   return s;
@@ -137,44 +138,44 @@ PSPLAT_FN SplatSetup placeSplat(vec3 rel, SplatFrame f) {
 // ray's angle off the axis and sin(alpha) = radius / |w_c| its angular radius. Where the
 // silhouette approaches 90 degrees the sprite covers the whole image.
 PSPLAT_FN real sphereCover(vec2 center, real radius, SplatFrame f) {
-  precise real wcx = center.x - real(0.5) * f.width;
-  precise real wcy = center.y - real(0.5) * f.height;
-  precise real lateral2 = wcx * wcx + wcy * wcy;
-  precise real wc = sqrt(lateral2 + f.focal * f.focal);
-  precise real sinAlpha = radius / wc;
-  precise real cosPhi = f.focal / wc;
-  precise real sinPhi = sqrt(lateral2) / wc;
-  precise real cosAlpha = sqrt(max(real(1) - sinAlpha * sinAlpha, real(0)));
-  precise real cosSum = cosPhi * cosAlpha - sinPhi * sinAlpha;
-  precise real whole = real(2) * (f.width + f.height) + real(2) * sqrt(lateral2);
+  PSPLAT_PRECISE real wcx = center.x - real(0.5) * f.width;
+  PSPLAT_PRECISE real wcy = center.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real lateral2 = wcx * wcx + wcy * wcy;
+  PSPLAT_PRECISE real wc = sqrt(lateral2 + f.focal * f.focal);
+  PSPLAT_PRECISE real sinAlpha = radius / wc;
+  PSPLAT_PRECISE real cosPhi = f.focal / wc;
+  PSPLAT_PRECISE real sinPhi = sqrt(lateral2) / wc;
+  PSPLAT_PRECISE real cosAlpha = sqrt(max(real(1) - sinAlpha * sinAlpha, real(0)));
+  PSPLAT_PRECISE real cosSum = cosPhi * cosAlpha - sinPhi * sinAlpha;
+  PSPLAT_PRECISE real whole = real(2) * (f.width + f.height) + real(2) * sqrt(lateral2);
   if (!(sinAlpha < real(1)) || !(cosSum > real(0.015625))) return whole;
-  precise real cover = radius / cosSum * real(1.00390625) + real(0.0625);
+  PSPLAT_PRECISE real cover = radius / cosSum * real(1.00390625) + real(0.0625);
   return min(cover, whole);
 }
 
 // A spherical kernel of world radius r (Eq. 3 per splat, Eq. 4, Eq. 12, EWA and Mip).
 PSPLAT_FN SplatSetup setupSphere(vec3 rel, real r, SplatFrame f, uint aa, uint mapping) {
   SplatSetup s = placeSplat(rel, f);
-  precise real depth = s.depth;
+  PSPLAT_PRECISE real depth = s.depth;
   // Eq. 3 with this splat's own spacing: k_i = f s_i, s_i in proportion to its radius.
-  precise real kRatio = r / f.kernelRadius;
-  precise real k = f.k * kRatio;
+  PSPLAT_PRECISE real kRatio = r / f.kernelRadius;
+  PSPLAT_PRECISE real k = f.k * kRatio;
   s.k = k;
-  precise real rf = r * f.focal;
+  PSPLAT_PRECISE real rf = r * f.focal;
   if (aa == PSPLAT_AA_SWAN) {
     const bool widened = depth > k;
     // Eq. 4: beyond k the kernel grows as d/k, so its screen radius stays at its value at k.
     s.radius = rf / (widened ? k : depth);
     // Eq. 12: and its energy is attenuated by (k/d)^2.
-    precise real ratio = k / depth;
-    precise real attenuation = widened ? ratio * ratio : real(1);
+    PSPLAT_PRECISE real ratio = k / depth;
+    PSPLAT_PRECISE real attenuation = widened ? ratio * ratio : real(1);
     s.alphaScale = attenuation;
   } else if (aa == PSPLAT_AA_EWA || aa == PSPLAT_AA_MIP) {
     // The footprint's per-axis variance R^2 v_u grows by the filter's variance: R'^2 = R^2 + v / v_u;
     // the peak scales by R^2 / R'^2 so that the energy (alpha R^2) is kept.
-    precise real r0 = rf / depth;
-    precise real r02 = r0 * r0;
-    precise real grown = r02 + f.filterVariance / f.unitVariance;
+    PSPLAT_PRECISE real r0 = rf / depth;
+    PSPLAT_PRECISE real r02 = r0 * r0;
+    PSPLAT_PRECISE real grown = r02 + f.filterVariance / f.unitVariance;
     s.radius = sqrt(grown);
     s.alphaScale = r02 / grown;
   } else {
@@ -192,30 +193,30 @@ PSPLAT_FN SplatSetup setupSphere(vec3 rel, real r, SplatFrame f, uint aa, uint m
 // With w_c = (c - size/2, f) and d = p - c, both the latter are |w_c x (d, 0)| over a length,
 // computed from the small offset d so that nothing cancels for far or off-axis splats.
 PSPLAT_FN real sphereCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
-  precise vec2 offset = pixel - s.center;
+  PSPLAT_PRECISE vec2 offset = pixel - s.center;
   if (mapping == PSPLAT_FOOTPRINT_PLANE) {
-    precise real distance = sqrt(offset.x * offset.x + offset.y * offset.y);
-    precise real u = distance / s.radius;
+    PSPLAT_PRECISE real distance = sqrt(offset.x * offset.x + offset.y * offset.y);
+    PSPLAT_PRECISE real u = distance / s.radius;
     return u;
   }
-  precise real wcx = s.center.x - real(0.5) * f.width;
-  precise real wcy = s.center.y - real(0.5) * f.height;
-  precise real crossz = (wcx * offset.y - wcy * offset.x) / f.focal;
-  precise real g = sqrt(offset.x * offset.x + offset.y * offset.y + crossz * crossz);
-  precise real wpx = pixel.x - real(0.5) * f.width;
-  precise real wpy = pixel.y - real(0.5) * f.height;
-  precise real f2 = f.focal * f.focal;
-  precise real stretch;
+  PSPLAT_PRECISE real wcx = s.center.x - real(0.5) * f.width;
+  PSPLAT_PRECISE real wcy = s.center.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real crossz = (wcx * offset.y - wcy * offset.x) / f.focal;
+  PSPLAT_PRECISE real g = sqrt(offset.x * offset.x + offset.y * offset.y + crossz * crossz);
+  PSPLAT_PRECISE real wpx = pixel.x - real(0.5) * f.width;
+  PSPLAT_PRECISE real wpy = pixel.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real f2 = f.focal * f.focal;
+  PSPLAT_PRECISE real stretch;
   if (mapping == PSPLAT_FOOTPRINT_EXACT) {
     // f / |w_p|: the cosine of the pixel ray's angle off the axis.
     stretch = f.focal / sqrt(wpx * wpx + wpy * wpy + f2);
   } else {
     // f |w_c| / (w_p . w_c): the ray mapping is the exact one over cos(angle between the rays).
-    precise real along = wpx * wcx + wpy * wcy + f2;
+    PSPLAT_PRECISE real along = wpx * wcx + wpy * wcy + f2;
     if (!(along > real(0))) return real(2);
     stretch = f.focal * sqrt(wcx * wcx + wcy * wcy + f2) / along;
   }
-  precise real u = g * stretch / s.radius;
+  PSPLAT_PRECISE real u = g * stretch / s.radius;
   return u;
 }
 
@@ -228,65 +229,65 @@ PSPLAT_FN vec3 whiten(vec3 x, vec3 a0, vec3 a1, vec3 a2, vec3 radii) {
 // An ellipsoidal kernel: axes a_i, support semi-axes s_i (world units).
 PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 radii, SplatFrame f, uint aa, uint mapping) {
   SplatSetup s = placeSplat(rel, f);
-  precise real depth = s.depth;
+  PSPLAT_PRECISE real depth = s.depth;
   // Eq. 3 per splat, with the median semi-axis as the splat's sampling size: a surfel's (flat
   // Gaussian's) is its in-plane extent, not its thickness, and a voxel's its finer spacings.
   // The smallest axis made a flat sheet 0.06 thick and 2 wide widen 30-fold in all three axes
   // before it was a pixel wide (docs/kernels.md); the thin axis is the screen filters' work.
-  precise real median = max(min(radii.x, radii.y), min(max(radii.x, radii.y), radii.z));
-  precise real kRatio = median / f.kernelRadius;
-  precise real k = f.k * kRatio;
+  PSPLAT_PRECISE real median = max(min(radii.x, radii.y), min(max(radii.x, radii.y), radii.z));
+  PSPLAT_PRECISE real kRatio = median / f.kernelRadius;
+  PSPLAT_PRECISE real k = f.k * kRatio;
   s.k = k;
-  precise vec3 widenedRadii = radii;
+  PSPLAT_PRECISE vec3 widenedRadii = radii;
   // The energy the footprint deposits is proportional to sqrt(det Q) lambda_c: the support's
   // volume over the whitened length of the centre ray (docs/kernels.md).
-  precise real wcx = s.center.x - real(0.5) * f.width;
-  precise real wcy = s.center.y - real(0.5) * f.height;
-  precise vec3 wc = f.right * wcx + f.down * wcy + f.forward * f.focal;
+  PSPLAT_PRECISE real wcx = s.center.x - real(0.5) * f.width;
+  PSPLAT_PRECISE real wcy = s.center.y - real(0.5) * f.height;
+  PSPLAT_PRECISE vec3 wc = f.right * wcx + f.down * wcy + f.forward * f.focal;
   if (aa == PSPLAT_AA_SWAN) {
     if (depth > k) {
-      precise real grow = depth / k;  // Eq. 4
+      PSPLAT_PRECISE real grow = depth / k;  // Eq. 4
       widenedRadii = radii * grow;
-      precise real ratio = k / depth;
+      PSPLAT_PRECISE real ratio = k / depth;
       s.alphaScale = ratio * ratio;  // Eq. 12
     }
   } else if (aa == PSPLAT_AA_EWA || aa == PSPLAT_AA_MIP) {
     // The screen filter's variance v px^2 is a world variance v (d/f)^2 at the splat's depth,
     // added isotropically to the kernel's: s_i'^2 = s_i^2 + v (d/f)^2 / v_u, exact per axis.
-    precise real dof = depth / f.focal;
-    precise real added = f.filterVariance / f.unitVariance * dof * dof;
+    PSPLAT_PRECISE real dof = depth / f.focal;
+    PSPLAT_PRECISE real added = f.filterVariance / f.unitVariance * dof * dof;
     widenedRadii = vec3(sqrt(radii.x * radii.x + added), sqrt(radii.y * radii.y + added),
                         sqrt(radii.z * radii.z + added));
-    precise vec3 before = whiten(wc, a0, a1, a2, radii);
-    precise vec3 after = whiten(wc, a0, a1, a2, widenedRadii);
-    precise real volumeRatio = (radii.x / widenedRadii.x) * (radii.y / widenedRadii.y) * (radii.z / widenedRadii.z);
+    PSPLAT_PRECISE vec3 before = whiten(wc, a0, a1, a2, radii);
+    PSPLAT_PRECISE vec3 after = whiten(wc, a0, a1, a2, widenedRadii);
+    PSPLAT_PRECISE real volumeRatio = (radii.x / widenedRadii.x) * (radii.y / widenedRadii.y) * (radii.z / widenedRadii.z);
     s.alphaScale = volumeRatio * (norm3(before) / norm3(after));
   }
-  precise real dof = depth / f.focal;
+  PSPLAT_PRECISE real dof = depth / f.focal;
   if (mapping != PSPLAT_FOOTPRINT_PLANE) {
     s.awc = whiten(wc, a0, a1, a2, widenedRadii);
     s.ar = whiten(f.right, a0, a1, a2, widenedRadii);
     s.ad = whiten(f.down, a0, a1, a2, widenedRadii);
     s.depthOverFocal = dof;
     s.lambdaC = norm3(s.awc) / norm3(wc);
-    precise real bounding = max(widenedRadii.x, max(widenedRadii.y, widenedRadii.z));
+    PSPLAT_PRECISE real bounding = max(widenedRadii.x, max(widenedRadii.y, widenedRadii.z));
     s.radius = bounding / dof;
     s.cover = sphereCover(s.center, s.radius, f);
     return s;
   }
   // plane: the support projected along the view direction onto the plane through the centre
   // parallel to the view plane, in pixels: t_i = s_i (f/d) (right . a_i, down . a_i).
-  precise vec3 jx = f.right / dof;
-  precise vec3 jy = f.down / dof;
+  PSPLAT_PRECISE vec3 jx = f.right / dof;
+  PSPLAT_PRECISE vec3 jy = f.down / dof;
   s.t0 = vec2(dot3(jx, a0), dot3(jy, a0)) * widenedRadii.x;
   s.t1 = vec2(dot3(jx, a1), dot3(jy, a1)) * widenedRadii.y;
   s.t2 = vec2(dot3(jx, a2), dot3(jy, a2)) * widenedRadii.z;
   s.invDet = conicInverseDeterminant(s.t0, s.t1, s.t2);
   // sqrt of the conic's trace bounds its largest semi-axis.
-  precise real trace = s.t0.x * s.t0.x + s.t0.y * s.t0.y + s.t1.x * s.t1.x + s.t1.y * s.t1.y + s.t2.x * s.t2.x +
+  PSPLAT_PRECISE real trace = s.t0.x * s.t0.x + s.t0.y * s.t0.y + s.t1.x * s.t1.x + s.t1.y * s.t1.y + s.t2.x * s.t2.x +
                        s.t2.y * s.t2.y;
   s.radius = sqrt(trace);
-  precise real cover = s.radius * real(1.00390625) + real(0.0625);
+  PSPLAT_PRECISE real cover = s.radius * real(1.00390625) + real(0.0625);
   s.cover = cover;
   return s;
 }
@@ -302,33 +303,33 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
 //        difference of two squared distances, which loses every digit for a thin kernel far
 //        from the eye); the factor is lambda_c / lambda_p, the rays' whitened lengths' ratio.
 PSPLAT_FN vec2 ellipsoidCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
-  precise vec2 offset = pixel - s.center;
+  PSPLAT_PRECISE vec2 offset = pixel - s.center;
   if (mapping == PSPLAT_FOOTPRINT_PLANE) {
-    precise real e0 = cross2(s.t0, offset);
-    precise real e1 = cross2(s.t1, offset);
-    precise real e2 = cross2(s.t2, offset);
-    precise real u2 = (e0 * e0 + e1 * e1 + e2 * e2) * s.invDet;
+    PSPLAT_PRECISE real e0 = cross2(s.t0, offset);
+    PSPLAT_PRECISE real e1 = cross2(s.t1, offset);
+    PSPLAT_PRECISE real e2 = cross2(s.t2, offset);
+    PSPLAT_PRECISE real u2 = (e0 * e0 + e1 * e1 + e2 * e2) * s.invDet;
     return vec2(sqrt(u2), real(1));
   }
-  precise vec3 adelta = s.ar * offset.x + s.ad * offset.y;
-  precise real crossLength = norm3(cross3(s.awc, adelta));
-  precise real wpx = pixel.x - real(0.5) * f.width;
-  precise real wpy = pixel.y - real(0.5) * f.height;
-  precise real f2 = f.focal * f.focal;
+  PSPLAT_PRECISE vec3 adelta = s.ar * offset.x + s.ad * offset.y;
+  PSPLAT_PRECISE real crossLength = norm3(cross3(s.awc, adelta));
+  PSPLAT_PRECISE real wpx = pixel.x - real(0.5) * f.width;
+  PSPLAT_PRECISE real wpy = pixel.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real f2 = f.focal * f.focal;
   if (mapping == PSPLAT_FOOTPRINT_RAY) {
-    precise real wcx = s.center.x - real(0.5) * f.width;
-    precise real wcy = s.center.y - real(0.5) * f.height;
-    precise real along = wpx * wcx + wpy * wcy + f2;
+    PSPLAT_PRECISE real wcx = s.center.x - real(0.5) * f.width;
+    PSPLAT_PRECISE real wcy = s.center.y - real(0.5) * f.height;
+    PSPLAT_PRECISE real along = wpx * wcx + wpy * wcy + f2;
     if (!(along > real(0))) return vec2(real(2), real(1));
-    precise real wcLength = sqrt(wcx * wcx + wcy * wcy + f2);
+    PSPLAT_PRECISE real wcLength = sqrt(wcx * wcx + wcy * wcy + f2);
     // |w_c|^2 / |A w_c| = |w_c| / lambda_c
-    precise real u = s.depthOverFocal * (wcLength / along) * crossLength / s.lambdaC;
+    PSPLAT_PRECISE real u = s.depthOverFocal * (wcLength / along) * crossLength / s.lambdaC;
     return vec2(u, real(1));
   }
-  precise vec3 awp = s.awc + adelta;
-  precise real awpLength = norm3(awp);
-  precise real u = s.depthOverFocal * crossLength / awpLength;
-  precise real wpLength = sqrt(wpx * wpx + wpy * wpy + f2);
-  precise real lambdaP = awpLength / wpLength;
+  PSPLAT_PRECISE vec3 awp = s.awc + adelta;
+  PSPLAT_PRECISE real awpLength = norm3(awp);
+  PSPLAT_PRECISE real u = s.depthOverFocal * crossLength / awpLength;
+  PSPLAT_PRECISE real wpLength = sqrt(wpx * wpx + wpy * wpy + f2);
+  PSPLAT_PRECISE real lambdaP = awpLength / wpLength;
   return vec2(u, s.lambdaC / lambdaP);
 }

@@ -15,7 +15,7 @@
 
 #include "core/splat_shared.h"
 
-#define precise
+#define PSPLAT_PRECISE
 #define PSPLAT_FN inline
 namespace psplat::f32 {
 using real = float;
@@ -40,5 +40,5 @@ using std::min;
 using std::sqrt;
 #include "core/splat_math.glsl"
 }  // namespace psplat::f64
-#undef precise
+#undef PSPLAT_PRECISE
 #undef PSPLAT_FN

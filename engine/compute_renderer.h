@@ -20,7 +20,7 @@
 #include "engine/host_view.h"
 #include "engine/resources.h"
 #include "engine/splat_renderer.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 
@@ -30,7 +30,7 @@ class ComputeSplatRenderer {
   // whole bins (docs/rendering.md measures the others).
   static constexpr int kDefaultTileSize = 8;
 
-  // `colorFormat`: the format of the targets record() writes; one of engine/headless.h's four
+  // `colorFormat`: the format of the targets record() writes; one of app/headless.h's four
   // (R8G8B8A8_UNORM, R16G16B16A16_UNORM, R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT).
   ComputeSplatRenderer(Context& ctx, VkFormat colorFormat);
   // The host form (docs/embedding.md, "Either backend"): colorFormat and framesInFlight as for

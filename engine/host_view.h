@@ -7,7 +7,7 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

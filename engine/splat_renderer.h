@@ -21,7 +21,7 @@
 #include "engine/resources.h"
 #include "core/draw_order_cache.h"
 #include "core/footprint.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 #include "core/splat_shared.h"
 
 namespace psplat {

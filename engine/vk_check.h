@@ -6,7 +6,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "scenes/scene.h"
+#include "model/error.h"
 
 namespace psplat {
 

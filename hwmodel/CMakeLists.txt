@@ -13,13 +13,7 @@ add_library(psplat_hwmodel STATIC
   compute_model.cpp
 )
 target_include_directories(psplat_hwmodel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psplat_hwmodel PUBLIC psplat_core psplat_scenes Threads::Threads PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(psplat_hwmodel PUBLIC psplat_core Threads::Threads PRIVATE OpenEXR::OpenEXR)
 # The splat and blend units model float32 GPU arithmetic operation by operation: no FMA.
-target_compile_options(psplat_hwmodel PRIVATE -ffp-contract=off)
+psplat_exact_float(psplat_hwmodel)
 
-# Throughput of the model and the reference (docs/performance.md), when Google Benchmark exists.
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(psplat_hw_bench bench/hw_bench.cpp)
-  target_link_libraries(psplat_hw_bench PRIVATE psplat_hwmodel benchmark::benchmark)
-endif()

@@ -1,6 +1,6 @@
 #include "hwmodel/advisor.h"
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::hw {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "hwmodel/exact_sum.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::hw {
 namespace {

@@ -10,7 +10,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 
 #include "core/metrics.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::hw {
 

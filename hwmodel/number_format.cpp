@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::hw {
 namespace {

@@ -6,4 +6,6 @@ add_library(psplat_reference STATIC
   line_integral.cpp
 )
 target_include_directories(psplat_reference PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psplat_reference PUBLIC psplat_core psplat_scenes Threads::Threads)
+target_link_libraries(psplat_reference PUBLIC psplat_core Threads::Threads)
+# Its float64 instance of core/splat_math.glsl rounds as the float32 one is written: no FMA.
+psplat_exact_float(psplat_reference)

@@ -20,7 +20,7 @@
 #include <functional>
 #include <vector>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::ref {
 

@@ -3,7 +3,7 @@
 // so that the two routes check each other (tests/reference/).
 #pragma once
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::ref {
 

@@ -1,9 +1,8 @@
-# The scene model, scene files, generators and data loaders. No Vulkan.
+# Scene files, generators and data loaders (psplat::loaders once installed, an optional
+# component: find_package(psplat COMPONENTS loaders)). No Vulkan.
 find_package(ZLIB REQUIRED)
 find_package(TinyGLTF REQUIRED)
-add_library(psplat_scenes STATIC
-  scene.cpp
-  ellipsoid.cpp
+add_library(psplat_loaders STATIC
   json_fields.cpp
   scene_loader.cpp
   robust_extent.cpp
@@ -18,12 +17,9 @@ add_library(psplat_scenes STATIC
   loaders/mesh_sampling.cpp
   loaders/gltf.cpp
 )
-target_include_directories(psplat_scenes PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(psplat_scenes PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB TinyGLTF::TinyGLTF)
-
-# Load + classify timings for docs/performance.md: a measuring tool, not a test.
-get_filename_component(PSPLAT_SHARED_DIR_FOR_TIMING "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
-add_executable(psplat_loader_timing bench/loader_timing.cpp)
-target_link_libraries(psplat_loader_timing PRIVATE psplat_scenes)
-target_compile_definitions(psplat_loader_timing PRIVATE PSPLAT_SHARED_DIR="${PSPLAT_SHARED_DIR_FOR_TIMING}"
-  PSPLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(psplat_loaders PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(psplat_loaders
+  PUBLIC psplat_model glm::glm nlohmann_json::nlohmann_json
+  PRIVATE ZLIB::ZLIB TinyGLTF::TinyGLTF)
+set_target_properties(psplat_loaders PROPERTIES EXPORT_NAME loaders)
+add_library(psplat::loaders ALIAS psplat_loaders)

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "scenes/json_fields.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

@@ -18,7 +18,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

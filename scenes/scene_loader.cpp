@@ -8,7 +8,7 @@
 #include <optional>
 #include <sstream>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/generators.h"
 #include "scenes/json_fields.h"
 #include "scenes/robust_extent.h"

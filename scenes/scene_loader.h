@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "scenes/json_fields.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

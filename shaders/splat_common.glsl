@@ -4,6 +4,7 @@
 
 #define real float
 #define PSPLAT_FN
+#define PSPLAT_PRECISE precise
 layout(constant_id = PSPLAT_SPEC_KERNEL) const uint kKernel = PSPLAT_KERNEL_GAUSSIAN;
 layout(constant_id = PSPLAT_SPEC_AA) const uint kAA = PSPLAT_AA_SWAN;
 layout(constant_id = PSPLAT_SPEC_FOOTPRINT) const uint kFootprint = PSPLAT_FOOTPRINT_PLANE;

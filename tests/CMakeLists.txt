@@ -10,6 +10,9 @@ function(psplat_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # Shared fixtures are included as "tests/common/...".
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  psplat_exact_float(${name})
   target_compile_definitions(${name} PRIVATE
     PSPLAT_SHARED_DIR="${PSPLAT_SHARED_DIR}"
     PSPLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -21,7 +24,10 @@ function(psplat_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(math)
+# One folder per source folder (tests/core tests core/, ...); tests/common holds the fixtures
+# several of them share.
+add_subdirectory(model)
+add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(scenes)
 if(PSPLAT_FUZZ)
@@ -30,5 +36,5 @@ endif()
 add_subdirectory(hwmodel)
 if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(engine)
-  add_subdirectory(viewer)
+  add_subdirectory(app)
 endif()

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <optional>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 
 namespace psplat {
 

@@ -12,7 +12,7 @@
 
 #include "scenes/json_fields.h"
 #include "scenes/loaders/volume.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

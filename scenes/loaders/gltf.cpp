@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/loaders/mesh_sampling.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/raw_data.h"

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "scenes/loaders/classification.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

@@ -9,7 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "scenes/loaders/classification.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

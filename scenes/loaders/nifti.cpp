@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "scenes/loaders/raw_data.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "scenes/loaders/raw_data.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 namespace {

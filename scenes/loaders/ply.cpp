@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/loaders/raw_data.h"
 #include "scenes/robust_extent.h"
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

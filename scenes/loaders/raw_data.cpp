@@ -11,7 +11,7 @@
 
 #include <zlib.h>
 
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat {
 

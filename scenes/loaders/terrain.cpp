@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 
 namespace psplat {
 

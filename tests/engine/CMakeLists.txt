@@ -1,13 +1,7 @@
+# The library a host embeds: both renderers' images, the host API, contexts, failure clean-up.
 psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.cpp embedding_test.cpp failure_cleanup_test.cpp
   footprint_modes_test.cpp mixed_sizes_test.cpp LIBS psplat_app)
 psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app)
-find_package(OpenEXR REQUIRED)
-find_package(PNG REQUIRED)
-psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_scenes PNG::PNG)
-add_dependencies(test_cli psplat)
-psplat_add_test(test_tradeoff SOURCES tradeoff_test.cpp LIBS nlohmann_json::nlohmann_json)
-add_dependencies(test_tradeoff psplat)
-psplat_add_test(test_image_io SOURCES image_io_test.cpp LIBS psplat_app OpenEXR::OpenEXR PNG::PNG)
 psplat_add_test(test_context SOURCES context_test.cpp LIBS psplat_app)
 psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp LIBS psplat_app psplat_hwmodel)
 add_dependencies(test_compute psplat)

@@ -10,10 +10,10 @@
 #include <complex>
 #include <vector>
 
-#include "engine/flythrough.h"
+#include "app/flythrough.h"
 #include "core/metrics.h"
 #include "engine_fixture.h"
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/generators.h"
 
 namespace psplat::test {

@@ -17,8 +17,8 @@
 #include "engine_fixture.h"
 #include "hwmodel/advisor.h"
 #include "hwmodel/compute_model.h"
-#include "../hwmodel/test_scenes.h"
-#include "run_psplat.h"
+#include "tests/common/random_scenes.h"
+#include "tests/common/run_psplat.h"
 #include "scenes/scene_loader.h"
 
 using namespace psplat;

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "engine/context.h"
-#include "engine/render.h"
+#include "app/render.h"
 #include "engine/vk_check.h"
 #include "core/footprint.h"
 #include "core/primitive.h"

@@ -2,7 +2,7 @@
 // drawing it or reading it back: everything made before the failure is destroyed. The objects
 // live on a device of the test's own, which it destroys at the end: the validation layer
 // reports every object still alive on a device that is destroyed.
-#include "engine/headless.h"
+#include "app/headless.h"
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
 

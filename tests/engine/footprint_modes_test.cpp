@@ -8,7 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine_fixture.h"
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/scene_loader.h"
 
 namespace psplat::test {

@@ -14,7 +14,7 @@
 #include "engine/context.h"
 #include "engine/resources.h"
 #include "engine/vk_check.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::test {
 

@@ -5,11 +5,11 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PSPLAT_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
 endif()
 # Coverage feedback from the loaders themselves.
-target_compile_options(psplat_scenes PRIVATE -fsanitize=fuzzer-no-link)
+target_compile_options(psplat_loaders PRIVATE -fsanitize=fuzzer-no-link)
 
 foreach(format nrrd nifti ply gltf)
   add_executable(psplat_fuzz_${format} fuzz_${format}.cpp)
-  target_link_libraries(psplat_fuzz_${format} PRIVATE psplat_scenes)
+  target_link_libraries(psplat_fuzz_${format} PRIVATE psplat_loaders)
   target_compile_options(psplat_fuzz_${format} PRIVATE -fsanitize=fuzzer)
   target_link_options(psplat_fuzz_${format} PRIVATE -fsanitize=fuzzer)
 endforeach()

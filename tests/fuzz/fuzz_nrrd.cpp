@@ -5,7 +5,7 @@
 #include <string>
 
 #include "scenes/loaders/nrrd.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // A detached header would read whatever file it names; keep the fuzzer inside its input.

@@ -8,11 +8,11 @@ find_library(PSPLAT_GMPXX_LIBRARY gmpxx REQUIRED)
 psplat_add_test(test_hwmodel
   SOURCES number_format_test.cpp blend_unit_test.cpp blend_kernels_test.cpp splat_unit_test.cpp stability_test.cpp
           draw_order_test.cpp advisor_test.cpp
-  LIBS psplat_hwmodel Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY} nlohmann_json::nlohmann_json)
+  LIBS psplat_hwmodel psplat_loaders Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY} nlohmann_json::nlohmann_json)
 
 # Against the Vulkan device (lavapipe in CI): needs the engine.
 if(TARGET psplat_engine)
-  psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_app)
+  psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_loaders psplat_app)
   psplat_add_test(test_hw_cli SOURCES hw_cli_test.cpp LIBS nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
   add_dependencies(test_hw_cli psplat)
 endif()
@@ -21,10 +21,10 @@ endif()
 # of at most 16 bits under the label exhaustive (ctest -L exhaustive).
 psplat_add_test(test_hwmodel_formats
   SOURCES number_format_exhaustive_test.cpp
-  LIBS psplat_hwmodel Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY})
+  LIBS psplat_hwmodel psplat_loaders Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY})
 psplat_add_test(test_hwmodel_exhaustive
   SOURCES number_format_exhaustive_test.cpp
-  LIBS psplat_hwmodel Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY}
+  LIBS psplat_hwmodel psplat_loaders Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY}
   LABELS exhaustive)
 target_compile_definitions(test_hwmodel_exhaustive PRIVATE PSPLAT_EXHAUSTIVE)
 
@@ -32,6 +32,6 @@ target_compile_definitions(test_hwmodel_exhaustive PRIVATE PSPLAT_EXHAUSTIVE)
 # against the rows recorded from the format-by-format sweep (tests/hwmodel/data).
 psplat_add_test(test_hwmodel_kernels_exhaustive
   SOURCES blend_kernels_test.cpp advisor_test.cpp
-  LIBS psplat_hwmodel nlohmann_json::nlohmann_json
+  LIBS psplat_hwmodel psplat_loaders nlohmann_json::nlohmann_json
   LABELS exhaustive)
 target_compile_definitions(test_hwmodel_kernels_exhaustive PRIVATE PSPLAT_EXHAUSTIVE)

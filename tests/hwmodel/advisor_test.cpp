@@ -12,7 +12,7 @@
 
 #include "hwmodel/advisor.h"
 #include "scenes/scene_loader.h"
-#include "test_scenes.h"
+#include "tests/common/random_scenes.h"
 
 namespace psplat::hw {
 namespace {

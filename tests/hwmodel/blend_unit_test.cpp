@@ -6,7 +6,7 @@
 
 #include "exact_reference.h"
 #include "hwmodel/blend_unit.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::hw {
 namespace {

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <random>
 
-#include "engine/render.h"
+#include "app/render.h"
 #include "hwmodel/advisor.h"
 #include "scenes/scene_loader.h"
-#include "test_scenes.h"
+#include "tests/common/random_scenes.h"
 
 namespace psplat::hw {
 namespace {

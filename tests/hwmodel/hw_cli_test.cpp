@@ -119,7 +119,7 @@ TEST_F(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
   EXPECT_EQ(psplat("hw " + farScene()).status, 2);  // no --accum: a usage error
 }
 
-// hw and hw advise read their command lines as every psplat command does (engine/cli/
+// hw and hw advise read their command lines as every psplat command does (app/cli/
 // command_line.h): a missing value, a repeated option and an unknown option are usage errors,
 // exit code 2, with exactly one line naming the command, and nothing is written.
 TEST_F(HwCli, RefusesAMissingValueARepeatedOptionAndAnUnknownOneWithOneSentence) {

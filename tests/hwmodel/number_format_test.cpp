@@ -9,7 +9,7 @@
 #include <random>
 
 #include "hwmodel/number_format.h"
-#include "scenes/scene.h"
+#include "model/scene.h"
 
 namespace psplat::hw {
 namespace {

@@ -11,7 +11,7 @@
 #include "core/primitive.h"
 #include "reference/ground_truth.h"
 #include "reference/line_integral.h"
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 
 namespace psplat::ref {
 namespace {

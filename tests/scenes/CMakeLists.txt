@@ -3,6 +3,6 @@
 find_package(ZLIB REQUIRED)
 psplat_add_test(psplat_loaders_test
   SOURCES nrrd_test.cpp nifti_test.cpp ply_test.cpp gltf_test.cpp classification_test.cpp sources_test.cpp
-    ellipsoid_test.cpp scene_file_test.cpp robust_extent_test.cpp
-  LIBS psplat_scenes ZLIB::ZLIB
+    scene_file_test.cpp robust_extent_test.cpp
+  LIBS psplat_loaders ZLIB::ZLIB
   LABELS loaders)

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "scenes/ellipsoid.h"
-#include "test_files.h"
+#include "model/ellipsoid.h"
+#include "tests/common/test_files.h"
 
 using namespace psplat;
 using psplat::test::contains;

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/sources.h"
-#include "test_files.h"
+#include "tests/common/test_files.h"
 
 using namespace psplat;
 using namespace psplat::test;

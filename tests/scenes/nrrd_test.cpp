@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_files.h"
+#include "tests/common/test_files.h"
 
 using namespace psplat;
 using namespace psplat::test;

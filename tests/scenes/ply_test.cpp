@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/scene_loader.h"
 
 #include <gtest/gtest.h>
 
-#include "test_files.h"
+#include "tests/common/test_files.h"
 
 using namespace psplat;
 using namespace psplat::test;

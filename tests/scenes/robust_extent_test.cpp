@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "scenes/scene_loader.h"
-#include "test_files.h"
+#include "tests/common/test_files.h"
 
 using namespace psplat;
 using namespace psplat::test;

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "scenes/ellipsoid.h"
-#include "test_files.h"
+#include "model/ellipsoid.h"
+#include "tests/common/test_files.h"
 
 using namespace psplat;
 using namespace psplat::test;

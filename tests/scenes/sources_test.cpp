@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "scenes/ellipsoid.h"
+#include "model/ellipsoid.h"
 #include "scenes/loaders/classification.h"
 #include "scenes/scene_loader.h"
-#include "test_files.h"
+#include "tests/common/test_files.h"
 
 using namespace psplat;
 using namespace psplat::test;

@@ -1,0 +1,37 @@
+// Throughput measurements for `psplat bench`: splats and fragments per second for splats of a
+// given screen size, and the device's own blended-fill rate on the same target as a baseline.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/context.h"
+#include "app/headless.h"
+#include "engine/splat_renderer.h"
+#include "model/scene.h"
+
+namespace psplat {
+
+// `count` splats with footprints `diameterPx` pixels wide, scattered uniformly over the image at
+// one depth in front of k (so --aa does not change them), with seeded random colours.
+Scene makeBenchScene(std::size_t count, double diameterPx, ImageSize image, std::uint32_t seed);
+
+struct SplatThroughput {
+  double prepareMs = 0.0;         // CPU: cull, sort, upload; median over the frames
+  double drawMs = 0.0;            // GPU: one frame's submission to fence; median over the frames
+  double frameMs = 0.0;           // prepare + draw of one frame; median over the frames
+  // The compute backend's prepare by stage (FrameStats::orderMs, setupMs, binMs), medians.
+  double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
+  double splatsPerSecond = 0.0;
+  double fragmentsPerSecond = 0.0;  // fragments shaded: the covered square of each point sprite
+};
+// `settings` chooses the primitive (AA scheme, footprint mapping, kernel), the compositing and the backend.
+SplatThroughput measureSplats(Context& ctx, const Scene& scene, const RenderSettings& settings, TargetFormat format,
+                              int repeat);
+
+struct FillThroughput {
+  double drawMs = 0.0;  // one full-target blended layer, mean
+  double fragmentsPerSecond = 0.0;
+};
+FillThroughput measureFill(Context& ctx, TargetFormat format, VkExtent2D extent, int layers);
+
+}  // namespace psplat

@@ -1,0 +1,48 @@
+#include "app/cli/engine_flags.h"
+
+#include <cstdio>
+#include <string>
+
+namespace psplat::cli {
+
+RenderOptions renderOptionsFrom(const SceneFlags& flags, TargetFormat format) {
+  RenderOptions options;
+  options.aa = flags.aa;
+  options.footprint = flags.footprint;
+  options.composite = flags.composite;
+  options.kernel = flags.kernel;
+  options.showK = flags.showK;
+  options.spheres = flags.spheres;
+  options.format = format;
+  if (flags.lutEntries) options.lutEntries = flags.lutEntries;
+  return options;
+}
+
+void addFormatFlag(CLI::App& app, TargetFormat& format) {
+  addValueOption(app, "--format", "rgba8|rgba16|rgba16f|rgba32f",
+                 "offscreen target format: 8- or 16-bit UNORM, half or single float (default: rgba8)",
+                 [&format](const std::string& v) { format = parseTargetFormat(v, "--format"); });
+}
+
+void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose) {
+  const std::string what = "use the Vulkan device whose name contains NAME (default: a GPU, else lavapipe)";
+  addValueOption(app, "--device", "NAME", purpose.empty() ? what : purpose + ": " + what,
+                 [&context](const std::string& v) { context.deviceName = v; });
+}
+
+void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context) {
+  startGroup(app, "Engine options");
+  addFormatFlag(app, format);
+  addDeviceFlag(app, context);
+}
+
+bool reportValidation(const Context& ctx, const char* command) {
+  const auto messages = ctx.validationMessages();
+  if (messages.empty()) return false;
+  for (const auto& m : messages) std::fprintf(stderr, "validation: %s\n", m.c_str());
+  std::fprintf(stderr, "psplat %s: Vulkan validation reported %zu message(s); nothing was written\n", command,
+               messages.size());
+  return true;
+}
+
+}  // namespace psplat::cli

@@ -1,0 +1,27 @@
+// What the commands that draw with the engine share beyond the scene flags: the render options
+// the scene flags imply, --format and --device (each defined once, here), and reporting
+// validation messages.
+#pragma once
+
+#include <string>
+
+#include "app/cli/scene_flags.h"
+#include "app/render.h"
+
+namespace psplat::cli {
+
+// The engine's options from the shared flags (unset ones leave the scene's choice).
+RenderOptions renderOptionsFrom(const SceneFlags& flags, TargetFormat format);
+
+// --format: the offscreen target's format.
+void addFormatFlag(CLI::App& app, TargetFormat& format);
+// --device NAME: sets context.deviceName. `purpose`, when given, opens the help's description
+// ("the Vulkan device for --compare-gpu").
+void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose = "");
+// Both, under the help heading "Engine options" (render and flythrough).
+void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context);
+
+// Print every validation message and a closing sentence; true when there was any (exit code 3).
+bool reportValidation(const Context& ctx, const char* command);
+
+}  // namespace psplat::cli

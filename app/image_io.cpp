@@ -1,0 +1,132 @@
+#include "app/image_io.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <png.h>
+#include <unistd.h>
+
+namespace psplat {
+namespace fs = std::filesystem;
+namespace {
+
+std::string extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+std::string temporaryName(const std::string& path) {
+  const fs::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()))).string();
+}
+
+// Run `write` on a temporary file, then rename it over `path`; remove it on any failure.
+template <class F>
+void writeAtomically(const std::string& path, F&& write) {
+  const std::string tmp = temporaryName(path);
+  try {
+    write(tmp);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(path + ": cannot be written (" + ec.message() + ")");
+  }
+}
+
+}  // namespace
+
+void checkImagePath(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext != ".png" && ext != ".exr")
+    throw Error(path + ": unsupported image type \"" + ext + "\"; use .png (8-bit) or .exr (float)");
+  const fs::path dir = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw Error(path + ": cannot be written, the directory " + dir.string() + " does not exist");
+}
+
+void writeImage(const std::string& path, const ImageData& image) {
+  checkImagePath(path);
+  if (extension(path) == ".png")
+    writePng(path, image);
+  else
+    writeExr(path, image);
+}
+
+void writePng(const std::string& path, const ImageData& image) {
+  // The 8-bit RGB rows first, then libpng's simplified API, which catches its own longjmp
+  // inside libpng: no setjmp here, so no C++ object can be jumped over.
+  std::vector<png_byte> rgb(std::size_t(image.width) * image.height * 3);
+  for (std::size_t p = 0; p < std::size_t(image.width) * image.height; ++p)
+    for (int c = 0; c < 3; ++c) {
+      const float v = image.rgba[p * 4 + c];
+      rgb[p * 3 + c] = png_byte(std::lround(std::clamp(std::isfinite(v) ? v : 0.0f, 0.0f, 1.0f) * 255.0f));
+    }
+  writeAtomically(path, [&](const std::string& tmp) {
+    FILE* file = std::fopen(tmp.c_str(), "wb");
+    if (!file) throw Error(path + ": cannot be written (" + std::strerror(errno) + ")");
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    png.width = image.width;
+    png.height = image.height;
+    png.format = PNG_FORMAT_RGB;
+    const bool encoded = png_image_write_to_stdio(&png, file, 0, rgb.data(), 0, nullptr);
+    const std::string message = png.message;
+    png_image_free(&png);
+    const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
+    const int flushError = errno;
+    const bool closed = std::fclose(file) == 0;
+    if (!encoded) throw Error(path + ": PNG encoding failed (" + message + ")");
+    if (!flushed || !closed) throw Error(path + ": cannot be written (" + std::strerror(flushed ? errno : flushError) + ")");
+  });
+}
+
+void writeExr(const std::string& path, const ImageData& image) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    try {
+      Imf::Header header(int(image.width), int(image.height));
+      const char* names[4] = {"R", "G", "B", "A"};
+      for (const char* n : names) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
+      Imf::OutputFile file(tmp.c_str(), header);
+      Imf::FrameBuffer fb;
+      const std::size_t xStride = 4 * sizeof(float), yStride = xStride * image.width;
+      for (int c = 0; c < 4; ++c)
+        fb.insert(names[c], Imf::Slice(Imf::FLOAT, (char*)(image.rgba.data() + c), xStride, yStride));
+      file.setFrameBuffer(fb);
+      file.writePixels(int(image.height));
+    } catch (const std::exception& e) {
+      throw Error(path + ": cannot be written (" + e.what() + ")");
+    }
+  });
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  const fs::path dir = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw Error(path + ": cannot be written, the directory " + dir.string() + " does not exist");
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw Error(path + ": cannot be written (" + std::strerror(errno) + ")");
+  });
+}
+
+}  // namespace psplat

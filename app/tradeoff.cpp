@@ -1,0 +1,375 @@
+#include "app/tradeoff.h"
+
+#include "engine/compute_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "app/plot.h"
+#include "engine/splat_renderer.h"
+#include "hwmodel/splat_unit.h"
+
+namespace psplat::tradeoff {
+
+const char* toString(Key key) {
+  switch (key) {
+    case Key::Aa: return "aa";
+    case Key::Footprint: return "footprint";
+    case Key::Kernel: return "kernel";
+    case Key::Lut: return "lut";
+    case Key::Format: return "format";
+    case Key::Accum: return "accum";
+  }
+  return "?";
+}
+
+namespace {
+
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  if (!text.empty() && text.back() == ',') out.push_back("");
+  return out;
+}
+
+Key parseKey(const std::string& name, const std::string& item) {
+  for (Key k : {Key::Aa, Key::Footprint, Key::Kernel, Key::Lut, Key::Format, Key::Accum})
+    if (name == toString(k)) return k;
+  throw Error("--sweep " + item + ": \"" + name + "\" is not a sweep key; the keys are aa, footprint, kernel, lut, format and accum");
+}
+
+// Check one value of a key (throws Error naming the item).
+void checkValue(Key key, const std::string& value, const std::string& item) {
+  const std::string what = "--sweep " + item + ":";
+  switch (key) {
+    case Key::Aa: parseAAMode(value, what + " aa"); return;
+    case Key::Footprint: parseFootprintMode(value, what + " footprint"); return;
+    case Key::Kernel: parseKernelType(value, what + " kernel"); return;
+    case Key::Format: parseTargetFormat(value, what + " format"); return;
+    case Key::Accum: hw::parseNumberFormat(value, what + " accum"); return;
+    case Key::Lut: {
+      char* end = nullptr;
+      const long n = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || n < 2 || n > (1 << 20))
+        throw Error(what + " lut is \"" + value + "\"; it must be a whole number of table entries in [2, 1048576]");
+      return;
+    }
+  }
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+std::vector<Axis> parseSweep(const std::vector<std::string>& items) {
+  std::vector<Axis> axes;
+  std::set<Key> seen;
+  for (const std::string& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw Error("--sweep " + item + ": expected KEY=V1,V2,... such as aa=none,swan");
+    const Key key = parseKey(item.substr(0, eq), item);
+    if (!seen.insert(key).second) throw Error("--sweep names " + std::string(toString(key)) + " more than once");
+    Axis axis{key, splitCommas(item.substr(eq + 1))};
+    if (axis.values.empty()) throw Error("--sweep " + item + ": the list of values is empty");
+    for (const std::string& v : axis.values) {
+      if (v.empty()) throw Error("--sweep " + item + ": the list has an empty value");
+      checkValue(key, v, item);
+    }
+    axes.push_back(std::move(axis));
+  }
+  if (seen.count(Key::Format) && seen.count(Key::Accum))
+    throw Error("--sweep names both format and accum, which both choose the target's precision; sweep one of them");
+  return axes;
+}
+
+std::string Config::key() const {
+  std::string k = std::string("aa=") + psplat::toString(aa) + " footprint=" + psplat::toString(footprint) +
+                  " kernel=" + psplat::toString(kernel) + " lut=" + std::to_string(lutEntries);
+  k += accum.empty() ? std::string(" format=") + psplat::toString(format) : " accum=" + accum;
+  return k;
+}
+
+std::vector<Config> expand(const std::vector<Axis>& axes, const Config& base) {
+  std::vector<Config> configs{base};
+  for (const Axis& axis : axes) {
+    std::vector<Config> next;
+    for (const Config& c : configs)
+      for (const std::string& v : axis.values) {
+        Config d = c;
+        switch (axis.key) {
+          case Key::Aa: d.aa = parseAAMode(v, "aa"); break;
+          case Key::Footprint: d.footprint = parseFootprintMode(v, "footprint"); break;
+          case Key::Kernel: d.kernel = parseKernelType(v, "kernel"); break;
+          case Key::Lut: d.lutEntries = int(std::strtol(v.c_str(), nullptr, 10)); break;
+          case Key::Format: d.format = parseTargetFormat(v, "format"); break;
+          case Key::Accum: d.accum = hw::parseNumberFormat(v, "accum").name(); break;
+        }
+        next.push_back(d);
+      }
+    configs = std::move(next);
+  }
+  return configs;
+}
+
+Metric parseMetric(const std::string& text, const std::string& what) {
+  if (text == "rmse") return Metric::Rmse;
+  if (text == "max") return Metric::MaxAbs;
+  if (text == "psnr") return Metric::Psnr;
+  if (text == "energy") return Metric::Energy;
+  throw Error(what + " is \"" + text + "\"; it must be rmse, max, psnr or energy");
+}
+Cost parseCost(const std::string& text, const std::string& what) {
+  if (text == "time") return Cost::Time;
+  if (text == "bits") return Cost::Bits;
+  if (text == "bytes") return Cost::Bytes;
+  throw Error(what + " is \"" + text + "\"; it must be time, bits or bytes");
+}
+const char* toString(Metric m) {
+  switch (m) {
+    case Metric::Rmse: return "rmse";
+    case Metric::MaxAbs: return "max";
+    case Metric::Psnr: return "psnr";
+    case Metric::Energy: return "energy";
+  }
+  return "?";
+}
+const char* toString(Cost c) { return c == Cost::Time ? "time" : c == Cost::Bits ? "bits" : "bytes"; }
+
+double Row::cost(Cost c) const {
+  switch (c) {
+    case Cost::Time: return frameMs();
+    case Cost::Bits: return bitsPerPixel;
+    case Cost::Bytes: return bytesPerFrame;
+  }
+  return 0.0;
+}
+
+double Row::errorIn(Metric m) const {
+  switch (m) {
+    case Metric::Rmse: return error.rmse;
+    case Metric::MaxAbs: return error.maxAbs;
+    case Metric::Psnr: return -error.psnrDb;
+    case Metric::Energy: return std::abs(error.energyError);
+  }
+  return INFINITY;
+}
+
+Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const ref::GroundTruth& reference, int frames) {
+  Scene scene = sceneIn;
+  scene.aa = config.aa;
+  scene.footprint = config.footprint;
+  scene.kernel.type = config.kernel;
+  Row row;
+  row.config = config;
+  std::vector<double> image;
+  if (config.accum.empty()) {
+    RenderSettings settings;
+    settings.aa = config.aa;
+    settings.footprint = config.footprint;
+    settings.kernel = config.kernel;
+    settings.composite = scene.composite;
+    settings.lutEntries = config.lutEntries;
+    settings.backend = scene.backend;
+    HeadlessTarget target(ctx, config.format, {scene.image.width, scene.image.height});
+    std::vector<double> prepare, draw;
+    auto measure = [&](auto& renderer, auto&& forget) {
+      renderer.prepare(scene, settings);
+      target.draw(renderer);  // warm-up: pipelines compile on first use
+      for (int i = 0; i < frames; ++i) {
+        forget(renderer);  // every frame timed as a moving view's
+        prepare.push_back(renderer.prepare(scene, settings).prepareMs);
+        draw.push_back(target.draw(renderer).gpuMs);
+      }
+    };
+    if (settings.backend == Backend::Compute) {
+      ComputeSplatRenderer renderer(ctx, vkFormat(config.format));
+      measure(renderer, [](ComputeSplatRenderer& r) { r.invalidate(); });
+    } else {
+      SplatRenderer renderer(ctx, vkFormat(config.format));
+      measure(renderer, [](SplatRenderer& r) { r.invalidate(); });
+    }
+    row.prepareMs = median(prepare);
+    row.drawMs = median(draw);
+    image = metrics::toDoubles(target.readback().rgba);
+    row.bitsPerPixel = int(bytesPerPixel(config.format) * 8);
+  } else {
+    row.hardware = true;
+    hw::SplatUnitConfig unit;
+    const hw::NumberFormat format = hw::parseNumberFormat(config.accum, "accum");
+    unit.formats = {format, format, format, format};
+    unit.lutEntries = config.lutEntries;
+    unit.reference = false;  // measured against the ground truth instead
+    const auto start = std::chrono::steady_clock::now();
+    const hw::DrawList list = hw::prepareDrawList(scene, false, ctx.maxPointSize());
+    const hw::SimulationResult result = hw::simulate(list, config.kernel, hw::blendOperatorFor(scene.composite), unit);
+    row.drawMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    image = result.model;
+    row.bitsPerPixel = 4 * format.bits();
+    // Each blended fragment reads and writes its pixel's accumulation value.
+    row.bytesPerFrame = double(result.modelFragments) * 2.0 * row.bitsPerPixel / 8.0;
+  }
+  row.error = metrics::compareImages(image, reference.rgba);
+  return row;
+}
+
+void markPareto(std::vector<Row>& rows, Cost cost, Metric metric) {
+  auto usable = [&](const Row& r) { return r.cost(cost) > 0.0 && std::isfinite(r.errorIn(metric)); };
+  for (Row& r : rows) {
+    r.pareto = usable(r);
+    for (const Row& o : rows) {
+      if (&o == &r || !usable(o) || !r.pareto) continue;
+      const bool noWorse = o.cost(cost) <= r.cost(cost) && o.errorIn(metric) <= r.errorIn(metric);
+      const bool better = o.cost(cost) < r.cost(cost) || o.errorIn(metric) < r.errorIn(metric);
+      if (noWorse && better) r.pareto = false;
+    }
+  }
+}
+
+Choice choose(const std::vector<Row>& rows, Cost cost, Metric metric, double tolerance) {
+  // PSNR is stored as -dB: within tolerance means psnr >= tolerance.
+  const double bound = metric == Metric::Psnr ? -tolerance : tolerance;
+  Choice c;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    if (!(r.cost(cost) > 0.0) || !(r.errorIn(metric) <= bound)) continue;
+    if (!c.chosen || r.cost(cost) < rows[*c.chosen].cost(cost)) c.chosen = i;
+  }
+  if (!c.chosen) return c;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    if (!(r.cost(cost) > 0.0) || !(r.cost(cost) < rows[*c.chosen].cost(cost))) continue;
+    if (!c.nextCheaper || r.cost(cost) > rows[*c.nextCheaper].cost(cost)) c.nextCheaper = i;
+  }
+  return c;
+}
+
+std::string markdownTable(const std::vector<Row>& rows) {
+  std::string out =
+      "| configuration | path | prepare ms | draw ms | frame ms | bits/px | MB/frame | rmse | max abs | psnr dB | energy | Pareto |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|:-:|\n";
+  char line[512];
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.2f | %.2f | %d | %s | %.3g | %.3g | %.1f | %+.2e | %s |\n",
+                  r.config.key().c_str(), r.hardware ? "model" : "device", r.prepareMs, r.drawMs, r.frameMs(),
+                  r.bitsPerPixel, r.hardware ? std::to_string(r.bytesPerFrame / 1e6).substr(0, 6).c_str() : "",
+                  r.error.rmse, r.error.maxAbs, r.error.psnrDb, r.error.energyError, r.pareto ? "*" : "");
+    out += line;
+  }
+  return out;
+}
+
+std::string csvTable(const std::vector<Row>& rows) {
+  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto\n";
+  char line[512];
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof line, "%s,%s,%s,%d,%s,%s,%s,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n",
+                  psplat::toString(r.config.aa), psplat::toString(r.config.footprint), psplat::toString(r.config.kernel),
+                  r.config.lutEntries, r.hardware ? "" : psplat::toString(r.config.format), r.config.accum.c_str(),
+                  r.hardware ? "model" : "device", r.prepareMs, r.drawMs, r.frameMs(), r.bitsPerPixel, r.bytesPerFrame,
+                  r.error.rmse, r.error.maxAbs, r.error.psnrDb, r.error.energyError, r.pareto ? 1 : 0);
+    out += line;
+  }
+  return out;
+}
+
+nlohmann::json toJson(const Row& r) {
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"key", r.config.key()},
+          {"aa", psplat::toString(r.config.aa)},
+          {"footprint", psplat::toString(r.config.footprint)},
+          {"kernel", psplat::toString(r.config.kernel)},
+          {"lut", r.config.lutEntries},
+          {"format", r.hardware ? "" : psplat::toString(r.config.format)},
+          {"accum", r.config.accum},
+          {"path", r.hardware ? "model" : "device"},
+          {"prepare_ms", r.prepareMs},
+          {"draw_ms", r.drawMs},
+          {"frame_ms", r.frameMs()},
+          {"bits_per_pixel", r.bitsPerPixel},
+          {"bytes_per_frame", r.bytesPerFrame},
+          {"rmse", number(r.error.rmse)},
+          {"max_abs", number(r.error.maxAbs)},
+          {"psnr_db", number(r.error.psnrDb)},
+          {"energy_error", number(r.error.energyError)},
+          {"pareto", r.pareto}};
+}
+
+Row rowFromJson(const nlohmann::json& j) {
+  try {
+    Row r;
+    r.config.aa = parseAAMode(j.at("aa").get<std::string>(), "aa");
+    r.config.footprint = parseFootprintMode(j.at("footprint").get<std::string>(), "footprint");
+    r.config.kernel = parseKernelType(j.at("kernel").get<std::string>(), "kernel");
+    r.config.lutEntries = j.at("lut").get<int>();
+    r.config.accum = j.at("accum").get<std::string>();
+    r.hardware = !r.config.accum.empty();
+    if (!r.hardware) r.config.format = parseTargetFormat(j.at("format").get<std::string>(), "format");
+    r.prepareMs = j.at("prepare_ms").get<double>();
+    r.drawMs = j.at("draw_ms").get<double>();
+    r.bitsPerPixel = j.at("bits_per_pixel").get<int>();
+    r.bytesPerFrame = j.at("bytes_per_frame").get<double>();
+    auto number = [&](const char* key) { return j.at(key).is_null() ? INFINITY : j.at(key).get<double>(); };
+    r.error.rmse = number("rmse");
+    r.error.maxAbs = number("max_abs");
+    r.error.psnrDb = number("psnr_db");
+    r.error.energyError = number("energy_error");
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("a row of the trade-off JSON is malformed (") + e.what() + ")");
+  }
+}
+
+void writePlot(const std::string& path, const std::vector<Row>& rows, Cost cost, Metric metric, const std::string& title,
+               const std::vector<Axis>& swept) {
+  auto label = [&](const Config& c) {
+    std::string text;
+    for (const Axis& axis : swept) {
+      std::string v;
+      switch (axis.key) {
+        case Key::Aa: v = psplat::toString(c.aa); break;
+        case Key::Footprint: v = psplat::toString(c.footprint); break;
+        case Key::Kernel: v = psplat::toString(c.kernel); break;
+        case Key::Lut: v = "lut " + std::to_string(c.lutEntries); break;
+        case Key::Format: v = psplat::toString(c.format); break;
+        case Key::Accum: v = c.accum; break;
+      }
+      text += (text.empty() ? "" : " ") + v;
+    }
+    return text;
+  };
+  std::vector<PlotPoint> points;
+  for (const Row& r : rows) {
+    PlotPoint p;
+    p.x = r.cost(cost);
+    p.y = metric == Metric::Psnr ? r.error.psnrDb : r.errorIn(metric);
+    p.label = label(r.config);
+    p.highlighted = r.pareto;
+    p.series = r.hardware ? 1 : 0;
+    points.push_back(p);
+  }
+  PlotSpec spec;
+  spec.title = title;
+  spec.xLabel = cost == Cost::Time ? "time per frame, ms (prepare + draw; model rows: simulation)"
+                : cost == Cost::Bits ? "bits per pixel (RGBA target or accumulation buffer)"
+                                     : "bytes read and written per frame (accumulation buffer)";
+  spec.yLabel = metric == Metric::Rmse     ? "RMSE against the float64 reference"
+                : metric == Metric::MaxAbs ? "max abs error against the float64 reference"
+                : metric == Metric::Psnr   ? "PSNR, dB (higher is better)"
+                                           : "|energy error| (summed alpha)";
+  spec.seriesNames[0] = "drawn on the device";
+  spec.seriesNames[1] = "through the hardware model";
+  writeScatterPlot(path, points, spec);
+}
+
+}  // namespace psplat::tradeoff

@@ -1,0 +1,103 @@
+// psplat tradeoff: every combination of the choices a user trades (AA scheme, footprint
+// mapping, kernel, footprint-table size, target format, and through the hardware model the
+// accumulation format), each timed and measured against the float64 ground truth
+// (reference/ground_truth.h) with core/metrics.h's measures, the Pareto front of cost against
+// error, and the cheapest configuration within a tolerance. docs/tradeoff.md describes it.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/metrics.h"
+#include "engine/context.h"
+#include "app/headless.h"
+#include "reference/ground_truth.h"
+#include "model/scene.h"
+
+namespace psplat::tradeoff {
+
+// The sweep's keys, in the order of a row's key string.
+enum class Key { Aa, Footprint, Kernel, Lut, Format, Accum };
+const char* toString(Key key);
+
+struct Axis {
+  Key key;
+  std::vector<std::string> values;  // as given, validated
+};
+
+// "aa=none,swan" ... : every key known, every value valid, no key twice, no empty list, and not
+// both format and accum (both choose the target's precision). Throws Error with one sentence.
+std::vector<Axis> parseSweep(const std::vector<std::string>& items);
+
+// One configuration: the scene's own choice where the sweep does not name a key.
+struct Config {
+  AAMode aa = AAMode::Swan;
+  FootprintMode footprint = FootprintMode::Plane;
+  KernelType kernel = KernelType::Gaussian;
+  int lutEntries = 4096;
+  TargetFormat format = TargetFormat::Rgba8;
+  std::string accum;  // empty: drawn on the device; else through the hardware model in this format
+  std::string key() const;  // "aa=swan footprint=plane kernel=gaussian lut=4096 format=rgba8"
+};
+
+// The Cartesian product of the axes, in order (the last axis varies fastest).
+std::vector<Config> expand(const std::vector<Axis>& axes, const Config& base);
+
+enum class Metric { Rmse, MaxAbs, Psnr, Energy };
+enum class Cost { Time, Bits, Bytes };
+Metric parseMetric(const std::string& text, const std::string& what);
+Cost parseCost(const std::string& text, const std::string& what);
+const char* toString(Metric metric);
+const char* toString(Cost cost);
+
+struct Row {
+  Config config;
+  bool hardware = false;       // through the hardware model
+  double prepareMs = 0.0;      // device rows: CPU prepare, median over the frames
+  double drawMs = 0.0;         // device rows: submission to fence; model rows: the simulation
+  metrics::ImageErrors error;
+  int bitsPerPixel = 0;        // the target's or the accumulation buffer's RGBA bits
+  double bytesPerFrame = 0.0;  // model rows: blended fragments x read and write of a pixel; 0 otherwise
+  bool pareto = false;
+  double frameMs() const { return prepareMs + drawMs; }
+  double cost(Cost c) const;   // time: frame ms; bits; bytes (0: not known)
+  double errorIn(Metric m) const;  // psnr as -dB, so that smaller is better for every metric
+};
+
+struct Options {
+  ref::GroundTruthOptions reference;
+  int frames = 5;  // timed frames per device row (median)
+  Metric metric = Metric::Rmse;
+  Cost cost = Cost::Time;
+  std::optional<double> tolerance;
+};
+
+// Render one configuration and measure it against the reference of its kernel.
+Row measureRow(Context& ctx, const Scene& scene, const Config& config, const ref::GroundTruth& reference, int frames);
+
+// Mark the rows on the Pareto front of (cost, error): no other row is at most as costly and at
+// most as wrong, and strictly better in one. Rows without the cost (bytes of a device row) or
+// with a non-finite error take no part.
+void markPareto(std::vector<Row>& rows, Cost cost, Metric metric);
+
+// The cheapest row within the tolerance and the next cheaper row, which is not; either may be
+// absent (none within it; it is already the cheapest).
+struct Choice {
+  std::optional<std::size_t> chosen, nextCheaper;
+};
+Choice choose(const std::vector<Row>& rows, Cost cost, Metric metric, double tolerance);
+
+// Output. `header` holds the device, the scene and every option.
+std::string markdownTable(const std::vector<Row>& rows);
+std::string csvTable(const std::vector<Row>& rows);
+nlohmann::json toJson(const Row& row);
+Row rowFromJson(const nlohmann::json& j);  // for --resume; throws Error for a malformed row
+// Points are labelled with the values of `swept` keys only (the others are the same in every row).
+void writePlot(const std::string& path, const std::vector<Row>& rows, Cost cost, Metric metric, const std::string& title,
+               const std::vector<Axis>& swept);
+
+}  // namespace psplat::tradeoff

@@ -1,0 +1,62 @@
+#include "app/viewer/camera_path.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "scenes/json_fields.h"
+
+namespace psplat {
+
+std::vector<Camera> readCameraPath(const std::string& path, const Camera& defaults) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot be opened for reading");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path + ": is not a valid camera path (not JSON: " + std::string(e.what()) + ")");
+  }
+  if (!document.is_object()) throw Error(path + ": is not a camera path; it must be a JSON object with \"cameras\"");
+  const JsonFields root(document, path, "");
+  root.allowOnly({"cameras"});
+  const nlohmann::json& list = root.array("cameras");
+  if (list.empty()) throw Error(path + ": field cameras is empty; a camera path needs at least one camera");
+  std::vector<Camera> cameras;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string field = "cameras[" + std::to_string(i) + "]";
+    if (!list[i].is_object()) throw Error(path + ": field " + field + " is not an object with eye and target");
+    const JsonFields f(list[i], path, field);
+    f.allowOnly({"eye", "target", "up", "fov_y_deg"});
+    Camera c = defaults;
+    c.eye = f.vec3("eye");
+    c.target = f.vec3("target");
+    c.up = f.vec3("up", defaults.up);
+    c.fovYDeg = f.number("fov_y_deg", defaults.fovYDeg);
+    if (!(c.fovYDeg > 0.0 && c.fovYDeg < 180.0))
+      f.fail("fov_y_deg", "is " + std::to_string(c.fovYDeg) + "; it must lie strictly between 0 and 180");
+    const glm::dvec3 view = c.target - c.eye;
+    if (glm::length(view) <= 0.0) f.fail("target", "is the eye point; the view direction is undefined");
+    if (glm::length(glm::cross(view, c.up)) <= 1e-12 * glm::length(view) * glm::length(c.up))
+      f.fail("up", "is zero or parallel to the view direction");
+    cameras.push_back(c);
+  }
+  return cameras;
+}
+
+std::string cameraPathText(const std::vector<Camera>& cameras) {
+  // nlohmann prints doubles with the shortest text that reads back exactly.
+  nlohmann::json list = nlohmann::json::array();
+  const auto vec = [](const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  for (const Camera& c : cameras)
+    list.push_back({{"eye", vec(c.eye)}, {"target", vec(c.target)}, {"up", vec(c.up)}, {"fov_y_deg", c.fovYDeg}});
+  // One camera a line: a path of thousands of frames stays readable and diffable.
+  std::string text = "{\"cameras\": [\n";
+  for (std::size_t i = 0; i < list.size(); ++i) text += "  " + list[i].dump() + (i + 1 < list.size() ? ",\n" : "\n");
+  return text + "]}\n";
+}
+
+}  // namespace psplat

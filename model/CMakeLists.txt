@@ -1,0 +1,10 @@
+# The scene model every other part shares: the camera, image, kernel, splats and ellipsoidal
+# shapes, their names and validation, and psplat::Error. It depends on GLM alone.
+add_library(psplat_model STATIC
+  scene.cpp
+  ellipsoid.cpp
+)
+target_include_directories(psplat_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(psplat_model PUBLIC glm::glm)
+set_target_properties(psplat_model PROPERTIES EXPORT_NAME model)
+add_library(psplat::model ALIAS psplat_model)

@@ -1,0 +1,154 @@
+// psplat tradeoff on a small scene, as a user runs it: every row present with a time and
+// errors, a finer footprint table measurably better than a coarse one, --tolerance choosing the
+// cheapest row within it (checked against the rows of the JSON), --resume keeping finished rows,
+// and bad sweeps refused before anything renders. Validation layer on.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/common/run_psplat.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+using psplat::test::Outcome;
+Outcome run(const std::string& args) { return psplat::test::runPsplat("tradeoff " + args); }
+
+class Tradeoff : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("psplat_tradeoff_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  nlohmann::json read(const std::string& name) const {
+    std::ifstream in(path(name));
+    return nlohmann::json::parse(in);
+  }
+  fs::path dir_;
+};
+
+const char* kSmall = "checkerboard --size 48x40 --frames 1 --ref-samples 4";
+
+// A few large, smooth splats: no aliasing to speak of, so the table's resolution shows.
+const char* kSmooth = R"({"camera": {"eye": [0,0,-10], "target": [0,0,0], "up": [0,1,0], "fov_y_deg": 60},
+  "image": {"width": 48, "height": 40}, "spacing": 1.0, "kernel": {"type": "gaussian", "radius": 2.0},
+  "splats": [{"position": [0,0,0], "color": [1,0.5,0], "alpha": 0.5}, {"position": [1.5,0.5,1], "color": [0,0.5,1], "alpha": 0.7},
+             {"position": [-1.2,-0.4,2], "color": [0.2,1,0.2], "alpha": 0.9}]})";
+
+TEST_F(Tradeoff, EveryRowHasATimeAndErrorsAndAFinerTableIsMoreAccurate) {
+  const std::string scene = path("smooth.json");
+  std::ofstream(scene) << kSmooth;
+  const Outcome o = run(scene + " --frames 1 --ref-samples 4 --sweep aa=none,swan lut=4,4096 --json " + path("t.json") + " --csv " +
+                        path("t.csv") + " --plot " + path("t.png"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("t.json");
+  EXPECT_NE(doc["device"].get<std::string>(), "");
+  ASSERT_EQ(doc["rows"].size(), 4u);
+  std::map<std::string, double> rmse;
+  for (const auto& row : doc["rows"]) {
+    EXPECT_GT(row["frame_ms"].get<double>(), 0.0);
+    EXPECT_TRUE(std::isfinite(row["rmse"].get<double>()));
+    EXPECT_GT(row["psnr_db"].get<double>(), 0.0);
+    rmse[row["aa"].get<std::string>() + " " + std::to_string(row["lut"].get<int>())] = row["rmse"].get<double>();
+  }
+  for (const char* aa : {"none", "swan"})
+    EXPECT_LT(rmse[std::string(aa) + " 4096"], rmse[std::string(aa) + " 4"]) << aa;
+  EXPECT_GT(fs::file_size(path("t.png")), 1000u);
+  std::ifstream csv(path("t.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("aa,footprint,kernel,lut,format,accum,path,", 0), 0u);
+  EXPECT_NE(o.output.find("| configuration |"), std::string::npos);
+}
+
+TEST_F(Tradeoff, ToleranceChoosesTheFastestRowWithinItAndNamesTheNextCheaper) {
+  const Outcome first = run(std::string(kSmall) + " --sweep lut=2,8,4096 --json " + path("a.json"));
+  ASSERT_EQ(first.exitCode, 0) << first.output;
+  // A tolerance between the best and the worst error.
+  double best = INFINITY, worst = 0.0;
+  const nlohmann::json rows = read("a.json")["rows"];
+  for (const auto& row : rows)
+    best = std::min(best, row["rmse"].get<double>()), worst = std::max(worst, row["rmse"].get<double>());
+  ASSERT_LT(best, worst);
+  const double tolerance = 0.5 * (best + worst);
+  const Outcome o = run(std::string(kSmall) + " --sweep lut=2,8,4096 --tolerance " + std::to_string(tolerance) +
+                        " --json " + path("b.json"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("b.json");
+  std::string fastest;
+  double fastestMs = INFINITY;
+  for (const auto& row : doc["rows"])
+    if (row["rmse"].get<double>() <= tolerance && row["frame_ms"].get<double>() < fastestMs)
+      fastestMs = row["frame_ms"].get<double>(), fastest = row["key"].get<std::string>();
+  ASSERT_FALSE(fastest.empty());
+  EXPECT_EQ(doc["choice"]["chosen"].get<std::string>(), fastest);
+  EXPECT_NE(o.output.find("cheapest within rmse"), std::string::npos);
+  if (doc["choice"].contains("next_cheaper")) {
+    for (const auto& row : doc["rows"])
+      if (row["key"] == doc["choice"]["next_cheaper"]) {
+        EXPECT_GT(row["rmse"].get<double>(), tolerance);
+        EXPECT_LT(row["frame_ms"].get<double>(), fastestMs);
+      }
+  }
+}
+
+TEST_F(Tradeoff, ResumeKeepsTheRowsAlreadyMeasured) {
+  ASSERT_EQ(run(std::string(kSmall) + " --sweep lut=16 --json " + path("r.json")).exitCode, 0);
+  const double before = read("r.json")["rows"][0]["frame_ms"].get<double>();
+  const Outcome o = run(std::string(kSmall) + " --sweep lut=16,64 --json " + path("r.json") + " --resume");
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("r.json");
+  ASSERT_EQ(doc["rows"].size(), 2u);
+  EXPECT_EQ(doc["rows"][0]["frame_ms"].get<double>(), before);  // not measured again
+  EXPECT_NE(o.output.find("resuming: 1 of the rows"), std::string::npos);
+  EXPECT_EQ(o.output.find("configuration 1 of 2"), std::string::npos);
+  EXPECT_NE(o.output.find("configuration 2 of 2"), std::string::npos);
+}
+
+struct BadSweep {
+  const char* name;
+  const char* args;
+  const char* message;
+};
+
+class TradeoffRefuses : public Tradeoff, public ::testing::WithParamInterface<BadSweep> {};
+
+TEST_P(TradeoffRefuses, WithOneSentenceBeforeAnythingRenders) {
+  const Outcome o = run(std::string("checkerboard ") + GetParam().args + " --json " + path("x.json"));
+  EXPECT_EQ(o.exitCode, 2) << o.output;
+  EXPECT_NE(o.output.find(GetParam().message), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(path("x.json")));
+  EXPECT_EQ(o.output.find("configuration 1"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sweeps, TradeoffRefuses,
+    ::testing::Values(
+        BadSweep{"UnknownKey", "--sweep colour=red", "\"colour\" is not a sweep key"},
+        BadSweep{"UnknownValue", "--sweep aa=none,fancy", "aa is \"fancy\"; it must be none, swan, ewa or mip"},
+        BadSweep{"EmptyList", "--sweep aa=", "the list of values is empty"},
+        BadSweep{"NoEquals", "--sweep aa", "expected KEY=V1,V2,... such as aa=none,swan"},
+        BadSweep{"KeyTwice", "--sweep aa=none aa=swan", "--sweep names aa more than once"},
+        BadSweep{"FormatAndAccum", "--sweep format=rgba8 accum=unorm8", "both choose the target's precision"},
+        BadSweep{"BadLut", "--sweep lut=1", "lut is \"1\"; it must be a whole number of table entries"},
+        BadSweep{"BadAccum", "--sweep accum=unorm99", "accum"},
+        BadSweep{"ToleranceNotANumber", "--sweep aa=none --tolerance small", "--tolerance expects a finite number, got \"small\""},
+        BadSweep{"NoSweep", "--frames 2", "no --sweep given"},
+        BadSweep{"BadMetric", "--sweep aa=none --metric snr", "--metric is \"snr\"; it must be rmse, max, psnr or energy"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace

@@ -1,0 +1,88 @@
+// Small data files written by the tests themselves, and a helper that returns the message of
+// the psplat::Error a call throws.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <glm/glm.hpp>
+
+#include "model/scene.h"
+
+namespace psplat::test {
+
+inline std::string tempPath(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "psplat_loaders" / (std::string(info->test_suite_name()) + "." + info->name());
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+inline std::string writeFile(const std::string& name, const std::string& bytes) {
+  const std::string path = tempPath(name);
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  return path;
+}
+
+// `raw` compressed as a gzip stream, as .nii.gz files and NRRD's gzip encoding hold it.
+inline std::string gzip(const std::string& raw) {
+  z_stream z{};
+  deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+  std::string out(deflateBound(&z, uLong(raw.size())) + 32, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
+  z.avail_in = uInt(raw.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
+
+template <typename T>
+std::string bytesOf(const std::vector<T>& values) {
+  std::string s(values.size() * sizeof(T), '\0');
+  if (!values.empty()) std::memcpy(s.data(), values.data(), s.size());
+  return s;
+}
+
+// The message of the Error `call` throws; an empty string (and a test failure) when it throws none.
+inline std::string errorOf(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a psplat::Error";
+  return "";
+}
+
+// Whether `text` contains `part`, saying both when it does not.
+inline ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
+}
+
+inline std::string sharedData(const std::string& name) { return std::string(PSPLAT_SHARED_DIR) + "/data/" + name; }
+
+// The largest absolute difference of two 3x3 matrices' entries (covariances of loaded shapes).
+inline double largestDifference(const glm::dmat3& a, const glm::dmat3& b) {
+  double worst = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
+  return worst;
+}
+
+}  // namespace psplat::test

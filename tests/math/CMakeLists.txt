@@ -1,2 +1,0 @@
-psplat_add_test(test_math SOURCES primitive_test.cpp footprint_test.cpp splat_math_test.cpp metrics_test.cpp draw_order_sort_test.cpp
-  LIBS psplat_core)
