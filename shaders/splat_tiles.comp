@@ -19,7 +19,10 @@ const uint kBinHeight = PSPLAT_BIN_PIXELS / kBinWidth;
 layout(set = 0, binding = PSPLAT_CBINDING_FOOTPRINT) uniform samplerBuffer table;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_PARAMS) readonly buffer Params { ComputeParams params; };
 layout(set = 0, binding = PSPLAT_CBINDING_SPLATS) uniform usamplerBuffer splats;  // TileSplat: 2 texels
-layout(set = 0, binding = PSPLAT_CBINDING_SHAPES) uniform usamplerBuffer shapes;  // TileShape: 5 texels
+// Ellipsoids' shape texels (compute_shared.h): four per splat in the ray and exact mappings
+// (d/f and lambda_c, A w_c, A right, A down); one in the plane mapping (t1, t2), whose conic
+// takes t0 from the TileSplat's first texel. Spheres read none (a one-texel stand-in is bound).
+layout(set = 0, binding = PSPLAT_CBINDING_SHAPES) uniform usamplerBuffer shapes;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_TILES) readonly buffer Bins { uint binRanges[]; };
 layout(set = 0, binding = PSPLAT_CBINDING_LIST) uniform usamplerBuffer list;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_PIXELS) writeonly buffer Pixels { uint pixels[]; };
