@@ -19,8 +19,11 @@ class ExactSum {
   static constexpr int kLsbExponent = -448;
   static constexpr int kLimbs = 12;
 
-  // Add (or subtract) a * b * c * 2^exp. Each factor has at most 43 significant bits, so the
-  // product fits 128 bits; throws std::logic_error if the term falls outside the accumulator.
+  // Add (or subtract) a * b * c * 2^exp exactly; a zero factor adds nothing. The product is
+  // formed in 128 bits, so the three factors' bit lengths must add up to at most 128 (the blend
+  // unit's are binary32 values of at most 24 significant bits and codes or code scales of at
+  // most 32). Throws std::logic_error if they do not, or if the 128-bit window starting at 2^exp
+  // would begin below 2^-448 or reach into the top limb, which is kept for the sign and carries.
   void addProduct(bool negative, std::uint64_t a, std::uint64_t b, std::uint64_t c, int exp);
 
   // Divide the sum by `divisor` (its magnitude, truncated), remembering whether it was exact.
