@@ -65,7 +65,7 @@ namespace psplat::gpu {
 // no more splats. What it leaves out adds at most this much to any premultiplied channel.
 #define PSPLAT_UNDER_TERMINATION 0.0009765625  // 2^-10, under half a step of an 8-bit output
 
-// Frame constants of the compute passes (std430, 32 bytes).
+// Frame constants of the compute passes (std430, 16 bytes).
 struct ComputeParams {
   uint binsX;   // bins per image row
   uint passes;  // tile passes: the longest list over PSPLAT_LIST_WINDOW, rounded up

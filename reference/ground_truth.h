@@ -4,7 +4,8 @@
 // Each splat's kernel contributes, along a ray, its exact line integral normalised by the
 // integral along the ray through its centre, times its opacity: for a sphere of radius r,
 // alpha f(b / r) with b the distance from the centre to the ray and f the kernel's exact
-// footprint (core/footprint.h: closed form for the Gaussian, quadrature for the cubic; no table);
+// footprint (normalisedLineIntegral, reference/line_integral.h: closed form for both kernels; no
+// table);
 // for an ellipsoid, alpha (lambda_c / lambda) f(m) in its whitened frame. No anti-aliasing
 // widening, no float32. Along each ray the contributions are composited in the order of their
 // closest approach to the eye along that ray (`over`), or summed (`xray`). Splats whose centre

@@ -11,9 +11,9 @@ layout(std430, set = 0, binding = PSPLAT_BINDING_SHAPES) readonly buffer Shapes 
 layout(location = 0) flat out vec2 outCenter;  // sub-pixel centre, framebuffer pixels
 layout(location = 1) flat out float outRadius; // sphere: footprint radius, pixels
 layout(location = 2) flat out vec4 outColor;   // straight colour, alpha after Eq. 12 or the filter
-layout(location = 3) flat out vec4 outConic0;  // ellipsoid, plane/ray: t0, t1
+layout(location = 3) flat out vec4 outConic0;  // ellipsoid, plane mapping: t0, t1
 layout(location = 4) flat out vec3 outConic1;  // t2, 1/det
-layout(location = 5) flat out vec4 outWhite0;  // ellipsoid, exact: A w_c, d/f
+layout(location = 5) flat out vec4 outWhite0;  // ellipsoid, ray and exact mappings: A w_c, d/f
 layout(location = 6) flat out vec4 outWhite1;  // A right, lambda_c
 layout(location = 7) flat out vec3 outWhite2;  // A down
 
