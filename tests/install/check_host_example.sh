@@ -3,9 +3,9 @@
 # installed package (find_package(psplat CONFIG REQUIRED), psplat::engine), run it with the
 # validation layer on, and check its frame: the splats hidden behind the near mesh, visible in
 # front of the far one and over the background (tests/install/check_frame.cpp, built in
-# BUILD_DIR as psplat_check_host_frame). The example links psplat::engine alone, so it is
-# configured with ZLIB, TinyGLTF and nlohmann_json disabled and must include none of their
-# headers; then tests/install/loaders_consumer asks for the component `loaders` (and an unknown
+# BUILD_DIR as psplat_check_host_frame). Then tests/install/engine_consumer, which links
+# psplat::engine alone, configured with ZLIB, TinyGLTF and nlohmann_json disabled, must include
+# none of their headers; and tests/install/loaders_consumer asks for the component `loaders` (and an unknown
 # component, which must fail with a sentence naming it).
 #   tests/install/check_host_example.sh [BUILD_DIR [CHECKER]]     (default: build)
 set -euo pipefail
@@ -20,18 +20,24 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 # Only the installed prefix: the example must not see psplat's source or build tree.
-# A consumer of psplat::engine alone needs none of the loaders' dependencies.
-no_loader_deps=(-DCMAKE_DISABLE_FIND_PACKAGE_ZLIB=TRUE -DCMAKE_DISABLE_FIND_PACKAGE_TinyGLTF=TRUE
-  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=TRUE)
 cmake -S "$root/examples/host" -B "$work/build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$work/prefix" "${no_loader_deps[@]}" >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
+  -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
-if [ ${#generator[@]} -gt 0 ]; then
-  leaked=$(ninja -C "$work/build" -t deps | grep -E 'nlohmann|tiny_gltf|zlib\.h' || true)
-  [ -z "$leaked" ] || { echo "check_host_example: the engine's headers include a loader dependency:"; echo "$leaked"; exit 1; }
-fi
 PSPLAT_VALIDATION=1 "$work/build/psplat_host_example" "$work/frame.png"
 "$checker" "$work/frame.png"
+
+# A consumer of psplat::engine alone needs none of the loaders' dependencies (the host example
+# itself writes PNG, whose find module needs ZLIB, so a consumer of its own checks this).
+no_loader_deps=(-DCMAKE_DISABLE_FIND_PACKAGE_ZLIB=TRUE -DCMAKE_DISABLE_FIND_PACKAGE_TinyGLTF=TRUE
+  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=TRUE)
+cmake -S "$root/tests/install/engine_consumer" -B "$work/engine" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$work/prefix" "${no_loader_deps[@]}" >"$work/engine.log" 2>&1 || { cat "$work/engine.log"; exit 1; }
+cmake --build "$work/engine" >>"$work/engine.log" 2>&1 || { cat "$work/engine.log"; exit 1; }
+if [ ${#generator[@]} -gt 0 ]; then
+  leaked=$(ninja -C "$work/engine" -t deps | grep -E 'nlohmann|tiny_gltf|zlib\.h' || true)
+  [ -z "$leaked" ] || { echo "check_host_example: the engine's headers include a loader dependency:"; echo "$leaked"; exit 1; }
+fi
+PSPLAT_VALIDATION=1 "$work/engine/psplat_engine_consumer" >/dev/null
 
 # The optional component: found and linked on its own, and an unknown one refused by name.
 cmake -S "$root/tests/install/loaders_consumer" -B "$work/loaders" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
