@@ -55,8 +55,8 @@ namespace {
 
 struct InflateStream {
   z_stream z{};
-  explicit InflateStream(const std::string& origin) {
-    if (inflateInit2(&z, 15 + 32) != Z_OK) throw Error(origin + ": zlib could not start inflating");
+  InflateStream(int windowBits, const std::string& origin) {
+    if (inflateInit2(&z, windowBits) != Z_OK) throw Error(origin + ": zlib could not start inflating");
   }
   ~InflateStream() { inflateEnd(&z); }
 };
@@ -64,9 +64,11 @@ struct InflateStream {
 // Inflate into `out`, growing it up to `cap` bytes (what `capMeans`, for the message); returns the
 // bytes produced.
 // When the room is used up, one probe byte tells whether the stream ends there or holds more.
+// `windowBits` as zlib's inflateInit2 takes it: 15 + 32 for a gzip or zlib stream, -15 for raw
+// deflate (a zip entry).
 std::size_t inflateInto(const std::uint8_t* data, std::size_t size, Bytes& out, std::size_t cap,
-                        const char* capMeans, const std::string& origin) {
-  InflateStream stream(origin);
+                        const char* capMeans, int windowBits, const std::string& origin) {
+  InflateStream stream(windowBits, origin);
   z_stream& z = stream.z;
   std::size_t produced = 0, consumed = 0;
   std::uint8_t probe = 0;
@@ -97,12 +99,11 @@ std::size_t inflateInto(const std::uint8_t* data, std::size_t size, Bytes& out, 
   }
 }
 
-}  // namespace
-
-Bytes inflateExact(const std::uint8_t* data, std::size_t size, std::size_t exactSize, const std::string& origin) {
+Bytes inflateExactWith(const std::uint8_t* data, std::size_t size, std::size_t exactSize, int windowBits,
+                       const std::string& origin) {
   // Grown as the stream delivers, so a small file claiming a huge size allocates little.
   Bytes out;
-  const std::size_t produced = inflateInto(data, size, out, exactSize, "more than the header says", origin);
+  const std::size_t produced = inflateInto(data, size, out, exactSize, "more than the header says", windowBits, origin);
   out.resize(produced);
   if (produced != exactSize)
     throw Error(origin + ": the compressed data holds " + std::to_string(produced) + " bytes, but the header says " +
@@ -110,9 +111,19 @@ Bytes inflateExact(const std::uint8_t* data, std::size_t size, std::size_t exact
   return out;
 }
 
+}  // namespace
+
+Bytes inflateExact(const std::uint8_t* data, std::size_t size, std::size_t exactSize, const std::string& origin) {
+  return inflateExactWith(data, size, exactSize, 15 + 32, origin);
+}
+
+Bytes inflateRawExact(const std::uint8_t* data, std::size_t size, std::size_t exactSize, const std::string& origin) {
+  return inflateExactWith(data, size, exactSize, -15, origin);
+}
+
 Bytes inflateBounded(const std::uint8_t* data, std::size_t size, std::size_t maxSize, const std::string& origin) {
   Bytes out;
-  out.resize(inflateInto(data, size, out, maxSize, "more than psplat allows one array", origin));
+  out.resize(inflateInto(data, size, out, maxSize, "more than psplat allows one array", 15 + 32, origin));
   return out;
 }
 

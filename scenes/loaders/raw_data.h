@@ -27,6 +27,9 @@ bool isGzip(const std::uint8_t* data, std::size_t size);
 // otherwise it may hold at most `maxSize`. Errors name `origin`.
 Bytes inflateExact(const std::uint8_t* data, std::size_t size, std::size_t exactSize, const std::string& origin);
 Bytes inflateBounded(const std::uint8_t* data, std::size_t size, std::size_t maxSize, const std::string& origin);
+// Inflate a raw deflate stream (no gzip or zlib wrapper: a zip entry's data) of exactly
+// `exactSize` bytes.
+Bytes inflateRawExact(const std::uint8_t* data, std::size_t size, std::size_t exactSize, const std::string& origin);
 
 enum class SampleType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 std::size_t sampleBytes(SampleType);
