@@ -12,6 +12,7 @@ add_library(psplat_scenes STATIC
   loaders/raw_data.cpp
   loaders/nrrd.cpp
   loaders/nifti.cpp
+  loaders/inv3.cpp
   loaders/classification.cpp
   loaders/terrain.cpp
   loaders/ply.cpp
