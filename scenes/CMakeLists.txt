@@ -13,6 +13,7 @@ add_library(psplat_scenes STATIC
   loaders/nrrd.cpp
   loaders/nifti.cpp
   loaders/inv3.cpp
+  loaders/npz.cpp
   loaders/classification.cpp
   loaders/terrain.cpp
   loaders/ply.cpp
