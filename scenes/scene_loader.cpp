@@ -125,7 +125,7 @@ bool endsWithLower(std::string name, const std::string& suffix) {
 bool isVolumeSource(const JsonFields& source) {
   if (!source.has("file") || !source.raw("file").is_string()) return false;
   const std::string file = source.raw("file").get<std::string>();
-  for (const char* suffix : {".nrrd", ".nhdr", ".nii", ".nii.gz"})
+  for (const char* suffix : {".nrrd", ".nhdr", ".nii", ".nii.gz", ".inv3", ".npz"})
     if (endsWithLower(file, suffix)) return true;
   return false;
 }

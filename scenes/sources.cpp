@@ -6,7 +6,9 @@
 
 #include "scenes/loaders/classification.h"
 #include "scenes/loaders/gltf.h"
+#include "scenes/loaders/inv3.h"
 #include "scenes/loaders/nifti.h"
+#include "scenes/loaders/npz.h"
 #include "scenes/loaders/nrrd.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/terrain.h"
@@ -17,7 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum class Format { None, Nrrd, Nifti, Ply, Gltf };
+enum class Format { None, Nrrd, Nifti, Inv3, Npz, Ply, Gltf };
+
+const char* const kReadable = "(.nrrd, .nhdr, .nii, .nii.gz, .inv3, .npz, .ply, .gltf, .glb)";
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -28,6 +32,8 @@ Format formatOf(const std::string& path) {
   std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   if (endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) return Format::Nrrd;
   if (endsWith(name, ".nii") || endsWith(name, ".nii.gz")) return Format::Nifti;
+  if (endsWith(name, ".inv3")) return Format::Inv3;
+  if (endsWith(name, ".npz")) return Format::Npz;
   if (endsWith(name, ".ply")) return Format::Ply;
   if (endsWith(name, ".gltf") || endsWith(name, ".glb")) return Format::Gltf;
   return Format::None;
@@ -43,12 +49,16 @@ glm::dvec3 turnWithView(const glm::dvec3& direction, const FramingView& view) {
 }
 
 // A volume or height field: a 3D raster is classified, a 2D one becomes terrain.
-void loadRaster(const Volume& raster, const JsonFields* source, const std::string& baseDir, Scene& scene) {
+void loadRaster(Volume raster, const JsonFields* source, const std::string& baseDir, Scene& scene) {
   if (raster.size[2] == 1) {
     if (source && source->has("transfer_function"))
       source->fail("transfer_function", "applies to 3D volumes; " + raster.origin + " is a 2D height field");
     TerrainParams params;
     if (source && source->has("terrain")) params = parseTerrainParams(source->object("terrain"));
+    if (params.spacingGiven) {
+      raster.spacing.x = params.spacing.x;
+      raster.spacing.y = params.spacing.y;
+    }
     Volume colors;
     if (!params.colorFile.empty()) {
       fs::path p(params.colorFile);
@@ -90,6 +100,7 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
   auto only = [&](const char* key, const char* kind) {
     if (source && source->has(key)) source->fail(key, std::string("applies to ") + kind + " only");
   };
+  if (format != Format::Npz) only("array", ".npz files");
   switch (format) {
     case Format::Nrrd:
       only("samples", "glTF meshes");
@@ -97,10 +108,16 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
       loadRaster(loadNrrd(path), source, baseDir, scene);
       return;
     case Format::Nifti:
+    case Format::Inv3:
       only("samples", "glTF meshes");
       only("seed", "glTF meshes");
-      only("terrain", "2D NRRD height fields");
-      loadRaster(loadNifti(path), source, baseDir, scene);
+      only("terrain", "2D height fields (NRRD, .npz)");
+      loadRaster(format == Format::Nifti ? loadNifti(path) : loadInv3(path), source, baseDir, scene);
+      return;
+    case Format::Npz:
+      only("samples", "glTF meshes");
+      only("seed", "glTF meshes");
+      loadRaster(loadNpz(path, source ? source->string("array", "elevation") : "elevation"), source, baseDir, scene);
       return;
     case Format::Ply:
       for (const char* key : {"transfer_function", "terrain", "shading", "samples", "seed"})
@@ -110,7 +127,7 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
       return;
     case Format::Gltf: {
       only("transfer_function", "volumes");
-      only("terrain", "2D NRRD height fields");
+      only("terrain", "2D height fields (NRRD, .npz)");
       // glTF's own orientation (the specification's): +y up, the front of an asset facing +z.
       // It is seen from the front, as glTF viewers show it, and lit as the default view is.
       FramingView view;
@@ -133,7 +150,7 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
     }
     case Format::None: break;
   }
-  throw Error(path + ": is not a data file psplat reads (.nrrd, .nhdr, .nii, .nii.gz, .ply, .gltf, .glb)");
+  throw Error(path + ": is not a data file psplat reads " + kReadable);
 }
 
 }  // namespace
@@ -141,12 +158,12 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
 bool isDataFile(const std::string& path) { return formatOf(path) != Format::None; }
 
 void loadSource(const JsonFields& source, Scene& scene, const std::string& baseDir) {
-  source.allowOnly({"file", "transfer_function", "shading", "terrain", "samples", "seed"});
+  source.allowOnly({"file", "array", "transfer_function", "shading", "terrain", "samples", "seed"});
   fs::path path(source.string("file"));
   if (path.is_relative() && !baseDir.empty()) path = fs::path(baseDir) / path;
   const Format format = formatOf(path.string());
   if (format == Format::None)
-    source.fail("file", "is \"" + path.string() + "\", not a data file psplat reads (.nrrd, .nhdr, .nii, .nii.gz, .ply, .gltf, .glb)");
+    source.fail("file", "is \"" + path.string() + "\", not a data file psplat reads " + kReadable);
   std::error_code ec;
   if (!fs::exists(path, ec)) source.fail("file", "names \"" + path.string() + "\", which does not exist");
   const std::string name = scene.name;

@@ -20,9 +20,19 @@ Ramp<glm::vec3> elevationColorMap() {
 }  // namespace
 
 TerrainParams parseTerrainParams(const JsonFields& f) {
-  f.allowOnly({"color_file", "height_scale", "fill_holes", "color_map", "shading"});
+  f.allowOnly({"color_file", "spacing", "height_scale", "fill_holes", "color_map", "shading"});
   TerrainParams p;
   p.colorFile = f.string("color_file", "");
+  if (f.has("spacing")) {
+    const nlohmann::json& s = f.raw("spacing");
+    const bool pair = s.is_array() && s.size() == 2 && s[0].is_number() && s[1].is_number();
+    const double x = pair ? s[0].get<double>() : 0.0, z = pair ? s[1].get<double>() : 0.0;
+    if (!(x > 0.0 && z > 0.0 && std::isfinite(x) && std::isfinite(z)))
+      f.fail("spacing", "must be [x, z], two positive numbers (the grid spacing along a row and between rows), got " +
+                            f.describe(s));
+    p.spacingGiven = true;
+    p.spacing = {x, z};
+  }
   p.heightScale = f.positive("height_scale", p.heightScale);
   p.fillHoles = f.boolean("fill_holes", p.fillHoles);
   if (f.has("color_map")) {

@@ -15,6 +15,8 @@ namespace psplat {
 
 struct TerrainParams {
   std::string colorFile;          // a 3-component NRRD of the same grid; empty: the colour map
+  bool spacingGiven = false;      // `spacing` replaces the height field's own
+  glm::dvec2 spacing{1.0};        // x (along the rows) and z (between rows), world units
   double heightScale = 1.0;       // vertical exaggeration of the heights
   bool fillHoles = true;          // add the hole-filling splats
   Ramp<glm::vec3> colorMap;       // over elevation normalised to [0, 1]; empty: the default map
