@@ -51,6 +51,87 @@ inline std::string gzip(const std::string& raw) {
   return out;
 }
 
+// `raw` as a raw deflate stream (no wrapper), as a zip entry holds it.
+inline std::string rawDeflate(const std::string& raw) {
+  z_stream z{};
+  deflateInit2(&z, 6, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY);
+  std::string out(deflateBound(&z, uLong(raw.size())) + 32, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
+  z.avail_in = uInt(raw.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
+
+inline std::string le16(std::uint32_t v) { return {char(v & 0xff), char((v >> 8) & 0xff)}; }
+inline std::string le32(std::uint32_t v) { return le16(v & 0xffff) + le16(v >> 16); }
+
+// One tar (ustar) entry: its 512-byte header and its data padded to 512 bytes.
+inline std::string tarEntry(const std::string& name, const std::string& data, char type = '0') {
+  std::string h(512, '\0');
+  auto put = [&](std::size_t at, const std::string& text) { h.replace(at, text.size(), text); };
+  auto octal = [](std::uint64_t v, int digits) {
+    std::string s(std::size_t(digits), '0');
+    for (int i = digits - 1; i >= 0; --i, v /= 8) s[std::size_t(i)] = char('0' + v % 8);
+    return s;
+  };
+  put(0, name.substr(0, 100));
+  put(100, "0000644");
+  put(108, "0000000");
+  put(116, "0000000");
+  put(124, octal(data.size(), 11));
+  put(136, octal(0, 11));
+  h[156] = type;
+  put(257, std::string("ustar\0", 6) + "00");
+  put(148, "        ");
+  unsigned sum = 0;
+  for (unsigned char c : h) sum += c;
+  put(148, octal(sum, 6) + std::string("\0 ", 2));
+  return h + data + std::string((512 - data.size() % 512) % 512, '\0');
+}
+
+// A tar archive of `entries` (made by tarEntry) and the two zero blocks that end it.
+inline std::string tarArchive(const std::vector<std::string>& entries) {
+  std::string out;
+  for (const auto& e : entries) out += e;
+  return out + std::string(1024, '\0');
+}
+
+// A zip archive: each item stored or deflated, local headers, central directory, end record.
+struct ZipItem {
+  std::string name;
+  std::string data;
+  bool deflate = true;
+};
+inline std::string zipArchive(const std::vector<ZipItem>& items) {
+  std::string body, directory;
+  for (const ZipItem& item : items) {
+    const std::string stored = item.deflate ? rawDeflate(item.data) : item.data;
+    const std::uint32_t crc = std::uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(item.data.data()), uInt(item.data.size())));
+    const std::uint32_t offset = std::uint32_t(body.size());
+    const std::string common = le16(20) + le16(0) + le16(item.deflate ? 8 : 0) + le16(0) + le16(0x21) + le32(crc) +
+                               le32(std::uint32_t(stored.size())) + le32(std::uint32_t(item.data.size())) +
+                               le16(std::uint32_t(item.name.size())) + le16(0);
+    body += le32(0x04034b50) + common + item.name + stored;
+    directory += le32(0x02014b50) + le16(20) + common + le16(0) + le16(0) + le16(0) + le32(0) + le32(offset) + item.name;
+  }
+  return body + directory + le32(0x06054b50) + le16(0) + le16(0) + le16(std::uint32_t(items.size())) +
+         le16(std::uint32_t(items.size())) + le32(std::uint32_t(directory.size())) + le32(std::uint32_t(body.size())) +
+         le16(0);
+}
+
+// A .npy file (format 1.0): the header numpy writes, padded to 64 bytes, then `data`.
+inline std::string npyFile(const std::string& descr, const std::string& shape, const std::string& data,
+                           const std::string& fortran = "False") {
+  std::string header = "{'descr': '" + descr + "', 'fortran_order': " + fortran + ", 'shape': " + shape + ", }";
+  const std::size_t total = 10 + header.size() + 1;
+  header += std::string((64 - total % 64) % 64, ' ') + "\n";
+  return std::string("\x93NUMPY\x01\x00", 8) + le16(std::uint32_t(header.size())) + header + data;
+}
+
 template <typename T>
 std::string bytesOf(const std::vector<T>& values) {
   std::string s(values.size() * sizeof(T), '\0');
