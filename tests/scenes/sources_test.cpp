@@ -2,6 +2,7 @@
 #include "scenes/sources.h"
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,8 @@ bool haveSharedData() { return std::filesystem::exists(sharedData("ct_head.nrrd"
 }  // namespace
 
 TEST(Sources, RecognisesDataFilesByExtension) {
-  for (const char* name : {"a.nrrd", "a.nhdr", "a.nii", "A.NII.GZ", "a.ply", "a.gltf", "a.glb"}) EXPECT_TRUE(isDataFile(name)) << name;
+  for (const char* name : {"a.nrrd", "a.nhdr", "a.nii", "A.NII.GZ", "a.inv3", "a.npz", "a.ply", "a.gltf", "a.glb"})
+    EXPECT_TRUE(isDataFile(name)) << name;
   for (const char* name : {"a.json", "checkerboard", "a.gz", "a.png"}) EXPECT_FALSE(isDataFile(name)) << name;
 }
 
@@ -265,11 +267,72 @@ TEST(Sources, TheCheckerboardSceneFileLoadsWithoutSharedData) {
   EXPECT_EQ(scene.image.width, 256u);
 }
 
-TEST(SharedData, SceneFilesInTheRepositoryLoad) {
+TEST(SharedData, ConfocalSceneFileLoads) {
   if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << sharedData("");
-  for (const char* name : {"terrain.json", "head_ct.json", "confocal_nuclei.json"}) {
-    const Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/" + name);
-    EXPECT_FALSE(scene.splats.empty()) << name;
-    EXPECT_LE(scene.splats.size(), 400000u) << name;
+  const Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/confocal_nuclei.json");
+  EXPECT_FALSE(scene.splats.empty());
+  EXPECT_LE(scene.splats.size(), 400000u);
+}
+
+namespace {
+
+const char* const kCranium = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3";
+const char* const kJacksboro = "/usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz";
+
+nlohmann::json sceneDocument(const std::string& name) {
+  std::ifstream in(std::string(PSPLAT_SOURCE_DIR) + "/scenes/" + name);
+  return nlohmann::json::parse(in);
+}
+
+// The scene file as it was when it read the shared NRRD: its source file replaced, and the
+// fields only the package's file needs removed.
+Scene asSharedNrrd(nlohmann::json document, const std::string& nrrd) {
+  nlohmann::json& source = document["source"];
+  source["file"] = sharedData(nrrd);
+  source.erase("array");
+  if (source.contains("terrain")) source["terrain"].erase("spacing");
+  return parseSceneJson(document, nrrd + " scene", "");
+}
+
+void expectSameScene(const Scene& a, const Scene& b) {
+  ASSERT_EQ(a.splats.size(), b.splats.size());
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < a.splats.size(); ++i)
+    different += a.splats[i].position != b.splats[i].position || a.splats[i].color != b.splats[i].color ||
+                 a.splats[i].alpha != b.splats[i].alpha || a.splats[i].radius != b.splats[i].radius ||
+                 a.splats[i].normal != b.splats[i].normal;
+  EXPECT_EQ(different, 0u) << "splats differ";
+  ASSERT_EQ(a.shapes.size(), b.shapes.size());
+  for (std::size_t i = 0; i < a.shapes.size(); ++i) {
+    EXPECT_EQ(a.shapes[i].radii, b.shapes[i].radii);
+    if (a.shapes[i].radii != b.shapes[i].radii) break;
   }
+  EXPECT_EQ(a.spacing, b.spacing);
+  EXPECT_EQ(a.kernel.radius, b.kernel.radius);
+  EXPECT_EQ(a.camera.eye, b.camera.eye);
+  EXPECT_EQ(a.camera.target, b.camera.target);
+  EXPECT_EQ(a.image.width, b.image.width);
+  EXPECT_EQ(a.warnings.size(), b.warnings.size());  // they name different files
+}
+
+}  // namespace
+
+TEST(DebianData, HeadCtSceneFileReadsTheInVesaliusSample) {
+  if (!std::filesystem::exists(kCranium))
+    GTEST_SKIP() << kCranium << " is not installed (Debian package invesalius-examples; ./setup.sh --data)";
+  const Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/head_ct.json");
+  EXPECT_EQ(scene.splats.size(), 250000u);  // max_splats
+  EXPECT_DOUBLE_EQ(scene.spacing, 0.9570312);
+  if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << sharedData("") << ", nothing to compare with";
+  expectSameScene(scene, asSharedNrrd(sceneDocument("head_ct.json"), "ct_head.nrrd"));
+}
+
+TEST(DebianData, TerrainSceneFileReadsMatplotlibsSampleDem) {
+  if (!std::filesystem::exists(kJacksboro))
+    GTEST_SKIP() << kJacksboro << " is not installed (Debian package python-matplotlib-data; ./setup.sh --data)";
+  const Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/terrain.json");
+  EXPECT_EQ(scene.splats.size(), 182821u);  // scenes/README.md's count
+  EXPECT_DOUBLE_EQ(scene.spacing, 92.5);    // terrain.spacing [74.5, 92.5], as the NRRD's spacings
+  if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << sharedData("") << ", nothing to compare with";
+  expectSameScene(scene, asSharedNrrd(sceneDocument("terrain.json"), "terrain_jacksboro_dem.nrrd"));
 }
