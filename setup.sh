@@ -3,8 +3,20 @@
 # the default scene (the paper's Fig. 7 checkerboard) to checkerboard.png.
 #   ./setup.sh            install, build, render
 #   ./setup.sh --build    install and build only
+#   --data                also install the Debian packages that hold the head CT and terrain data
+#                         (scenes/head_ct.json, scenes/terrain.json); combines with either form
 set -euo pipefail
 cd "$(dirname "$0")"
+
+build_only=false
+data=false
+for arg in "$@"; do
+  case "$arg" in
+    --build) build_only=true ;;
+    --data) data=true ;;
+    *) echo "setup: unknown option $arg (use --build, --data or both)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   cmake ninja-build g++ pkg-config
@@ -13,6 +25,12 @@ packages=(
   libgtest-dev libbenchmark-dev libgmp-dev libtinygltf-dev libcairo2-dev fonts-dejavu-core libcli11-dev
   libglfw3-dev xvfb xauth
 )
+# The data scenes' files, read where the packages put them.
+data_files=(/usr/share/doc/invesalius-examples/examples/Cranium.inv3
+            /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz)
+if $data; then
+  packages+=(invesalius-examples python-matplotlib-data)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -25,10 +43,17 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+if $data; then
+  for f in "${data_files[@]}"; do
+    # Minimal images may keep dpkg from unpacking /usr/share/doc (a path-exclude in /etc/dpkg/dpkg.cfg.d).
+    [ -f "$f" ] || echo "setup: $f is missing although its package is installed; is /usr/share/doc excluded in /etc/dpkg/dpkg.cfg.d?" >&2
+  done
+fi
+
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)"
 
-if [ "${1:-}" != "--build" ]; then
+if ! $build_only; then
   ./build/psplat render checkerboard --show-k -o checkerboard.png --stats checkerboard.json
   echo "setup: wrote checkerboard.png ($(grep -o '"device": "[^"]*"' checkerboard.json))"
 fi
