@@ -61,7 +61,6 @@ double maxAbsDifference(const ImageData& a, const ImageData& b) {
   return worst;
 }
 
-bool haveSharedData() { return std::filesystem::is_directory(std::string(PSPLAT_SHARED_DIR) + "/data"); }
 
 class ComputeBackend : public RenderTest {
  protected:
@@ -282,12 +281,17 @@ TEST_F(ComputeBackend, StaticViewRedrawsWithoutPreparingAgain) {
 }
 
 TEST_F(ComputeBackend, DataScenesEqualRaster) {
-  if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << PSPLAT_SHARED_DIR << "/data";
+  std::string missing;
   for (const char* name : {"head_ct.json", "confocal_nuclei.json", "terrain.json"}) {
+    if (const std::string file = missingSceneData(name); !file.empty()) {
+      missing += (missing.empty() ? "" : ", ") + file;
+      continue;
+    }
     Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/" + name);
     scene.image = {96, 96};
     expectSameImage(scene, name);
   }
+  if (!missing.empty()) GTEST_SKIP() << "data scenes not compared, their data not found: " << missing;
 }
 
 // The hardware model's compute policy: core/composite.glsl compiled as C++ reproduces the

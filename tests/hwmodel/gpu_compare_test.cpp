@@ -117,9 +117,9 @@ TEST_P(GpuCompare, CheckerboardMatchesEveryBit) {
 TEST(GpuCompareScenes, TerrainXrayMatchesEveryBitWithTiesSnappedAwayFromZero) {
   // The terrain puts one splat centre exactly half a 1/256-pixel unit off the grid, with its
   // right edge on a pixel centre: lavapipe covers that pixel, so its snapping rounds ties up.
-  // Only a clone without the shared data skips; any other error loading the terrain fails.
-  const std::string data = std::string(PSPLAT_SHARED_DIR) + "/data";
-  if (!std::filesystem::is_directory(data)) GTEST_SKIP() << "shared data not found at " << data;
+  // Only a machine without the terrain's data file skips; any other error loading it fails.
+  if (const std::string missing = test::missingSceneData("terrain.json"); !missing.empty())
+    GTEST_SKIP() << missing << " not found (Debian package python-matplotlib-data; ./setup.sh --data)";
   Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/terrain.json");
   scene.composite = Composite::Xray;
   EXPECT_EQ(compare(scene, Case{"fp32", TargetFormat::Rgba32f}).mismatchedPixels, 0u);
