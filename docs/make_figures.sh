@@ -22,7 +22,11 @@ for aa in none swan; do
 done
 # Fig. 8: the terrain (a DEM with an elevation colour map; the paper's had a photograph).
 # Fig. 10: the confocal stack (cubic kernel, transfer function t = F(gradient, density)).
-if [ -f ../shared/data/terrain_jacksboro_dem.nrrd ]; then
+# The data scenes' files: two Debian packages' (./setup.sh --data) and the shared confocal stack.
+cranium=/usr/share/doc/invesalius-examples/examples/Cranium.inv3
+jacksboro=/usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz
+confocal=../shared/data/confocal_nuclei.nrrd
+if [ -f $jacksboro ] && [ -f $confocal ]; then
   for aa in none swan; do
     $psplat render scenes/terrain.json --aa $aa -o $out/terrain_$aa.png 2>/dev/null
     $psplat render scenes/confocal_nuclei.json --aa $aa -o $out/confocal_$aa.png 2>/dev/null
@@ -44,7 +48,7 @@ done
 ./build/psplat_footprint_error --image $out/footprint_mappings.png > $out/footprint_error.md 2>/dev/null
 # The head CT (0.957 x 0.957 x 1.5 mm voxels) with per-axis ellipsoidal kernels, and as psplat
 # drew it before it had them (each kernel its bounding sphere, --spheres).
-if [ -f ../shared/data/ct_head.nrrd ]; then
+if [ -f $cranium ]; then
   $psplat render scenes/head_ct.json -o $out/head_ct_ellipsoids.png 2>/dev/null
   $psplat render scenes/head_ct.json --spheres -o $out/head_ct_spheres.png 2>/dev/null
 fi
@@ -59,7 +63,7 @@ $psplat tradeoff checkerboard --size 128x128 --sweep aa=none,swan accum=unorm8,u
   --plot $out/tradeoff_checkerboard_accum.png > $out/tradeoff_checkerboard_accum.md 2>/dev/null
 $psplat tradeoff checkerboard --size 128x128 --ref-filter gaussian --sweep aa=none,swan,ewa,mip --frames 3 \
   --json $out/tradeoff_checkerboard_gaussian.json > $out/tradeoff_checkerboard_gaussian.md 2>/dev/null
-if [ -f ../shared/data/ct_head.nrrd ]; then
+if [ -f $cranium ] && [ -f $jacksboro ] && [ -f $confocal ]; then
   for scene in terrain head_ct confocal_nuclei; do
     $psplat tradeoff scenes/$scene.json --size 128x128 --ref-samples 4 --sweep aa=none,swan,ewa footprint=plane,exact \
       --frames 3 --json $out/tradeoff_$scene.json --plot $out/tradeoff_$scene.png > $out/tradeoff_$scene.md 2>/dev/null

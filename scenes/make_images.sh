@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates scenes/images/, the renders scenes/README.md shows, from the scene files. Run from
-# the repository root with a built psplat (default ./build/psplat; or pass its path) and
-# ../shared/data beside the repository.
+# the repository root with a built psplat (default ./build/psplat; or pass its path), the Debian
+# packages' data installed (./setup.sh --data) and ../shared/data beside the repository.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 psplat=${1:-./build/psplat}
