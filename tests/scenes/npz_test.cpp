@@ -87,6 +87,40 @@ TEST(Npz, ReadsOtherDtypesBigEndianAndFormatVersion2) {
   EXPECT_FLOAT_EQ(u.at(0, 1, 0), 250.0f);
 }
 
+TEST(Npz, ReadsZip64SizesAndTheZip64EndOfCentralDirectory) {
+  // One stored entry whose central directory record keeps its sizes and offset in a zip64
+  // field, and an end record that defers to the zip64 one, as zip writers do past 4 GiB.
+  const std::string npy = heights(), name = "elevation.npy";
+  const std::uint32_t crc = std::uint32_t(crc32(0L, reinterpret_cast<const Bytef*>(npy.data()), uInt(npy.size())));
+  auto le64 = [](std::uint64_t v) { return le32(std::uint32_t(v)) + le32(std::uint32_t(v >> 32)); };
+  const std::string local = le32(0x04034b50) + le16(45) + le16(0) + le16(0) + le16(0) + le16(0x21) + le32(crc) +
+                            le32(std::uint32_t(npy.size())) + le32(std::uint32_t(npy.size())) +
+                            le16(std::uint32_t(name.size())) + le16(0) + name + npy;
+  auto central = [&](const std::string& extra) {
+    return le32(0x02014b50) + le16(45) + le16(45) + le16(0) + le16(0) + le16(0) + le16(0x21) + le32(crc) +
+           le32(0xffffffffu) + le32(0xffffffffu) + le16(std::uint32_t(name.size())) +
+           le16(std::uint32_t(extra.size())) + le16(0) + le16(0) + le16(0) + le32(0) + le32(0xffffffffu) + name + extra;
+  };
+  auto archive = [&](const std::string& directory, const std::string& locatorSignature) {
+    const std::string end64 = le32(0x06064b50) + le64(44) + le16(45) + le16(45) + le32(0) + le32(0) + le64(1) +
+                              le64(1) + le64(directory.size()) + le64(local.size());
+    const std::string locator = locatorSignature + le32(0) + le64(local.size() + directory.size()) + le32(1);
+    const std::string end = le32(0x06054b50) + le16(0) + le16(0) + le16(0xffff) + le16(0xffff) + le32(0xffffffffu) +
+                            le32(0xffffffffu) + le16(0);
+    return local + directory + end64 + locator + end;
+  };
+  const std::string zip64 = le16(1) + le16(24) + le64(npy.size()) + le64(npy.size()) + le64(0);
+  const Volume v = parse(archive(central(zip64), le32(0x07064b50)));
+  EXPECT_FLOAT_EQ(v.at(1, 2, 0), 201.0f);
+
+  EXPECT_EQ(refusal(archive(central(zip64), "xxxx")),
+            "t.npz: the zip's end of central directory says zip64, but no zip64 locator precedes it");
+  EXPECT_EQ(refusal(archive(central(""), le32(0x07064b50))),
+            "t.npz: entry \"elevation.npy\" says zip64 sizes but has no zip64 field");
+  EXPECT_EQ(refusal(archive(central(le16(1) + le16(8) + le64(npy.size())), le32(0x07064b50))),
+            "t.npz: the zip64 field of entry \"elevation.npy\" is too short");
+}
+
 TEST(Npz, ArraysThatAreNoHeightFieldAreRefusedWithTheirFieldAndValue) {
   std::string message = refusal(zipArchive({{"topo.npy", heights()}, {"dx.npy", scalar(1)}}));
   EXPECT_EQ(message, "t.npz: holds no array \"elevation\" (it holds topo, dx)");
