@@ -7,7 +7,7 @@ endif()
 # Coverage feedback from the loaders themselves.
 target_compile_options(psplat_scenes PRIVATE -fsanitize=fuzzer-no-link)
 
-foreach(format nrrd nifti ply gltf)
+foreach(format nrrd nifti inv3 npz ply gltf)
   add_executable(psplat_fuzz_${format} fuzz_${format}.cpp)
   target_link_libraries(psplat_fuzz_${format} PRIVATE psplat_scenes)
   target_compile_options(psplat_fuzz_${format} PRIVATE -fsanitize=fuzzer)
