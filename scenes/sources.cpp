@@ -23,6 +23,14 @@ enum class Format { None, Nrrd, Nifti, Inv3, Npz, Ply, Gltf };
 
 const char* const kReadable = "(.nrrd, .nhdr, .nii, .nii.gz, .inv3, .npz, .ply, .gltf, .glb)";
 
+// The Debian package whose files `path` lies among, for the scenes that read package data: a
+// missing file then says what installs it.
+const char* debianPackageOf(const std::string& path) {
+  if (path.rfind("/usr/share/doc/invesalius-examples/", 0) == 0) return "invesalius-examples";
+  if (path.rfind("/usr/share/matplotlib/mpl-data/", 0) == 0) return "python-matplotlib-data";
+  return nullptr;
+}
+
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -165,7 +173,12 @@ void loadSource(const JsonFields& source, Scene& scene, const std::string& baseD
   if (format == Format::None)
     source.fail("file", "is \"" + path.string() + "\", not a data file psplat reads " + kReadable);
   std::error_code ec;
-  if (!fs::exists(path, ec)) source.fail("file", "names \"" + path.string() + "\", which does not exist");
+  if (!fs::exists(path, ec)) {
+    const char* package = debianPackageOf(path.string());
+    source.fail("file", "names \"" + path.string() + "\", which does not exist" +
+                            (package ? std::string(" (Debian package ") + package + " holds it; ./setup.sh --data installs it)"
+                                     : std::string()));
+  }
   const std::string name = scene.name;
   load(path.string(), format, &source, baseDir, scene);
   if (!name.empty()) scene.name = name;

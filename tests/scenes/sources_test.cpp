@@ -228,6 +228,12 @@ TEST(Sources, SourceFieldsAreCheckedWithTheirPath) {
               "field source.terrain applies to volumes, height fields and glTF meshes only"));
   EXPECT_TRUE(contains(errorOf([&] { loadScene(writeFile("b.json", R"({"source": {"file": "nothere.nrrd"}})")); }),
               "which does not exist"));
+  EXPECT_TRUE(contains(
+      errorOf([&] {
+        loadScene(writeFile("e.json", R"({"source": {"file": "/usr/share/matplotlib/mpl-data/sample_data/none.npz"}})"));
+      }),
+      "e.json: field source.file names \"/usr/share/matplotlib/mpl-data/sample_data/none.npz\", which does not exist "
+      "(Debian package python-matplotlib-data holds it; ./setup.sh --data installs it)"));
   EXPECT_TRUE(contains(errorOf([&] { loadScene(writeFile("c.json", R"({"source": {"file": "p.ply", "colour": 1}})")); }),
               "unknown field source.colour"));
   EXPECT_TRUE(contains(errorOf([&] { loadScene(writeFile("d.json", R"({"source": {"file": "p.txt"}})")); }),
