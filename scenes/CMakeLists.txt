@@ -11,6 +11,8 @@ add_library(psplat_loaders STATIC
   loaders/raw_data.cpp
   loaders/nrrd.cpp
   loaders/nifti.cpp
+  loaders/inv3.cpp
+  loaders/npz.cpp
   loaders/classification.cpp
   loaders/terrain.cpp
   loaders/ply.cpp
