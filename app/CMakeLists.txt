@@ -10,6 +10,8 @@ add_library(psplat_app STATIC
   headless.cpp
   render.cpp
   image_io.cpp
+  image_read.cpp
+  compare.cpp
   bench.cpp
   flythrough.cpp
 )
@@ -38,6 +40,7 @@ add_executable(psplat
   cli/hw_command.cpp
   cli/flythrough_command.cpp
   cli/tradeoff_command.cpp
+  cli/compare_command.cpp
 )
 target_link_libraries(psplat PRIVATE psplat_app psplat_hwmodel psplat_tradeoff CLI11::CLI11)
 psplat_exact_float(psplat)

@@ -7,20 +7,59 @@
 
 namespace psplat::metrics {
 
+namespace {
+
+double psnrOf(double rmse) { return rmse > 0.0 ? -20.0 * std::log10(rmse) : std::numeric_limits<double>::infinity(); }
+double absDifference(double d) { return std::isnan(d) ? INFINITY : std::abs(d); }  // a NaN is the largest error
+
+}  // namespace
+
 ImageErrors compareImages(std::span<const double> image, std::span<const double> reference) {
-  ImageErrors e;
   const std::size_t n = std::min(image.size(), reference.size());
-  double sum2 = 0.0, alpha = 0.0, referenceAlpha = 0.0;
+  return compareChannels(image.first(n), reference.first(n), std::uint32_t(n / 4), 1, 4, INFINITY).all;
+}
+
+ImageDifference compareChannels(std::span<const double> image, std::span<const double> reference,
+                                std::uint32_t width, std::uint32_t height, int channels, double tolerance) {
+  ImageDifference r;
+  const std::size_t pixels = std::size_t(width) * height, c = std::size_t(std::max(channels, 1));
+  const std::size_t n = std::min({image.size(), reference.size(), pixels * c});
+  r.channels.assign(c, {});
+  r.pixelMaxAbs.assign(pixels, 0.0);
+  std::vector<double> sum2(c, 0.0), sumAbs(c, 0.0);
+  double all2 = 0.0, alpha = 0.0, referenceAlpha = 0.0;
+  r.beyondBox = {int(width), int(height), 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
-    const double d = image[i] - reference[i];
-    sum2 += d * d;
-    e.maxAbs = std::max(e.maxAbs, std::isnan(d) ? INFINITY : std::abs(d));  // a NaN is the largest error
-    if (i % 4 == 3) alpha += image[i], referenceAlpha += reference[i];
+    const std::size_t ch = i % c, p = i / c;
+    const double d = image[i] - reference[i], a = absDifference(d);
+    all2 += d * d;
+    r.all.maxAbs = std::max(r.all.maxAbs, a);
+    sum2[ch] += d * d;
+    sumAbs[ch] += a;
+    r.channels[ch].maxAbs = std::max(r.channels[ch].maxAbs, a);
+    if (c == 4 && ch == 3) alpha += image[i], referenceAlpha += reference[i];
+    r.pixelMaxAbs[p] = std::max(r.pixelMaxAbs[p], a);
   }
-  e.rmse = n ? std::sqrt(sum2 / double(n)) : 0.0;
-  e.psnrDb = e.rmse > 0.0 ? -20.0 * std::log10(e.rmse) : std::numeric_limits<double>::infinity();
-  e.energyError = referenceAlpha != 0.0 ? (alpha - referenceAlpha) / referenceAlpha : (alpha != 0.0 ? INFINITY : 0.0);
-  return e;
+  for (std::size_t p = 0; p < pixels; ++p)
+    if (r.pixelMaxAbs[p] > tolerance) {
+      const int x = int(p % width), y = int(p / width);
+      ++r.pixelsBeyond;
+      r.beyondBox = {std::min(r.beyondBox.x0, x), std::min(r.beyondBox.y0, y), std::max(r.beyondBox.x1, x + 1),
+                     std::max(r.beyondBox.y1, y + 1)};
+    }
+  if (r.pixelsBeyond == 0) r.beyondBox = {};
+  const double perChannel = double(n / c);
+  for (std::size_t ch = 0; ch < c; ++ch) {
+    ChannelErrors& e = r.channels[ch];
+    e.rmse = perChannel > 0 ? std::sqrt(sum2[ch] / perChannel) : 0.0;
+    e.meanAbs = perChannel > 0 ? sumAbs[ch] / perChannel : 0.0;
+    e.psnrDb = psnrOf(e.rmse);
+  }
+  r.all.rmse = n ? std::sqrt(all2 / double(n)) : 0.0;
+  r.all.psnrDb = psnrOf(r.all.rmse);
+  r.all.energyError =
+      referenceAlpha != 0.0 ? (alpha - referenceAlpha) / referenceAlpha : (alpha != 0.0 ? INFINITY : 0.0);
+  return r;
 }
 
 double powerAbove(std::span<const double> rgba, std::uint32_t width, Rect r, int channel, double cutoff) {

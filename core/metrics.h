@@ -23,6 +23,29 @@ struct Rect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // half-open, pixels
 };
 
+// One channel's differences (psplat compare): over every pixel of that channel.
+struct ChannelErrors {
+  double rmse = 0.0;     // root mean square difference
+  double maxAbs = 0.0;   // largest absolute difference (+inf where either value is NaN)
+  double meanAbs = 0.0;  // mean absolute difference
+  double psnrDb = 0.0;   // 20 log10(1 / rmse): peak 1; +inf when the channel agrees
+};
+
+struct ImageDifference {
+  std::vector<ChannelErrors> channels;  // one per channel, in the images' order
+  ImageErrors all;                      // over every channel of every pixel, as compareImages
+  std::size_t pixelsBeyond = 0;         // pixels where some channel differs by more than the tolerance
+  Rect beyondBox;                       // the smallest rectangle holding them (empty when none)
+  std::vector<double> pixelMaxAbs;      // each pixel's largest channel difference, row 0 the top
+};
+
+// `image` against `reference`: `width` x `height` pixels of `channels` interleaved values each,
+// row 0 the top. A pixel is beyond `tolerance` when any of its channels differs by more than it
+// (a NaN on either side always is). `all.energyError` is taken from the fourth channel when
+// there are four, else it is 0.
+ImageDifference compareChannels(std::span<const double> image, std::span<const double> reference,
+                                std::uint32_t width, std::uint32_t height, int channels, double tolerance);
+
 // The fraction of a region's AC power (one channel, mean removed, Hann window) above `cutoff`
 // cycles per pixel on either axis, by a 2D DFT: what sampling at 1/(2 cutoff) pixels folds back
 // as aliasing.

@@ -11,5 +11,8 @@ int runHw(int argc, char** argv);      // psplat hw ...       (app/cli/hw_comman
 int runFlythrough(int argc, char** argv);  // psplat flythrough ... (app/cli/flythrough_command.cpp)
 int runTradeoff(int argc, char** argv);    // psplat tradeoff ...   (app/cli/tradeoff_command.cpp)
 int runView(int argc, char** argv);        // psplat view ...       (app/cli/view_command.cpp)
+// psplat compare: exit 0 within the tolerance, 1 beyond it, 2 a usage error or images that
+// cannot be compared (app/cli/compare_command.cpp).
+int runCompare(int argc, char** argv);
 
 }  // namespace psplat::cli

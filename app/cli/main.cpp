@@ -21,6 +21,7 @@ const char* kHelp =
     "  hw advise SCENE                   the fewest accumulation bits that keep a scene within tolerance\n"
     "  tradeoff SCENE --sweep KEY=V,...  time and error of every combination of choices, the Pareto front\n"
     "  view SCENE                        fly through a scene in a window, switching modes on keys\n"
+    "  compare IMAGE REFERENCE           rmse, max, mean, PSNR per channel; exit 1 beyond --tolerance\n"
     "\n"
     "'psplat COMMAND --help' explains each command's options.\n"
     "Exit codes: 0 success, 1 bad input or a failed render, 2 a usage error, 3 a Vulkan validation message.\n"
@@ -45,12 +46,13 @@ int main(int argc, char** argv) {
     if (command == "flythrough") return psplat::cli::runFlythrough(argc - 1, argv + 1);
     if (command == "tradeoff") return psplat::cli::runTradeoff(argc - 1, argv + 1);
     if (command == "view") return psplat::cli::runView(argc - 1, argv + 1);
+    if (command == "compare") return psplat::cli::runCompare(argc - 1, argv + 1);
   } catch (const std::exception& e) {
     // Commands report their own errors; this is the last line of defence against a crash.
     std::fprintf(stderr, "psplat %s: %s\n", command.c_str(), e.what());
     return 1;
   }
-  std::fprintf(stderr, "psplat: unknown command \"%s\"; the commands are render, flythrough, bench, hw, tradeoff and view (see psplat --help)\n",
+  std::fprintf(stderr, "psplat: unknown command \"%s\"; the commands are render, flythrough, bench, hw, tradeoff, view and compare (see psplat --help)\n",
                command.c_str());
   return 2;
 }

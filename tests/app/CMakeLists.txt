@@ -7,3 +7,7 @@ psplat_add_test(test_tradeoff SOURCES tradeoff_test.cpp LIBS nlohmann_json::nloh
 add_dependencies(test_tradeoff psplat)
 psplat_add_test(test_image_io SOURCES image_io_test.cpp LIBS psplat_app OpenEXR::OpenEXR PNG::PNG)
 add_subdirectory(viewer)
+# psplat compare gating a golden image (tests/app/data/README.md says how it is regenerated).
+find_package(ZLIB REQUIRED)
+psplat_add_test(test_compare SOURCES compare_test.cpp LIBS nlohmann_json::nlohmann_json ZLIB::ZLIB)
+add_dependencies(test_compare psplat)
