@@ -25,7 +25,8 @@ done
 # The data scenes' files: two Debian packages' (./setup.sh --data) and the shared confocal stack.
 cranium=/usr/share/doc/invesalius-examples/examples/Cranium.inv3
 jacksboro=/usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz
-confocal=../shared/data/confocal_nuclei.nrrd
+# The confocal stack's file, wherever scenes/confocal_nuclei.json finds it (no package carries it).
+confocal=scenes/$(sed -n 's/.*"file": *"\([^"]*\)".*/\1/p' scenes/confocal_nuclei.json)
 if [ -f $jacksboro ] && [ -f $confocal ]; then
   for aa in none swan; do
     $psplat render scenes/terrain.json --aa $aa -o $out/terrain_$aa.png 2>/dev/null
