@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 #include <png.h>
-#include <sys/wait.h>
 
 #include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -25,22 +25,7 @@ namespace fs = std::filesystem;
 using psplat::test::Outcome;
 Outcome run(const std::string& args) { return psplat::test::runPsplat(args); }
 
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("psplat_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+using CliTest = psplat::test::TempFolderTest;
 
 const char* kOneSplat = R"({"camera": {"eye": [0,0,-10], "target": [0,0,0], "up": [0,1,0], "fov_y_deg": 60},
   "image": {"width": 32, "height": 24}, "spacing": 1.0, "kernel": {"type": "gaussian", "radius": 2.0},
@@ -298,7 +283,7 @@ TEST_P(CliUsageTest, IsRefusedWithOneSentenceAndWritesNothing) {
   const Outcome r = run(c.command + " " + args);
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_EQ(r.output, "psplat " + c.command + ": " + c.sentence + " (see psplat " + c.command + " --help)\n");
-  EXPECT_TRUE(fs::is_empty(dir_)) << "a refused command wrote into " << dir_;
+  EXPECT_TRUE(fs::is_empty(folder())) << "a refused command wrote into " << folder();
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -367,7 +352,7 @@ TEST_P(CliErrorTest, ExitsNonZeroWithOneSentenceAndLeavesNoFile) {
   EXPECT_EQ(r.exitCode, bad.exitCode) << r.output;
   EXPECT_NE(r.output.find(bad.message), std::string::npos) << "output was: " << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-  for (const auto& entry : fs::directory_iterator(dir_))
+  for (const auto& entry : fs::directory_iterator(folder()))
     EXPECT_EQ(entry.path().extension(), ".json") << "left behind: " << entry.path();
 }
 

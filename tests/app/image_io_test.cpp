@@ -18,6 +18,7 @@
 #include <png.h>
 
 #include "app/image_io.h"
+#include "tests/common/temp_folder.h"
 
 namespace psplat {
 namespace {
@@ -32,11 +33,8 @@ ImageData gradient() {
   return image;
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("psplat_io_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+// `name` in the test's own folder (tests/common/temp_folder.h), removed when the test ends.
+fs::path scratch(const std::string& name) { return test::tempPath(name); }
 
 TEST(ImageIo, ExrHoldsTheFloatsExactly) {
   const ImageData image = gradient();
@@ -77,11 +75,10 @@ TEST(ImageIo, PngHoldsRgbRoundedAndClampedToEightBits) {
 }
 
 TEST(ImageIo, AWriteRefusedBeforeItStartsLeavesNoFile) {
-  const fs::path dir = scratch("x").parent_path();
+  const fs::path dir = test::testFolder();
   EXPECT_THROW(writeImage((dir / "missing" / "a.png").string(), gradient()), Error);
   EXPECT_THROW(writeImage((dir / "a.tiff").string(), gradient()), Error);
-  for (const auto& entry : fs::directory_iterator(dir))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  EXPECT_TRUE(fs::is_empty(dir)) << "a refused write left a file in " << dir;
 }
 
 // An empty folder of the test's own, so that "nothing is left" means the folder is empty.

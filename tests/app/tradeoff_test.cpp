@@ -4,9 +4,6 @@
 // and bad sweeps refused before anything renders. Validation layer on.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -25,20 +23,12 @@ namespace fs = std::filesystem;
 using psplat::test::Outcome;
 Outcome run(const std::string& args) { return psplat::test::runPsplat("tradeoff " + args); }
 
-class Tradeoff : public ::testing::Test {
+class Tradeoff : public psplat::test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("psplat_tradeoff_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  nlohmann::json read(const std::string& name) const {
+  static nlohmann::json read(const std::string& name) {
     std::ifstream in(path(name));
     return nlohmann::json::parse(in);
   }
-  fs::path dir_;
 };
 
 const char* kSmall = "checkerboard --size 48x40 --frames 1 --ref-samples 4";

@@ -1,5 +1,5 @@
 // Running the psplat program as a user does, for the command-line tests: its exit code and
-// everything it printed, with the validation layer on.
+// everything it printed, with the validation layer on; and any other shell command the same way.
 #pragma once
 
 #include <sys/wait.h>
@@ -15,9 +15,9 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-inline Outcome runPsplat(const std::string& args) {
-  const std::string command = std::string("PSPLAT_VALIDATION=1 ") + PSPLAT_BINARY_DIR + "/psplat " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// A shell command's exit code and everything it printed (stderr too).
+inline Outcome runCommand(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   Outcome out{-1, ""};
   if (!pipe) return out;
   std::array<char, 4096> buffer;
@@ -25,6 +25,10 @@ inline Outcome runPsplat(const std::string& args) {
   const int status = pclose(pipe);
   out.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
+}
+
+inline Outcome runPsplat(const std::string& args) {
+  return runCommand(std::string("PSPLAT_VALIDATION=1 ") + PSPLAT_BINARY_DIR + "/psplat " + args);
 }
 
 }  // namespace psplat::test

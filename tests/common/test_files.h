@@ -1,14 +1,12 @@
-// Small data files written by the tests themselves, and a helper that returns the message of
-// the psplat::Error a call throws.
+// Small data files written by the tests themselves (in the test's own folder, temp_folder.h),
+// gzip streams and raw bytes for them, and the message of the psplat::Error a call throws
+// (error_of.h).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,23 +16,10 @@
 #include <glm/glm.hpp>
 
 #include "model/scene.h"
+#include "tests/common/error_of.h"
+#include "tests/common/temp_folder.h"
 
 namespace psplat::test {
-
-inline std::string tempPath(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "psplat_loaders" / (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
-
-inline std::string writeFile(const std::string& name, const std::string& bytes) {
-  const std::string path = tempPath(name);
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), std::streamsize(bytes.size()));
-  return path;
-}
 
 // `raw` compressed as a gzip stream, as .nii.gz files and NRRD's gzip encoding hold it.
 inline std::string gzip(const std::string& raw) {
@@ -56,23 +41,6 @@ std::string bytesOf(const std::vector<T>& values) {
   std::string s(values.size() * sizeof(T), '\0');
   if (!values.empty()) std::memcpy(s.data(), values.data(), s.size());
   return s;
-}
-
-// The message of the Error `call` throws; an empty string (and a test failure) when it throws none.
-inline std::string errorOf(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a psplat::Error";
-  return "";
-}
-
-// Whether `text` contains `part`, saying both when it does not.
-inline ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
 }
 
 inline std::string sharedData(const std::string& name) { return std::string(PSPLAT_SHARED_DIR) + "/data/" + name; }

@@ -19,6 +19,7 @@
 #include "hwmodel/compute_model.h"
 #include "tests/common/random_scenes.h"
 #include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
 #include "scenes/scene_loader.h"
 
 using namespace psplat;
@@ -347,7 +348,8 @@ TEST_F(ComputeBackend, HardwareModelComputePolicyCanFail) {
 }
 
 TEST(ComputeBackendCli, BadBackendIsOneSentenceNamingOptionAndValue) {
-  for (const std::string command : {"render checkerboard -o never.png", "bench --splats 10"}) {
+  for (const std::string& command :
+       {"render checkerboard -o " + tempPath("never.png"), std::string("bench --splats 10")}) {
     const Outcome out = runPsplat(command + " --backend bogus");
     EXPECT_EQ(out.exitCode, 2) << out.output;
     EXPECT_NE(out.output.find("--backend is \"bogus\"; it must be raster or compute"), std::string::npos) << out.output;

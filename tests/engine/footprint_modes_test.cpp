@@ -10,6 +10,7 @@
 #include "engine_fixture.h"
 #include "model/ellipsoid.h"
 #include "scenes/scene_loader.h"
+#include "tests/common/temp_folder.h"
 
 namespace psplat::test {
 namespace {
@@ -237,7 +238,7 @@ TEST_F(RenderTest, AnEllipsoidalGaussianFromAGaussianSplattingPlyInExactModeIsIt
   // A 3D Gaussian splatting PLY (log scales, rotation w x y z, opacity logit, SH DC colour), as
   // such files are written, loaded by the PLY loader.
   const glm::dquat rotation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1.0, 2.0, -0.5)));
-  const std::string path = std::string(PSPLAT_BINARY_DIR) + "/tests/engine/gaussian_splat.ply";
+  const std::string path = tempPath("gaussian_splat.ply");  // the test's own folder, removed afterwards
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     ASSERT_NE(f, nullptr);

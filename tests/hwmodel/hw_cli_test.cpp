@@ -9,48 +9,28 @@
 #include <string>
 #include <tuple>
 
-#include <unistd.h>
-
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
+
 namespace {
 
-struct Invocation {
-  int status;
-  std::string output;
-};
-
-Invocation psplat(const std::string& args) {
-  const std::string command = std::string(PSPLAT_BINARY_DIR) + "/psplat " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
-}
+using psplat::test::Outcome;
+using psplat::test::runPsplat;
 
 nlohmann::json readJson(const std::filesystem::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
 }
 
-// Each test writes into its own directory, named after the test and the process, so tests that
-// ctest runs side by side never share a file; it is removed afterwards.
-class HwCli : public ::testing::Test {
+// Each test writes into its own folder (tests/common/temp_folder.h), removed afterwards.
+class HwCli : public psplat::test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("psplat_hw_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::filesystem::path scratch(const std::string& name) const { return dir_ / name; }
+  static std::filesystem::path scratch(const std::string& name) { return path(name); }
 
   // A few faint splats beyond k: small enough that advise's sweep takes a moment.
   std::string farScene() const {
@@ -61,14 +41,13 @@ class HwCli : public ::testing::Test {
                           {"position": [6, -5, 900], "color": [1, 0, 0]}]})";
     return path.string();
   }
-
-  std::filesystem::path dir_;
 };
 
 TEST_F(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
   const auto stats = scratch("hw.json"), exr = scratch("error.exr");
-  const Invocation r = psplat("hw " + farScene() + " --accum unorm8 --color unorm8 --stats " + stats.string() + " -o " + exr.string());
-  ASSERT_EQ(r.status, 0) << r.output;
+  const Outcome r = runPsplat("hw " + farScene() + " --accum unorm8 --color unorm8 --stats " + stats.string() + " -o " +
+                              exr.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("vanished_splats"), std::string::npos);
   const nlohmann::json j = readJson(stats);
   for (const char* key : {"max_abs_error", "rms_error", "psnr_db", "vanished_splats", "splats_drawn"})
@@ -90,8 +69,8 @@ TEST_F(HwCli, ReportsErrorAgainstTheReferenceAndWritesStatsAndTheErrorImage) {
 
 TEST_F(HwCli, AdviseGivesTheFewestBitsPerFamily) {
   const auto stats = scratch("advise.json");
-  const Invocation r = psplat("hw advise " + farScene() + " --tolerance 0.5 --stats " + stats.string());
-  ASSERT_EQ(r.status, 0) << r.output;
+  const Outcome r = runPsplat("hw advise " + farScene() + " --tolerance 0.5 --stats " + stats.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
   const nlohmann::json j = readJson(stats);
   const int unorm = j["required_bits"]["unorm"];
   EXPECT_GE(unorm, 9);  // unorm8 loses two splats outright
@@ -111,12 +90,12 @@ TEST_F(HwCli, RefusesBadFormatsAndPoliciesWithOneSentence) {
       {"--accum e5m6 --compare-gpu", "--compare-gpu needs one format for every channel"},
   };
   for (const auto& [args, message] : cases) {
-    const Invocation r = psplat("hw " + farScene() + " " + args);
-    EXPECT_NE(r.status, 0) << args;
+    const Outcome r = runPsplat("hw " + farScene() + " " + args);
+    EXPECT_NE(r.exitCode, 0) << args;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << ": " << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   }
-  EXPECT_EQ(psplat("hw " + farScene()).status, 2);  // no --accum: a usage error
+  EXPECT_EQ(runPsplat("hw " + farScene()).exitCode, 2);  // no --accum: a usage error
 }
 
 // hw and hw advise read their command lines as every psplat command does (app/cli/
@@ -142,18 +121,18 @@ TEST_F(HwCli, RefusesAMissingValueARepeatedOptionAndAnUnknownOneWithOneSentence)
       {"hw advise", stats, "no scene given"},
   };
   for (const auto& [command, args, sentence] : cases) {
-    const Invocation r = psplat(command + " " + args);
-    EXPECT_EQ(r.status, 2) << command << " " << args << ": " << r.output;
+    const Outcome r = runPsplat(command + " " + args);
+    EXPECT_EQ(r.exitCode, 2) << command << " " << args << ": " << r.output;
     EXPECT_EQ(r.output, "psplat " + command + ": " + sentence + " (see psplat " + command + " --help)\n")
         << command << " " << args;
-    EXPECT_TRUE(std::filesystem::is_empty(dir_)) << command << " " << args << " wrote into " << dir_;
+    EXPECT_TRUE(std::filesystem::is_empty(folder())) << command << " " << args << " wrote into " << folder();
   }
 }
 
 TEST_F(HwCli, HelpNamesEveryOptionOfBothCommands) {
   for (const std::string command : {"hw", "hw advise"}) {
-    const Invocation r = psplat(command + " --help");
-    EXPECT_EQ(r.status, 0) << command;
+    const Outcome r = runPsplat(command + " --help");
+    EXPECT_EQ(r.exitCode, 0) << command;
     for (const char* flag : {"usage: psplat hw SCENE --accum FORMAT", "psplat hw advise SCENE", "--accum FORMAT",
                              "--color FORMAT", "--rounding MODE", "--policy NAME", "--operator NAME",
                              "--table-format FORMAT", "--attenuation-format FORMAT", "--subpixel-bits N", "--threads N",

@@ -12,18 +12,13 @@
 #include "app/viewer/fly_camera.h"
 #include "app/viewer/script.h"
 #include "app/viewer/view_modes.h"
+#include "tests/common/error_of.h"
+#include "tests/common/temp_folder.h"
 
 namespace psplat {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::errorOf;
 
 TEST(ViewerScript, ReadsEveryCommand) {
   const auto steps = parseScript(
@@ -61,21 +56,10 @@ TEST(ViewerScript, NamesTheLineAndTheMistake) {
   EXPECT_EQ(errorOf([] { parseScript("# nothing\n", "s.txt"); }), "s.txt: the script has no commands");
 }
 
-class CameraPathTest : public ::testing::Test {
- protected:
-  std::string write(const std::string& text) {
-    path_ = (std::filesystem::temp_directory_path() /
-             ("psplat_camera_path_" + std::to_string(::getpid()) + "_" +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".json"))
-                .string();
-    std::ofstream(path_) << text;
-    return path_;
-  }
-  void TearDown() override { std::filesystem::remove(path_); }
-  std::string path_;
-};
+// Each test's camera-path file, in its own folder (tests/common/temp_folder.h).
+std::string write(const std::string& text) { return test::writeFile("path.json", text); }
 
-TEST_F(CameraPathTest, WrittenPathReadsBackAsTheSameDoubles) {
+TEST(CameraPath, WrittenPathReadsBackAsTheSameDoubles) {
   Camera a, b;
   a.eye = {0.1, -2.0 / 3.0, 1e-17};
   a.target = {M_PI, 5.0, 7.0};
@@ -94,7 +78,7 @@ TEST_F(CameraPathTest, WrittenPathReadsBackAsTheSameDoubles) {
   EXPECT_EQ(back[1].nearDepth, 0.25);  // the scene's, kept
 }
 
-TEST_F(CameraPathTest, UpAndFieldOfViewDefaultToTheScenes) {
+TEST(CameraPath, UpAndFieldOfViewDefaultToTheScenes) {
   Camera defaults;
   defaults.up = {0, 0, 1};
   defaults.fovYDeg = 33;
@@ -104,7 +88,7 @@ TEST_F(CameraPathTest, UpAndFieldOfViewDefaultToTheScenes) {
   EXPECT_EQ(back[0].fovYDeg, 33.0);
 }
 
-TEST_F(CameraPathTest, BadPathsNameTheFileTheCameraAndTheField) {
+TEST(CameraPath, BadPathsNameTheFileTheCameraAndTheField) {
   const Camera d;
   std::string p = write(R"({"cameras": []})");
   EXPECT_EQ(errorOf([&] { readCameraPath(p, d); }), p + ": field cameras is empty; a camera path needs at least one camera");

@@ -21,21 +21,13 @@
 #include <png.h>
 
 #include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
 using psplat::test::Outcome;
 
-Outcome shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  Outcome out{-1, ""};
-  if (!pipe) return out;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.output.append(buffer, n);
-  const int status = pclose(pipe);
-  out.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using psplat::test::runCommand;
 
 const std::string kPsplat = std::string(PSPLAT_BINARY_DIR) + "/psplat";
 
@@ -47,16 +39,16 @@ bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0
 // folder, and a failed removal there (seen once under parallel tests) exits 5 whatever psplat did.
 Outcome view(const std::string& args) {
   const std::string from = std::to_string(100 + ::getpid() % 800);
-  const std::string auth = (std::filesystem::temp_directory_path() /
-                            ("psplat_view_test_" + std::to_string(::getpid()) + ".xauth")).string();
-  Outcome out = shell("PSPLAT_VALIDATION=1 xvfb-run -a -n " + from + " -f " + auth + " " + kPsplat + " view " + args);
+  const std::string auth = psplat::test::tempPath("view.xauth");
+  Outcome out =
+      runCommand("PSPLAT_VALIDATION=1 xvfb-run -a -n " + from + " -f " + auth + " " + kPsplat + " view " + args);
   std::error_code ignored;
   std::filesystem::remove(auth, ignored);
   return out;
 }
 // psplat view with no display at all.
 Outcome viewWithoutDisplay(const std::string& args) {
-  return shell("env -u DISPLAY -u WAYLAND_DISPLAY PSPLAT_VALIDATION=1 " + kPsplat + " view " + args);
+  return runCommand("env -u DISPLAY -u WAYLAND_DISPLAY PSPLAT_VALIDATION=1 " + kPsplat + " view " + args);
 }
 
 #define REQUIRE_XVFB()                                                                      \
@@ -116,22 +108,9 @@ const char* kScene = R"({
   "image": {"width": 96, "height": 72}, "spacing": 1.0, "kernel": {"type": "gaussian", "radius": 2.0},
   "camera": {"eye": [80, 30, -20], "target": [80, 0, 100], "up": [0, 1, 0], "fov_y_deg": 60}})";
 
-class ViewerTest : public ::testing::Test {
+class ViewerTest : public psplat::test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("psplat_view_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    scene_ = write("sheet.json", kScene);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  void SetUp() override { scene_ = write("sheet.json", kScene); }
   std::string scene_;
 };
 
