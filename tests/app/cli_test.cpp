@@ -14,8 +14,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <png.h>
 
+#include "tests/common/png_image.h"
 #include "tests/common/run_psplat.h"
 #include "tests/common/temp_folder.h"
 
@@ -45,28 +45,8 @@ TEST_F(CliTest, RendersASceneFileAndWritesStats) {
   EXPECT_NEAR(stats["k"].get<double>(), 12.0 / std::tan(M_PI / 6.0), 1e-9);  // (24/2)/tan(30 deg) * s
 }
 
-// An 8-bit RGB PNG as psplat writes it, row 0 at the top.
-struct Rgb8 {
-  int width = 0, height = 0;
-  std::vector<unsigned char> pixels;  // 3 bytes a pixel
-  const unsigned char* row(int y) const { return pixels.data() + std::size_t(y) * width * 3; }
-};
-
-Rgb8 readPng(const std::string& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  Rgb8 image;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
-    ADD_FAILURE() << path << ": " << png.message;
-    return image;
-  }
-  png.format = PNG_FORMAT_RGB;
-  image.width = int(png.width);
-  image.height = int(png.height);
-  image.pixels.resize(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) ADD_FAILURE() << path << ": " << png.message;
-  return image;
-}
+using psplat::test::PngImage;
+using psplat::test::readPng;
 
 // The built-in checkerboard's camera (scenes/generators.cpp): eye (-30, 60, cz), target
 // (470, 0, cz), up +y, 90 degrees vertical field of view; the sheet is y = 0 with spacing 1. The
@@ -158,11 +138,11 @@ TEST_F(CliTest, RendersTheDefaultCheckerboardWithTheKLine) {
   const double lineRow = checkerboardKRow(height, &k);
   EXPECT_NEAR(stats["k"].get<double>(), k, 1e-9);
 
-  const Rgb8 withK = readPng(path("k.png")), without = readPng(path("plain.png"));
+  const PngImage withK = readPng(path("k.png")), without = readPng(path("plain.png"));
   ASSERT_EQ(withK.width, width);
   ASSERT_EQ(withK.height, height);
   ASSERT_EQ(without.pixels.size(), withK.pixels.size());
-  auto meanOfRow = [&](const Rgb8& image, int y) {
+  auto meanOfRow = [&](const PngImage& image, int y) {
     double sum = 0.0;
     for (int i = 0; i < width * 3; ++i) sum += image.row(y)[i];
     return sum / (width * 3);

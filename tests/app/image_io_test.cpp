@@ -15,9 +15,8 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <png.h>
-
 #include "app/image_io.h"
+#include "tests/common/png_image.h"
 #include "tests/common/temp_folder.h"
 
 namespace psplat {
@@ -58,19 +57,15 @@ TEST(ImageIo, PngHoldsRgbRoundedAndClampedToEightBits) {
   const ImageData image = gradient();
   const fs::path path = scratch("g.png");
   writeImage(path.string(), image);
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  ASSERT_TRUE(png_image_begin_read_from_file(&png, path.c_str()));
-  EXPECT_EQ(png.width, 7u);
-  EXPECT_EQ(png.height, 3u);
-  EXPECT_EQ(png.format & PNG_FORMAT_FLAG_ALPHA, 0u);
-  png.format = PNG_FORMAT_RGB;
-  std::vector<png_byte> pixels(PNG_IMAGE_SIZE(png));
-  ASSERT_TRUE(png_image_finish_read(&png, nullptr, pixels.data(), 0, nullptr));
+  const test::PngImage png = test::readPng(path.string());
+  EXPECT_EQ(png.width, 7);
+  EXPECT_EQ(png.height, 3);
+  EXPECT_FALSE(png.fileHasAlpha);
+  ASSERT_EQ(png.pixels.size(), 7u * 3u * 3u);
   for (std::size_t p = 0; p < 21; ++p)
     for (int c = 0; c < 3; ++c) {
       const float v = image.rgba[p * 4 + c];
-      EXPECT_EQ(pixels[p * 3 + c], std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) << p << "," << c;
+      EXPECT_EQ(png.pixels[p * 3 + c], std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) << p << "," << c;
     }
 }
 

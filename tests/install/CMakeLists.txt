@@ -4,3 +4,5 @@ find_package(PNG REQUIRED)
 find_package(GTest REQUIRED)
 add_executable(psplat_check_host_frame check_frame.cpp)
 target_link_libraries(psplat_check_host_frame PRIVATE PNG::PNG GTest::gtest)
+# It reads the frame with the tests' shared reader, included as "tests/common/png_image.h".
+target_include_directories(psplat_check_host_frame PRIVATE ${PROJECT_SOURCE_DIR})

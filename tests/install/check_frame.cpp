@@ -1,4 +1,4 @@
-// Check the host example's frame (examples/host/main.cpp), read with libpng.
+// Check the host example's frame (examples/host/main.cpp), read with libpng (tests/common/png_image.h).
 //
 // The scene, 256x192: a near red quad covers columns 0-72, a far blue quad columns 162-255 (both
 // the whole height), and a band of green splats between them in depth covers rows 46-146 across
@@ -12,32 +12,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <png.h>
+
+#include "tests/common/png_image.h"
 
 namespace {
-
-struct Frame {
-  std::uint32_t width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;
-};
-
-bool readPng(const char* path, Frame& frame) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path)) {
-    std::fprintf(stderr, "%s cannot be read as a PNG: %s\n", path, image.message);
-    return false;
-  }
-  image.format = PNG_FORMAT_RGBA;
-  frame.width = image.width;
-  frame.height = image.height;
-  frame.rgba.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, frame.rgba.data(), 0, nullptr)) {
-    std::fprintf(stderr, "%s cannot be decoded: %s\n", path, image.message);
-    return false;
-  }
-  return true;
-}
 
 struct Region {
   const char* name;
@@ -53,10 +31,9 @@ const char* framePath = nullptr;  // the frame to check, from the command line
 // Each region's rule on every one of its pixels.
 TEST(HostExampleFrame, SplatsAreHiddenBehindTheNearMeshAndShowElsewhere) {
   ASSERT_NE(framePath, nullptr) << "usage: psplat_check_host_frame [gtest options] FRAME.png";
-  Frame frame;
-  ASSERT_TRUE(readPng(framePath, frame));
-  ASSERT_EQ(frame.width, 256u);
-  ASSERT_EQ(frame.height, 192u);
+  const psplat::test::PngImage frame = psplat::test::readPng(framePath, 4);
+  ASSERT_EQ(frame.width, 256);
+  ASSERT_EQ(frame.height, 192);
   const Region regions[] = {
       {"left", 4, 66, 64, 128, [](int r, int g, int b) { return r >= 250 && g <= 4 && b <= 4; },
        "the near red mesh hides the splats"},
@@ -74,7 +51,7 @@ TEST(HostExampleFrame, SplatsAreHiddenBehindTheNearMeshAndShowElsewhere) {
     std::string first;
     for (std::uint32_t y = region.y0; y < region.y1; ++y)
       for (std::uint32_t x = region.x0; x < region.x1; ++x) {
-        const std::uint8_t* p = &frame.rgba[(std::size_t(y) * frame.width + x) * 4];
+        const std::uint8_t* p = frame.at(int(x), int(y));
         if (region.holds(p[0], p[1], p[2])) continue;
         if (bad++ == 0)
           first = "(" + std::to_string(x) + ", " + std::to_string(y) + ") is " + std::to_string(p[0]) + " " +

@@ -18,8 +18,8 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <png.h>
 
+#include "tests/common/png_image.h"
 #include "tests/common/run_psplat.h"
 #include "tests/common/temp_folder.h"
 
@@ -55,34 +55,9 @@ Outcome viewWithoutDisplay(const std::string& args) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb and xauth), so " \
                                    "the viewer cannot open a window here"
 
-struct Rgba8 {
-  int width = 0, height = 0;
-  std::vector<unsigned char> pixels;  // RGB, 3 bytes a pixel (the PNG's channels)
-};
-
-Rgba8 readPng(const std::string& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  Rgba8 image;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
-    ADD_FAILURE() << path << ": " << png.message;
-    return image;
-  }
-  png.format = PNG_FORMAT_RGB;
-  image.width = int(png.width);
-  image.height = int(png.height);
-  image.pixels.resize(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) ADD_FAILURE() << path << ": " << png.message;
-  return image;
-}
-
-// The largest difference of one channel, in 8-bit steps; 256 when the sizes differ.
-int largestDifference(const Rgba8& a, const Rgba8& b) {
-  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size()) return 256;
-  int worst = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
-  return worst;
-}
+using psplat::test::largestDifference;
+using psplat::test::PngImage;
+using psplat::test::readPng;
 
 // What the viewer prints for each screenshot: the file, and the render arguments that draw it.
 struct Shot {
@@ -121,7 +96,7 @@ TEST_F(ViewerTest, FirstFrameIsRendersImageWithTheSameDefaults) {
   ASSERT_EQ(v.exitCode, 0) << v.output;
   const Outcome r = psplat::test::runPsplat("render " + scene_ + " -o " + path("render.png"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const Rgba8 shot = readPng(path("first.png")), image = readPng(path("render.png"));
+  const PngImage shot = readPng(path("first.png")), image = readPng(path("render.png"));
   EXPECT_EQ(shot.width, 96);  // the window and the image are the scene's size
   EXPECT_EQ(shot.height, 72);
   EXPECT_LE(largestDifference(shot, image), 1);
@@ -161,7 +136,7 @@ TEST_F(ViewerTest, EveryScreenshotIsRendersImageAndEveryModeKeyChangesIt) {
   ASSERT_EQ(v.exitCode, 0) << v.output;
   const std::vector<Shot> shots = shotsIn(v.output);
   ASSERT_EQ(shots.size(), 9u) << v.output;
-  std::vector<Rgba8> images;
+  std::vector<PngImage> images;
   for (std::size_t i = 0; i < shots.size(); ++i) {
     EXPECT_EQ(shots[i].path, path("s" + std::to_string(i) + ".png"));
     const std::string reference = path("r" + std::to_string(i) + ".png");
@@ -260,14 +235,14 @@ TEST_F(ViewerTest, RecordedCameraPathReplaysTheSameFrames) {
   const std::string replay = write("replay.txt", "frames 13\nscreenshot " + path("replayed.png") + "\n");
   const Outcome b = view(scene_ + " --script " + replay + " --camera-path " + path("path.json"));
   ASSERT_EQ(b.exitCode, 0) << b.output;
-  const Rgba8 flownImage = readPng(path("flown.png"));
+  const PngImage flownImage = readPng(path("flown.png"));
   EXPECT_EQ(largestDifference(flownImage, readPng(path("replayed.png"))), 0);
 
   // psplat flythrough reads the same file: its last strip column is the last frame's column.
   const Outcome f = psplat::test::runPsplat("flythrough " + scene_ + " --camera-path " + path("path.json") +
                                             " --column 40 --rows 0:72 --scale 1 -o " + path("strip.png"));
   ASSERT_EQ(f.exitCode, 0) << f.output;
-  const Rgba8 strip = readPng(path("strip.png"));
+  const PngImage strip = readPng(path("strip.png"));
   ASSERT_EQ(strip.width, 13);
   ASSERT_EQ(strip.height, 72);
   int worst = 0;
