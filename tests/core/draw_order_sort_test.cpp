@@ -10,6 +10,7 @@
 
 #include "core/draw_order.h"
 #include "core/draw_order_cache.h"
+#include "tests/common/random_scenes.h"
 
 namespace psplat {
 namespace {
@@ -95,22 +96,11 @@ TEST(SortBackToFront, EqualsStableSortWhenAlreadySortedEitherWay) {
   expectRadixEqualsStableSort(depths);
 }
 
+// Random splats (tests/common/random_scenes.h) at depths -5 to 60 in steps of 1/8, some behind
+// the eye: every tenth splat repeats its predecessor's depth, so ties must keep input order.
 Scene randomScene(std::size_t count, std::uint32_t seed) {
-  Scene scene;
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.nearDepth = 0.5;
-  scene.image = {96, 64};
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> xy(-40.0, 40.0), z(-5.0, 60.0);
-  scene.splats.resize(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    // Every tenth splat repeats its predecessor's depth: ties must keep input order.
-    const double depth = i % 10 == 9 ? scene.splats[i - 1].position.z : std::floor(z(random) * 8.0) / 8.0;
-    scene.splats[i].position = {xy(random), xy(random), depth};
-    scene.splats[i].radius = i % 5 == 0 ? 3.0f : 0.0f;
-  }
-  return scene;
+  return test::randomSplats({.seed = seed, .count = int(count), .image = {96, 64}, .nearDepth = 0.5,
+                             .depth = {-5.0, 65.0}, .depthStep = 0.125, .tieEvery = 10});
 }
 
 // What prepareDrawOrder returned before the radix sort: every visible splat in input order,
@@ -215,7 +205,7 @@ TEST(DrawOrderCache, HitsOnAnUnchangedCameraAndMissesWhenAnInputChanges) {
   scene.camera.fovYDeg = 50.0;
   get();
   EXPECT_FALSE(cache.lastWasHit()) << "after a field-of-view change";
-  scene.spacing = 0.5;
+  scene.spacing = 0.25;
   get();
   EXPECT_FALSE(cache.lastWasHit()) << "after a spacing change (k moves)";
 

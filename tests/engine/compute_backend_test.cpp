@@ -10,7 +10,6 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
-#include <random>
 #include <string>
 
 #include "engine/compute_renderer.h"
@@ -28,28 +27,9 @@ using namespace psplat::test;
 namespace {
 
 // Random splats with both draw paths (quads for splats wider than 255 px or centred off screen),
-// alphas from 1e-4 to 1, radii over three decades.
+// alphas from 1e-4 to 1, radii over three decades (tests/common/random_scenes.h), at 96 x 64.
 Scene randomScene(unsigned seed, int count = 1500) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Scene scene;
-  scene.name = "random" + std::to_string(seed);
-  scene.image = {96, 64};
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.fovYDeg = 70.0;
-  scene.camera.nearDepth = 0.3;
-  scene.spacing = 0.5;
-  for (int i = 0; i < count; ++i) {
-    Splat s;
-    const double z = 0.5 + 400.0 * unit(random);
-    s.position = {(2 * unit(random) - 1) * 1.2 * z, (2 * unit(random) - 1) * 0.85 * z, z};
-    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
-    s.alpha = float(std::pow(10.0, -4.0 * unit(random)));
-    s.radius = float(unit(random) < 0.97 ? std::pow(10.0, -1.3 + 2.3 * unit(random)) : 5.0 + 35.0 * unit(random));
-    scene.splats.push_back(s);
-  }
-  return scene;
+  return randomSplats({.seed = seed, .count = count, .image = {96, 64}, .depth = {0.5, 400.0}});
 }
 
 Scene randomEllipsoids(unsigned seed, int count) { return withRandomShapes(randomScene(seed, count), seed + 100); }
@@ -157,20 +137,12 @@ TEST_F(ComputeBackend, UnderStaysWithinTheTerminationBoundOfOver) {
 }
 
 TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
-  Scene scene = axisScene(70, 45);  // not a multiple of any tile size
+  // 70 x 45 is a multiple of no tile size. At depth 10 to 11 with focal 22.5 px, radius r
+  // covers 2.25 r px: 1 to 45 px in radius, centres on and beyond every border.
+  Scene scene = randomSplats({.seed = 11, .count = 300, .image = {70, 45}, .fovYDeg = 90.0, .depth = {10.0, 1.0},
+                              .offAxis = {2.0, 1.3}, .log10Alpha = {std::log10(0.05), std::log10(11.0)},
+                              .smallFraction = 1.0, .log10Radius = {std::log10(0.5), std::log10(40.0)}});
   scene.aa = AAMode::None;
-  // At depth 10 with focal 22.5 px, radius r covers 2.25 r px: 1 to 90 px across, centres on
-  // and beyond every border.
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int i = 0; i < 300; ++i) {
-    Splat s;
-    s.position = {(unit(random) - 0.5) * 40.0, (unit(random) - 0.5) * 26.0, 10.0 + unit(random)};
-    s.radius = float(0.5 + 20.0 * unit(random) * unit(random));
-    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
-    s.alpha = float(0.05 + 0.5 * unit(random));
-    scene.splats.push_back(s);
-  }
   for (int tile : {0, 1, 4, 16, 32}) {
     RenderOptions options;
     options.tileSize = tile;

@@ -3,13 +3,13 @@
 // ray-plane intersections, distances to rays and the truncated Gaussian's line integral, none
 // of which uses core/splat_math.glsl. Validation layer on.
 #include <cmath>
-#include <random>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine_fixture.h"
 #include "model/ellipsoid.h"
 #include "scenes/scene_loader.h"
+#include "tests/common/random_scenes.h"
 #include "tests/common/temp_folder.h"
 
 namespace psplat::test {
@@ -137,31 +137,19 @@ TEST_F(RenderTest, OffAxisTheTrueFootprintIsStretchedRadiallyByOneOverCosPhi) {
   }
 }
 
-// A scene of random splats in front of the camera whose footprints are at least 2.5 px in
-// radius in standard splatting, so that point sampling measures their energy well.
-Scene randomSplats(unsigned seed, bool ellipsoids) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Scene scene = axisScene(96, 96);  // f = 48, k = 48 (spacing 1)
+// 60 random splats (tests/common/random_scenes.h) in front of the camera whose footprints are at
+// least 2.5 px in radius in standard splatting, so that point sampling measures their energy
+// well, and stay inside the image (R <= 14.4 px, centres within 19 px of the middle), so that
+// no scheme loses energy at the border: 96 x 96 at 90 degrees (f = 48, k = 48 with spacing 1),
+// radii 0.3 to 1.8, depths from 6, alphas 0.2 to 0.8; ellipsoids no thinner than a fifth of
+// their radius.
+Scene wellSampledSplats(unsigned seed, bool ellipsoids) {
+  Scene scene = test::randomSplats({.seed = seed, .count = 60, .image = {96, 96}, .fovYDeg = 90.0, .nearDepth = 0.01,
+                                    .spacing = 1.0, .depth = {6.0, 1e9}, .minFootprintPx = 2.5, .offAxis = {0.4, 0.4},
+                                    .log10Alpha = {std::log10(0.2), std::log10(4.0)}, .smallFraction = 1.0,
+                                    .log10Radius = {std::log10(0.3), std::log10(6.0)}, .ellipsoids = ellipsoids,
+                                    .shapes = {.thinFraction = 0.0, .axes = {0.2, 1.0}, .longest = 1.0}});
   scene.kernel.radius = 2.0;
-  for (int i = 0; i < 60; ++i) {
-    Splat s;
-    // Footprints stay inside the image (R <= 14 px, centres within 19 px of the middle), so
-    // that no scheme loses energy at the border.
-    s.radius = float(0.3 + 1.5 * unit(random));
-    const double z = 6.0 + (s.radius * 48.0 / 2.5 - 6.0) * unit(random);
-    s.position = {(2 * unit(random) - 1) * 0.4 * z, (2 * unit(random) - 1) * 0.4 * z, z};
-    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
-    s.alpha = float(0.2 + 0.6 * unit(random));
-    if (ellipsoids) {
-      const glm::dquat q = glm::normalize(glm::dquat(unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5, unit(random) - 0.5));
-      const glm::dvec3 sigma = glm::dvec3(s.radius / 3.0) * glm::dvec3(0.2 + unit(random), 0.2 + unit(random), 1.0);
-      const SplatShape shape = *shapeFromScaleRotation(sigma, q, nullptr);
-      s.radius = float(largestRadius(shape));
-      scene.shapes.push_back(shape);
-    }
-    scene.splats.push_back(s);
-  }
   return scene;
 }
 
@@ -170,7 +158,7 @@ class FilterEnergyTest : public RenderTest,
 
 TEST_P(FilterEnergyTest, KeepsTheSummedAlphaOfStandardSplatting) {
   const auto [aa, mapping, ellipsoids, kernel] = GetParam();
-  Scene scene = randomSplats(7, ellipsoids);
+  Scene scene = wellSampledSplats(7, ellipsoids);
   scene.kernel.type = kernel;
   const double none = channelSum(render(scene, xray32(AAMode::None, mapping)).image, 3);
   const double filtered = channelSum(render(scene, xray32(aa, mapping)).image, 3);
@@ -285,7 +273,7 @@ TEST_F(RenderTest, ASphericalShapeRendersTheImageOfTheSphericalKernel) {
   // two are computed differently (a radius, a whitening), so they agree to float32 rounding.
   for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact})
     for (AAMode aa : {AAMode::None, AAMode::Swan, AAMode::Ewa}) {
-      Scene spheres = randomSplats(3, false);
+      Scene spheres = wellSampledSplats(3, false);
       Scene shapes = spheres;
       for (const Splat& s : shapes.splats) shapes.shapes.push_back(sphereShape(s.radius));
       RenderOptions options = xray32(aa, mapping);
@@ -299,7 +287,7 @@ TEST_F(RenderTest, ASphericalShapeRendersTheImageOfTheSphericalKernel) {
 }
 
 TEST_F(RenderTest, SpheresDrawEveryEllipsoidAsItsBoundingSphere) {
-  const Scene ellipsoids = randomSplats(5, true);
+  const Scene ellipsoids = wellSampledSplats(5, true);
   Scene bounding = ellipsoids;
   bounding.shapes.clear();  // each splat's radius is its largest semi-axis
   RenderOptions options = xray32(AAMode::Swan, FootprintMode::Plane);

@@ -13,6 +13,7 @@
 #include "hwmodel/advisor.h"
 #include "scenes/scene_loader.h"
 #include "tests/common/random_scenes.h"
+#include "tests/common/small_checkerboard.h"
 
 namespace psplat::hw {
 namespace {
@@ -56,13 +57,14 @@ TEST(Advise, GivesTheRowsOfTheFormatByFormatSweepThroughTheGeneralPath) {
       {"checkerboard", test::smallCheckerboard(), ArithmeticPolicy::Exact, {}, nullptr, 1.0},
       {"checkerboard xray", xray, ArithmeticPolicy::Exact, {}, nullptr, 1.0},
       {"checkerboard far", far, ArithmeticPolicy::Exact, {}, nullptr, 0.5},
-      {"random spheres", test::randomSplats(11, 400), ArithmeticPolicy::Exact, {}, nullptr, 1.0},
-      {"random spheres, colour unorm8", test::randomSplats(12, 300), ArithmeticPolicy::Exact, {}, "unorm8", 1.0},
+      {"random spheres", test::randomSplats({.seed = 11, .count = 400}), ArithmeticPolicy::Exact, {}, nullptr, 1.0},
+      {"random spheres, colour unorm8", test::randomSplats({.seed = 12, .count = 300}), ArithmeticPolicy::Exact, {},
+       "unorm8", 1.0},
       {"checkerboard, round-each", test::smallCheckerboard(), ArithmeticPolicy::RoundEach, {}, nullptr, 2.0},
       {"checkerboard, stochastic", test::smallCheckerboard(), ArithmeticPolicy::Exact, {RoundingMode::Stochastic, 3},
        nullptr, 1.0},
-      {"random ellipsoids, toward zero", test::randomSplats(13, 200, true), ArithmeticPolicy::Exact,
-       {RoundingMode::TowardZero, 0}, nullptr, 1.0},
+      {"random ellipsoids, toward zero", test::randomSplats({.seed = 13, .count = 200, .ellipsoids = true}),
+       ArithmeticPolicy::Exact, {RoundingMode::TowardZero, 0}, nullptr, 1.0},
   };
   for (const AdviseCase& c : cases) {
     const DrawList list = prepareDrawList(c.scene, false, 255.0);

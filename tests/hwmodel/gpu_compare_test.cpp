@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <random>
 
 #include "app/render.h"
 #include "hwmodel/advisor.h"
@@ -20,28 +19,10 @@ Context& context() {
   return *ctx;
 }
 
+// Random splats (tests/common/random_scenes.h) at 96 x 64, depths to 400.5. Centres up to 1.2x
+// the half-width of the view: some lie off screen (the quad path).
 Scene randomScene(unsigned seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Scene scene;
-  scene.name = "random" + std::to_string(seed);
-  scene.image = {96, 64};
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.fovYDeg = 70.0;
-  scene.camera.nearDepth = 0.3;
-  scene.spacing = 0.5;
-  for (int i = 0; i < 1500; ++i) {
-    Splat s;
-    const double z = 0.5 + 400.0 * unit(random);
-    // Up to 1.2x the half-width of the view: some centres lie off screen (the quad path).
-    s.position = {(2 * unit(random) - 1) * 1.2 * z, (2 * unit(random) - 1) * 0.85 * z, z};
-    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
-    s.alpha = float(std::pow(10.0, -4.0 * unit(random)));
-    s.radius = float(unit(random) < 0.97 ? std::pow(10.0, -1.3 + 2.3 * unit(random)) : 5.0 + 35.0 * unit(random));
-    scene.splats.push_back(s);
-  }
-  return scene;
+  return test::randomSplats({.seed = seed, .count = 1500, .image = {96, 64}, .depth = {0.5, 400.0}});
 }
 
 struct Case {

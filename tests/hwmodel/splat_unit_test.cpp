@@ -10,6 +10,7 @@
 #include "hwmodel/splat_unit.h"
 #include "scenes/generators.h"
 #include "tests/common/random_scenes.h"
+#include "tests/common/small_checkerboard.h"
 
 namespace psplat::hw {
 namespace {
@@ -203,16 +204,16 @@ TEST(SplatUnit, SpecialisedKernelsGiveTheGeneralPathsImagesBitForBit) {
   for (Composite composite : {Composite::Over, Composite::Xray}) {
     Scene board = smallScene(composite);
     scenes.emplace_back("checkerboard " + std::string(toString(composite)), board);
-    Scene spheres = test::randomSplats(5, 300);
+    Scene spheres = test::randomSplats({.seed = 5, .count = 300});
     spheres.composite = composite;
     scenes.emplace_back("spheres " + std::string(toString(composite)), spheres);
   }
   for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact}) {
-    Scene ellipsoids = test::randomSplats(6, 200, true);
+    Scene ellipsoids = test::randomSplats({.seed = 6, .count = 200, .ellipsoids = true});
     ellipsoids.footprint = mapping;
     ellipsoids.aa = AAMode::Ewa;
     scenes.emplace_back("ellipsoids " + std::string(toString(mapping)), ellipsoids);
-    Scene spheres = test::randomSplats(7, 200);
+    Scene spheres = test::randomSplats({.seed = 7, .count = 200});
     spheres.footprint = mapping;
     scenes.emplace_back("spheres " + std::string(toString(mapping)), spheres);
   }
@@ -237,7 +238,7 @@ TEST(SplatUnit, SpecialisedKernelsGiveTheGeneralPathsImagesBitForBit) {
 }
 
 TEST(SplatUnit, APreparedSimulationGivesWhatSimulateGivesForEachFormat) {
-  for (const Scene& scene : {smallScene(Composite::Over), test::randomSplats(8, 300)}) {
+  for (const Scene& scene : {smallScene(Composite::Over), test::randomSplats({.seed = 8, .count = 300})}) {
     const DrawList list = prepareDrawList(scene, false, 255.0);
     SplatUnitConfig base;
     base.threads = 2;
@@ -267,7 +268,7 @@ TEST(SplatUnit, MeasureReusesPixelsOfNarrowerMinifloatsWithoutChangingANumber) {
   Scene faint = smallScene(Composite::Over);
   faint.camera.eye = {30.0, 60.0, -400.0};
   Scene xray = smallScene(Composite::Xray);
-  Scene withColour = test::randomSplats(21, 300);
+  Scene withColour = test::randomSplats({.seed = 21, .count = 300});
   for (const Scene* scene : {&faint, &xray, &withColour}) {
     const DrawList list = prepareDrawList(*scene, false, 255.0);
     const BlendOperator op = blendOperatorFor(scene->composite);

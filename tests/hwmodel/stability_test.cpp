@@ -8,7 +8,7 @@
 #include "hwmodel/error_metrics.h"
 #include "hwmodel/splat_unit.h"
 #include "scenes/generators.h"
-#include "tests/common/random_scenes.h"
+#include "tests/common/small_checkerboard.h"
 
 namespace psplat::hw {
 namespace {

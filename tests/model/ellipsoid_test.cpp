@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/common/random_scenes.h"
 #include "tests/common/test_files.h"
 
 using namespace psplat;
@@ -16,12 +17,7 @@ using psplat::test::contains;
 
 namespace {
 
-// A uniformly random rotation: a normalised quaternion of four normal deviates.
-glm::dmat3 randomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> normal;
-  const glm::dquat q = glm::normalize(glm::dquat(normal(rng), normal(rng), normal(rng), normal(rng)));
-  return glm::mat3_cast(q);
-}
+using psplat::test::randomRotation;
 
 glm::dmat3 diagonal(const glm::dvec3& d) { return glm::dmat3(d.x, 0, 0, 0, d.y, 0, 0, 0, d.z); }
 
