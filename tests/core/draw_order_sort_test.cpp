@@ -1,6 +1,8 @@
-// The draw order's radix sort and cache: the order equals a stable sort by descending depth
-// (what the GPU and hardware-model comparisons rely on), and the cache prepares again exactly
-// when an input changed.
+// The draw order the engine and the hardware model share: its radix sort equals a stable sort by
+// descending depth (what the GPU and hardware-model comparisons rely on); prepareDrawOrder holds
+// every visible splat once at its eye-space depth, back to front with ties in input order (x-ray:
+// points first, each path in input order), whatever the number of threads that projected them;
+// and the cache prepares again exactly when an input changed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -140,6 +142,10 @@ TEST(PrepareDrawOrder, EqualsTheDefinitionForEveryCompositeWithAndWithoutK) {
       // 12 px: some splats take the quad path for their size, and the border for their centre.
       const DrawOrder want = definition(scene, settings, composite, showK, 12.0);
       ASSERT_GT(want.entries.size(), 50000u);
+      // Each depth is the splat's distance along the view direction, as computed here.
+      for (const DrawOrderEntry& e : want.entries)
+        ASSERT_EQ(e.depth, glm::dot(scene.splats[e.index].position - want.frame.view.eye, want.frame.view.forward))
+            << "splat " << e.index;
       if (showK) {
         ASSERT_TRUE(std::any_of(want.entries.begin(), want.entries.end(), [](auto& e) { return e.atK; }));
       }
