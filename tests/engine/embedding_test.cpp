@@ -4,6 +4,7 @@
 #include "engine/resources.h"
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
+#include "host_frame.h"
 
 namespace psplat::test {
 namespace {
@@ -35,46 +36,17 @@ TEST_F(RenderTest, AHostsOwnDeviceAndTargetGetTheSameSplats) {
   ASSERT_EQ(expected.raw.size(), std::size_t(extent.width) * extent.height * 8);
   EXPECT_GT(channelSum(expected, 3), 1.0);
 
-  // The host's side: its own image, command pool and submission on its own device.
-  Image image = createColorTarget(*host, VK_FORMAT_R16G16B16A16_SFLOAT, extent);
-  Buffer readback = createHostBuffer(*host, VkDeviceSize(expected.raw.size()), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                     "test read-back");
-  VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  poolInfo.queueFamilyIndex = hostDevice.queueFamily();
-  VkCommandPool rawPool = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateCommandPool(hostDevice.device(), &poolInfo, nullptr, &rawPool));
-  UniqueCommandPool pool(hostDevice.device(), rawPool);
-  VkCommandBuffer cmd;
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = rawPool;
-  alloc.commandBufferCount = 1;
-  PSPLAT_VK_CHECK(vkAllocateCommandBuffers(hostDevice.device(), &alloc, &cmd));
+  // The host's side: its own image, command pool, fence and submission on its own device
+  // (host_frame.h), psplat's own rendering pass recorded into its command buffer.
+  std::vector<std::uint8_t> drawn;
   {
     SplatRenderer splats(*host, VK_FORMAT_R16G16B16A16_SFLOAT);
     splats.prepare(scene, resolveSettings(scene, options));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    imageBarrier(cmd, image.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-    splats.record(cmd, image.view.get(), extent, /*clear=*/true);
-    imageBarrier(cmd, image.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, image.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer.get(), 1,
-                           &region);
-    PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd));
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd;
-    PSPLAT_VK_CHECK(vkQueueSubmit(hostDevice.queue(), 1, &submit, VK_NULL_HANDLE));
-    PSPLAT_VK_CHECK(vkQueueWaitIdle(hostDevice.queue()));
+    HostTarget frame(*host, VK_FORMAT_R16G16B16A16_SFLOAT, extent);
+    frame.submit(splats);
+    drawn = frame.wait();
   }
-  const auto* bytes = static_cast<const std::uint8_t*>(readback.mapped);
-  const std::vector<std::uint8_t> drawn(bytes, bytes + expected.raw.size());
+  ASSERT_EQ(drawn.size(), expected.raw.size());
   std::size_t differing = 0;
   for (std::size_t i = 0; i < drawn.size(); ++i) differing += drawn[i] != expected.raw[i];
   EXPECT_EQ(differing, 0u) << "of " << drawn.size() << " bytes differ from the headless path's";
@@ -82,9 +54,6 @@ TEST_F(RenderTest, AHostsOwnDeviceAndTargetGetTheSameSplats) {
   // psplat never destroys a wrapped context's objects: once the wrapped context is gone the
   // host's device and queue still run a submission, and the host destroys the device itself
   // (a second destruction, or anything psplat left on it, is a validation error).
-  pool.reset();
-  readback = Buffer{};
-  image = Image{};
   host.reset();
   VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VkFence fence = VK_NULL_HANDLE;

@@ -90,7 +90,7 @@ TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
     EXPECT_NE(error.find(c.message), std::string::npos) << "expected \"" << c.message << "\", got \"" << error << "\"";
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
-  EXPECT_EQ(errorOf([&] { hostCamera({view, good, extent}); }), "");
+  EXPECT_NO_THROW(hostCamera({view, good, extent}));
 }
 
 // A host's frame (host_frame.h) with its depth target, cleared, psplat's draws recorded inside
@@ -181,23 +181,6 @@ class HostFrame : public HostSubmission {
   Image depth_;
 };
 
-// A scene of splats for the host's camera (scene.camera and scene.image are the host's).
-Scene cloud(int count, double depth) {
-  Scene scene;
-  scene.name = "host cloud";
-  scene.spacing = 0.05;
-  scene.kernel = {KernelType::Gaussian, 0.4};
-  for (int i = 0; i < count; ++i) {
-    Splat s;
-    s.position = {std::sin(i * 1.3) * 1.5, std::cos(i * 0.7) * 1.0, depth + 0.01 * i};
-    s.color = {0.2f, 0.6f, 1.0f};
-    s.alpha = 0.8f;
-    scene.splats.push_back(s);
-  }
-  return scene;
-}
-
-const glm::dmat4 kView = glm::lookAtRH(glm::dvec3(0, 0, 0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
 
 // With HostCamera's test above (the same centres as the host's matrices), this is the GPU side:
 // a tilted host camera draws exactly what psplat's own camera built from it draws.
@@ -314,15 +297,7 @@ TEST_F(RenderTest, FramesInFlightGrowAndChangeTablesWithoutTouchingAPendingFrame
     for (std::size_t b = 0; b < drawn.size(); ++b) differing += drawn[b] != expected.raw[b];
     EXPECT_EQ(differing, 0u) << "frame slot " << i;
   }
-  EXPECT_NE(errorOf([&] { renderer.beginFrame(2); }).find("beginFrame(2) on a renderer with 2 frames in flight"),
-            std::string::npos);
-  // A host that manages frames and prepares twice without beginFrame would overwrite a slot
-  // whose submission may be pending: refused.
-  renderer.beginFrame(0);
-  renderer.prepare(scenes[0], settings[0], host);
-  EXPECT_NE(errorOf([&] { renderer.prepare(scenes[0], settings[0], host); })
-                .find("prepare() was called again on frame slot 0 without beginFrame"),
-            std::string::npos);
+  expectFrameSlotMisuseRefused(renderer, scenes[0], settings[0], host);
 }
 
 TEST_F(RenderTest, AStagingUploadDrawsWhatADirectWriteDraws) {
@@ -385,47 +360,50 @@ TEST_F(RenderTest, WarmedUpPipelinesLeaveNothingToCompileAndRecordingNeverCompil
 
 TEST_F(RenderTest, BadHostInputIsAnErrorWithOneSentence) {
   Context& ctx = sharedContext();
-  auto expectError = [](const std::function<void()>& f, const std::string& part) {
-    const std::string error = errorOf(f);
-    EXPECT_NE(error.find(part), std::string::npos) << "expected \"" << part << "\", got \"" << error << "\"";
-    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
-  };
   // Formats: an integer format cannot be blended into; a colour format is not a depth format.
-  expectError([&] { SplatRenderer r(ctx, VK_FORMAT_R32G32B32A32_UINT); }, "cannot blend into VkFormat 107");
-  expectError([&] { SplatRenderer r(ctx, VK_FORMAT_UNDEFINED); }, "cannot blend into VkFormat 0");
+  EXPECT_TRUE(throwsOneSentence([&] { SplatRenderer r(ctx, VK_FORMAT_R32G32B32A32_UINT); },
+                                "cannot blend into VkFormat 107"));
+  EXPECT_TRUE(throwsOneSentence([&] { SplatRenderer r(ctx, VK_FORMAT_UNDEFINED); }, "cannot blend into VkFormat 0"));
   RendererOptions depthNotDepth{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM};
-  expectError([&] { SplatRenderer r(ctx, depthNotDepth); }, "is not a depth format");
+  EXPECT_TRUE(throwsOneSentence([&] { SplatRenderer r(ctx, depthNotDepth); }, "is not a depth format"));
   RendererOptions noFrames{VK_FORMAT_R8G8B8A8_UNORM};
   noFrames.framesInFlight = 0;
-  expectError([&] { SplatRenderer r(ctx, noFrames); }, "framesInFlight is 0");
+  EXPECT_TRUE(throwsOneSentence([&] { SplatRenderer r(ctx, noFrames); }, "framesInFlight is 0"));
 
   // The host's objects: a null handle, a queue family that does not exist.
-  expectError([&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), VK_NULL_HANDLE, ctx.queue(), ctx.queueFamily()); },
-              "was given a null VkDevice");
-  expectError([&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), ctx.device(), ctx.queue(), 99); },
-              "queue family 99 has no graphics queue");
+  EXPECT_TRUE(throwsOneSentence(
+      [&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), VK_NULL_HANDLE, ctx.queue(), ctx.queueFamily()); },
+      "was given a null VkDevice"));
+  EXPECT_TRUE(throwsOneSentence(
+      [&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), ctx.device(), ctx.queue(), 99); },
+      "queue family 99 has no graphics queue"));
 
   SplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
   // Recording with nothing prepared: refused before anything reaches the command buffer.
-  expectError([&] { renderer.recordDraws(VK_NULL_HANDLE); }, "recordDraws was called with no prepared frame");
-  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {32, 32}, true); }, "no prepared frame");
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.recordDraws(VK_NULL_HANDLE); },
+                                "recordDraws was called with no prepared frame"));
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {32, 32}, true); },
+                                "no prepared frame"));
   // A zero extent, from the host's view or the target.
   Scene scene = cloud(5, -3.0);
-  expectError([&] { renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {0, 0}}); },
-              "extent is 0x0");
+  EXPECT_TRUE(throwsOneSentence(
+      [&] { renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {0, 0}}); },
+      "extent is 0x0"));
   renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {4, 3}});
-  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {0, 3}, true); }, "extent is 0x3");
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {0, 3}, true); },
+                                "extent is 0x3"));
   // A depth attachment for a renderer made without one, and none for one made with one.
-  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, VkImageView(1), {4, 3}, true); },
-              "made without a depth format");
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, VkImageView(1), {4, 3}, true); },
+                                "made without a depth format"));
   SplatRenderer depthRenderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT});
   depthRenderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {4, 3}});
-  expectError([&] { depthRenderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {4, 3}, true); },
-              "made for a depth attachment");
+  EXPECT_TRUE(throwsOneSentence([&] { depthRenderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {4, 3}, true); },
+                                "made for a depth attachment"));
   // Depth testing needs the host's projection: the scene's own camera has no depth range.
   Scene ownCamera = axisScene(4, 3);
   ownCamera.splats = scene.splats;
-  expectError([&] { depthRenderer.prepare(ownCamera, RenderSettings{}); }, "needs the host's projection");
+  EXPECT_TRUE(throwsOneSentence([&] { depthRenderer.prepare(ownCamera, RenderSettings{}); },
+                                "needs the host's projection"));
 }
 
 TEST_F(RenderTest, OutOfDeviceMemoryArrivesAsAnErrorAndTheRendererRecovers) {

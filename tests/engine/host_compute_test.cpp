@@ -18,52 +18,6 @@
 namespace psplat::test {
 namespace {
 
-// A host's frame (host_frame.h) drawn by either backend.
-class HostTarget : public HostSubmission {
- public:
-  using HostSubmission::HostSubmission;
-
-  // The raster backend: psplat's own rendering pass, cleared.
-  void submit(SplatRenderer& renderer) {
-    submitWith([&](VkCommandBuffer cmd) {
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-      renderer.record(cmd, color_.view.get(), extent_, /*clear=*/true);
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    });
-  }
-  // The compute backend: outside any rendering, into the image in TRANSFER_DST_OPTIMAL.
-  void submit(ComputeSplatRenderer& renderer) {
-    submitWith([&](VkCommandBuffer cmd) {
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                   VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
-                   VK_ACCESS_2_TRANSFER_WRITE_BIT);
-      renderer.record(cmd, color_.image.get(), extent_);
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                   VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                   VK_ACCESS_2_TRANSFER_READ_BIT);
-    });
-  }
-};
-
-Scene cloud(int count, double depth) {
-  Scene scene;
-  scene.name = "host cloud";
-  scene.spacing = 0.05;
-  scene.kernel = {KernelType::Gaussian, 0.4};
-  for (int i = 0; i < count; ++i) {
-    Splat s;
-    s.position = {std::sin(i * 1.3) * 1.5, std::cos(i * 0.7) * 1.0, depth + 0.01 * i};
-    s.color = {0.2f + 0.02f * (i % 30), 0.6f, 1.0f - 0.01f * (i % 50)};
-    s.alpha = 0.8f;
-    scene.splats.push_back(s);
-  }
-  return scene;
-}
-
 double maxAbsDifference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
   EXPECT_EQ(a.size(), b.size());
   double worst = 0.0;
@@ -86,7 +40,6 @@ double alphaSum(const std::vector<std::uint8_t>& rgba32f) {
   return sum;
 }
 
-const glm::dmat4 kView = glm::lookAtRH(glm::dvec3(0, 0, 0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
 
 // The tolerance for the two backends (premultiplied rgba32f, max abs): the same float32
 // set-up, the same order, the blend in the shader's float32 against the rasterizer's.
@@ -95,7 +48,7 @@ TEST_F(RenderTest, AHostViewDrawsTheSameImageWithEitherBackend) {
   const VkExtent2D extent{48, 40};
   const HostView host{glm::lookAtRH(glm::dvec3(1.0, 2.0, 3.0), glm::dvec3(0.3, 0.2, -4.0), glm::dvec3(0, 1, 0)),
                       hostProjection(70.0, extent, 0.01, 100.0), extent};
-  Scene scene = cloud(60, -3.0);
+  Scene scene = cloud(60, -3.0, true);
   scene.splats[0].radius = 30.0f;  // wider than the largest point: the raster's quad path too
   for (Composite composite : {Composite::Over, Composite::Xray}) {
     SCOPED_TRACE(int(composite));
@@ -130,7 +83,7 @@ TEST_F(RenderTest, ComputeFrameSlotsAlternateWithoutWaitingAndDrawWhatOneSlotDra
   ComputeSplatRenderer renderer(ctx, options);
   EXPECT_EQ(renderer.framesInFlight(), 2u);
   HostTarget frames[2] = {{ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent}, {ctx, VK_FORMAT_R32G32B32A32_SFLOAT, extent}};
-  Scene scenes[2] = {cloud(10, -3.0), cloud(400, -2.5)};
+  Scene scenes[2] = {cloud(10, -3.0, true), cloud(400, -2.5, true)};
   RenderSettings settings[2];
   settings[1].lutEntries = 64;
   std::vector<std::uint8_t> drawn[2][2];  // [round][slot]
@@ -155,22 +108,14 @@ TEST_F(RenderTest, ComputeFrameSlotsAlternateWithoutWaitingAndDrawWhatOneSlotDra
       EXPECT_GT(alphaSum(expected), 0.5);
       EXPECT_EQ(drawn[round][i], expected) << "round " << round << ", slot " << i;
     }
-  EXPECT_NE(errorOf([&] { renderer.beginFrame(2); }).find("beginFrame(2) on a renderer with 2 frames in flight"),
-            std::string::npos);
-  // A host that manages frames and prepares twice without beginFrame would overwrite a slot
-  // whose submission may be pending: refused.
-  renderer.beginFrame(0);
-  renderer.prepare(scenes[0], settings[0], host);
-  EXPECT_NE(errorOf([&] { renderer.prepare(scenes[0], settings[0], host); })
-                .find("prepare() was called again on frame slot 0 without beginFrame"),
-            std::string::npos);
+  expectFrameSlotMisuseRefused(renderer, scenes[0], settings[0], host);
 }
 
 TEST_F(RenderTest, ComputeWarmUpLeavesNothingToCompileAndRecordingNeverCompiles) {
   Context& ctx = sharedContext();
   const VkExtent2D extent{40, 30};
   const HostView host{kView, hostProjection(60.0, extent, 0.01, 100.0), extent};
-  Scene scene = cloud(30, -3.0);
+  Scene scene = cloud(30, -3.0, true);
   RenderSettings settings;
   settings.kernel = KernelType::Cubic;
   settings.backend = Backend::Compute;
@@ -198,42 +143,42 @@ TEST_F(RenderTest, ComputeWarmUpLeavesNothingToCompileAndRecordingNeverCompiles)
 
 TEST_F(RenderTest, BadComputeHostInputIsAnErrorWithOneSentence) {
   Context& ctx = sharedContext();
-  auto expectError = [](const std::function<void()>& f, const std::string& part) {
-    const std::string error = errorOf(f);
-    EXPECT_NE(error.find(part), std::string::npos) << "expected \"" << part << "\", got \"" << error << "\"";
-    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
-  };
   // A format it cannot write; a depth attachment, which only the raster backend tests against.
-  expectError([&] { ComputeSplatRenderer r(ctx, VK_FORMAT_R32G32B32A32_UINT); },
-              "the compute backend writes rgba8, rgba16, rgba16f or rgba32f targets, not VkFormat 107");
+  EXPECT_TRUE(throwsOneSentence(
+      [&] { ComputeSplatRenderer r(ctx, VK_FORMAT_R32G32B32A32_UINT); },
+      "the compute backend writes rgba8, rgba16, rgba16f or rgba32f targets, not VkFormat 107"));
   const RendererOptions depth{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT};
-  expectError([&] { ComputeSplatRenderer r(ctx, depth); },
-              "the compute backend has no depth test against a host's depth attachment (depth format VkFormat 126");
-  expectError([&] { ComputeSplatRenderer r(ctx, depth); },
-              "; draw with the raster backend (SplatRenderer) to test depth");
+  EXPECT_TRUE(throwsOneSentence(
+      [&] { ComputeSplatRenderer r(ctx, depth); },
+      "the compute backend has no depth test against a host's depth attachment (depth format VkFormat 126"));
+  EXPECT_TRUE(throwsOneSentence([&] { ComputeSplatRenderer r(ctx, depth); },
+                                "; draw with the raster backend (SplatRenderer) to test depth"));
   RendererOptions noFrames{VK_FORMAT_R8G8B8A8_UNORM};
   noFrames.framesInFlight = 0;
-  expectError([&] { ComputeSplatRenderer r(ctx, noFrames); }, "framesInFlight is 0");
+  EXPECT_TRUE(throwsOneSentence([&] { ComputeSplatRenderer r(ctx, noFrames); }, "framesInFlight is 0"));
   RendererOptions staging{VK_FORMAT_R8G8B8A8_UNORM};
   staging.forceStaging = true;
-  expectError([&] { ComputeSplatRenderer r(ctx, staging); }, "the compute backend has no staging upload");
+  EXPECT_TRUE(throwsOneSentence([&] { ComputeSplatRenderer r(ctx, staging); },
+                                "the compute backend has no staging upload"));
 
   ComputeSplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
   // Recording with nothing prepared: refused before anything reaches the command buffer.
-  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {4, 3}); },
-              "ComputeSplatRenderer::record was called with no prepared frame");
-  Scene scene = cloud(5, -3.0);
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {4, 3}); },
+                                "ComputeSplatRenderer::record was called with no prepared frame"));
+  Scene scene = cloud(5, -3.0, true);
   // A zero extent, from the host's view or the target; a target of another size.
-  expectError([&] { renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {0, 0}}); },
-              "extent is 0x0");
+  EXPECT_TRUE(throwsOneSentence(
+      [&] { renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {0, 0}}); },
+      "extent is 0x0"));
   renderer.prepare(scene, RenderSettings{}, {kView, hostProjection(60, {4, 3}, 0.1, 10), {4, 3}});
-  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {0, 3}); }, "the target extent is 0x3");
-  expectError([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {8, 6}); },
-              "the compute backend's target is 8x6 but the prepared scene is 4x3");
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {0, 3}); },
+                                "the target extent is 0x3"));
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {8, 6}); },
+                                "the compute backend's target is 8x6 but the prepared scene is 4x3"));
   // What hostCamera refuses, the compute backend refuses with the same sentence.
-  expectError([&] {
+  EXPECT_TRUE(throwsOneSentence([&] {
     renderer.prepare(scene, RenderSettings{}, {kView, glm::orthoRH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0), {4, 3}});
-  }, "is not a perspective");
+  }, "is not a perspective"));
 }
 
 }  // namespace

@@ -1,20 +1,26 @@
-// What the embedding tests (host_api_test.cpp, host_compute_test.cpp) stand in for a host
-// with: its conventional projection, a way to catch psplat's one sentence, and a host's frame
-// on psplat's shared context: its colour target, psplat's commands, a read-back, submitted with
-// the frame's fence and waited for only in wait().
+// What the embedding tests (host_api_test.cpp, host_compute_test.cpp, embedding_test.cpp) stand
+// in for a host with: its conventional projection, the frame-slot misuse both backends refuse,
+// and a host's frame on a context (psplat's shared one or a host's own): its colour target,
+// psplat's commands, a read-back, submitted with the frame's fence and waited for only in wait().
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
 
+#include "engine/compute_renderer.h"
 #include "engine/context.h"
+#include "engine/host_view.h"
 #include "engine/resources.h"
+#include "engine/splat_renderer.h"
 #include "engine/vk_check.h"
 #include "model/scene.h"
+#include "tests/common/error_of.h"
 
 namespace psplat::test {
 
@@ -26,20 +32,55 @@ inline glm::dmat4 hostProjection(double fovYDeg, VkExtent2D extent, double nearZ
   return p;
 }
 
-// The sentence of the psplat::Error `f` throws, or "" when it throws none.
-inline std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
+// The host's view: at the origin looking down -z, +y up.
+inline const glm::dmat4 kView = glm::lookAtRH(glm::dvec3(0, 0, 0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+
+// A scene of `count` splats in front of kView from `depth` back, for the host's camera
+// (scene.camera and scene.image are the host's): one colour, or with `coloured` each its own.
+inline Scene cloud(int count, double depth, bool coloured = false) {
+  Scene scene;
+  scene.name = "host cloud";
+  scene.spacing = 0.05;
+  scene.kernel = {KernelType::Gaussian, 0.4};
+  for (int i = 0; i < count; ++i) {
+    Splat s;
+    s.position = {std::sin(i * 1.3) * 1.5, std::cos(i * 0.7) * 1.0, depth + 0.01 * i};
+    s.color = coloured ? glm::vec3(0.2f + 0.02f * (i % 30), 0.6f, 1.0f - 0.01f * (i % 50))
+                       : glm::vec3(0.2f, 0.6f, 1.0f);
+    s.alpha = 0.8f;
+    scene.splats.push_back(s);
   }
-  return "";
+  return scene;
+}
+
+// A renderer that manages frames in flight (either backend) refuses, each with one sentence, a
+// slot it does not have, and a second prepare() on a slot without beginFrame, which would
+// overwrite a slot whose submission may be pending. It leaves slot 0 prepared.
+template <class Renderer>
+void expectFrameSlotMisuseRefused(Renderer& renderer, Scene& scene, const RenderSettings& settings,
+                                  const HostView& host) {
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.beginFrame(2); },
+                                "beginFrame(2) on a renderer with 2 frames in flight"));
+  renderer.beginFrame(0);
+  renderer.prepare(scene, settings, host);
+  EXPECT_TRUE(throwsOneSentence([&] { renderer.prepare(scene, settings, host); },
+                                "prepare() was called again on frame slot 0 without beginFrame"));
+}
+
+// The colour formats the host tests draw into: 8-, 16- and 32-bit RGBA.
+inline std::size_t bytesPerPixelOf(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R16G16B16A16_UNORM: return 8;
+    default: return 4;
+  }
 }
 
 class HostSubmission {
  public:
   HostSubmission(Context& ctx, VkFormat format, VkExtent2D extent)
-      : ctx_(ctx), extent_(extent), bytesPerPixel_(format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4) {
+      : ctx_(ctx), extent_(extent), bytesPerPixel_(bytesPerPixelOf(format)) {
     color_ = createColorTarget(ctx, format, extent);
     readback_ = createHostBuffer(ctx, VkDeviceSize(extent.width) * extent.height * bytesPerPixel_,
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, "test read-back");
@@ -102,6 +143,37 @@ class HostSubmission {
   UniqueCommandPool pool_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   UniqueFence fence_;
+};
+
+// A host's frame drawn by either backend into its colour target, cleared.
+class HostTarget : public HostSubmission {
+ public:
+  using HostSubmission::HostSubmission;
+
+  // The raster backend: psplat's own rendering pass, cleared.
+  void submit(SplatRenderer& renderer) {
+    submitWith([&](VkCommandBuffer cmd) {
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+      renderer.record(cmd, color_.view.get(), extent_, /*clear=*/true);
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    });
+  }
+  // The compute backend: outside any rendering, into the image in TRANSFER_DST_OPTIMAL.
+  void submit(ComputeSplatRenderer& renderer) {
+    submitWith([&](VkCommandBuffer cmd) {
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_WRITE_BIT);
+      renderer.record(cmd, color_.image.get(), extent_);
+      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                   VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                   VK_ACCESS_2_TRANSFER_READ_BIT);
+    });
+  }
 };
 
 }  // namespace psplat::test
