@@ -79,12 +79,22 @@ double powerAboveNyquist(RenderTest& test, const Scene& base, Rect region, AAMod
 
 const AAMode kSchemes[] = {AAMode::None, AAMode::Swan, AAMode::Ewa, AAMode::Mip};
 
-TEST_F(RenderTest, SwanLeavesMarkedlyLessEnergyAboveNyquistBeyondK) {
+// The default checkerboard at 128 x 128, and the band of its image beyond k.
+struct BoardBeyondK {
+  Scene scene;
+  Rect region;
+};
+BoardBeyondK checkerboardBeyondK() {
   CheckerboardParams board;
-  Scene base;
-  generateCheckerboard(board, base);
-  base.image = {128, 128};
-  const Rect region = regionBeyondK(base, board);
+  BoardBeyondK b;
+  generateCheckerboard(board, b.scene);
+  b.scene.image = {128, 128};
+  b.region = regionBeyondK(b.scene, board);
+  return b;
+}
+
+TEST_F(RenderTest, SwanLeavesMarkedlyLessEnergyAboveNyquistBeyondK) {
+  const auto [base, region] = checkerboardBeyondK();
   ASSERT_GT(region.y1 - region.y0, 15) << "the view must show a band beyond k";
   ASSERT_GT(region.x1 - region.x0, 15);
   double power[4];
@@ -105,11 +115,7 @@ TEST_F(RenderTest, SwanLeavesMarkedlyLessEnergyAboveNyquistBeyondK) {
 // column, in the far half of the rows beyond k, from one frame to the next, the camera moving a
 // quarter spacing a frame.
 TEST_F(RenderTest, SwanFlickersMarkedlyLessBeyondKDuringAFlyThrough) {
-  CheckerboardParams board;
-  Scene scene;
-  generateCheckerboard(board, scene);
-  scene.image = {128, 128};
-  const Rect region = regionBeyondK(scene, board);
+  const auto [scene, region] = checkerboardBeyondK();
   FlythroughPath path;
   path.frames = 20;
   path.step = {0.25, 0.0, 0.0};

@@ -13,6 +13,16 @@
 using namespace psplat;
 using namespace psplat::test;
 
+namespace {
+// The sentence loadPly throws for `text`, written to the file `name`.
+std::string plyError(const std::string& name, const std::string& text) {
+  return errorOf([&] {
+    Scene s;
+    loadPly(writeFile(name, text), s);
+  });
+}
+}  // namespace
+
 TEST(Ply, ReadsAsciiWithColourNormalsAndRadius) {
   const std::string path = writeFile("a.ply",
                                      "ply\nformat ascii 1.0\ncomment test\nelement vertex 2\nproperty float x\n"
@@ -194,7 +204,7 @@ TEST(Ply, AllBadGaussianRecordsAreRefused) {
   std::vector<GaussianRecord> records(2);
   records[0].rotation = glm::vec4(0.0f);
   records[1].logScale.x = NAN;
-  const std::string message = errorOf([&] { Scene s; loadPly(writeFile("allbad.ply", gaussianPly(records)), s); });
+  const std::string message = plyError("allbad.ply", gaussianPly(records));
   EXPECT_TRUE(contains(message, "allbad.ply: none of its 2 Gaussian records makes a usable Gaussian; the first, vertex 0, "
                                 "has a zero rotation quaternion (rot_0..rot_3)"));
 }
@@ -225,29 +235,15 @@ TEST(Ply, VertexCountBeyondTheDataIsRefused) {
 }
 
 TEST(Ply, BadHeadersGetASentence) {
-  EXPECT_TRUE(contains(errorOf([&] { Scene s; loadPly(writeFile("n.ply", "plx\n"), s); }), "is not a PLY file"));
-  EXPECT_TRUE(contains(errorOf([&] {
-                Scene s;
-                loadPly(writeFile("f.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n"), s);
-              }),
-              "binary_middle_endian"));
-  EXPECT_TRUE(contains(errorOf([&] {
-                Scene s;
-                loadPly(writeFile("t.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\nend_header\n0\n"), s);
-              }),
-              "unknown type half"));
-  EXPECT_TRUE(contains(errorOf([&] {
-                Scene s;
-                loadPly(writeFile("x.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n"), s);
-              }),
-              "no x, y and z"));
-  EXPECT_TRUE(contains(errorOf([&] {
-                Scene s;
-                loadPly(writeFile("nan.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                                             "property float z\nend_header\nnan 0 0\n"),
-                        s);
-              }),
-              "vertex 0 has a position that is not finite"));
+  const std::string vertex = "ply\nformat ascii 1.0\nelement vertex 1\n";
+  EXPECT_TRUE(contains(plyError("n.ply", "plx\n"), "is not a PLY file"));
+  EXPECT_TRUE(
+      contains(plyError("f.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n"), "binary_middle_endian"));
+  EXPECT_TRUE(contains(plyError("t.ply", vertex + "property half x\nend_header\n0\n"), "unknown type half"));
+  EXPECT_TRUE(contains(plyError("x.ply", vertex + "property float x\nend_header\n0\n"), "no x, y and z"));
+  EXPECT_TRUE(contains(
+      plyError("nan.ply", vertex + "property float x\nproperty float y\nproperty float z\nend_header\nnan 0 0\n"),
+      "vertex 0 has a position that is not finite"));
 }
 
 TEST(Ply, PszIsADiameterAndRadiusWinsOverIt) {
