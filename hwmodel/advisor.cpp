@@ -63,16 +63,6 @@ Advice advise(const DrawList& list, KernelType kernel, BlendOperator op, const S
                [&](const NumberFormat& f) { return prepared.measure(sweptFormats(base, keepColor, f)); });
 }
 
-Advice adviseFormatByFormat(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base,
-                            bool keepColor, double toleranceLsb8,
-                            const std::function<void(const NumberFormat&)>& progress) {
-  return sweep(toleranceLsb8, progress, [&](const NumberFormat& f) {
-    SplatUnitConfig config = base;
-    config.formats = sweptFormats(base, keepColor, f);
-    return measureError(simulate(list, kernel, op, config));
-  });
-}
-
 TargetComparison compareWithReadback(const SimulationResult& result, const std::vector<std::uint8_t>& raw,
                                      int bytesPerChannel, const ChannelFormats& formats) {
   TargetComparison out;

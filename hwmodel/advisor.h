@@ -30,19 +30,13 @@ struct Advice {
 
 // Sweep unorm4..unorm24, and minifloats with 4, 5, 6 and 8 exponent bits and growing
 // mantissas, each up to the first format whose image stays within `toleranceLsb8` steps of an
-// 8-bit output of the float64 reference. `base` gives the policy, rounding and any fixed
+// 8-bit output of the float64 reference (once a minifloat passed, the later exponent widths
+// only below its bits). `base` gives the policy, rounding and any fixed
 // colour format (base.formats[0] is kept for colour when `keepColor`). `progress` is told
 // each format as it starts. The draw list is prepared, and the float64 reference drawn, once
 // for all formats (PreparedSimulation).
 Advice advise(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base, bool keepColor,
               double toleranceLsb8, const std::function<void(const NumberFormat&)>& progress);
-
-// The same sweep with a whole simulate() per format, as advise ran before PreparedSimulation
-// (with base.specialised = false, the general blend path as well): what the tests compare
-// advise with.
-Advice adviseFormatByFormat(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& base,
-                            bool keepColor, double toleranceLsb8,
-                            const std::function<void(const NumberFormat&)>& progress);
 
 struct TargetComparison {
   std::size_t mismatchedPixels = 0;

@@ -1,16 +1,20 @@
 // psplat hw advise's sweep: the prepared sweep (the draw list, footprints and reference computed
 // once, the specialised blend kernels) gives exactly the rows of the format-by-format sweep
-// through the general path (a whole simulate() per format with BlendUnit::blend), which is how
-// advise ran before; the fast suite on small scenes, `exhaustive` on the full checkerboard
-// against the rows recorded from that earlier advise.
+// through the general path (a whole simulate() per format with BlendUnit::blend, advise_oracle.h),
+// which is how advise ran before; the fast suite on small scenes, `exhaustive` on the full
+// checkerboard against the rows recorded from that earlier advise (data/README.md says how to
+// record them again).
 #include <gtest/gtest.h>
 
-#include <cstring>
+#include <bit>
+#include <cstdint>
 #include <fstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "hwmodel/advisor.h"
+#include "tests/hwmodel/advise_oracle.h"
 #include "scenes/scene_loader.h"
 #include "tests/common/random_scenes.h"
 #include "tests/common/small_checkerboard.h"
@@ -19,24 +23,21 @@ namespace psplat::hw {
 namespace {
 
 #ifndef PSPLAT_EXHAUSTIVE
+// A row as a tuple, its errors as their bits: the same images give the same sums in the same
+// order, so the two sweeps agree bit for bit.
+auto fields(const AdviceRow& r) {
+  return std::tuple(r.family, r.format.name(), std::bit_cast<std::uint64_t>(r.error.maxAbsError),
+                    std::bit_cast<std::uint64_t>(r.error.rmsError), std::bit_cast<std::uint64_t>(r.error.psnrDb),
+                    r.error.vanishedSplats, r.withinTolerance);
+}
+
 void expectSameAdvice(const Advice& a, const Advice& b, const std::string& what) {
   ASSERT_EQ(a.rows.size(), b.rows.size()) << what;
-  for (std::size_t i = 0; i < a.rows.size(); ++i) {
-    const AdviceRow &x = a.rows[i], &y = b.rows[i];
-    const std::string row = what + ", row " + std::to_string(i) + " " + x.format.name();
-    EXPECT_EQ(x.family, y.family) << row;
-    EXPECT_TRUE(x.format == y.format) << row << " vs " << y.format.name();
-    // Bit for bit: the same images give the same sums in the same order.
-    EXPECT_EQ(0, std::memcmp(&x.error.maxAbsError, &y.error.maxAbsError, sizeof(double))) << row;
-    EXPECT_EQ(0, std::memcmp(&x.error.rmsError, &y.error.rmsError, sizeof(double))) << row;
-    EXPECT_EQ(0, std::memcmp(&x.error.psnrDb, &y.error.psnrDb, sizeof(double))) << row;
-    EXPECT_EQ(x.error.vanishedSplats, y.error.vanishedSplats) << row;
-    EXPECT_EQ(x.withinTolerance, y.withinTolerance) << row;
-  }
-  EXPECT_EQ(a.requiredUnormBits, b.requiredUnormBits) << what;
-  EXPECT_EQ(a.requiredMinifloatBits, b.requiredMinifloatBits) << what;
-  EXPECT_EQ(a.requiredUnorm, b.requiredUnorm) << what;
-  EXPECT_EQ(a.requiredMinifloat, b.requiredMinifloat) << what;
+  for (std::size_t i = 0; i < a.rows.size(); ++i)
+    EXPECT_EQ(fields(a.rows[i]), fields(b.rows[i])) << what << ", row " << i << " " << a.rows[i].format.name();
+  EXPECT_EQ(std::tuple(a.requiredUnormBits, a.requiredMinifloatBits, a.requiredUnorm, a.requiredMinifloat),
+            std::tuple(b.requiredUnormBits, b.requiredMinifloatBits, b.requiredUnorm, b.requiredMinifloat))
+      << what;
 }
 
 struct AdviseCase {
@@ -79,7 +80,8 @@ TEST(Advise, GivesTheRowsOfTheFormatByFormatSweepThroughTheGeneralPath) {
     general.specialised = false;
     const BlendOperator op = blendOperatorFor(c.scene.composite);
     const Advice fast = advise(list, c.scene.kernel.type, op, base, c.color != nullptr, c.tolerance, nullptr);
-    const Advice old = adviseFormatByFormat(list, c.scene.kernel.type, op, general, c.color != nullptr, c.tolerance, nullptr);
+    const Advice old =
+        oracle::adviseFormatByFormat(list, c.scene.kernel.type, op, general, c.color != nullptr, c.tolerance);
     EXPECT_GT(fast.rows.size(), 5u) << c.name;
     expectSameAdvice(fast, old, c.name);
   }
