@@ -1,6 +1,7 @@
 #include "app/bench.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -63,15 +64,18 @@ SplatThroughput measureWith(Context& ctx, const Scene& scene, const RenderSettin
   // submission overlap in llvmpipe and would report a rate no single frame reaches). Each
   // frame is prepared again, as a moving camera needs; the medians resist a noisy machine.
   std::vector<double> prepare, draw, frame, order, setup, bin;
+  // The frame is timed on its own clock, from the start of its prepare to its fence: what a
+  // moving camera pays, recording and submission included, which neither part counts.
   for (int i = 0; i < repeat; ++i) {
     forgetPrepared(renderer);
+    const auto start = std::chrono::steady_clock::now();
     stats = renderer.prepare(scene, settings);
+    draw.push_back(target.draw(renderer).gpuMs);
+    frame.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     prepare.push_back(stats.prepareMs);
     order.push_back(stats.orderMs);
     setup.push_back(stats.setupMs);
     bin.push_back(stats.binMs);
-    draw.push_back(target.draw(renderer).gpuMs);
-    frame.push_back(prepare.back() + draw.back());
   }
   out.prepareMs = median(prepare);
   out.drawMs = median(draw);

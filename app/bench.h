@@ -18,7 +18,7 @@ Scene makeBenchScene(std::size_t count, double diameterPx, ImageSize image, std:
 struct SplatThroughput {
   double prepareMs = 0.0;         // CPU: cull, sort, upload; median over the frames
   double drawMs = 0.0;            // GPU: one frame's submission to fence; median over the frames
-  double frameMs = 0.0;           // prepare + draw of one frame; median over the frames
+  double frameMs = 0.0;           // one frame, prepare to fence, on its own clock; median over the frames
   // The compute backend's prepare by stage (FrameStats::orderMs, setupMs, binMs), medians.
   double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
   double splatsPerSecond = 0.0;

@@ -106,8 +106,9 @@ TEST_F(CliTest, BenchTimesASceneWithItsOwnSizeAndOptionsUnlessFlagsOverride) {
   const auto& c = doc["cases"][0];
   EXPECT_EQ(c["aa"], "swan") << "the scene's default, where random splats take none";
   EXPECT_EQ(c["splats"], 1);
-  // One timed frame: the frame is its prepare plus its draw.
-  EXPECT_DOUBLE_EQ(c["frame_ms"].get<double>(), c["prepare_ms"].get<double>() + c["draw_ms"].get<double>());
+  // One timed frame, on its own clock from the start of its prepare to its fence: it holds both
+  // parts (each timed inside it) and the recording and submission between them.
+  EXPECT_GT(c["frame_ms"].get<double>(), c["prepare_ms"].get<double>() + c["draw_ms"].get<double>());
 
   r = run("bench --scene " + scene + " --aa none,ewa --size 16x16 --repeat 1 --json " + path("b.json"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
