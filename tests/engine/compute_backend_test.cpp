@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "app/headless.h"
 #include "engine/compute_renderer.h"
 #include "engine_fixture.h"
 #include "hwmodel/advisor.h"
@@ -237,16 +238,33 @@ TEST_F(ComputeBackend, EmptySceneIsTransparentBlack) {
   EXPECT_EQ(*std::max_element(culled.image.rgba.begin(), culled.image.rgba.end()), 0.0f);
 }
 
+// A static camera redraws from the prepare it kept: the same image, bit for bit, as its first
+// frame and as a fresh renderer's; a moved camera or changed settings prepare again.
 TEST_F(ComputeBackend, StaticViewRedrawsWithoutPreparingAgain) {
   const Scene scene = randomScene(8);
-  ComputeSplatRenderer renderer(sharedContext(), VK_FORMAT_R32G32B32A32_SFLOAT);
   RenderSettings settings;
   settings.backend = Backend::Compute;
+  HeadlessTarget target(sharedContext(), TargetFormat::Rgba32f, {scene.image.width, scene.image.height});
+  ComputeSplatRenderer renderer(sharedContext(), VK_FORMAT_R32G32B32A32_SFLOAT);
   const FrameStats first = renderer.prepare(scene, settings);
+  target.draw(renderer);
+  const ImageData firstImage = target.readback();
+  EXPECT_GT(channelSum(firstImage, 3), 10.0);
+
   const FrameStats again = renderer.prepare(scene, settings);
+  target.draw(renderer);
+  const ImageData redrawn = target.readback();
   EXPECT_FALSE(first.reusedPrepare);
   EXPECT_TRUE(again.reusedPrepare);
   EXPECT_EQ(again.splatsDrawn, first.splatsDrawn);
+  EXPECT_EQ(redrawn.raw, firstImage.raw) << "the redrawn frame differs from the first";
+  {
+    ComputeSplatRenderer fresh(sharedContext(), VK_FORMAT_R32G32B32A32_SFLOAT);
+    EXPECT_FALSE(fresh.prepare(scene, settings).reusedPrepare);
+    target.draw(fresh);
+    EXPECT_EQ(target.readback().raw, redrawn.raw) << "the redrawn frame differs from a fresh renderer's";
+  }
+
   Scene moved = scene;
   moved.camera.eye.x += 0.01;
   EXPECT_FALSE(renderer.prepare(moved, settings).reusedPrepare);
