@@ -1,10 +1,13 @@
 // A scan with two populations of splat radii, 0.1 and 1.0: which splats the per-splat k
 // (k_i = f s_i, s_i = spacing r_i / kernel.radius: core/splat_math.glsl) widens and attenuates
 // beyond their own k, against the one k per scene of before (k = f spacing, the spacing half the
-// median radius). docs/loaders.md quotes what this prints. It writes the two PLY files it
-// measures to build/tests/engine/ so that `psplat render` can draw them.
+// median radius); that widening keeps each population's energy, alpha F R^2 summed (Eq. 12),
+// and that it covers the pixels the small splats, aliasing, missed. docs/loaders.md quotes what
+// this prints. It writes the two PLY files it measures into the test's own folder, removed
+// afterwards, or, when PSPLAT_MIXED_SIZES_DIR names a folder, there, for `psplat render` to draw.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +17,7 @@
 
 #include "engine_fixture.h"
 #include "scenes/scene_loader.h"
+#include "tests/common/temp_folder.h"
 
 using namespace psplat;
 using namespace psplat::test;
@@ -36,9 +40,12 @@ std::string writeSheet(const std::string& name, int bigEvery, bool bigIsMajority
   const std::string header = "ply\nformat binary_little_endian 1.0\ncomment psplat tests/engine/mixed_sizes_test.cpp\n"
                              "element vertex " + std::to_string(count) +
                              "\nproperty float x\nproperty float y\nproperty float z\nproperty float radius\nend_header\n";
-  const std::filesystem::path dir = std::filesystem::path(PSPLAT_BINARY_DIR) / "tests" / "engine";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
+  const char* keep = std::getenv("PSPLAT_MIXED_SIZES_DIR");
+  std::string path = tempPath(name);
+  if (keep && *keep) {
+    std::filesystem::create_directories(keep);
+    path = (std::filesystem::path(keep) / name).string();
+  }
   std::ofstream out(path, std::ios::binary);
   out << header;
   out.write(reinterpret_cast<const char*>(body.data()), std::streamsize(body.size() * sizeof(float)));
@@ -50,6 +57,9 @@ struct Population {
   std::size_t beyondOwnK = 0;    // depth > k_i: widened and attenuated now
   std::size_t beyondSceneK = 0;  // depth > k: what one k per scene widened
   double k = 0.0;                // this population's k_i
+  double analyticEnergy = 0.0;   // alpha F R^2 summed, R = r f / d each splat's unwidened radius
+  double energy[2] = {};         // alpha summed over the image, --aa none and swan
+  double covered[2] = {};        // pixels with alpha above 1e-6, --aa none and swan
 };
 
 }  // namespace
@@ -75,6 +85,8 @@ class MixedSizes : public RenderTest {
       EXPECT_NEAR(p.k, expectedK, 1e-9 * expectedK);
       EXPECT_NEAR(expectedK, frame.view.focalPx * r / 2.0, 1e-5 * expectedK);
       pop.k = p.k;
+      const double unwidenedPx = r * frame.view.focalPx / p.depth;
+      pop.analyticEnergy += scene.splats[i].alpha * footprintEnergy(scene.kernel.type) * unwidenedPx * unwidenedPx;
       if (p.depth > p.k) {
         ++pop.beyondOwnK;
         EXPECT_LT(p.alphaScale, 1.0);  // Eq. 12: attenuated by (k_i / d)^2
@@ -87,7 +99,6 @@ class MixedSizes : public RenderTest {
     }
     // Each population's energy (alpha summed over the image, additive compositing, float
     // target) and coverage (pixels with alpha above 1e-6) with and without anti-aliasing.
-    double energy[2][2] = {}, covered[2][2] = {};
     for (int population = 0; population < 2; ++population) {
       Scene only = scene;
       only.splats.clear();
@@ -99,17 +110,19 @@ class MixedSizes : public RenderTest {
         options.composite = Composite::Xray;
         options.format = TargetFormat::Rgba32f;
         const RenderResult result = render(only, options);
-        energy[population][swan] = channelSum(result.image, 3);
-        for (std::size_t p = 3; p < result.image.rgba.size(); p += 4) covered[population][swan] += result.image.rgba[p] > 1e-6f;
+        pops[population].energy[swan] = channelSum(result.image, 3);
+        for (std::size_t p = 3; p < result.image.rgba.size(); p += 4)
+          pops[population].covered[swan] += result.image.rgba[p] > 1e-6f;
       }
     }
     std::printf("%s: spacing %.3g, scene k %.4g (f = %.4g px)\n", name.c_str(), scene.spacing, frame.k, frame.view.focalPx);
     for (int population = 0; population < 2; ++population) {
       const Population& pop = pops[population];
-      std::printf("  radius %.1f: %zu splats, own k %.4g, beyond own k %zu, beyond the scene k %zu; energy none %.1f swan %.1f, "
-                  "pixels covered none %.0f swan %.0f\n",
-                  population ? 1.0 : 0.1, pop.count, pop.k, pop.beyondOwnK, pop.beyondSceneK, energy[population][0],
-                  energy[population][1], covered[population][0], covered[population][1]);
+      std::printf(
+          "  radius %.1f: %zu splats, own k %.4g, beyond own k %zu, beyond the scene k %zu; energy none %.1f swan %.1f "
+          "(Eq. 12: %.1f), pixels covered none %.0f swan %.0f\n",
+          population ? 1.0 : 0.1, pop.count, pop.k, pop.beyondOwnK, pop.beyondSceneK, pop.energy[0], pop.energy[1],
+          pop.analyticEnergy, pop.covered[0], pop.covered[1]);
     }
     results_[name] = {pops[0], pops[1]};
   }
@@ -134,4 +147,28 @@ TEST_F(MixedSizes, EachSplatIsWidenedBeyondItsOwnK) {
   EXPECT_EQ(smallMajorityLarge.beyondSceneK, smallMajorityLarge.count);
   EXPECT_LT(largeMajoritySmall.beyondSceneK, largeMajoritySmall.count);
   EXPECT_EQ(largeMajorityLarge.beyondSceneK, largeMajorityLarge.beyondOwnK);
+
+  // Eq. 12: widened to its size at k_i and attenuated by (k_i / d)^2, every splat keeps the
+  // alpha F R^2 of its unwidened footprint; with swan every footprint is at least 2 px in
+  // radius, which point sampling measures well, so each population's summed alpha is the sum of
+  // those within 2%. So is --aa none's for the large splats, never under 2 px themselves; the
+  // small ones' is not (0.2 to 0.4 px, they hit whichever pixel centres they happen to cover).
+  const std::pair<const char*, const Population*> populations[] = {{"small majority, radius 0.1", &smallMajoritySmall},
+                                                                   {"small majority, radius 1.0", &smallMajorityLarge},
+                                                                   {"large majority, radius 0.1", &largeMajoritySmall},
+                                                                   {"large majority, radius 1.0", &largeMajorityLarge}};
+  for (const auto& [what, pop] : populations) {
+    ASSERT_GT(pop->analyticEnergy, 100.0) << what;
+    EXPECT_NEAR(pop->energy[1] / pop->analyticEnergy, 1.0, 0.02) << what << ", swan";
+  }
+  for (const Population* large : {&smallMajorityLarge, &largeMajorityLarge})
+    EXPECT_NEAR(large->energy[0] / large->analyticEnergy, 1.0, 0.02) << "radius 1.0, none";
+  // Coverage: a small splat unwidened reaches pi R^2 < 0.5 pixel centres on average, held at
+  // 2 px about 12; overlaps in the sheet keep the union's gain smaller (4.2 and 9.0 times
+  // here), but it is more than threefold. The large splats cover what they covered within 1%:
+  // only those beyond their own k are widened, from 1.6 to 2 px, to 2 px.
+  for (const Population* small : {&smallMajoritySmall, &largeMajoritySmall})
+    EXPECT_GT(small->covered[1], 3.0 * small->covered[0]) << "radius 0.1";
+  for (const Population* large : {&smallMajorityLarge, &largeMajorityLarge})
+    EXPECT_NEAR(large->covered[1] / large->covered[0], 1.0, 0.01) << "radius 1.0";
 }
