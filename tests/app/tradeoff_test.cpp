@@ -1,6 +1,7 @@
 // psplat tradeoff on a small scene, as a user runs it: every row present with a time and
 // errors, a finer footprint table measurably better than a coarse one, --tolerance choosing the
-// cheapest row within it (checked against the rows of the JSON), --resume keeping finished rows,
+// cheapest row within it and naming the next cheaper (checked against the rows of the JSON, with
+// bits per pixel for the cost), --resume keeping finished rows,
 // and bad sweeps refused before anything renders. Validation layer on.
 #include <gtest/gtest.h>
 
@@ -65,35 +66,42 @@ TEST_F(Tradeoff, EveryRowHasATimeAndErrorsAndAFinerTableIsMoreAccurate) {
   EXPECT_NE(o.output.find("| configuration |"), std::string::npos);
 }
 
-TEST_F(Tradeoff, ToleranceChoosesTheFastestRowWithinItAndNamesTheNextCheaper) {
-  const Outcome first = run(std::string(kSmall) + " --sweep lut=2,8,4096 --json " + path("a.json"));
+// The cost is bits per pixel (--cost bits), which no timing moves: accumulation buffers of
+// unorm4, unorm8 and fp32 hold 16, 32 and 128 bits, and unorm4 is far the least accurate, so
+// a tolerance between the best and the worst error has a cheapest row within it and a cheaper
+// one outside.
+TEST_F(Tradeoff, ToleranceChoosesTheCheapestRowWithinItAndNamesTheNextCheaper) {
+  const std::string sweep = std::string(kSmall) + " --sweep accum=unorm4,unorm8,fp32 --cost bits";
+  const Outcome first = run(sweep + " --json " + path("a.json"));
   ASSERT_EQ(first.exitCode, 0) << first.output;
-  // A tolerance between the best and the worst error.
   double best = INFINITY, worst = 0.0;
   const nlohmann::json rows = read("a.json")["rows"];
+  ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows)
     best = std::min(best, row["rmse"].get<double>()), worst = std::max(worst, row["rmse"].get<double>());
   ASSERT_LT(best, worst);
   const double tolerance = 0.5 * (best + worst);
-  const Outcome o = run(std::string(kSmall) + " --sweep lut=2,8,4096 --tolerance " + std::to_string(tolerance) +
-                        " --json " + path("b.json"));
+  const Outcome o = run(sweep + " --tolerance " + std::to_string(tolerance) + " --json " + path("b.json"));
   ASSERT_EQ(o.exitCode, 0) << o.output;
   const nlohmann::json doc = read("b.json");
-  std::string fastest;
-  double fastestMs = INFINITY;
+  EXPECT_EQ(doc["cost"], "bits");
+  // The cheapest row within the tolerance, and the costliest of the rows cheaper than it.
+  std::string cheapest, nextCheaper;
+  int cheapestBits = 1 << 30, nextBits = 0;
   for (const auto& row : doc["rows"])
-    if (row["rmse"].get<double>() <= tolerance && row["frame_ms"].get<double>() < fastestMs)
-      fastestMs = row["frame_ms"].get<double>(), fastest = row["key"].get<std::string>();
-  ASSERT_FALSE(fastest.empty());
-  EXPECT_EQ(doc["choice"]["chosen"].get<std::string>(), fastest);
+    if (row["rmse"].get<double>() <= tolerance && row["bits_per_pixel"].get<int>() < cheapestBits)
+      cheapestBits = row["bits_per_pixel"].get<int>(), cheapest = row["key"].get<std::string>();
+  for (const auto& row : doc["rows"])
+    if (row["bits_per_pixel"].get<int>() < cheapestBits && row["bits_per_pixel"].get<int>() > nextBits) {
+      EXPECT_GT(row["rmse"].get<double>(), tolerance) << row["key"];
+      nextBits = row["bits_per_pixel"].get<int>(), nextCheaper = row["key"].get<std::string>();
+    }
+  ASSERT_FALSE(cheapest.empty());
+  ASSERT_FALSE(nextCheaper.empty()) << "unorm4 is the cheapest row and must lie outside the tolerance";
+  EXPECT_EQ(doc["choice"]["chosen"].get<std::string>(), cheapest);
+  ASSERT_TRUE(doc["choice"].contains("next_cheaper")) << doc["choice"].dump();
+  EXPECT_EQ(doc["choice"]["next_cheaper"].get<std::string>(), nextCheaper);
   EXPECT_NE(o.output.find("cheapest within rmse"), std::string::npos);
-  if (doc["choice"].contains("next_cheaper")) {
-    for (const auto& row : doc["rows"])
-      if (row["key"] == doc["choice"]["next_cheaper"]) {
-        EXPECT_GT(row["rmse"].get<double>(), tolerance);
-        EXPECT_LT(row["frame_ms"].get<double>(), fastestMs);
-      }
-  }
 }
 
 TEST_F(Tradeoff, ResumeKeepsTheRowsAlreadyMeasured) {
