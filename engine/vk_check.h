@@ -2,6 +2,7 @@
 // naming the call, its result, the file and the line.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <vulkan/vulkan.h>
@@ -20,10 +21,15 @@ std::string vkResultName(VkResult result);
 void injectVulkanFailure(int n);
 bool vulkanFailureInjected();
 
+// The other half of that seam: how many PSPLAT_VK_CHECKs this thread has made, so that a test
+// can make each one of a frame's checked calls fail in turn and know it missed none.
+inline thread_local std::uint64_t vulkanChecksMade = 0;
+
 }  // namespace psplat
 
 #define PSPLAT_VK_CHECK(call)                                                                    \
   do {                                                                                           \
+    ++::psplat::vulkanChecksMade;                                                                \
     const VkResult psplatResult_ =                                                               \
         ::psplat::vulkanFailureInjected() ? VK_ERROR_OUT_OF_DEVICE_MEMORY : (call);              \
     if (psplatResult_ != VK_SUCCESS) ::psplat::vkFail(#call, psplatResult_, __FILE__, __LINE__); \

@@ -1,45 +1,66 @@
 // A Vulkan call that fails half-way through making a target or a renderer, preparing a frame,
-// drawing it or reading it back: everything made before the failure is destroyed. The objects
-// live on a device of the test's own, which it destroys at the end: the validation layer
+// drawing it or reading it back: everything made before the failure is destroyed. The frame's
+// checked calls are counted on a run that fails none (vulkanChecksMade), then each is made to
+// fail in turn, on a device of its own that the test destroys at once: the validation layer
 // reports every object still alive on a device that is destroyed.
+#include <cstdint>
+
 #include "app/headless.h"
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
+#include "tests/common/error_of.h"
 
 namespace psplat::test {
 namespace {
 
+// One frame: a target and a renderer made, the frame prepared, drawn and read back.
+ImageData drawOneFrame(Context& ctx, const Scene& scene) {
+  HeadlessTarget target(ctx, TargetFormat::Rgba8, {scene.image.width, scene.image.height});
+  SplatRenderer renderer(ctx, vkFormat(TargetFormat::Rgba8));
+  renderer.prepare(scene, RenderSettings{});
+  target.draw(renderer);
+  return target.readback();
+}
+
 TEST_F(RenderTest, AVulkanFailureAtAnyCheckedCallLeaksNothing) {
-  HostDevice hostDevice;
-  const auto ctx = hostDevice.wrap();
   Scene scene = axisScene(16, 12);
   Splat s;
   s.position = {0.0, 0.0, 3.0};
   scene.splats.push_back(s);
-  RenderSettings settings;
-  int failures = 0;
-  for (int n = 1; n < 1000; ++n) {
-    injectVulkanFailure(n);  // the n-th checked Vulkan call below fails
-    std::string error;
-    try {
-      HeadlessTarget target(*ctx, TargetFormat::Rgba8, {scene.image.width, scene.image.height});
-      SplatRenderer renderer(*ctx, vkFormat(TargetFormat::Rgba8));
-      renderer.prepare(scene, settings);
-      target.draw(renderer);
-      const ImageData image = target.readback();
-      EXPECT_GT(channelSum(image, 3), 0.0);
-    } catch (const Error& e) {
-      error = e.what();
-    }
-    injectVulkanFailure(0);
-    if (error.empty()) break;  // n is past the last checked call: the whole frame ran
-    ++failures;
-    EXPECT_NE(error.find("failed with VK_ERROR_OUT_OF_DEVICE_MEMORY"), std::string::npos) << error;
+
+  std::uint64_t checks = 0;
+  {
+    HostDevice hostDevice;
+    auto ctx = hostDevice.wrap();
+    const std::uint64_t before = vulkanChecksMade;
+    EXPECT_GT(channelSum(drawOneFrame(*ctx, scene), 3), 0.0);
+    checks = vulkanChecksMade - before;
   }
-  // Target 11 (image 4, read-back buffer 4, pool, command buffer, fence), renderer 6, prepare
-  // 13 (three buffers and the pipeline, made before recording), draw 6, read-back 6.
-  EXPECT_EQ(failures, 42);
-  hostDevice.destroy();
+  // A target, a renderer, a prepare, a draw and a read-back each make several.
+  ASSERT_GE(checks, 5u);
+
+  for (std::uint64_t n = 1; n <= checks; ++n) {
+    const std::size_t messagesBefore = sharedContext().validationMessages().size();
+    std::string error;
+    {
+      HostDevice hostDevice;
+      auto ctx = hostDevice.wrap();
+      injectVulkanFailure(int(n));  // the n-th checked call from here fails
+      try {
+        drawOneFrame(*ctx, scene);
+      } catch (const Error& e) {
+        error = e.what();
+      }
+      injectVulkanFailure(0);
+      ctx.reset();
+      hostDevice.destroy();  // validation: every object still on the device
+    }
+    EXPECT_TRUE(oneSentenceWith(error, "failed with VK_ERROR_OUT_OF_DEVICE_MEMORY"))
+        << "checked call " << n << " of " << checks << " was made to fail";
+    const auto messages = sharedContext().validationMessages();
+    EXPECT_EQ(messages.size(), messagesBefore) << "the failure of checked call " << n << " of " << checks << " ("
+                                               << error << ") left objects behind: " << messages.back();
+  }
 }
 
 }  // namespace
