@@ -2,6 +2,7 @@
 // compositing order, culling and the quad path. Every test runs with the validation layer on.
 #include <cmath>
 
+#include "core/draw_order.h"
 #include "engine_fixture.h"
 
 namespace psplat::test {
@@ -129,15 +130,31 @@ TEST_F(RenderTest, SplatsCentredOffScreenStillCoverTheirVisiblePixels) {
 }
 
 TEST_F(RenderTest, SplatsBehindTheEyeOrOutsideTheFrustumAreCulled) {
-  Scene scene = axisScene(32, 32);
+  // Each splat its own colour, on the axis or mirrored onto it: were the one behind the eye
+  // projected through it, it would land on the image's centre too.
+  Scene scene = axisScene(32, 32);  // f = 16
   Splat behind, outside, visible;
   behind.position = {0, 0, -5};
-  outside.position = {50, 0, 5};
+  behind.color = {1, 0, 0};
+  outside.position = {50, 0, 5};  // 160 px right of the centre, 3.2 px in radius
+  outside.color = {0, 1, 0};
   visible.position = {0, 0, 5};
+  visible.color = {0, 0, 1};
   scene.splats = {behind, outside, visible};
-  const RenderResult result = render(scene, {});
+  RenderOptions options;
+  options.format = TargetFormat::Rgba32f;
+  const RenderResult result = render(scene, options);
   EXPECT_EQ(result.stats.splatsInput, 3u);
   EXPECT_EQ(result.stats.splatsDrawn, 1u);
+  // The engine's draw order holds the visible splat alone, and the image shows only its colour.
+  const DrawOrder order = prepareDrawOrder(scene, {AAMode::Swan, FootprintMode::Plane, KernelType::Gaussian},
+                                           Composite::Over, false, 255.0);
+  ASSERT_EQ(order.entries.size(), 1u);
+  EXPECT_EQ(order.entries[0].index, 2u);
+  EXPECT_GT(pixel(result.image, 16, 16, 2), 0.5f);
+  EXPECT_GT(channelSum(result.image, 2), 1.0);
+  EXPECT_EQ(channelSum(result.image, 0), 0.0) << "the splat behind the eye was drawn";
+  EXPECT_EQ(channelSum(result.image, 1), 0.0) << "the splat outside the frustum was drawn";
 }
 
 TEST_F(RenderTest, EveryTargetFormatAgreesWithFloat32WithinItsPrecision) {
@@ -153,16 +170,27 @@ TEST_F(RenderTest, EveryTargetFormatAgreesWithFloat32WithinItsPrecision) {
   RenderOptions options;
   options.format = TargetFormat::Rgba32f;
   const ImageData reference = render(scene, options).image;
-  // Error bounds: rounding per blend (half an LSB) accumulated over the overlapping splats.
-  for (auto [format, bound] : {std::pair{TargetFormat::Rgba8, 8.0 / 255}, {TargetFormat::Rgba16, 8.0 / 65535},
-                               {TargetFormat::Rgba16f, 8e-3}}) {
-    options.format = format;
+  std::size_t covered = 0;
+  for (std::size_t i = 3; i < reference.rgba.size(); i += 4) covered += reference.rgba[i] > 0.0f;
+  ASSERT_GT(covered, 100u);
+  struct Target {
+    TargetFormat format;
+    double bound;  // a pixel: rounding per blend (half a step) accumulated over the overlapping splats
+    double step;   // the format's step in [0.5, 1]
+  };
+  for (const Target& t :
+       {Target{TargetFormat::Rgba8, 8.0 / 255, 1.0 / 255}, Target{TargetFormat::Rgba16, 8.0 / 65535, 1.0 / 65535},
+        Target{TargetFormat::Rgba16f, 8e-3, std::ldexp(1.0, -11)}}) {
+    options.format = t.format;
     const ImageData image = render(scene, options).image;
     double worst = 0.0;
     for (std::size_t i = 0; i < image.rgba.size(); ++i)
       worst = std::max(worst, double(std::abs(image.rgba[i] - reference.rgba[i])));
-    EXPECT_LE(worst, bound) << toString(format);
-    EXPECT_GT(channelSum(image, 3), 0.5 * channelSum(reference, 3)) << toString(format);
+    EXPECT_LE(worst, t.bound) << toString(t.format);
+    // The summed alpha: rounding to the format's steps errs either way, so over the covered
+    // pixels its error averages within half a step (on lavapipe 0.06, 0.01 and 0.2 of a half step).
+    EXPECT_LE(std::abs(channelSum(image, 3) - channelSum(reference, 3)), 0.5 * t.step * double(covered))
+        << toString(t.format);
   }
 }
 
