@@ -14,10 +14,10 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <png.h>
-#include <sys/wait.h>
 
+#include "tests/common/png_image.h"
 #include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -25,22 +25,7 @@ namespace fs = std::filesystem;
 using psplat::test::Outcome;
 Outcome run(const std::string& args) { return psplat::test::runPsplat(args); }
 
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("psplat_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-};
+using CliTest = psplat::test::TempFolderTest;
 
 const char* kOneSplat = R"({"camera": {"eye": [0,0,-10], "target": [0,0,0], "up": [0,1,0], "fov_y_deg": 60},
   "image": {"width": 32, "height": 24}, "spacing": 1.0, "kernel": {"type": "gaussian", "radius": 2.0},
@@ -60,28 +45,8 @@ TEST_F(CliTest, RendersASceneFileAndWritesStats) {
   EXPECT_NEAR(stats["k"].get<double>(), 12.0 / std::tan(M_PI / 6.0), 1e-9);  // (24/2)/tan(30 deg) * s
 }
 
-// An 8-bit RGB PNG as psplat writes it, row 0 at the top.
-struct Rgb8 {
-  int width = 0, height = 0;
-  std::vector<unsigned char> pixels;  // 3 bytes a pixel
-  const unsigned char* row(int y) const { return pixels.data() + std::size_t(y) * width * 3; }
-};
-
-Rgb8 readPng(const std::string& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  Rgb8 image;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
-    ADD_FAILURE() << path << ": " << png.message;
-    return image;
-  }
-  png.format = PNG_FORMAT_RGB;
-  image.width = int(png.width);
-  image.height = int(png.height);
-  image.pixels.resize(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) ADD_FAILURE() << path << ": " << png.message;
-  return image;
-}
+using psplat::test::PngImage;
+using psplat::test::readPng;
 
 // The built-in checkerboard's camera (scenes/generators.cpp): eye (-30, 60, cz), target
 // (470, 0, cz), up +y, 90 degrees vertical field of view; the sheet is y = 0 with spacing 1. The
@@ -141,8 +106,9 @@ TEST_F(CliTest, BenchTimesASceneWithItsOwnSizeAndOptionsUnlessFlagsOverride) {
   const auto& c = doc["cases"][0];
   EXPECT_EQ(c["aa"], "swan") << "the scene's default, where random splats take none";
   EXPECT_EQ(c["splats"], 1);
-  // One timed frame: the frame is its prepare plus its draw.
-  EXPECT_DOUBLE_EQ(c["frame_ms"].get<double>(), c["prepare_ms"].get<double>() + c["draw_ms"].get<double>());
+  // One timed frame, on its own clock from the start of its prepare to its fence: it holds both
+  // parts (each timed inside it) and the recording and submission between them.
+  EXPECT_GT(c["frame_ms"].get<double>(), c["prepare_ms"].get<double>() + c["draw_ms"].get<double>());
 
   r = run("bench --scene " + scene + " --aa none,ewa --size 16x16 --repeat 1 --json " + path("b.json"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -173,11 +139,11 @@ TEST_F(CliTest, RendersTheDefaultCheckerboardWithTheKLine) {
   const double lineRow = checkerboardKRow(height, &k);
   EXPECT_NEAR(stats["k"].get<double>(), k, 1e-9);
 
-  const Rgb8 withK = readPng(path("k.png")), without = readPng(path("plain.png"));
+  const PngImage withK = readPng(path("k.png")), without = readPng(path("plain.png"));
   ASSERT_EQ(withK.width, width);
   ASSERT_EQ(withK.height, height);
   ASSERT_EQ(without.pixels.size(), withK.pixels.size());
-  auto meanOfRow = [&](const Rgb8& image, int y) {
+  auto meanOfRow = [&](const PngImage& image, int y) {
     double sum = 0.0;
     for (int i = 0; i < width * 3; ++i) sum += image.row(y)[i];
     return sum / (width * 3);
@@ -298,7 +264,7 @@ TEST_P(CliUsageTest, IsRefusedWithOneSentenceAndWritesNothing) {
   const Outcome r = run(c.command + " " + args);
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_EQ(r.output, "psplat " + c.command + ": " + c.sentence + " (see psplat " + c.command + " --help)\n");
-  EXPECT_TRUE(fs::is_empty(dir_)) << "a refused command wrote into " << dir_;
+  EXPECT_TRUE(fs::is_empty(folder())) << "a refused command wrote into " << folder();
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -367,7 +333,7 @@ TEST_P(CliErrorTest, ExitsNonZeroWithOneSentenceAndLeavesNoFile) {
   EXPECT_EQ(r.exitCode, bad.exitCode) << r.output;
   EXPECT_NE(r.output.find(bad.message), std::string::npos) << "output was: " << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-  for (const auto& entry : fs::directory_iterator(dir_))
+  for (const auto& entry : fs::directory_iterator(folder()))
     EXPECT_EQ(entry.path().extension(), ".json") << "left behind: " << entry.path();
 }
 

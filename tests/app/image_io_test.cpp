@@ -15,9 +15,9 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <png.h>
-
 #include "app/image_io.h"
+#include "tests/common/png_image.h"
+#include "tests/common/temp_folder.h"
 
 namespace psplat {
 namespace {
@@ -32,11 +32,8 @@ ImageData gradient() {
   return image;
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("psplat_io_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+// `name` in the test's own folder (tests/common/temp_folder.h), removed when the test ends.
+fs::path scratch(const std::string& name) { return test::tempPath(name); }
 
 TEST(ImageIo, ExrHoldsTheFloatsExactly) {
   const ImageData image = gradient();
@@ -60,28 +57,23 @@ TEST(ImageIo, PngHoldsRgbRoundedAndClampedToEightBits) {
   const ImageData image = gradient();
   const fs::path path = scratch("g.png");
   writeImage(path.string(), image);
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  ASSERT_TRUE(png_image_begin_read_from_file(&png, path.c_str()));
-  EXPECT_EQ(png.width, 7u);
-  EXPECT_EQ(png.height, 3u);
-  EXPECT_EQ(png.format & PNG_FORMAT_FLAG_ALPHA, 0u);
-  png.format = PNG_FORMAT_RGB;
-  std::vector<png_byte> pixels(PNG_IMAGE_SIZE(png));
-  ASSERT_TRUE(png_image_finish_read(&png, nullptr, pixels.data(), 0, nullptr));
+  const test::PngImage png = test::readPng(path.string());
+  EXPECT_EQ(png.width, 7);
+  EXPECT_EQ(png.height, 3);
+  EXPECT_FALSE(png.fileHasAlpha);
+  ASSERT_EQ(png.pixels.size(), 7u * 3u * 3u);
   for (std::size_t p = 0; p < 21; ++p)
     for (int c = 0; c < 3; ++c) {
       const float v = image.rgba[p * 4 + c];
-      EXPECT_EQ(pixels[p * 3 + c], std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) << p << "," << c;
+      EXPECT_EQ(png.pixels[p * 3 + c], std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)) << p << "," << c;
     }
 }
 
 TEST(ImageIo, AWriteRefusedBeforeItStartsLeavesNoFile) {
-  const fs::path dir = scratch("x").parent_path();
+  const fs::path dir = test::testFolder();
   EXPECT_THROW(writeImage((dir / "missing" / "a.png").string(), gradient()), Error);
   EXPECT_THROW(writeImage((dir / "a.tiff").string(), gradient()), Error);
-  for (const auto& entry : fs::directory_iterator(dir))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  EXPECT_TRUE(fs::is_empty(dir)) << "a refused write left a file in " << dir;
 }
 
 // An empty folder of the test's own, so that "nothing is left" means the folder is empty.

@@ -10,15 +10,17 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
-#include <random>
 #include <string>
 
+#include "app/headless.h"
 #include "engine/compute_renderer.h"
 #include "engine_fixture.h"
 #include "hwmodel/advisor.h"
 #include "hwmodel/compute_model.h"
 #include "tests/common/random_scenes.h"
+#include "tests/common/scene_data.h"
 #include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
 #include "scenes/scene_loader.h"
 
 using namespace psplat;
@@ -27,28 +29,9 @@ using namespace psplat::test;
 namespace {
 
 // Random splats with both draw paths (quads for splats wider than 255 px or centred off screen),
-// alphas from 1e-4 to 1, radii over three decades.
+// alphas from 1e-4 to 1, radii over three decades (tests/common/random_scenes.h), at 96 x 64.
 Scene randomScene(unsigned seed, int count = 1500) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Scene scene;
-  scene.name = "random" + std::to_string(seed);
-  scene.image = {96, 64};
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.fovYDeg = 70.0;
-  scene.camera.nearDepth = 0.3;
-  scene.spacing = 0.5;
-  for (int i = 0; i < count; ++i) {
-    Splat s;
-    const double z = 0.5 + 400.0 * unit(random);
-    s.position = {(2 * unit(random) - 1) * 1.2 * z, (2 * unit(random) - 1) * 0.85 * z, z};
-    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
-    s.alpha = float(std::pow(10.0, -4.0 * unit(random)));
-    s.radius = float(unit(random) < 0.97 ? std::pow(10.0, -1.3 + 2.3 * unit(random)) : 5.0 + 35.0 * unit(random));
-    scene.splats.push_back(s);
-  }
-  return scene;
+  return randomSplats({.seed = seed, .count = count, .image = {96, 64}, .depth = {0.5, 400.0}});
 }
 
 Scene randomEllipsoids(unsigned seed, int count) { return withRandomShapes(randomScene(seed, count), seed + 100); }
@@ -155,20 +138,12 @@ TEST_F(ComputeBackend, UnderStaysWithinTheTerminationBoundOfOver) {
 }
 
 TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
-  Scene scene = axisScene(70, 45);  // not a multiple of any tile size
+  // 70 x 45 is a multiple of no tile size. At depth 10 to 11 with focal 22.5 px, radius r
+  // covers 2.25 r px: 1 to 45 px in radius, centres on and beyond every border.
+  Scene scene = randomSplats({.seed = 11, .count = 300, .image = {70, 45}, .fovYDeg = 90.0, .depth = {10.0, 1.0},
+                              .offAxis = {2.0, 1.3}, .log10Alpha = {std::log10(0.05), std::log10(11.0)},
+                              .smallFraction = 1.0, .log10Radius = {std::log10(0.5), std::log10(40.0)}});
   scene.aa = AAMode::None;
-  // At depth 10 with focal 22.5 px, radius r covers 2.25 r px: 1 to 90 px across, centres on
-  // and beyond every border.
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int i = 0; i < 300; ++i) {
-    Splat s;
-    s.position = {(unit(random) - 0.5) * 40.0, (unit(random) - 0.5) * 26.0, 10.0 + unit(random)};
-    s.radius = float(0.5 + 20.0 * unit(random) * unit(random));
-    s.color = {float(unit(random)), float(unit(random)), float(unit(random))};
-    s.alpha = float(0.05 + 0.5 * unit(random));
-    scene.splats.push_back(s);
-  }
   for (int tile : {0, 1, 4, 16, 32}) {
     RenderOptions options;
     options.tileSize = tile;
@@ -263,16 +238,33 @@ TEST_F(ComputeBackend, EmptySceneIsTransparentBlack) {
   EXPECT_EQ(*std::max_element(culled.image.rgba.begin(), culled.image.rgba.end()), 0.0f);
 }
 
+// A static camera redraws from the prepare it kept: the same image, bit for bit, as its first
+// frame and as a fresh renderer's; a moved camera or changed settings prepare again.
 TEST_F(ComputeBackend, StaticViewRedrawsWithoutPreparingAgain) {
   const Scene scene = randomScene(8);
-  ComputeSplatRenderer renderer(sharedContext(), VK_FORMAT_R32G32B32A32_SFLOAT);
   RenderSettings settings;
   settings.backend = Backend::Compute;
+  HeadlessTarget target(sharedContext(), TargetFormat::Rgba32f, {scene.image.width, scene.image.height});
+  ComputeSplatRenderer renderer(sharedContext(), VK_FORMAT_R32G32B32A32_SFLOAT);
   const FrameStats first = renderer.prepare(scene, settings);
+  target.draw(renderer);
+  const ImageData firstImage = target.readback();
+  EXPECT_GT(channelSum(firstImage, 3), 10.0);
+
   const FrameStats again = renderer.prepare(scene, settings);
+  target.draw(renderer);
+  const ImageData redrawn = target.readback();
   EXPECT_FALSE(first.reusedPrepare);
   EXPECT_TRUE(again.reusedPrepare);
   EXPECT_EQ(again.splatsDrawn, first.splatsDrawn);
+  EXPECT_EQ(redrawn.raw, firstImage.raw) << "the redrawn frame differs from the first";
+  {
+    ComputeSplatRenderer fresh(sharedContext(), VK_FORMAT_R32G32B32A32_SFLOAT);
+    EXPECT_FALSE(fresh.prepare(scene, settings).reusedPrepare);
+    target.draw(fresh);
+    EXPECT_EQ(target.readback().raw, redrawn.raw) << "the redrawn frame differs from a fresh renderer's";
+  }
+
   Scene moved = scene;
   moved.camera.eye.x += 0.01;
   EXPECT_FALSE(renderer.prepare(moved, settings).reusedPrepare);
@@ -351,7 +343,8 @@ TEST_F(ComputeBackend, HardwareModelComputePolicyCanFail) {
 }
 
 TEST(ComputeBackendCli, BadBackendIsOneSentenceNamingOptionAndValue) {
-  for (const std::string command : {"render checkerboard -o never.png", "bench --splats 10"}) {
+  for (const std::string& command :
+       {"render checkerboard -o " + tempPath("never.png"), std::string("bench --splats 10")}) {
     const Outcome out = runPsplat(command + " --backend bogus");
     EXPECT_EQ(out.exitCode, 2) << out.output;
     EXPECT_NE(out.output.find("--backend is \"bogus\"; it must be raster or compute"), std::string::npos) << out.output;

@@ -18,24 +18,16 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <png.h>
 
+#include "tests/common/png_image.h"
 #include "tests/common/run_psplat.h"
+#include "tests/common/temp_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
 using psplat::test::Outcome;
 
-Outcome shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  Outcome out{-1, ""};
-  if (!pipe) return out;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.output.append(buffer, n);
-  const int status = pclose(pipe);
-  out.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using psplat::test::runCommand;
 
 const std::string kPsplat = std::string(PSPLAT_BINARY_DIR) + "/psplat";
 
@@ -47,50 +39,25 @@ bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0
 // folder, and a failed removal there (seen once under parallel tests) exits 5 whatever psplat did.
 Outcome view(const std::string& args) {
   const std::string from = std::to_string(100 + ::getpid() % 800);
-  const std::string auth = (std::filesystem::temp_directory_path() /
-                            ("psplat_view_test_" + std::to_string(::getpid()) + ".xauth")).string();
-  Outcome out = shell("PSPLAT_VALIDATION=1 xvfb-run -a -n " + from + " -f " + auth + " " + kPsplat + " view " + args);
+  const std::string auth = psplat::test::tempPath("view.xauth");
+  Outcome out =
+      runCommand("PSPLAT_VALIDATION=1 xvfb-run -a -n " + from + " -f " + auth + " " + kPsplat + " view " + args);
   std::error_code ignored;
   std::filesystem::remove(auth, ignored);
   return out;
 }
 // psplat view with no display at all.
 Outcome viewWithoutDisplay(const std::string& args) {
-  return shell("env -u DISPLAY -u WAYLAND_DISPLAY PSPLAT_VALIDATION=1 " + kPsplat + " view " + args);
+  return runCommand("env -u DISPLAY -u WAYLAND_DISPLAY PSPLAT_VALIDATION=1 " + kPsplat + " view " + args);
 }
 
 #define REQUIRE_XVFB()                                                                      \
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb and xauth), so " \
                                    "the viewer cannot open a window here"
 
-struct Rgba8 {
-  int width = 0, height = 0;
-  std::vector<unsigned char> pixels;  // RGB, 3 bytes a pixel (the PNG's channels)
-};
-
-Rgba8 readPng(const std::string& path) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  Rgba8 image;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
-    ADD_FAILURE() << path << ": " << png.message;
-    return image;
-  }
-  png.format = PNG_FORMAT_RGB;
-  image.width = int(png.width);
-  image.height = int(png.height);
-  image.pixels.resize(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) ADD_FAILURE() << path << ": " << png.message;
-  return image;
-}
-
-// The largest difference of one channel, in 8-bit steps; 256 when the sizes differ.
-int largestDifference(const Rgba8& a, const Rgba8& b) {
-  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size()) return 256;
-  int worst = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
-  return worst;
-}
+using psplat::test::largestDifference;
+using psplat::test::PngImage;
+using psplat::test::readPng;
 
 // What the viewer prints for each screenshot: the file, and the render arguments that draw it.
 struct Shot {
@@ -116,22 +83,9 @@ const char* kScene = R"({
   "image": {"width": 96, "height": 72}, "spacing": 1.0, "kernel": {"type": "gaussian", "radius": 2.0},
   "camera": {"eye": [80, 30, -20], "target": [80, 0, 100], "up": [0, 1, 0], "fov_y_deg": 60}})";
 
-class ViewerTest : public ::testing::Test {
+class ViewerTest : public psplat::test::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("psplat_view_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    scene_ = write("sheet.json", kScene);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  void SetUp() override { scene_ = write("sheet.json", kScene); }
   std::string scene_;
 };
 
@@ -142,7 +96,7 @@ TEST_F(ViewerTest, FirstFrameIsRendersImageWithTheSameDefaults) {
   ASSERT_EQ(v.exitCode, 0) << v.output;
   const Outcome r = psplat::test::runPsplat("render " + scene_ + " -o " + path("render.png"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const Rgba8 shot = readPng(path("first.png")), image = readPng(path("render.png"));
+  const PngImage shot = readPng(path("first.png")), image = readPng(path("render.png"));
   EXPECT_EQ(shot.width, 96);  // the window and the image are the scene's size
   EXPECT_EQ(shot.height, 72);
   EXPECT_LE(largestDifference(shot, image), 1);
@@ -182,7 +136,7 @@ TEST_F(ViewerTest, EveryScreenshotIsRendersImageAndEveryModeKeyChangesIt) {
   ASSERT_EQ(v.exitCode, 0) << v.output;
   const std::vector<Shot> shots = shotsIn(v.output);
   ASSERT_EQ(shots.size(), 9u) << v.output;
-  std::vector<Rgba8> images;
+  std::vector<PngImage> images;
   for (std::size_t i = 0; i < shots.size(); ++i) {
     EXPECT_EQ(shots[i].path, path("s" + std::to_string(i) + ".png"));
     const std::string reference = path("r" + std::to_string(i) + ".png");
@@ -281,14 +235,14 @@ TEST_F(ViewerTest, RecordedCameraPathReplaysTheSameFrames) {
   const std::string replay = write("replay.txt", "frames 13\nscreenshot " + path("replayed.png") + "\n");
   const Outcome b = view(scene_ + " --script " + replay + " --camera-path " + path("path.json"));
   ASSERT_EQ(b.exitCode, 0) << b.output;
-  const Rgba8 flownImage = readPng(path("flown.png"));
+  const PngImage flownImage = readPng(path("flown.png"));
   EXPECT_EQ(largestDifference(flownImage, readPng(path("replayed.png"))), 0);
 
   // psplat flythrough reads the same file: its last strip column is the last frame's column.
   const Outcome f = psplat::test::runPsplat("flythrough " + scene_ + " --camera-path " + path("path.json") +
                                             " --column 40 --rows 0:72 --scale 1 -o " + path("strip.png"));
   ASSERT_EQ(f.exitCode, 0) << f.output;
-  const Rgba8 strip = readPng(path("strip.png"));
+  const PngImage strip = readPng(path("strip.png"));
   ASSERT_EQ(strip.width, 13);
   ASSERT_EQ(strip.height, 72);
   int worst = 0;
