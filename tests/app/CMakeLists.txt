@@ -1,7 +1,7 @@
 # The application: the psplat program's commands, image files, the trade-off, and the viewer.
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
-psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_loaders PNG::PNG)
+psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_app PNG::PNG)
 add_dependencies(test_cli psplat)
 psplat_add_test(test_tradeoff SOURCES tradeoff_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_tradeoff psplat)

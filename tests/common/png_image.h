@@ -1,17 +1,19 @@
-// A PNG read back with libpng's simplified API, 8 bits a channel, row 0 at the top: what the
+// A PNG read back as 8 bits a channel, row 0 at the top: what the
 // tests of psplat's images (and the host example's frame check) compare. A file that cannot be
 // read is a test failure naming it, and an empty image.
 #pragma once
 
-#include <png.h>
-
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "app/image_read.h"
+#include "model/error.h"
 
 namespace psplat::test {
 
@@ -24,24 +26,33 @@ struct PngImage {
   const std::uint8_t* at(int x, int y) const { return row(y) + std::size_t(x) * channels; }
 };
 
-// `path` as RGB (channels 3) or RGBA (4), whatever the file holds.
+// `path` as RGB (channels 3) or RGBA (4), whatever the file holds, read by psplat's own reader
+// (app/image_read.h, the one psplat compare uses): grey is spread to RGB, a missing alpha is
+// opaque, and an alpha dropped for RGB composites the colour over black.
 inline PngImage readPng(const std::string& path, int channels = 3) {
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
   PngImage image;
   image.channels = channels;
-  if (!png_image_begin_read_from_file(&png, path.c_str())) {
-    ADD_FAILURE() << path << " cannot be read as a PNG: " << png.message;
+  ImageFile file;
+  try {
+    file = psplat::readPng(path);
+  } catch (const Error& e) {
+    ADD_FAILURE() << e.what();
     return image;
   }
-  image.fileHasAlpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
-  png.format = channels == 4 ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
-  image.width = int(png.width);
-  image.height = int(png.height);
-  image.pixels.resize(PNG_IMAGE_SIZE(png));
-  if (!png_image_finish_read(&png, nullptr, image.pixels.data(), 0, nullptr)) {
-    ADD_FAILURE() << path << " cannot be decoded: " << png.message;
-    image.pixels.clear();
+  const std::size_t c = file.channels.size();
+  image.fileHasAlpha = c == 2 || c == 4;
+  image.width = int(file.width);
+  image.height = int(file.height);
+  image.pixels.resize(std::size_t(image.width) * image.height * channels);
+  auto byte = [](double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+  for (std::size_t p = 0; p < std::size_t(image.width) * image.height; ++p) {
+    const double* v = file.values.data() + p * c;
+    const double alpha = image.fileHasAlpha ? v[c - 1] : 1.0;
+    for (int k = 0; k < 3; ++k) {
+      const double colour = c <= 2 ? v[0] : v[k];
+      image.pixels[p * channels + k] = byte(channels == 4 ? colour : colour * alpha);
+    }
+    if (channels == 4) image.pixels[p * channels + 3] = byte(alpha);
   }
   return image;
 }

@@ -1,4 +1,4 @@
-// Check the host example's frame (examples/host/main.cpp), read with libpng (tests/common/png_image.h).
+// Check the host example's frame (examples/host/main.cpp), read with psplat's PNG reader (tests/common/png_image.h).
 //
 // The scene, 256x192: a near red quad covers columns 0-72, a far blue quad columns 162-255 (both
 // the whole height), and a band of green splats between them in depth covers rows 46-146 across

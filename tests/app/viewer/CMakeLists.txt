@@ -3,5 +3,5 @@
 find_package(PNG REQUIRED)
 find_package(OpenEXR REQUIRED)
 psplat_add_test(test_viewer_parts SOURCES viewer_parts_test.cpp context_options_test.cpp LIBS psplat_viewer)
-psplat_add_test(test_viewer SOURCES viewer_test.cpp LIBS PNG::PNG OpenEXR::OpenEXR)
+psplat_add_test(test_viewer SOURCES viewer_test.cpp LIBS psplat_app PNG::PNG OpenEXR::OpenEXR)
 add_dependencies(test_viewer psplat)
