@@ -1,6 +1,7 @@
 // The CPU prepare of a frame (cull, project, sort back to front, choose the path), today's
 // against the implementation it replaced, which is kept here only to measure the ratio in one
-// run; and the draw-order cache's hit. Run: build/psplat_prepare_bench (docs/performance.md).
+// run; the draw-order cache's hit and the frame key it is built on. Run:
+// build/psplat_prepare_bench (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -195,6 +196,27 @@ void cacheHit(benchmark::State& state) {
   report(state, scene.splats.size());
 }
 
+// The frame key alone (core/draw_order_cache.h), which every prepare of either backend builds
+// first, hit or miss: one pass over the splats (and shapes) to hash them.
+void frameKey(benchmark::State& state) {
+  const Scene& scene = benchScene(std::size_t(state.range(0)));
+  for (auto _ : state) {
+    const FrameKey key(scene, kSettings, Composite::Over, false, 255.0);
+    benchmark::DoNotOptimize(&key);
+  }
+  report(state, scene.splats.size());
+}
+
+void frameKeyHeadCt(benchmark::State& state) {
+  const Scene& scene = headCt();
+  const PrimitiveSettings settings{scene.aa, scene.footprint, scene.kernel.type};
+  for (auto _ : state) {
+    const FrameKey key(scene, settings, scene.composite, false, 255.0);
+    benchmark::DoNotOptimize(&key);
+  }
+  report(state, scene.splats.size());
+}
+
 // Arguments: splats, and for `previous` the projection threads (0: as many as it chose, 2 here).
 BENCHMARK(previous)->Args({100000, 0})->Args({400000, 1})->Args({400000, 0})->Args({1000000, 0})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -205,7 +227,9 @@ BENCHMARK(sortRadix)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(headCtPrevious)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(headCtCurrent)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(gpuSplats)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(cacheHit)->Arg(400000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(cacheHit)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(frameKey)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(frameKeyHeadCt)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace psplat

@@ -51,16 +51,6 @@ VkDescriptorType descriptorType(std::uint32_t binding) {
                                                      : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
 }
 
-bool sameSettings(const RenderSettings& a, const RenderSettings& b) {
-  return a.aa == b.aa && a.footprint == b.footprint && a.kernel == b.kernel && a.composite == b.composite &&
-         a.lutEntries == b.lutEntries && a.filterScale == b.filterScale && a.spheres == b.spheres &&
-         a.showK == b.showK && a.backend == b.backend && a.tileSize == b.tileSize && a.binWidth == b.binWidth;
-}
-
-bool sameCamera(const Camera& a, const Camera& b) {
-  return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fovYDeg == b.fovYDeg && a.nearDepth == b.nearDepth;
-}
-
 UniquePipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout, VkShaderModule module,
                                      const VkSpecializationInfo& spec) {
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -144,7 +134,7 @@ void ComputeSplatRenderer::ensureBuffer(FrameSlot& slot, std::uint32_t binding, 
   // (beginFrame, or the headless caller's wait): the old buffer goes at once, with no wait on
   // the device, and its view with it.
   slot.descriptorsDirty = true;
-  slot.cached = false;
+  slot.key = FrameKey{};
   const std::size_t capacity = std::max(bytes, std::size_t(buffer.size) * 3 / 2);
   slot.views[binding] = UniqueBufferView{};
   buffer = Buffer{};  // the old one goes first (memory); a failed creation leaves an empty one
@@ -185,7 +175,7 @@ void ComputeSplatRenderer::beginFrame(std::uint32_t frameIndex) {
 }
 
 void ComputeSplatRenderer::invalidate() {
-  for (FrameSlot& slot : slots_) slot.cached = false;
+  for (FrameSlot& slot : slots_) slot.key = FrameKey{};
 }
 
 FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
@@ -215,9 +205,9 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   if (scene.image.width == 0 || scene.image.height == 0)
     throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
                 "; both sides must be at least one pixel");
-  if (slot.cached && slot.scene == &scene && slot.sceneSplats == scene.splats.size() &&
-      sameCamera(slot.camera, scene.camera) && slot.image.width == scene.image.width &&
-      slot.image.height == scene.image.height && sameSettings(slot.settings, settings)) {
+  // The slot's last frame, unchanged (FrameKey: camera, image, every splat and shape, settings).
+  FrameKey key = frameKey(scene, settings, ctx_);
+  if (key == slot.key) {
     FrameStats stats = slot.stats;
     stats.reusedPrepare = true;
     stats.skippedEvaluations = 0;
@@ -226,11 +216,11 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
     frameBegun_ = false;
     return stats;
   }
-  slot.cached = false;
+  slot.key = FrameKey{};
   slot.settings = settings;
   const auto orderStart = std::chrono::steady_clock::now();
-  prepareDrawOrder(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
-                   settings.composite, settings.showK, ctx_.maxPointSize(), order_, orderScratch_);
+  prepareDrawOrder(scene, primitiveSettings(settings), settings.composite, settings.showK, ctx_.maxPointSize(), order_,
+                   orderScratch_);
   const DrawOrder& order = order_;
   const View& view = order.frame.view;
   slot.ellipsoids = order.frame.ellipsoids;
@@ -302,14 +292,10 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   stats.pixelEvaluations = bins_.pixelEvaluations;
   stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   slot.stats = stats;
-  slot.cached = true;
-  slot.scene = &scene;
-  slot.sceneSplats = scene.splats.size();
-  slot.camera = scene.camera;
-  slot.image = scene.image;
   writeDescriptors(slot);
   // Every pipeline the frame needs exists before recording starts.
   slot.pipeline = ensurePipeline(settings, slot.ellipsoids);
+  slot.key = std::move(key);  // complete: a prepare that threw keeps no key
   slot.prepared = true;
   frameBegun_ = false;  // a failed prepare() may be retried on the same slot
   return stats;

@@ -15,6 +15,7 @@
 #include <vulkan/vulkan.h>
 
 #include "core/compute_shared.h"
+#include "core/draw_order_cache.h"
 #include "core/tile_bins.h"
 #include "engine/context.h"
 #include "engine/host_view.h"
@@ -54,9 +55,10 @@ class ComputeSplatRenderer {
   void beginFrame(std::uint32_t frameIndex);
 
   // CPU work for one frame: cull, sort, bin, upload. Call outside any command buffer. When the
-  // slot last prepared this scene (the same object, the same splat count), camera, image and
-  // settings, nothing is redone and stats.reusedPrepare is set; a host that edits splats in
-  // place calls invalidate().
+  // slot last prepared the same frame (core/draw_order_cache.h's FrameKey: the camera, image,
+  // spacing, kernel, every splat and shape, and the settings), nothing is redone and
+  // stats.reusedPrepare is set; an edit in place of any of them prepares again. invalidate()
+  // makes the next prepare() of every slot start afresh (to time a prepare).
   FrameStats prepare(const Scene& scene, const RenderSettings& settings);
   // The same for a host's camera: scene.camera and scene.image are set from `view` (hostCamera,
   // with its refusals), as SplatRenderer's form does. There is no depth test.
@@ -104,12 +106,9 @@ class ComputeSplatRenderer {
     std::uint32_t tileWidth = 8, tileHeight = 8, passes = 1;
     VkPipeline pipeline = VK_NULL_HANDLE;
     FrameStats stats;
-    // What the slot's last prepare() saw, to recognise a frame that needs no new work.
-    bool cached = false;
-    const Scene* scene = nullptr;
-    std::size_t sceneSplats = 0;
-    Camera camera;
-    ImageSize image;
+    // The key of the slot's last prepared frame (empty: none), to recognise one that needs no
+    // new work.
+    FrameKey key;
   };
   using PipelineKey = std::array<std::uint32_t, 9>;
   static BinLayout binLayout(const RenderSettings& settings, VkExtent2D extent);

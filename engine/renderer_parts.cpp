@@ -6,6 +6,23 @@
 
 namespace psplat {
 
+// A new field changes what a frame draws: add it to settingsWords or primitiveSettings.
+static_assert(sizeof(RenderSettings) == 48, "RenderSettings changed: key frames on the new field");
+
+PrimitiveSettings primitiveSettings(const RenderSettings& s) {
+  return {s.aa, s.footprint, s.kernel, s.filterScale, s.spheres};
+}
+
+std::array<std::uint64_t, 4> settingsWords(const RenderSettings& s) {
+  return {std::uint64_t(std::uint32_t(s.lutEntries)), std::uint64_t(s.backend), std::uint64_t(std::uint32_t(s.tileSize)),
+          std::uint64_t(std::uint32_t(s.binWidth))};
+}
+
+FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx) {
+  return FrameKey(scene, primitiveSettings(settings), settings.composite, settings.showK, ctx.maxPointSize(),
+                  settingsWords(settings));
+}
+
 RendererOptions colourOnly(VkFormat colorFormat) {
   RendererOptions options;
   options.colorFormat = colorFormat;

@@ -2,6 +2,7 @@
 // same way: their error boundary and their descriptor objects. Internal: not installed.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <exception>
 #include <new>
@@ -11,6 +12,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "core/draw_order_cache.h"
 #include "engine/context.h"
 #include "engine/resources.h"
 #include "engine/splat_renderer.h"
@@ -31,6 +33,13 @@ auto guardedCall(const char* renderer, const char* call, F&& body) -> decltype(b
     throw Error(std::string(renderer) + "::" + call + " failed: " + e.what());
   }
 }
+
+// The key both renderers cache a frame under: `scene` drawn with `settings` on `ctx`'s device
+// (core/draw_order_cache.h). primitiveSettings and settingsWords are its parts: the settings the
+// primitive takes, and the rest of RenderSettings as FrameKey's `extra` words.
+PrimitiveSettings primitiveSettings(const RenderSettings& settings);
+std::array<std::uint64_t, 4> settingsWords(const RenderSettings& settings);
+FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx);
 
 // The options of a renderer that draws into `colorFormat` alone.
 RendererOptions colourOnly(VkFormat colorFormat);

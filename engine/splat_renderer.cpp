@@ -228,11 +228,11 @@ FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings&
     throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
                 "; both sides must be at least one pixel");
   settings_ = settings;
-  // An unchanged scene seen from an unchanged camera keeps its order: no cull, projection or
-  // sort (core/draw_order_cache.h says what "unchanged" means; invalidate() after edits in place).
-  const DrawOrder& order =
-      drawOrders_.get(scene, {settings.aa, settings.footprint, settings.kernel, settings.filterScale, settings.spheres},
-                      settings.composite, settings.showK, ctx_.maxPointSize());
+  // An unchanged frame (FrameKey: camera, image, every splat and shape, settings) keeps its
+  // order: no cull, projection or sort.
+  const std::array<std::uint64_t, 4> words = settingsWords(settings);
+  const DrawOrder& order = drawOrders_.get(scene, primitiveSettings(settings), settings.composite, settings.showK,
+                                           ctx_.maxPointSize(), words);
   const View& view = order.frame.view;
   ellipsoids_ = order.frame.ellipsoids;
 

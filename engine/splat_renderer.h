@@ -57,7 +57,7 @@ struct FrameStats {
   std::size_t tileEntries = 0;           // entries of all tiles' splat lists
   std::uint64_t pixelEvaluations = 0;    // list entries times the tile's pixels: the most the tile pass evaluates
   std::uint64_t skippedEvaluations = 0;  // under: of those, skipped by early termination (after the frame)
-  bool reusedPrepare = false;            // the view, scene and settings were the last frame's: the order (raster) or everything (compute) kept
+  bool reusedPrepare = false;            // the frame (its FrameKey) was the last one's: the order (raster) or everything (compute) kept
 };
 
 // What a renderer draws into, fixed for its lifetime (its pipelines are made for it).
@@ -106,9 +106,11 @@ class SplatRenderer {
   // and the splats' depth is the host projection's depth of their centres. A renderer made
   // with a depth format needs this form (the first throws Error there).
   FrameStats prepare(Scene& scene, const RenderSettings& settings, const HostView& view);
-  // prepare() keeps the last draw order (cull, projection, sort) while the scene, its camera and
-  // the settings are unchanged (FrameStats::reusedPrepare); the splats are still uploaded, so
-  // colour and alpha edits show. A host that moves splats in place calls invalidate() first.
+  // prepare() keeps the last draw order (cull, projection, sort) while the frame is unchanged
+  // (core/draw_order_cache.h's FrameKey: the camera, image, spacing, kernel, every splat and
+  // shape, and the settings; FrameStats::reusedPrepare); the splats are still uploaded every
+  // frame. An edit in place of any of them prepares again. invalidate() makes the next
+  // prepare() start afresh (to time a prepare).
   void invalidate() { drawOrders_.invalidate(); }
 
   // Where splats go through a staging buffer (a device whose device-local memory is not
