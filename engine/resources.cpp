@@ -1,5 +1,6 @@
 #include "engine/resources.h"
 
+#include <cstdio>
 #include <string>
 
 #include "engine/vk_check.h"
@@ -14,8 +15,14 @@ std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemor
   const auto& mem = ctx.memoryProperties();
   for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i)
     if ((typeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & required) == required) return i;
-  throw Error("device \"" + ctx.deviceName() + "\" has no memory type with properties 0x" +
-              std::to_string(required) + " for the " + purpose);
+  throw Error(memoryTypeRefusal(ctx.deviceName(), required, purpose));
+}
+
+std::string memoryTypeRefusal(const std::string& deviceName, VkMemoryPropertyFlags required, const char* purpose) {
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "0x%x", unsigned(required));
+  return "device \"" + deviceName + "\" has no memory type with properties " + hex + " (" +
+         vk::to_string(vk::MemoryPropertyFlags(required)) + ") for the " + purpose;
 }
 
 bool hasMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags flags) {

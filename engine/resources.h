@@ -30,6 +30,9 @@ struct Image {
 // missing properties (never falls back to another type).
 std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags required,
                              const char* purpose);
+// findMemoryType's refusal, one sentence: the device, `required` in hexadecimal and by name,
+// and what the memory was for.
+std::string memoryTypeRefusal(const std::string& deviceName, VkMemoryPropertyFlags required, const char* purpose);
 
 // Whether a memory type allowed by `typeBits` has all of `flags`.
 bool hasMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags flags);

@@ -2,6 +2,6 @@
 psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.cpp embedding_test.cpp failure_cleanup_test.cpp
   footprint_modes_test.cpp mixed_sizes_test.cpp edit_in_place_test.cpp LIBS psplat_app)
 psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app)
-psplat_add_test(test_context SOURCES context_test.cpp LIBS psplat_app)
+psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app)
 psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp LIBS psplat_app psplat_hwmodel)
 add_dependencies(test_compute psplat)
