@@ -73,6 +73,7 @@ if(PSPLAT_BUILD_TESTS)
     add_test(NAME install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh
       COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_host_example.sh ${PROJECT_BINARY_DIR}
               $<TARGET_FILE:psplat_check_host_frame>)
-    set_tests_properties(install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh PROPERTIES LABELS install)
+    set_tests_properties(install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh PROPERTIES
+      LABELS "install;device" ENVIRONMENT "PSPLAT_DEVICE=${PSPLAT_TEST_DEVICE}")
   endif()
 endif()

@@ -14,6 +14,10 @@ ContextOptions contextOptionsFromEnvironment() {
   ContextOptions options;
   const char* v = std::getenv("PSPLAT_VALIDATION");
   options.validation = v && std::strcmp(v, "0") != 0 && *v;
+  if (const char* device = std::getenv("PSPLAT_DEVICE"); device && *device) {
+    options.deviceName = device;
+    options.deviceNameSource = "the environment variable PSPLAT_DEVICE";
+  }
   return options;
 }
 
@@ -210,7 +214,8 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   }
   if (ctx->physicalDevice_ == VK_NULL_HANDLE) {
     if (!refused.empty()) throw Error("no usable Vulkan device: " + refused);
-    throw Error("no Vulkan device matches --device \"" + options.deviceName + "\"; available: " + available);
+    throw Error("no Vulkan device matches " + options.deviceNameSource + " \"" + options.deviceName +
+                "\"; available: " + available);
   }
   vkGetPhysicalDeviceProperties(ctx->physicalDevice_, &ctx->properties_);
   vkGetPhysicalDeviceMemoryProperties(ctx->physicalDevice_, &ctx->memoryProperties_);

@@ -24,10 +24,14 @@ struct ContextOptions {
   // When set, the queue psplat picks must also satisfy this (e.g. it can present to the
   // window system); a device with no such graphics queue is refused.
   std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t family)> presentSupport;
+  // What set deviceName, as the refusal of a name no device has says it: this field by
+  // default; contextOptionsFromEnvironment names PSPLAT_DEVICE, the psplat program --device.
+  std::string deviceNameSource = "ContextOptions::deviceName";
 };
 
-// The ContextOptions a command-line program starts from: validation on when the environment
-// sets PSPLAT_VALIDATION=1 (the test suite does).
+// The ContextOptions a command-line program starts from, read from the environment:
+// PSPLAT_VALIDATION=1 turns validation on, and PSPLAT_DEVICE=NAME sets deviceName (the test
+// suite sets both: PSPLAT_DEVICE=llvmpipe unless configured with another PSPLAT_TEST_DEVICE).
 ContextOptions contextOptionsFromEnvironment();
 
 // What psplat needs of a device, as found on one.
@@ -41,7 +45,8 @@ std::string refusalReason(const DeviceSupport& support);
 
 class Context {
  public:
-  // Create an instance and pick a device. Throws Error listing each refused device and why.
+  // Create an instance and pick a device. Throws Error listing each refused device and why, or,
+  // when no device's name contains deviceName, naming deviceNameSource and every device found.
   static std::unique_ptr<Context> create(const ContextOptions& options);
   // Use a host's objects; nothing is destroyed by psplat. The device must have been created
   // with the features listed by requiredFeaturesText(), and `queueFamily` must have graphics.

@@ -5,7 +5,16 @@ include(GoogleTest)
 # when it is absent.
 get_filename_component(PSPLAT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
-# psplat_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...])
+# The Vulkan device every test draws on: ctest sets PSPLAT_DEVICE to it for each test, and the
+# tests and the psplat runs they make read it (contextOptionsFromEnvironment). The checks
+# labelled `lavapipe` hold only there and skip, saying so, elsewhere; those labelled `device`
+# hold on any device: on a GPU, configure -DPSPLAT_TEST_DEVICE=<part of its name> and run
+# ctest -L device.
+set(PSPLAT_TEST_DEVICE "llvmpipe" CACHE STRING "the Vulkan device the tests use (PSPLAT_DEVICE): a part of its name")
+
+# psplat_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...]): labels `fast` unless
+# given; `device` for render checks that hold on any device, `lavapipe` for those that hold
+# only on lavapipe.
 function(psplat_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -21,7 +30,17 @@ function(psplat_add_test name)
   if(NOT labels)
     set(labels fast)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # The labels and the device go on every discovered test once ctest has read them (after the
+  # discovery's own include file): gtest_discover_tests' PROPERTIES would split a list of labels
+  # into separate arguments.
+  set(properties "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
+  file(WRITE "${properties}"
+    "if(DEFINED ${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\"\n"
+    "    ENVIRONMENT \"PSPLAT_DEVICE=${PSPLAT_TEST_DEVICE}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${properties}")
 endfunction()
 
 # One folder per source folder (tests/core tests core/, ...); tests/common holds the fixtures

@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    auto ctx = Context::create({});
+    auto ctx = Context::create(contextOptionsFromEnvironment());
     std::printf("device: %s\n\n", ctx->deviceName().c_str());
     const std::vector<double> angles{0, 5, 10, 15, 20, 25, 30, 35, 40, 45};
     const std::vector<double> distances{4, 8, 16, 64};

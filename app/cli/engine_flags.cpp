@@ -25,9 +25,13 @@ void addFormatFlag(CLI::App& app, TargetFormat& format) {
 }
 
 void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose) {
-  const std::string what = "use the Vulkan device whose name contains NAME (default: a GPU, else lavapipe)";
+  const std::string what =
+      "use the Vulkan device whose name contains NAME (default: PSPLAT_DEVICE's, else a GPU, else lavapipe)";
   addValueOption(app, "--device", "NAME", purpose.empty() ? what : purpose + ": " + what,
-                 [&context](const std::string& v) { context.deviceName = v; });
+                 [&context](const std::string& v) {
+                   context.deviceName = v;
+                   context.deviceNameSource = "--device";
+                 });
 }
 
 void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context) {

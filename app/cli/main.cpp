@@ -24,7 +24,8 @@ const char* kHelp =
     "\n"
     "'psplat COMMAND --help' explains each command's options.\n"
     "Exit codes: 0 success, 1 bad input or a failed render, 2 a usage error, 3 a Vulkan validation message.\n"
-    "PSPLAT_VALIDATION=1 enables the Khronos validation layer; any message it reports fails the command.\n";
+    "PSPLAT_VALIDATION=1 enables the Khronos validation layer; any message it reports fails the command.\n"
+    "PSPLAT_DEVICE=NAME uses the Vulkan device whose name contains NAME where --device is not given.\n";
 
 }  // namespace
 

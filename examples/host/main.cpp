@@ -7,7 +7,8 @@
 //   right   the splats in front of a far blue quad: green, the quad hidden (blue above and
 //           below the band)
 // Usage: psplat_host_example OUT.png     (exit 0 when the frame was written; 1 with a sentence)
-// With PSPLAT_VALIDATION=1 the Khronos validation layer is on and any message fails the run.
+// With PSPLAT_VALIDATION=1 the Khronos validation layer is on and any message fails the run;
+// with PSPLAT_DEVICE=NAME it draws on a device whose name contains NAME (the test suite's pin).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -88,7 +89,9 @@ struct Host {
       check(create(instance, &m, nullptr, &messenger), "vkCreateDebugUtilsMessengerEXT");
     }
 
-    // The first Vulkan 1.3 device with a graphics queue (psplat's own needs are checked by wrap).
+    // The first Vulkan 1.3 device with a graphics queue (psplat's own needs are checked by wrap),
+    // among those whose name contains PSPLAT_DEVICE when it is set (the test suite sets it).
+    const char* wanted = std::getenv("PSPLAT_DEVICE");
     std::uint32_t count = 0;
     vkEnumeratePhysicalDevices(instance, &count, nullptr);
     std::vector<VkPhysicalDevice> devices(count);
@@ -96,6 +99,7 @@ struct Host {
     for (VkPhysicalDevice d : devices) {
       VkPhysicalDeviceProperties props;
       vkGetPhysicalDeviceProperties(d, &props);
+      if (wanted && *wanted && !strcasestr(props.deviceName, wanted)) continue;
       std::uint32_t families = 0;
       vkGetPhysicalDeviceQueueFamilyProperties(d, &families, nullptr);
       std::vector<VkQueueFamilyProperties> qf(families);
@@ -106,7 +110,9 @@ struct Host {
           family = i;
         }
     }
-    if (physical == VK_NULL_HANDLE) throw std::runtime_error("no Vulkan 1.3 device with a graphics queue");
+    if (physical == VK_NULL_HANDLE)
+      throw std::runtime_error(std::string("no Vulkan 1.3 device with a graphics queue") +
+                               (wanted && *wanted ? std::string(" whose name contains PSPLAT_DEVICE \"") + wanted + "\"" : ""));
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -1,9 +1,9 @@
 # The application: the psplat program's commands, image files, the trade-off, and the viewer.
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
-psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_loaders PNG::PNG)
+psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_loaders PNG::PNG LABELS "fast;device")
 add_dependencies(test_cli psplat)
-psplat_add_test(test_tradeoff SOURCES tradeoff_test.cpp LIBS nlohmann_json::nlohmann_json)
+psplat_add_test(test_tradeoff SOURCES tradeoff_test.cpp LIBS nlohmann_json::nlohmann_json LABELS "fast;device")
 add_dependencies(test_tradeoff psplat)
 psplat_add_test(test_image_io SOURCES image_io_test.cpp LIBS psplat_app OpenEXR::OpenEXR PNG::PNG)
 add_subdirectory(viewer)

@@ -1,5 +1,6 @@
 // Running the psplat program as a user does, for the command-line tests: its exit code and
-// everything it printed, with the validation layer on.
+// everything it printed, with the validation layer on. It inherits the test's environment,
+// so it draws on the device ctest pins with PSPLAT_DEVICE (tests/CMakeLists.txt).
 #pragma once
 
 #include <sys/wait.h>

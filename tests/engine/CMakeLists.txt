@@ -1,7 +1,11 @@
 # The library a host embeds: both renderers' images, the host API, contexts, failure clean-up.
+# `device`: render checks that hold on any device; `lavapipe`: the program also holds checks
+# that hold only on lavapipe, which skip elsewhere (tests/common/lavapipe.h).
 psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.cpp embedding_test.cpp failure_cleanup_test.cpp
-  footprint_modes_test.cpp mixed_sizes_test.cpp edit_in_place_test.cpp LIBS psplat_app)
-psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app)
-psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app)
-psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp LIBS psplat_app psplat_hwmodel)
+  footprint_modes_test.cpp mixed_sizes_test.cpp edit_in_place_test.cpp LIBS psplat_app
+  LABELS "fast;device;lavapipe")
+psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app LABELS "fast;device")
+psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app LABELS "fast;device")
+psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp LIBS psplat_app psplat_hwmodel
+  LABELS "fast;device;lavapipe")
 add_dependencies(test_compute psplat)

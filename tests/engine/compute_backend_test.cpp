@@ -18,6 +18,7 @@
 #include "hwmodel/advisor.h"
 #include "hwmodel/compute_model.h"
 #include "tests/common/random_scenes.h"
+#include "tests/common/lavapipe.h"
 #include "tests/common/run_psplat.h"
 #include "scenes/scene_loader.h"
 
@@ -88,6 +89,7 @@ class ComputeBackend : public RenderTest {
 };
 
 TEST_F(ComputeBackend, CheckerboardEqualsRaster) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (Composite composite : {Composite::Over, Composite::Under, Composite::Xray}) {
     Scene scene = loadScene("checkerboard");
     scene.image = {128, 96};
@@ -102,6 +104,7 @@ TEST_F(ComputeBackend, CheckerboardEqualsRaster) {
 }
 
 TEST_F(ComputeBackend, RandomSplatsEqualRasterInEveryCompositeSchemeAndMapping) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (bool ellipsoids : {false, true})
     for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact})
       for (AAMode aa : {AAMode::None, AAMode::Swan, AAMode::Ewa, AAMode::Mip}) {
@@ -116,6 +119,7 @@ TEST_F(ComputeBackend, RandomSplatsEqualRasterInEveryCompositeSchemeAndMapping) 
 }
 
 TEST_F(ComputeBackend, BothKernelsAndBothPathsEqualRaster) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (KernelType kernel : {KernelType::Gaussian, KernelType::Cubic}) {
     Scene scene = randomScene(7);
     scene.kernel.type = kernel;
@@ -128,6 +132,7 @@ TEST_F(ComputeBackend, BothKernelsAndBothPathsEqualRaster) {
 }
 
 TEST_F(ComputeBackend, UnderWithoutTerminationEqualsRasterUnder) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   // Alphas of at most 0.01: no pixel of these 600 splats comes near opacity, so none
   // terminates, and the two backends' front-to-back blends agree term for term.
   Scene scene = randomScene(5, 600);
@@ -156,6 +161,7 @@ TEST_F(ComputeBackend, UnderStaysWithinTheTerminationBoundOfOver) {
 }
 
 TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   Scene scene = axisScene(70, 45);  // not a multiple of any tile size
   scene.aa = AAMode::None;
   // At depth 10 with focal 22.5 px, radius r covers 2.25 r px: 1 to 90 px across, centres on
@@ -181,6 +187,7 @@ TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
 // arithmetic: the three draw the same bits, and the raster backend's image within 1e-4, with
 // spheres and ellipsoids, in every composite, across tile and image borders.
 TEST_F(ComputeBackend, EveryBinShapeDrawsTheSameImage) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (const bool ellipsoids : {false, true}) {
     Scene scene = ellipsoids ? randomEllipsoids(3, 600) : randomScene(3);
     scene.image = {45, 37};  // a multiple of no bin or tile side
@@ -225,6 +232,7 @@ TEST_F(ComputeBackend, RefusesABinWidthItCannotDrawWithOneSentence) {
 }
 
 TEST_F(ComputeBackend, HundredThousandSplatsOnOnePixel) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   Scene scene = axisScene(16, 16);
   scene.aa = AAMode::None;
   scene.kernel.radius = 0.02;  // well under a pixel: each draws one fragment
@@ -282,6 +290,7 @@ TEST_F(ComputeBackend, StaticViewRedrawsWithoutPreparingAgain) {
 }
 
 TEST_F(ComputeBackend, DataScenesEqualRaster) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   if (!haveSharedData()) GTEST_SKIP() << "shared data not found at " << PSPLAT_SHARED_DIR << "/data";
   for (const char* name : {"head_ct.json", "confocal_nuclei.json", "terrain.json"}) {
     Scene scene = loadScene(std::string(PSPLAT_SOURCE_DIR) + "/scenes/" + name);
@@ -307,6 +316,7 @@ hw::TargetComparison compareComputeModel(const Scene& scene, const char* format,
 }
 
 TEST_F(ComputeBackend, HardwareModelComputePolicyMatchesEveryBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   struct Target {
     const char* format;
     TargetFormat target;
@@ -369,6 +379,7 @@ TEST(ComputeBackendScene, RenderBackendFieldChoosesTheBackendAndRefusesOthers) {
 }
 
 TEST(ComputeBackendCli, HwComparesTheComputeBackendBitForBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (const char* format : {"unorm8", "fp32"}) {
     const Outcome out =
         runPsplat(std::string("hw checkerboard --size 96x64 --policy compute --accum ") + format + " --compare-gpu");

@@ -1,9 +1,15 @@
 // What psplat says about devices and Vulkan failures: a refused device's every missing
-// feature in one sentence, and results named as the Vulkan headers name them.
+// feature in one sentence, results named as the Vulkan headers name them, the device the
+// environment (PSPLAT_DEVICE) asks for, and which device the lavapipe-only checks run on.
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <optional>
+#include <string>
 
 #include "engine/context.h"
 #include "engine/vk_check.h"
+#include "tests/common/lavapipe.h"
 
 namespace psplat {
 namespace {
@@ -40,6 +46,99 @@ TEST(VkCheck, NamesResultsAsTheVulkanHeadersDo) {
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "Vulkan call vkCreateBuffer(...) failed with VK_ERROR_OUT_OF_HOST_MEMORY (-1) at f.cpp:7");
   }
+}
+
+// PSPLAT_DEVICE set to `value` (unset for nullopt) for one scope, restored after it.
+class ScopedDeviceVariable {
+ public:
+  explicit ScopedDeviceVariable(const std::optional<std::string>& value) {
+    if (const char* old = std::getenv("PSPLAT_DEVICE")) old_ = old;
+    if (value)
+      setenv("PSPLAT_DEVICE", value->c_str(), 1);
+    else
+      unsetenv("PSPLAT_DEVICE");
+  }
+  ~ScopedDeviceVariable() {
+    if (old_)
+      setenv("PSPLAT_DEVICE", old_->c_str(), 1);
+    else
+      unsetenv("PSPLAT_DEVICE");
+  }
+
+ private:
+  std::optional<std::string> old_;
+};
+
+TEST(DeviceFromEnvironment, ANameNoDeviceHasIsRefusedNamingTheVariableAndEveryDevice) {
+  const std::string seen = Context::create(ContextOptions{})->deviceName();  // a device Vulkan has
+  ScopedDeviceVariable variable(std::string("no-such-device-anywhere"));
+  const ContextOptions options = contextOptionsFromEnvironment();
+  EXPECT_EQ(options.deviceName, "no-such-device-anywhere");
+  try {
+    Context::create(options);
+    FAIL() << "a device name no device has was accepted";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("no Vulkan device matches the environment variable PSPLAT_DEVICE "
+                           "\"no-such-device-anywhere\"; available: "),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("\"" + seen + "\""), std::string::npos) << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << "a library message names no flag: " << message;
+  }
+}
+
+TEST(DeviceFromEnvironment, TheLibrarysOwnRefusalNamesTheApiField) {
+  ContextOptions options;
+  options.deviceName = "no-such-device-anywhere";
+  try {
+    Context::create(options);
+    FAIL() << "a device name no device has was accepted";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("no Vulkan device matches ContextOptions::deviceName \"no-such-device-anywhere\""),
+              std::string::npos)
+        << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << message;
+  }
+}
+
+TEST(DeviceFromEnvironment, UnsetOrEmptyLeavesTheChoiceToPsplatAndANamePicksByIt) {
+  {
+    ScopedDeviceVariable variable(std::nullopt);
+    EXPECT_EQ(contextOptionsFromEnvironment().deviceName, "");
+  }
+  {
+    ScopedDeviceVariable variable(std::string(""));
+    EXPECT_EQ(contextOptionsFromEnvironment().deviceName, "");
+  }
+  // The device psplat picks by itself, asked for by part of its name in capitals.
+  const std::string best = Context::create(ContextOptions{})->deviceName();
+  std::string part = best.substr(0, 4);
+  for (char& c : part) c = char(std::toupper(static_cast<unsigned char>(c)));
+  ScopedDeviceVariable variable(part);
+  const ContextOptions options = contextOptionsFromEnvironment();
+  EXPECT_EQ(options.deviceName, part);
+  EXPECT_EQ(options.deviceNameSource, "the environment variable PSPLAT_DEVICE");
+  EXPECT_NE(Context::create(options)->deviceName().find(best.substr(0, 4)), std::string::npos);
+}
+
+TEST(LavapipeOnlyChecks, RunOnLavapipeAndSkipWithASentenceElsewhere) {
+  EXPECT_TRUE(test::isLavapipe("llvmpipe (LLVM 15.0.6, 256 bits)"));
+  EXPECT_FALSE(test::isLavapipe("NVIDIA H100 80GB HBM3"));
+  EXPECT_FALSE(test::isLavapipe("AMD Radeon Pro W7900 (RADV NAVI31)"));
+  EXPECT_EQ(test::lavapipeOnlyReason("llvmpipe (LLVM 15.0.6, 256 bits)"), "");
+  const std::string reason = test::lavapipeOnlyReason("NVIDIA H100 80GB HBM3");
+  EXPECT_NE(reason.find("holds only on lavapipe"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("\"NVIDIA H100 80GB HBM3\""), std::string::npos) << reason;
+  EXPECT_NE(reason.find("PSPLAT_DEVICE=llvmpipe"), std::string::npos) << reason;
+  // Under ctest the selected device is the one PSPLAT_DEVICE names, lavapipe unless the build
+  // was configured with another PSPLAT_TEST_DEVICE.
+  const char* pinned = std::getenv("PSPLAT_DEVICE");
+  if (pinned && test::isLavapipe(pinned)) {
+    EXPECT_TRUE(test::isLavapipe(test::selectedDeviceName()));
+  }
+  EXPECT_EQ(test::lavapipeOnlyReason(test::selectedDeviceName()).empty(), test::isLavapipe(test::selectedDeviceName()));
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace psplat::test {
 
 inline Context& sharedContext() {
   static std::unique_ptr<Context> ctx = [] {
-    ContextOptions options;
+    ContextOptions options = contextOptionsFromEnvironment();  // PSPLAT_DEVICE: the device ctest pins
     options.validation = true;
     return Context::create(options);
   }();

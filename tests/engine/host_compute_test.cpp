@@ -13,6 +13,7 @@
 #include "engine/resources.h"
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
+#include "tests/common/lavapipe.h"
 #include "host_frame.h"
 
 namespace psplat::test {
@@ -91,6 +92,7 @@ const glm::dmat4 kView = glm::lookAtRH(glm::dvec3(0, 0, 0), glm::dvec3(0, 0, -1)
 // The tolerance for the two backends (premultiplied rgba32f, max abs): the same float32
 // set-up, the same order, the blend in the shader's float32 against the rasterizer's.
 TEST_F(RenderTest, AHostViewDrawsTheSameImageWithEitherBackend) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   Context& ctx = sharedContext();
   const VkExtent2D extent{48, 40};
   const HostView host{glm::lookAtRH(glm::dvec3(1.0, 2.0, 3.0), glm::dvec3(0.3, 0.2, -4.0), glm::dvec3(0, 1, 0)),

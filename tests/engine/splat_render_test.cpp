@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine_fixture.h"
+#include "tests/common/lavapipe.h"
 
 namespace psplat::test {
 namespace {
@@ -97,6 +98,7 @@ TEST_F(RenderTest, ANearOpaqueSplatHidesAFarOneWhateverTheInputOrder) {
 }
 
 TEST_F(RenderTest, SplatsWiderThanTheLargestPointAreDrawnWhole) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   // R = 200 px (a 400 px point, over lavapipe's 255): drawn as a quad, its energy is intact.
   Scene scene = axisScene(512, 512);  // f = 256
   scene.kernel = {KernelType::Cubic, 200.0 / 256.0};

@@ -10,10 +10,13 @@ psplat_add_test(test_hwmodel
           draw_order_test.cpp advisor_test.cpp
   LIBS psplat_hwmodel psplat_loaders Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY} nlohmann_json::nlohmann_json)
 
-# Against the Vulkan device (lavapipe in CI): needs the engine.
+# Against the Vulkan device: needs the engine. Bit for bit against lavapipe's rules, so labelled
+# `lavapipe`: they skip, saying so, on any other device (tests/common/lavapipe.h).
 if(TARGET psplat_engine)
-  psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_loaders psplat_app)
-  psplat_add_test(test_hw_cli SOURCES hw_cli_test.cpp LIBS nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+  psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_loaders psplat_app
+    LABELS "fast;lavapipe")
+  psplat_add_test(test_hw_cli SOURCES hw_cli_test.cpp LIBS psplat_engine nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+    LABELS "fast;lavapipe")
   add_dependencies(test_hw_cli psplat)
 endif()
 

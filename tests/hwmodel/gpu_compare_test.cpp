@@ -10,13 +10,18 @@
 #include "app/render.h"
 #include "hwmodel/advisor.h"
 #include "scenes/scene_loader.h"
+#include "tests/common/lavapipe.h"
 #include "tests/common/random_scenes.h"
 
 namespace psplat::hw {
 namespace {
 
 Context& context() {
-  static std::unique_ptr<Context> ctx = Context::create(ContextOptions{"", true});
+  static std::unique_ptr<Context> ctx = [] {
+    ContextOptions options = contextOptionsFromEnvironment();  // PSPLAT_DEVICE: the device ctest pins
+    options.validation = true;
+    return Context::create(options);
+  }();
   return *ctx;
 }
 
@@ -68,6 +73,7 @@ TargetComparison compare(const Scene& scene, const Case& c, ArithmeticPolicy pol
 }
 
 TEST_P(GpuCompare, RandomSplatsMatchEveryBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (unsigned seed : {1u, 2u})
     for (Composite composite : {Composite::Over, Composite::Xray})
       for (AAMode aa : {AAMode::Swan, AAMode::None}) {
@@ -90,6 +96,7 @@ TEST_P(GpuCompare, RandomSplatsMatchEveryBit) {
 Scene randomEllipsoids(unsigned seed) { return test::withRandomShapes(randomScene(seed), seed + 100); }
 
 TEST_P(GpuCompare, EveryMappingAndSchemeMatchesEveryBitForSpheresAndEllipsoids) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (bool ellipsoids : {false, true})
     for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact})
       for (AAMode aa : {AAMode::None, AAMode::Swan, AAMode::Ewa, AAMode::Mip}) {
@@ -106,6 +113,7 @@ TEST_P(GpuCompare, EveryMappingAndSchemeMatchesEveryBitForSpheresAndEllipsoids) 
 }
 
 TEST_P(GpuCompare, CheckerboardMatchesEveryBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (Composite composite : {Composite::Over, Composite::Xray}) {
     Scene scene = loadScene("checkerboard");
     scene.composite = composite;
@@ -115,6 +123,7 @@ TEST_P(GpuCompare, CheckerboardMatchesEveryBit) {
 }
 
 TEST(GpuCompareScenes, TerrainXrayMatchesEveryBitWithTiesSnappedAwayFromZero) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   // The terrain puts one splat centre exactly half a 1/256-pixel unit off the grid, with its
   // right edge on a pixel centre: lavapipe covers that pixel, so its snapping rounds ties up.
   // Only a clone without the shared data skips; any other error loading the terrain fails.
@@ -126,6 +135,7 @@ TEST(GpuCompareScenes, TerrainXrayMatchesEveryBitWithTiesSnappedAwayFromZero) {
 }
 
 TEST(GpuCompareSensitivity, ExactRoundingDoesNotMatchLavapipesUnorm8Blend) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   // The comparison can fail: rounding each blend once misses lavapipe's per-product rounding.
   Scene scene = randomScene(3);
   EXPECT_GT(compare(scene, Case{"unorm8", TargetFormat::Rgba8}, ArithmeticPolicy::Exact).mismatchedPixels, 100u);

@@ -19,7 +19,7 @@ std::string errorOf(const ContextOptions& options) {
 }
 
 TEST(ContextOptions, RefusesADeviceWithoutTheDeviceExtensionsAskedFor) {
-  ContextOptions options;
+  ContextOptions options = contextOptionsFromEnvironment();  // PSPLAT_DEVICE: the device ctest pins
   options.deviceExtensions = {"VK_PSPLAT_no_such_extension"};
   const std::string message = errorOf(options);
   EXPECT_EQ(message.rfind("no usable Vulkan device: ", 0), 0u) << message;
@@ -27,7 +27,7 @@ TEST(ContextOptions, RefusesADeviceWithoutTheDeviceExtensionsAskedFor) {
 }
 
 TEST(ContextOptions, RefusesADeviceWhoseQueuesCannotPresent) {
-  ContextOptions options;
+  ContextOptions options = contextOptionsFromEnvironment();  // PSPLAT_DEVICE: the device ctest pins
   options.presentSupport = [](VkInstance, VkPhysicalDevice, std::uint32_t) { return false; };
   const std::string message = errorOf(options);
   EXPECT_NE(message.find("it lacks a graphics queue that can present to the window system"), std::string::npos)
@@ -35,14 +35,14 @@ TEST(ContextOptions, RefusesADeviceWhoseQueuesCannotPresent) {
 }
 
 TEST(ContextOptions, NamesInstanceExtensionsTheDriverLacks) {
-  ContextOptions options;
+  ContextOptions options = contextOptionsFromEnvironment();  // PSPLAT_DEVICE: the device ctest pins
   options.instanceExtensions = {"VK_PSPLAT_no_such_instance_extension"};
   EXPECT_EQ(errorOf(options),
             "the Vulkan driver lacks an instance extension among those asked for (VK_PSPLAT_no_such_instance_extension)");
 }
 
 TEST(ContextOptions, ChoosesTheFamilyThatPassesAndEnablesTheExtensions) {
-  ContextOptions options;
+  ContextOptions options = contextOptionsFromEnvironment();  // PSPLAT_DEVICE: the device ctest pins
   options.validation = true;
   std::uint32_t asked = 0;
   options.presentSupport = [&](VkInstance instance, VkPhysicalDevice, std::uint32_t) {
