@@ -30,6 +30,7 @@ struct HwFlags {
   std::optional<hw::Rounding> rounding;
   hw::ArithmeticPolicy policy = hw::ArithmeticPolicy::Exact;
   bool computePolicy = false;  // --policy compute: the compute backend's float32 accumulation
+  bool policyGiven = false;
   std::optional<hw::BlendOperator> op;
   int subpixelBits = 8, threads = 0;
   bool compareGpu = false;
@@ -54,6 +55,7 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                  "blend arithmetic: exact, round-each, lavapipe, or compute (the compute backend: float32 "
                  "accumulation, one rounding to --accum) (default: exact)",
                  [&](const std::string& v) {
+                   f.policyGiven = true;
                    f.computePolicy = v == "compute";
                    if (!f.computePolicy) f.policy = hw::parseArithmeticPolicy(v, "--policy");
                  });
@@ -77,6 +79,19 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                    if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + v + "; it must be positive");
                  });
   addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
+}
+
+// hw models one backend at a time, and its policy says which: --backend compute is the compute
+// policy (given alone it chooses it), --backend raster any other. Refuses the two disagreeing.
+void checkBackendFlag(HwFlags& f) {
+  if (!f.scene.backend) return;
+  const bool compute = *f.scene.backend == Backend::Compute;
+  if (compute && f.policyGiven && !f.computePolicy)
+    throw UsageError("--backend compute is modelled by --policy compute alone (the compute backend has no blend "
+                     "unit); drop --policy " + std::string(toString(f.policy)) + " or give --policy compute");
+  if (!compute && f.computePolicy)
+    throw UsageError("--policy compute models the compute backend; drop --backend raster, or choose another --policy");
+  if (compute) f.computePolicy = true;
 }
 
 // Progress on stderr for runs longer than a second: one line, rewritten on a terminal.
@@ -166,6 +181,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       {"color", config.formats[0].name()},
       {"rounding", hw::toString(config.rounding)},
       {"policy", f.computePolicy ? "compute" : toString(config.policy)},
+      {"backend", f.computePolicy ? "compute" : "raster"},  // the backend the policy models
       {"lut_entries", config.lutEntries},
       {"table_format", config.tableFormat.name()},
       {"attenuation_format", config.attenuationFormat.name()},
@@ -284,10 +300,12 @@ int runHw(int argc, char** argv) {
         if (f.scene.scene.empty()) throw UsageError("no scene given");
         if (!f.advise && f.accum.empty()) throw UsageError("no --accum FORMAT given (e.g. --accum unorm8)");
         if (f.advise && f.compareGpu) throw UsageError("--compare-gpu applies to psplat hw, not to advise");
+        checkBackendFlag(f);
         if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
           throw UsageError("--policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
         if (f.advise && f.computePolicy)
-          throw UsageError("--policy compute rounds only to the compute backend's four formats; advise sweeps formats");
+          throw UsageError(std::string(f.policyGiven ? "--policy compute" : "--backend compute (--policy compute)") +
+                           " rounds only to the compute backend's four formats; advise sweeps formats");
       }))
     return *done;
   try {
@@ -316,6 +334,11 @@ int runHw(int argc, char** argv) {
     config.threads = f.threads;
     if (f.scene.lutEntries) config.lutEntries = f.scene.lutEntries;
     const Scene scene = loadSceneWithFlags(f.scene);
+    // A scene file's "backend": "compute" chooses the compute policy where no --policy does.
+    if (scene.backend == Backend::Compute && !f.policyGiven) f.computePolicy = true;
+    if (f.advise && f.computePolicy)
+      throw Error(scene.name + " asks for the compute backend, which --policy compute models and advise cannot "
+                  "sweep; give --backend raster or another --policy");
     if (!f.advise) return runModel(f, scene, config);
     return runAdvise(f, scene, hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize), config);
   } catch (const Error& e) {

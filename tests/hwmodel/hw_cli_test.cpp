@@ -16,6 +16,9 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/lavapipe.h"
+#include "tests/common/run_psplat.h"
+
 namespace {
 
 struct Invocation {
@@ -161,6 +164,52 @@ TEST_F(HwCli, HelpNamesEveryOptionOfBothCommands) {
                              "--stats FILE.json", "--aa", "--composite", "--show-k", "--lut-entries", "-h, --help"})
       EXPECT_NE(r.output.find(flag), std::string::npos) << command << ": " << flag;
   }
+}
+
+// --backend compute is the compute policy: the model is the compute backend's, the stats say
+// so, and --compare-gpu renders with that backend and matches it bit for bit.
+TEST_F(HwCli, BackendComputeModelsAndComparesWithTheComputeBackend) {
+  const auto stats = scratch("compute.json");
+  const Invocation model = psplat("hw checkerboard --size 48x32 --accum unorm8 --backend compute --stats " + stats.string());
+  ASSERT_EQ(model.status, 0) << model.output;
+  EXPECT_NE(model.output.find("policy compute"), std::string::npos) << model.output;
+  nlohmann::json j = readJson(stats);
+  EXPECT_EQ(j["policy"], "compute");
+  EXPECT_EQ(j["backend"], "compute");
+  const Invocation raster = psplat("hw checkerboard --size 48x32 --accum unorm8 --backend raster --stats " + stats.string());
+  ASSERT_EQ(raster.status, 0) << raster.output;
+  EXPECT_EQ(readJson(stats)["backend"], "raster");
+
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
+  const psplat::test::Outcome compared = psplat::test::runPsplat(
+      "hw checkerboard --size 96x64 --accum fp32 --backend compute --compare-gpu --stats " + stats.string());
+  ASSERT_EQ(compared.exitCode, 0) << compared.output;
+  EXPECT_NE(compared.output.find("gpu_mismatched_pixels 0\n"), std::string::npos) << compared.output;
+  j = readJson(stats);
+  EXPECT_EQ(j["backend"], "compute");
+  EXPECT_EQ(j["gpu_mismatched_pixels"], 0);
+}
+
+TEST_F(HwCli, RefusesABackendItsPolicyDoesNotModelNamingPolicyCompute) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--backend compute --policy lavapipe",
+       "--backend compute is modelled by --policy compute alone (the compute backend has no blend unit); drop "
+       "--policy lavapipe or give --policy compute"},
+      {"--policy exact --backend compute", "drop --policy exact or give --policy compute"},
+      {"--backend raster --policy compute",
+       "--policy compute models the compute backend; drop --backend raster, or choose another --policy"},
+  };
+  for (const auto& [args, sentence] : cases) {
+    const Invocation r = psplat("hw checkerboard --accum unorm8 " + args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(sentence), std::string::npos) << args << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  const Invocation advise = psplat("hw advise checkerboard --backend compute");
+  EXPECT_EQ(advise.status, 2) << advise.output;
+  EXPECT_NE(advise.output.find("--backend compute (--policy compute) rounds only to the compute backend's four formats"),
+            std::string::npos)
+      << advise.output;
 }
 
 }  // namespace
