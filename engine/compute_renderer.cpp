@@ -414,7 +414,10 @@ void ComputeSplatRenderer::recordFrame(VkCommandBuffer cmd, VkImage target, VkEx
     vkCmdDispatchBase(cmd, 0, 0, pass, (slot.extent.width + slot.tileWidth - 1) / slot.tileWidth,
                       (slot.extent.height + slot.tileHeight - 1) / slot.tileHeight, 1);  // gl_WorkGroupID.z = pass
   }
-  computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  // The copy below reads the pixels; the host reads the skipped-evaluation counters
+  // (collectFrameStats) after the fence, which alone makes no device write visible to it.
+  computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+                 VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {extent.width, extent.height, 1};

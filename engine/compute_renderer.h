@@ -74,8 +74,9 @@ class ComputeSplatRenderer {
   // zero extent, or an extent other than the prepared image size.
   void record(VkCommandBuffer cmd, VkImage target, VkExtent2D extent);
 
-  // After the frame's commands have completed: the compute path's counters that only the
-  // device knows (FrameStats::skippedEvaluations, with --composite under).
+  // After the frame's commands have completed (the host waited for its fence; record()'s last
+  // barrier makes the tile pass's writes visible to the host): the compute path's counters that
+  // only the device knows (FrameStats::skippedEvaluations, with Composite::Under).
   void collectFrameStats(FrameStats& stats) const;
 
   VkFormat colorFormat() const { return format_; }

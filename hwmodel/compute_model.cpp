@@ -34,10 +34,13 @@ std::uint32_t compositeId(Composite c) {
 }  // namespace
 
 SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const NumberFormat& target,
-                                 const SplatUnitConfig& config) {
+                                 const SplatUnitConfig& config, ComputeCounters* counters) {
   if (!computeTargetFormat(target))
     throw Error("--policy compute rounds once to the compute backend's target, unorm8, unorm16, fp16 or fp32, not " +
                 target.name());
+  const std::uint32_t binW = counters ? counters->binWidth : PSPLAT_BIN_WIDTH, binH = PSPLAT_BIN_PIXELS / binW;
+  if (binW != 8 && binW != 4 && binW != 2)
+    throw Error("ComputeCounters::binWidth is " + std::to_string(binW) + "; the compute backend's bins are 8, 4 or 2 wide");
   // The float64 reference and the bookkeeping from the raster model, without its blend.
   SplatUnitConfig referenceOnly = config;
   referenceOnly.model = false;
@@ -55,6 +58,7 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
   const std::uint32_t composite = compositeId(list.composite);
   std::vector<glm::vec4> acc(std::size_t(width) * height, glm::vec4(0.0f));
   std::size_t fragments = 0;
+  std::uint64_t skipped = 0;
   for (const DrawItem& item : list.items) {
     const VertexOutput v = shadeVertex(item, frame, config);
     std::int64_t x0, x1, y0, y1;
@@ -62,6 +66,15 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
     coveredRange(v.loY, v.hiY, config.subpixelBits, y0, y1);
     x0 = std::max<std::int64_t>(x0, 0), y0 = std::max<std::int64_t>(y0, 0);
     x1 = std::min<std::int64_t>(x1, width - 1), y1 = std::min<std::int64_t>(y1, height - 1);
+    if (x0 > x1 || y0 > y1) continue;  // in no bin's list
+    if (composite == PSPLAT_COMPOSITE_UNDER) {
+      // Every pixel of the bins the splat covers walks its entry: one already terminated skips it.
+      const std::int64_t bx0 = x0 / binW * binW, by0 = y0 / binH * binH;
+      const std::int64_t bx1 = std::min<std::int64_t>(x1 / binW * binW + binW, width) - 1;
+      const std::int64_t by1 = std::min<std::int64_t>(y1 / binH * binH + binH, height) - 1;
+      for (std::int64_t y = by0; y <= by1; ++y)
+        for (std::int64_t x = bx0; x <= bx1; ++x) skipped += f32::terminated(acc[std::size_t(y) * width + x]);
+    }
     for (std::int64_t y = y0; y <= y1; ++y)
       for (std::int64_t x = x0; x <= x1; ++x) {
         glm::vec4& a = acc[std::size_t(y) * width + x];
@@ -84,6 +97,7 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
   result.width = width;
   result.height = height;
   result.modelFragments = fragments;
+  if (counters) counters->skippedEvaluations = skipped;
   result.channelsComputed = 4;
   return result;
 }

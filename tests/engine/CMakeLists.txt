@@ -6,6 +6,7 @@ psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.c
   LABELS "fast;device;lavapipe")
 psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app LABELS "fast;device")
 psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app LABELS "fast;device")
-psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp LIBS psplat_app psplat_hwmodel
+psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp compute_counters_test.cpp
+  LIBS psplat_app psplat_hwmodel
   LABELS "fast;device;lavapipe")
 add_dependencies(test_compute psplat)
