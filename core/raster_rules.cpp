@@ -1,6 +1,9 @@
 #include "core/raster_rules.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "model/error.h"
 
 namespace psplat {
 namespace {
@@ -19,6 +22,17 @@ std::int64_t snappedWindowCoordinate(float position, float size, int subpixelBit
 std::int64_t ceilDiv(std::int64_t a, std::int64_t b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); }
 
 }  // namespace
+
+RasterLimits rasterLimits(const std::string& deviceName, std::uint32_t subpixelBits, float maxPointSize) {
+  if (subpixelBits > std::uint32_t(kMaxSubpixelBits))
+    throw Error("device \"" + deviceName + "\" snaps to 2^-" + std::to_string(subpixelBits) +
+                " pixel (VkPhysicalDeviceLimits::subPixelPrecisionBits " + std::to_string(subpixelBits) +
+                "); psplat's rasterizer rules reproduce 0 to " + std::to_string(kMaxSubpixelBits) + " sub-pixel bits");
+  if (!(maxPointSize >= 1.0f) || !std::isfinite(maxPointSize))
+    throw Error("device \"" + deviceName + "\" draws points up to " + std::to_string(maxPointSize) +
+                " pixels (VkPhysicalDeviceLimits::pointSizeRange[1]); psplat's rasterizer rules need at least 1");
+  return {int(subpixelBits), maxPointSize};
+}
 
 std::int64_t snapToSubpixel(float x, int subpixelBits) {
   // x is a float, so x 2^bits is exact in double and so is its fraction: no call to round().

@@ -4,10 +4,27 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "core/splat_math.h"
 
 namespace psplat {
+
+// The sub-pixel precisions these rules are written for: a grid of 2^-0 to 2^-16 pixel (Vulkan
+// devices report 4 to 8 bits, lavapipe 8; psplat hw --subpixel-bits takes the same range).
+constexpr int kMaxSubpixelBits = 16;
+
+// What the rules take from a device: its VkPhysicalDeviceLimits::subPixelPrecisionBits and the
+// largest point (pointSizeRange[1]).
+struct RasterLimits {
+  int subpixelBits = 8;         // lavapipe's
+  float maxPointSize = 255.0f;  // lavapipe's
+};
+
+// Device `deviceName`'s limits as the rules take them. Throws Error, naming the device, the
+// limit and its value, for sub-pixel bits beyond kMaxSubpixelBits, which the rules (and the
+// hardware model built on them) do not reproduce, or a largest point below 1 pixel.
+RasterLimits rasterLimits(const std::string& deviceName, std::uint32_t subpixelBits, float maxPointSize);
 
 // A window coordinate or point size in units of 2^-subpixelBits pixel, rounded to nearest with
 // ties away from zero: lavapipe's fixed-point conversion (a centre at exactly half a unit

@@ -17,6 +17,7 @@
 #include "app/cli/scene_flags.h"
 #include "app/image_io.h"
 #include "app/render.h"
+#include "core/raster_rules.h"
 #include "hwmodel/advisor.h"
 #include "hwmodel/compute_model.h"
 
@@ -32,7 +33,8 @@ struct HwFlags {
   bool computePolicy = false;  // --policy compute: the compute backend's float32 accumulation
   bool policyGiven = false;
   std::optional<hw::BlendOperator> op;
-  int subpixelBits = 8, threads = 0;
+  std::optional<int> subpixelBits;  // --subpixel-bits; with --compare-gpu the device's
+  int threads = 0;
   bool compareGpu = false;
   double tolerance = 1.0;
   ContextOptions context = contextOptionsFromEnvironment();
@@ -66,8 +68,11 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                  [&](const std::string& v) { f.tableFormat = v; });
   addValueOption(app, "--attenuation-format", "FORMAT", "precision of the (k/d)^2 factor of Eq. 12 (default: fp32)",
                  [&](const std::string& v) { f.attenuationFormat = v; });
-  addValueOption(app, "--subpixel-bits", "N", "rasterizer sub-pixel precision (default: 8, lavapipe's)",
-                 [&](const std::string& v) { f.subpixelBits = int(parseInteger(v, "--subpixel-bits", 0, 16)); });
+  addValueOption(app, "--subpixel-bits", "N",
+                 "rasterizer sub-pixel precision (default: the device's with --compare-gpu, else 8, lavapipe's)",
+                 [&](const std::string& v) {
+                   f.subpixelBits = int(parseInteger(v, "--subpixel-bits", 0, kMaxSubpixelBits));
+                 });
   addValueOption(app, "--threads", "N", "worker threads (default: all)",
                  [&](const std::string& v) { f.threads = int(parseInteger(v, "--threads", 1, 256)); });
   addSwitch(app, "--compare-gpu", "also render on the Vulkan device and compare its read-back bit for bit (not advise)",
@@ -141,11 +146,17 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       throw Error(std::string("--compare-gpu: the engine blends ") + toString(hw::blendOperatorFor(scene.composite)) +
                   " for --composite " + toString(scene.composite) + ", not --operator " + toString(op));
   }
-  // The device decides which splats are too wide for a point sprite.
+  // The device decides which splats are too wide for a point sprite and the grid it snaps to.
   std::unique_ptr<Context> ctx;
+  RasterLimits device;
   if (target) {
     ctx = Context::create(f.context);
-    config.maxPointSize = ctx->maxPointSize();
+    device = rasterLimits(ctx->deviceName(), ctx->properties().limits.subPixelPrecisionBits, ctx->maxPointSize());
+    if (f.subpixelBits && *f.subpixelBits != device.subpixelBits)
+      throw Error("--subpixel-bits " + std::to_string(*f.subpixelBits) + " is not device \"" + ctx->deviceName() +
+                  "\"'s " + std::to_string(device.subpixelBits) + ", which --compare-gpu models; drop --subpixel-bits");
+    config.subpixelBits = device.subpixelBits;
+    config.maxPointSize = device.maxPointSize;
   }
   const hw::DrawList list = hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize);
   hw::SimulationResult result;
@@ -227,9 +238,12 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
     stats["device"] = gpu.device;
     stats["target_format"] = toString(*target);
     stats["backend"] = toString(*options.backend);
+    stats["device_subpixel_bits"] = device.subpixelBits;
+    stats["device_max_point_size"] = device.maxPointSize;
     stats["gpu_mismatched_pixels"] = cmp.mismatchedPixels;
     stats["gpu_max_lsb_diff"] = cmp.maxLsbDiff;
-    std::printf("device           %s (%s target)\n", gpu.device.c_str(), toString(*target));
+    std::printf("device           %s (%s target, %d sub-pixel bits, points up to %g px)\n", gpu.device.c_str(),
+                toString(*target), device.subpixelBits, double(device.maxPointSize));
     std::printf("gpu_mismatched_pixels %zu", cmp.mismatchedPixels);
     if (cmp.mismatchedPixels)
       std::printf(" (first at x = %zu, y = %zu)", cmp.firstMismatch % scene.image.width, cmp.firstMismatch / scene.image.width);
@@ -330,7 +344,7 @@ int runHw(int argc, char** argv) {
     config.policy = f.policy;
     config.rounding = f.rounding.value_or(hw::Rounding{});
     config.roundingGiven = f.rounding.has_value();
-    config.subpixelBits = f.subpixelBits;
+    config.subpixelBits = f.subpixelBits.value_or(8);
     config.threads = f.threads;
     if (f.scene.lutEntries) config.lutEntries = f.scene.lutEntries;
     const Scene scene = loadSceneWithFlags(f.scene);

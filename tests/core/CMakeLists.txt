@@ -1,3 +1,3 @@
 psplat_add_test(test_core SOURCES primitive_test.cpp footprint_test.cpp splat_math_test.cpp metrics_test.cpp draw_order_sort_test.cpp
-  frame_key_test.cpp
+  frame_key_test.cpp raster_rules_test.cpp
   LIBS psplat_core)

@@ -212,4 +212,36 @@ TEST_F(HwCli, RefusesABackendItsPolicyDoesNotModelNamingPolicyCompute) {
       << advise.output;
 }
 
+// --compare-gpu models the device's rasterizer: its sub-pixel bits and largest point, which the
+// stats report; a --subpixel-bits other than the device's is refused, and without a device the
+// model keeps the one given.
+TEST_F(HwCli, CompareGpuModelsTheDevicesSubpixelBitsAndReportsThem) {
+  const auto ctx = psplat::Context::create(psplat::contextOptionsFromEnvironment());  // the device psplat will pick
+  const int bits = int(ctx->properties().limits.subPixelPrecisionBits);
+  const auto stats = scratch("device.json");
+  const psplat::test::Outcome r = psplat::test::runPsplat(
+      "hw checkerboard --size 48x32 --accum unorm8 --policy lavapipe --compare-gpu --stats " + stats.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(", " + std::to_string(bits) + " sub-pixel bits, points up to "), std::string::npos) << r.output;
+  nlohmann::json j = readJson(stats);
+  EXPECT_EQ(j["device_subpixel_bits"], bits);
+  EXPECT_EQ(j["subpixel_bits"], bits);
+  EXPECT_EQ(j["device_max_point_size"], double(ctx->maxPointSize()));
+
+  const int other = bits == 4 ? 8 : 4;
+  const Invocation refused =
+      psplat("hw checkerboard --size 48x32 --accum unorm8 --compare-gpu --subpixel-bits " + std::to_string(other));
+  EXPECT_EQ(refused.status, 1) << refused.output;
+  EXPECT_NE(refused.output.find("--subpixel-bits " + std::to_string(other) + " is not device \"" + ctx->deviceName() +
+                                "\"'s " + std::to_string(bits) + ", which --compare-gpu models; drop --subpixel-bits"),
+            std::string::npos)
+      << refused.output;
+
+  const Invocation model = psplat("hw checkerboard --size 48x32 --accum unorm8 --subpixel-bits 4 --stats " + stats.string());
+  ASSERT_EQ(model.status, 0) << model.output;
+  j = readJson(stats);
+  EXPECT_EQ(j["subpixel_bits"], 4);
+  EXPECT_FALSE(j.contains("device_subpixel_bits"));
+}
+
 }  // namespace
