@@ -146,7 +146,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   if (records > PSPLAT_LIST_SLOT_MASK + 1u)
     throw Error("the compute backend draws at most " + std::to_string(PSPLAT_LIST_SLOT_MASK + 1u) +
                 " splats that cover pixels in one frame, and this frame has " + std::to_string(records) +
-                "; draw it with the raster backend (--backend raster)");
+                "; draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
   bins.layout = layout;
   bins.records = records;
   bins.ranges.resize(2 * binCount);
@@ -167,7 +167,8 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   }
   if (total > 0xffffffffu)
     throw Error("the compute backend's bin lists would hold " + std::to_string(total) +
-                " entries in one frame, more than 2^32; draw it with the raster backend (--backend raster)");
+                " entries in one frame, more than 2^32; draw it with the raster backend "
+                "(RenderSettings::backend = Backend::Raster)");
   bins.entries = total;
   gpu::TileSplat* outRecords = storage.records(records);
   glm::vec4* outShapes = shapeTexels ? storage.shapes(records * shapeTexels) : nullptr;

@@ -136,7 +136,7 @@ Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) 
                                       VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
   if ((fp.optimalTilingFeatures & needed) != needed)
     throw Error("device \"" + ctx.deviceName() + "\" cannot blend into or read back " + formatName(format) +
-                "; choose another --format");
+                " as a colour target; choose another target format");
   // TRANSFER_DST: the compute backend copies its finished pixels in.
   return createTargetImage(ctx, format, extent,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |

@@ -95,8 +95,8 @@ BlendUnit::BlendUnit(BlendOperator op, ArithmeticPolicy policy, const ChannelFor
                   "every channel must be unorm8, unorm16, fp16 or fp32 alike; the channels here are " +
                   formats[0].name() + ", " + formats[1].name() + ", " + formats[2].name() + ", " + formats[3].name());
   if (roundingGiven && rounding.mode != RoundingMode::NearestEven)
-    throw Error("policy lavapipe rounds as lavapipe does (to nearest even, fp16 stores toward zero); --rounding " +
-                toString(rounding) + " cannot apply to it");
+    throw Error("policy lavapipe rounds as lavapipe does (to nearest even, fp16 stores toward zero); the chosen "
+                "SplatUnitConfig::rounding " + toString(rounding) + " cannot apply to it");
 }
 
 BlendUnit::Equation BlendUnit::equation(int channel) const {

@@ -36,8 +36,8 @@ std::uint32_t compositeId(Composite c) {
 SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const NumberFormat& target,
                                  const SplatUnitConfig& config, ComputeCounters* counters) {
   if (!computeTargetFormat(target))
-    throw Error("--policy compute rounds once to the compute backend's target, unorm8, unorm16, fp16 or fp32, not " +
-                target.name());
+    throw Error("the compute policy (simulateCompute) rounds once to the compute backend's target, unorm8, "
+                "unorm16, fp16 or fp32, not " + target.name());
   const std::uint32_t binW = counters ? counters->binWidth : PSPLAT_BIN_WIDTH, binH = PSPLAT_BIN_PIXELS / binW;
   if (binW != 8 && binW != 4 && binW != 2)
     throw Error("ComputeCounters::binWidth is " + std::to_string(binW) + "; the compute backend's bins are 8, 4 or 2 wide");

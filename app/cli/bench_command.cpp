@@ -167,7 +167,7 @@ int runBench(int argc, char** argv) {
     }
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat bench: %s\n", e.what());
+    std::fprintf(stderr, "psplat bench: %s\n", flagWording(e.what()).c_str());
     return 1;
   }
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace psplat::cli {
 
@@ -38,6 +39,21 @@ void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context
   startGroup(app, "Engine options");
   addFormatFlag(app, format);
   addDeviceFlag(app, context);
+}
+
+std::string flagWording(std::string message) {
+  // The library's phrase, and the flag the program sets it from. ContextOptions::deviceName is
+  // not here: --device names itself through ContextOptions::deviceNameSource.
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"RenderSettings::backend = Backend::Raster", "--backend raster"},
+      {"choose another target format", "choose another --format"},
+      {"the chosen SplatUnitConfig::rounding", "--rounding"},
+      {"the compute policy (simulateCompute)", "--policy compute"},
+  };
+  for (const auto& [phrase, flag] : kFlags)
+    for (std::size_t at = message.find(phrase); at != std::string::npos; at = message.find(phrase, at))
+      message.replace(at, std::string(phrase).size(), flag);
+  return message;
 }
 
 bool reportValidation(const Context& ctx, const char* command) {

@@ -22,6 +22,11 @@ void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& pu
 void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context);
 
 // Print every validation message and a closing sentence; true when there was any (exit code 3).
+// A library Error's sentence as the psplat program words it. The library's messages name the
+// API fields a host sets (RenderSettings::backend); where the program sets one from a flag, the
+// user reads that flag instead (--backend raster).
+std::string flagWording(std::string message);
+
 bool reportValidation(const Context& ctx, const char* command);
 
 }  // namespace psplat::cli

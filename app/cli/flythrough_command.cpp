@@ -88,7 +88,7 @@ int runFlythrough(int argc, char** argv) {
     }
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat flythrough: %s\n", e.what());
+    std::fprintf(stderr, "psplat flythrough: %s\n", flagWording(e.what()).c_str());
     return 1;
   }
 }

@@ -356,7 +356,7 @@ int runHw(int argc, char** argv) {
     if (!f.advise) return runModel(f, scene, config);
     return runAdvise(f, scene, hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize), config);
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat %s: %s\n", command.name().c_str(), e.what());
+    std::fprintf(stderr, "psplat %s: %s\n", command.name().c_str(), flagWording(e.what()).c_str());
     return 1;
   }
 }

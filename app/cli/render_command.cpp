@@ -71,7 +71,7 @@ int runRender(int argc, char** argv) {
     }
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat render: %s\n", e.what());
+    std::fprintf(stderr, "psplat render: %s\n", flagWording(e.what()).c_str());
     return 1;
   }
 }

@@ -275,7 +275,7 @@ int runTradeoff(int argc, char** argv) {
   } catch (const UsageError& e) {
     return command.usageError(e.what());
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat tradeoff: %s\n", e.what());
+    std::fprintf(stderr, "psplat tradeoff: %s\n", flagWording(e.what()).c_str());
     return 1;
   }
 }

@@ -98,7 +98,7 @@ int runView(int argc, char** argv) {
     std::printf("psplat view: %s\n", summary.c_str());
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat view: %s\n", e.what());
+    std::fprintf(stderr, "psplat view: %s\n", flagWording(e.what()).c_str());
     return 1;
   }
 }

@@ -1,5 +1,5 @@
-// What psplat says when a device lacks the memory a buffer needs: the properties in
-// hexadecimal and by name, the device and the buffer's purpose.
+// What psplat says when a device lacks the memory a buffer needs (the properties in
+// hexadecimal and by name, the device and the buffer's purpose) or a colour format.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -31,6 +31,23 @@ TEST(MemoryTypeRefusal, ABufferNoMemoryTypeCanHoldIsRefusedWithThatSentence) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), memoryTypeRefusal(ctx->deviceName(), impossible, "test buffer"));
     EXPECT_NE(std::string(e.what()).find("properties 0x80000002 ("), std::string::npos) << e.what();
+  }
+}
+
+// A library message names what a host set, never a flag of the psplat program (which words
+// this one as --format).
+TEST(ColorTarget, AFormatTheDeviceCannotBlendIntoIsRefusedNamingTheFormatAndNoFlag) {
+  const auto ctx = Context::create(contextOptionsFromEnvironment());
+  try {
+    createColorTarget(*ctx, VK_FORMAT_R32G32B32A32_SINT, {4, 4});  // integer: no blending anywhere
+    FAIL() << "an integer colour target was accepted";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("cannot blend into or read back VkFormat 108 (R32G32B32A32Sint) as a colour target; "
+                           "choose another target format"),
+              std::string::npos)
+        << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << message;
   }
 }
 

@@ -244,4 +244,22 @@ TEST_F(HwCli, CompareGpuModelsTheDevicesSubpixelBitsAndReportsThem) {
   EXPECT_FALSE(j.contains("device_subpixel_bits"));
 }
 
+// The model's refusals name SplatUnitConfig's fields and its functions; psplat hw words them as
+// the flags that set them.
+TEST_F(HwCli, WordsTheModelsRefusalsAsTheFlagsThatSetThem) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--accum unorm8 --policy lavapipe --rounding toward-zero",
+       "psplat hw: policy lavapipe rounds as lavapipe does (to nearest even, fp16 stores toward zero); --rounding "
+       "toward-zero cannot apply to it\n"},
+      {"--accum e5m6 --policy compute",
+       "psplat hw: --policy compute rounds once to the compute backend's target, unorm8, unorm16, fp16 or fp32, not "
+       "e5m6\n"},
+  };
+  for (const auto& [args, output] : cases) {
+    const Invocation r = psplat("hw checkerboard --size 16x16 " + args);
+    EXPECT_EQ(r.status, 1) << args << ": " << r.output;
+    EXPECT_EQ(r.output, output) << args;
+  }
+}
+
 }  // namespace
