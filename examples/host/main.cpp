@@ -7,8 +7,7 @@
 //   right   the splats in front of a far blue quad: green, the quad hidden (blue above and
 //           below the band)
 // Usage: psplat_host_example OUT.png     (exit 0 when the frame was written; 1 with a sentence)
-// With PSPLAT_VALIDATION=1 the Khronos validation layer is on and any message fails the run;
-// with PSPLAT_DEVICE=NAME it draws on a device whose name contains NAME (the test suite's pin).
+// PSPLAT_VALIDATION=1: the Khronos validation layer is on, any message fails the run; PSPLAT_DEVICE=NAME: that device.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -89,8 +88,7 @@ struct Host {
       check(create(instance, &m, nullptr, &messenger), "vkCreateDebugUtilsMessengerEXT");
     }
 
-    // The first Vulkan 1.3 device with a graphics queue (psplat's own needs are checked by wrap),
-    // among those whose name contains PSPLAT_DEVICE when it is set (the test suite sets it).
+    // The first Vulkan 1.3 device with a graphics queue named like PSPLAT_DEVICE if set (wrap checks psplat's needs).
     const char* wanted = std::getenv("PSPLAT_DEVICE");
     std::uint32_t count = 0;
     vkEnumeratePhysicalDevices(instance, &count, nullptr);
@@ -110,9 +108,7 @@ struct Host {
           family = i;
         }
     }
-    if (physical == VK_NULL_HANDLE)
-      throw std::runtime_error(std::string("no Vulkan 1.3 device with a graphics queue") +
-                               (wanted && *wanted ? std::string(" whose name contains PSPLAT_DEVICE \"") + wanted + "\"" : ""));
+    if (physical == VK_NULL_HANDLE) throw std::runtime_error("no Vulkan 1.3 device with a graphics queue (named like PSPLAT_DEVICE)");
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
