@@ -4,8 +4,8 @@
 # validation layer on, and check its frame: the splats hidden behind the near mesh, visible in
 # front of the far one and over the background (tests/install/check_frame.cpp, built in
 # BUILD_DIR as psplat_check_host_frame). The example links psplat::engine alone, so it is
-# configured with ZLIB, TinyGLTF and nlohmann_json disabled and must include none of their
-# headers; then tests/install/loaders_consumer asks for the component `loaders` (and an unknown
+# configured with TinyGLTF and nlohmann_json disabled (and the engine's targets must not name
+# ZLIB, which the example's libpng needs) and must include none of their headers; then tests/install/loaders_consumer asks for the component `loaders` (and an unknown
 # component, which must fail with a sentence naming it).
 #   tests/install/check_host_example.sh [BUILD_DIR [CHECKER]]     (default: build)
 set -euo pipefail
@@ -20,9 +20,13 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 # Only the installed prefix: the example must not see psplat's source or build tree.
-# A consumer of psplat::engine alone needs none of the loaders' dependencies.
-no_loader_deps=(-DCMAKE_DISABLE_FIND_PACKAGE_ZLIB=TRUE -DCMAKE_DISABLE_FIND_PACKAGE_TinyGLTF=TRUE
-  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=TRUE)
+# A consumer of psplat::engine alone needs none of the loaders' dependencies. ZLIB cannot be
+# disabled for the example itself (its libpng needs it), so the engine's installed targets must
+# not name it; TinyGLTF and nlohmann_json are disabled outright.
+no_loader_deps=(-DCMAKE_DISABLE_FIND_PACKAGE_TinyGLTF=TRUE -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=TRUE)
+if grep -l ZLIB "$work"/prefix/lib*/cmake/psplat/psplatTargets*.cmake; then
+  echo "check_host_example: the engine's installed targets name ZLIB, a loader dependency"; exit 1
+fi
 cmake -S "$root/examples/host" -B "$work/build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" "${no_loader_deps[@]}" >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
