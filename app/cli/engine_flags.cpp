@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace psplat::cli {
 
@@ -25,15 +26,34 @@ void addFormatFlag(CLI::App& app, TargetFormat& format) {
 }
 
 void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose) {
-  const std::string what = "use the Vulkan device whose name contains NAME (default: a GPU, else lavapipe)";
+  const std::string what =
+      "use the Vulkan device whose name contains NAME (default: PSPLAT_DEVICE's, else a GPU, else lavapipe)";
   addValueOption(app, "--device", "NAME", purpose.empty() ? what : purpose + ": " + what,
-                 [&context](const std::string& v) { context.deviceName = v; });
+                 [&context](const std::string& v) {
+                   context.deviceName = v;
+                   context.deviceNameSource = "--device";
+                 });
 }
 
 void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context) {
   startGroup(app, "Engine options");
   addFormatFlag(app, format);
   addDeviceFlag(app, context);
+}
+
+std::string flagWording(std::string message) {
+  // The library's phrase, and the flag the program sets it from. ContextOptions::deviceName is
+  // not here: --device names itself through ContextOptions::deviceNameSource.
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"RenderSettings::backend = Backend::Raster", "--backend raster"},
+      {"choose another target format", "choose another --format"},
+      {"the chosen SplatUnitConfig::rounding", "--rounding"},
+      {"the compute policy (simulateCompute)", "--policy compute"},
+  };
+  for (const auto& [phrase, flag] : kFlags)
+    for (std::size_t at = message.find(phrase); at != std::string::npos; at = message.find(phrase, at))
+      message.replace(at, std::string(phrase).size(), flag);
+  return message;
 }
 
 bool reportValidation(const Context& ctx, const char* command) {

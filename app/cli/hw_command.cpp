@@ -17,6 +17,7 @@
 #include "app/cli/scene_flags.h"
 #include "app/image_io.h"
 #include "app/render.h"
+#include "core/raster_rules.h"
 #include "hwmodel/advisor.h"
 #include "hwmodel/compute_model.h"
 
@@ -30,8 +31,10 @@ struct HwFlags {
   std::optional<hw::Rounding> rounding;
   hw::ArithmeticPolicy policy = hw::ArithmeticPolicy::Exact;
   bool computePolicy = false;  // --policy compute: the compute backend's float32 accumulation
+  bool policyGiven = false;
   std::optional<hw::BlendOperator> op;
-  int subpixelBits = 8, threads = 0;
+  std::optional<int> subpixelBits;  // --subpixel-bits; with --compare-gpu the device's
+  int threads = 0;
   bool compareGpu = false;
   double tolerance = 1.0;
   ContextOptions context = contextOptionsFromEnvironment();
@@ -54,6 +57,7 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                  "blend arithmetic: exact, round-each, lavapipe, or compute (the compute backend: float32 "
                  "accumulation, one rounding to --accum) (default: exact)",
                  [&](const std::string& v) {
+                   f.policyGiven = true;
                    f.computePolicy = v == "compute";
                    if (!f.computePolicy) f.policy = hw::parseArithmeticPolicy(v, "--policy");
                  });
@@ -64,8 +68,11 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                  [&](const std::string& v) { f.tableFormat = v; });
   addValueOption(app, "--attenuation-format", "FORMAT", "precision of the (k/d)^2 factor of Eq. 12 (default: fp32)",
                  [&](const std::string& v) { f.attenuationFormat = v; });
-  addValueOption(app, "--subpixel-bits", "N", "rasterizer sub-pixel precision (default: 8, lavapipe's)",
-                 [&](const std::string& v) { f.subpixelBits = int(parseInteger(v, "--subpixel-bits", 0, 16)); });
+  addValueOption(app, "--subpixel-bits", "N",
+                 "rasterizer sub-pixel precision (default: the device's with --compare-gpu, else 8, lavapipe's)",
+                 [&](const std::string& v) {
+                   f.subpixelBits = int(parseInteger(v, "--subpixel-bits", 0, kMaxSubpixelBits));
+                 });
   addValueOption(app, "--threads", "N", "worker threads (default: all)",
                  [&](const std::string& v) { f.threads = int(parseInteger(v, "--threads", 1, 256)); });
   addSwitch(app, "--compare-gpu", "also render on the Vulkan device and compare its read-back bit for bit (not advise)",
@@ -77,6 +84,19 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                    if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + v + "; it must be positive");
                  });
   addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
+}
+
+// hw models one backend at a time, and its policy says which: --backend compute is the compute
+// policy (given alone it chooses it), --backend raster any other. Refuses the two disagreeing.
+void checkBackendFlag(HwFlags& f) {
+  if (!f.scene.backend) return;
+  const bool compute = *f.scene.backend == Backend::Compute;
+  if (compute && f.policyGiven && !f.computePolicy)
+    throw UsageError("--backend compute is modelled by --policy compute alone (the compute backend has no blend "
+                     "unit); drop --policy " + std::string(toString(f.policy)) + " or give --policy compute");
+  if (!compute && f.computePolicy)
+    throw UsageError("--policy compute models the compute backend; drop --backend raster, or choose another --policy");
+  if (compute) f.computePolicy = true;
 }
 
 // Progress on stderr for runs longer than a second: one line, rewritten on a terminal.
@@ -126,11 +146,17 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       throw Error(std::string("--compare-gpu: the engine blends ") + toString(hw::blendOperatorFor(scene.composite)) +
                   " for --composite " + toString(scene.composite) + ", not --operator " + toString(op));
   }
-  // The device decides which splats are too wide for a point sprite.
+  // The device decides which splats are too wide for a point sprite and the grid it snaps to.
   std::unique_ptr<Context> ctx;
+  RasterLimits device;
   if (target) {
     ctx = Context::create(f.context);
-    config.maxPointSize = ctx->maxPointSize();
+    device = rasterLimits(ctx->deviceName(), ctx->properties().limits.subPixelPrecisionBits, ctx->maxPointSize());
+    if (f.subpixelBits && *f.subpixelBits != device.subpixelBits)
+      throw Error("--subpixel-bits " + std::to_string(*f.subpixelBits) + " is not device \"" + ctx->deviceName() +
+                  "\"'s " + std::to_string(device.subpixelBits) + ", which --compare-gpu models; drop --subpixel-bits");
+    config.subpixelBits = device.subpixelBits;
+    config.maxPointSize = device.maxPointSize;
   }
   const hw::DrawList list = hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize);
   hw::SimulationResult result;
@@ -166,6 +192,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       {"color", config.formats[0].name()},
       {"rounding", hw::toString(config.rounding)},
       {"policy", f.computePolicy ? "compute" : toString(config.policy)},
+      {"backend", f.computePolicy ? "compute" : "raster"},  // the backend the policy models
       {"lut_entries", config.lutEntries},
       {"table_format", config.tableFormat.name()},
       {"attenuation_format", config.attenuationFormat.name()},
@@ -211,9 +238,12 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
     stats["device"] = gpu.device;
     stats["target_format"] = toString(*target);
     stats["backend"] = toString(*options.backend);
+    stats["device_subpixel_bits"] = device.subpixelBits;
+    stats["device_max_point_size"] = device.maxPointSize;
     stats["gpu_mismatched_pixels"] = cmp.mismatchedPixels;
     stats["gpu_max_lsb_diff"] = cmp.maxLsbDiff;
-    std::printf("device           %s (%s target)\n", gpu.device.c_str(), toString(*target));
+    std::printf("device           %s (%s target, %d sub-pixel bits, points up to %g px)\n", gpu.device.c_str(),
+                toString(*target), device.subpixelBits, double(device.maxPointSize));
     std::printf("gpu_mismatched_pixels %zu", cmp.mismatchedPixels);
     if (cmp.mismatchedPixels)
       std::printf(" (first at x = %zu, y = %zu)", cmp.firstMismatch % scene.image.width, cmp.firstMismatch / scene.image.width);
@@ -284,10 +314,12 @@ int runHw(int argc, char** argv) {
         if (f.scene.scene.empty()) throw UsageError("no scene given");
         if (!f.advise && f.accum.empty()) throw UsageError("no --accum FORMAT given (e.g. --accum unorm8)");
         if (f.advise && f.compareGpu) throw UsageError("--compare-gpu applies to psplat hw, not to advise");
+        checkBackendFlag(f);
         if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
           throw UsageError("--policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
         if (f.advise && f.computePolicy)
-          throw UsageError("--policy compute rounds only to the compute backend's four formats; advise sweeps formats");
+          throw UsageError(std::string(f.policyGiven ? "--policy compute" : "--backend compute (--policy compute)") +
+                           " rounds only to the compute backend's four formats; advise sweeps formats");
       }))
     return *done;
   try {
@@ -312,14 +344,19 @@ int runHw(int argc, char** argv) {
     config.policy = f.policy;
     config.rounding = f.rounding.value_or(hw::Rounding{});
     config.roundingGiven = f.rounding.has_value();
-    config.subpixelBits = f.subpixelBits;
+    config.subpixelBits = f.subpixelBits.value_or(8);
     config.threads = f.threads;
     if (f.scene.lutEntries) config.lutEntries = f.scene.lutEntries;
     const Scene scene = loadSceneWithFlags(f.scene);
+    // A scene file's "backend": "compute" chooses the compute policy where no --policy does.
+    if (scene.backend == Backend::Compute && !f.policyGiven) f.computePolicy = true;
+    if (f.advise && f.computePolicy)
+      throw Error(scene.name + " asks for the compute backend, which --policy compute models and advise cannot "
+                  "sweep; give --backend raster or another --policy");
     if (!f.advise) return runModel(f, scene, config);
     return runAdvise(f, scene, hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize), config);
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat %s: %s\n", command.name().c_str(), e.what());
+    std::fprintf(stderr, "psplat %s: %s\n", command.name().c_str(), flagWording(e.what()).c_str());
     return 1;
   }
 }

@@ -18,6 +18,7 @@
 #include "hwmodel/advisor.h"
 #include "hwmodel/compute_model.h"
 #include "tests/common/random_scenes.h"
+#include "tests/common/lavapipe.h"
 #include "tests/common/scene_data.h"
 #include "tests/common/run_psplat.h"
 #include "tests/common/temp_folder.h"
@@ -70,6 +71,7 @@ class ComputeBackend : public RenderTest {
 };
 
 TEST_F(ComputeBackend, CheckerboardEqualsRaster) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (Composite composite : {Composite::Over, Composite::Under, Composite::Xray}) {
     Scene scene = loadScene("checkerboard");
     scene.image = {128, 96};
@@ -84,6 +86,7 @@ TEST_F(ComputeBackend, CheckerboardEqualsRaster) {
 }
 
 TEST_F(ComputeBackend, RandomSplatsEqualRasterInEveryCompositeSchemeAndMapping) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (bool ellipsoids : {false, true})
     for (FootprintMode mapping : {FootprintMode::Plane, FootprintMode::Ray, FootprintMode::Exact})
       for (AAMode aa : {AAMode::None, AAMode::Swan, AAMode::Ewa, AAMode::Mip}) {
@@ -98,6 +101,7 @@ TEST_F(ComputeBackend, RandomSplatsEqualRasterInEveryCompositeSchemeAndMapping) 
 }
 
 TEST_F(ComputeBackend, BothKernelsAndBothPathsEqualRaster) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (KernelType kernel : {KernelType::Gaussian, KernelType::Cubic}) {
     Scene scene = randomScene(7);
     scene.kernel.type = kernel;
@@ -110,6 +114,7 @@ TEST_F(ComputeBackend, BothKernelsAndBothPathsEqualRaster) {
 }
 
 TEST_F(ComputeBackend, UnderWithoutTerminationEqualsRasterUnder) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   // Alphas of at most 0.01: no pixel of these 600 splats comes near opacity, so none
   // terminates, and the two backends' front-to-back blends agree term for term.
   Scene scene = randomScene(5, 600);
@@ -138,6 +143,7 @@ TEST_F(ComputeBackend, UnderStaysWithinTheTerminationBoundOfOver) {
 }
 
 TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   // 70 x 45 is a multiple of no tile size. At depth 10 to 11 with focal 22.5 px, radius r
   // covers 2.25 r px: 1 to 45 px in radius, centres on and beyond every border.
   Scene scene = randomSplats({.seed = 11, .count = 300, .image = {70, 45}, .fovYDeg = 90.0, .depth = {10.0, 1.0},
@@ -155,6 +161,7 @@ TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
 // arithmetic: the three draw the same bits, and the raster backend's image within 1e-4, with
 // spheres and ellipsoids, in every composite, across tile and image borders.
 TEST_F(ComputeBackend, EveryBinShapeDrawsTheSameImage) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (const bool ellipsoids : {false, true}) {
     Scene scene = ellipsoids ? randomEllipsoids(3, 600) : randomScene(3);
     scene.image = {45, 37};  // a multiple of no bin or tile side
@@ -199,6 +206,7 @@ TEST_F(ComputeBackend, RefusesABinWidthItCannotDrawWithOneSentence) {
 }
 
 TEST_F(ComputeBackend, HundredThousandSplatsOnOnePixel) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   Scene scene = axisScene(16, 16);
   scene.aa = AAMode::None;
   scene.kernel.radius = 0.02;  // well under a pixel: each draws one fragment
@@ -273,6 +281,7 @@ TEST_F(ComputeBackend, StaticViewRedrawsWithoutPreparingAgain) {
 }
 
 TEST_F(ComputeBackend, DataScenesEqualRaster) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   std::string missing;
   for (const char* name : {"head_ct.json", "confocal_nuclei.json", "terrain.json"}) {
     if (const std::string file = missingSceneData(name); !file.empty()) {
@@ -303,6 +312,7 @@ hw::TargetComparison compareComputeModel(const Scene& scene, const char* format,
 }
 
 TEST_F(ComputeBackend, HardwareModelComputePolicyMatchesEveryBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   struct Target {
     const char* format;
     TargetFormat target;
@@ -366,6 +376,7 @@ TEST(ComputeBackendScene, RenderBackendFieldChoosesTheBackendAndRefusesOthers) {
 }
 
 TEST(ComputeBackendCli, HwComparesTheComputeBackendBitForBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (const char* format : {"unorm8", "fp32"}) {
     const Outcome out =
         runPsplat(std::string("hw checkerboard --size 96x64 --policy compute --accum ") + format + " --compare-gpu");

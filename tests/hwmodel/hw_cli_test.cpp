@@ -14,6 +14,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/lavapipe.h"
 #include "tests/common/run_psplat.h"
 #include "tests/common/temp_folder.h"
 
@@ -139,6 +140,102 @@ TEST_F(HwCli, HelpNamesEveryOptionOfBothCommands) {
                              "--compare-gpu", "--device NAME", "--tolerance LSB", "-o, --output FILE.exr",
                              "--stats FILE.json", "--aa", "--composite", "--show-k", "--lut-entries", "-h, --help"})
       EXPECT_NE(r.output.find(flag), std::string::npos) << command << ": " << flag;
+  }
+}
+
+// --backend compute is the compute policy: the model is the compute backend's, the stats say
+// so, and --compare-gpu renders with that backend and matches it bit for bit.
+TEST_F(HwCli, BackendComputeModelsAndComparesWithTheComputeBackend) {
+  const auto stats = scratch("compute.json");
+  const Invocation model = psplat("hw checkerboard --size 48x32 --accum unorm8 --backend compute --stats " + stats.string());
+  ASSERT_EQ(model.status, 0) << model.output;
+  EXPECT_NE(model.output.find("policy compute"), std::string::npos) << model.output;
+  nlohmann::json j = readJson(stats);
+  EXPECT_EQ(j["policy"], "compute");
+  EXPECT_EQ(j["backend"], "compute");
+  const Invocation raster = psplat("hw checkerboard --size 48x32 --accum unorm8 --backend raster --stats " + stats.string());
+  ASSERT_EQ(raster.status, 0) << raster.output;
+  EXPECT_EQ(readJson(stats)["backend"], "raster");
+
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
+  const psplat::test::Outcome compared = psplat::test::runPsplat(
+      "hw checkerboard --size 96x64 --accum fp32 --backend compute --compare-gpu --stats " + stats.string());
+  ASSERT_EQ(compared.exitCode, 0) << compared.output;
+  EXPECT_NE(compared.output.find("gpu_mismatched_pixels 0\n"), std::string::npos) << compared.output;
+  j = readJson(stats);
+  EXPECT_EQ(j["backend"], "compute");
+  EXPECT_EQ(j["gpu_mismatched_pixels"], 0);
+}
+
+TEST_F(HwCli, RefusesABackendItsPolicyDoesNotModelNamingPolicyCompute) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--backend compute --policy lavapipe",
+       "--backend compute is modelled by --policy compute alone (the compute backend has no blend unit); drop "
+       "--policy lavapipe or give --policy compute"},
+      {"--policy exact --backend compute", "drop --policy exact or give --policy compute"},
+      {"--backend raster --policy compute",
+       "--policy compute models the compute backend; drop --backend raster, or choose another --policy"},
+  };
+  for (const auto& [args, sentence] : cases) {
+    const Invocation r = psplat("hw checkerboard --accum unorm8 " + args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(sentence), std::string::npos) << args << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  const Invocation advise = psplat("hw advise checkerboard --backend compute");
+  EXPECT_EQ(advise.status, 2) << advise.output;
+  EXPECT_NE(advise.output.find("--backend compute (--policy compute) rounds only to the compute backend's four formats"),
+            std::string::npos)
+      << advise.output;
+}
+
+// --compare-gpu models the device's rasterizer: its sub-pixel bits and largest point, which the
+// stats report; a --subpixel-bits other than the device's is refused, and without a device the
+// model keeps the one given.
+TEST_F(HwCli, CompareGpuModelsTheDevicesSubpixelBitsAndReportsThem) {
+  const auto ctx = psplat::Context::create(psplat::contextOptionsFromEnvironment());  // the device psplat will pick
+  const int bits = int(ctx->properties().limits.subPixelPrecisionBits);
+  const auto stats = scratch("device.json");
+  const psplat::test::Outcome r = psplat::test::runPsplat(
+      "hw checkerboard --size 48x32 --accum unorm8 --policy lavapipe --compare-gpu --stats " + stats.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(", " + std::to_string(bits) + " sub-pixel bits, points up to "), std::string::npos) << r.output;
+  nlohmann::json j = readJson(stats);
+  EXPECT_EQ(j["device_subpixel_bits"], bits);
+  EXPECT_EQ(j["subpixel_bits"], bits);
+  EXPECT_EQ(j["device_max_point_size"], double(ctx->maxPointSize()));
+
+  const int other = bits == 4 ? 8 : 4;
+  const Invocation refused =
+      psplat("hw checkerboard --size 48x32 --accum unorm8 --compare-gpu --subpixel-bits " + std::to_string(other));
+  EXPECT_EQ(refused.status, 1) << refused.output;
+  EXPECT_NE(refused.output.find("--subpixel-bits " + std::to_string(other) + " is not device \"" + ctx->deviceName() +
+                                "\"'s " + std::to_string(bits) + ", which --compare-gpu models; drop --subpixel-bits"),
+            std::string::npos)
+      << refused.output;
+
+  const Invocation model = psplat("hw checkerboard --size 48x32 --accum unorm8 --subpixel-bits 4 --stats " + stats.string());
+  ASSERT_EQ(model.status, 0) << model.output;
+  j = readJson(stats);
+  EXPECT_EQ(j["subpixel_bits"], 4);
+  EXPECT_FALSE(j.contains("device_subpixel_bits"));
+}
+
+// The model's refusals name SplatUnitConfig's fields and its functions; psplat hw words them as
+// the flags that set them.
+TEST_F(HwCli, WordsTheModelsRefusalsAsTheFlagsThatSetThem) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"--accum unorm8 --policy lavapipe --rounding toward-zero",
+       "psplat hw: policy lavapipe rounds as lavapipe does (to nearest even, fp16 stores toward zero); --rounding "
+       "toward-zero cannot apply to it\n"},
+      {"--accum e5m6 --policy compute",
+       "psplat hw: --policy compute rounds once to the compute backend's target, unorm8, unorm16, fp16 or fp32, not "
+       "e5m6\n"},
+  };
+  for (const auto& [args, output] : cases) {
+    const Invocation r = psplat("hw checkerboard --size 16x16 " + args);
+    EXPECT_EQ(r.status, 1) << args << ": " << r.output;
+    EXPECT_EQ(r.output, output) << args;
   }
 }
 
