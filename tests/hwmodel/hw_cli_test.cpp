@@ -147,14 +147,14 @@ TEST_F(HwCli, HelpNamesEveryOptionOfBothCommands) {
 // so, and --compare-gpu renders with that backend and matches it bit for bit.
 TEST_F(HwCli, BackendComputeModelsAndComparesWithTheComputeBackend) {
   const auto stats = scratch("compute.json");
-  const Invocation model = psplat("hw checkerboard --size 48x32 --accum unorm8 --backend compute --stats " + stats.string());
-  ASSERT_EQ(model.status, 0) << model.output;
+  const Outcome model = runPsplat("hw checkerboard --size 48x32 --accum unorm8 --backend compute --stats " + stats.string());
+  ASSERT_EQ(model.exitCode, 0) << model.output;
   EXPECT_NE(model.output.find("policy compute"), std::string::npos) << model.output;
   nlohmann::json j = readJson(stats);
   EXPECT_EQ(j["policy"], "compute");
   EXPECT_EQ(j["backend"], "compute");
-  const Invocation raster = psplat("hw checkerboard --size 48x32 --accum unorm8 --backend raster --stats " + stats.string());
-  ASSERT_EQ(raster.status, 0) << raster.output;
+  const Outcome raster = runPsplat("hw checkerboard --size 48x32 --accum unorm8 --backend raster --stats " + stats.string());
+  ASSERT_EQ(raster.exitCode, 0) << raster.output;
   EXPECT_EQ(readJson(stats)["backend"], "raster");
 
   PSPLAT_SKIP_UNLESS_LAVAPIPE();
@@ -177,13 +177,13 @@ TEST_F(HwCli, RefusesABackendItsPolicyDoesNotModelNamingPolicyCompute) {
        "--policy compute models the compute backend; drop --backend raster, or choose another --policy"},
   };
   for (const auto& [args, sentence] : cases) {
-    const Invocation r = psplat("hw checkerboard --accum unorm8 " + args);
-    EXPECT_EQ(r.status, 2) << args << ": " << r.output;
+    const Outcome r = runPsplat("hw checkerboard --accum unorm8 " + args);
+    EXPECT_EQ(r.exitCode, 2) << args << ": " << r.output;
     EXPECT_NE(r.output.find(sentence), std::string::npos) << args << ": " << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   }
-  const Invocation advise = psplat("hw advise checkerboard --backend compute");
-  EXPECT_EQ(advise.status, 2) << advise.output;
+  const Outcome advise = runPsplat("hw advise checkerboard --backend compute");
+  EXPECT_EQ(advise.exitCode, 2) << advise.output;
   EXPECT_NE(advise.output.find("--backend compute (--policy compute) rounds only to the compute backend's four formats"),
             std::string::npos)
       << advise.output;
@@ -206,16 +206,16 @@ TEST_F(HwCli, CompareGpuModelsTheDevicesSubpixelBitsAndReportsThem) {
   EXPECT_EQ(j["device_max_point_size"], double(ctx->maxPointSize()));
 
   const int other = bits == 4 ? 8 : 4;
-  const Invocation refused =
-      psplat("hw checkerboard --size 48x32 --accum unorm8 --compare-gpu --subpixel-bits " + std::to_string(other));
-  EXPECT_EQ(refused.status, 1) << refused.output;
+  const Outcome refused =
+      runPsplat("hw checkerboard --size 48x32 --accum unorm8 --compare-gpu --subpixel-bits " + std::to_string(other));
+  EXPECT_EQ(refused.exitCode, 1) << refused.output;
   EXPECT_NE(refused.output.find("--subpixel-bits " + std::to_string(other) + " is not device \"" + ctx->deviceName() +
                                 "\"'s " + std::to_string(bits) + ", which --compare-gpu models; drop --subpixel-bits"),
             std::string::npos)
       << refused.output;
 
-  const Invocation model = psplat("hw checkerboard --size 48x32 --accum unorm8 --subpixel-bits 4 --stats " + stats.string());
-  ASSERT_EQ(model.status, 0) << model.output;
+  const Outcome model = runPsplat("hw checkerboard --size 48x32 --accum unorm8 --subpixel-bits 4 --stats " + stats.string());
+  ASSERT_EQ(model.exitCode, 0) << model.output;
   j = readJson(stats);
   EXPECT_EQ(j["subpixel_bits"], 4);
   EXPECT_FALSE(j.contains("device_subpixel_bits"));
@@ -233,8 +233,8 @@ TEST_F(HwCli, WordsTheModelsRefusalsAsTheFlagsThatSetThem) {
        "e5m6\n"},
   };
   for (const auto& [args, output] : cases) {
-    const Invocation r = psplat("hw checkerboard --size 16x16 " + args);
-    EXPECT_EQ(r.status, 1) << args << ": " << r.output;
+    const Outcome r = runPsplat("hw checkerboard --size 16x16 " + args);
+    EXPECT_EQ(r.exitCode, 1) << args << ": " << r.output;
     EXPECT_EQ(r.output, output) << args;
   }
 }
