@@ -3,8 +3,7 @@
 // Run: build/psplat_hw_bench (numbers in docs/performance.md).
 #include <benchmark/benchmark.h>
 
-#include <thread>
-
+#include "core/parallel.h"
 #include "hwmodel/splat_unit.h"
 #include "scenes/scene_loader.h"
 
@@ -26,7 +25,7 @@ void run(benchmark::State& state, const char* format, ArithmeticPolicy policy, b
   config.policy = policy;
   config.model = model;
   config.reference = !model;
-  config.threads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  config.threads = int(threadCount(threads));
   std::size_t fragments = 0;
   for (auto _ : state) {
     const SimulationResult r = simulate(checkerboard(), KernelType::Gaussian, BlendOperator::OverPremultiplied, config);

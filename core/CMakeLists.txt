@@ -9,6 +9,7 @@ add_library(psplat_core STATIC
   tile_bins.cpp
   draw_order_cache.cpp
   metrics.cpp
+  parallel.cpp
 )
 target_include_directories(psplat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(psplat_core PUBLIC psplat_model glm::glm Threads::Threads)

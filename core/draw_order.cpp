@@ -5,11 +5,12 @@
 #include <bit>
 #include <cstring>
 #include <new>
-#include <thread>
 
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
+
+#include "core/parallel.h"
 
 namespace psplat {
 
@@ -154,13 +155,12 @@ void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Com
   // Project in contiguous chunks, one per thread, each written where its splats start, and
   // joined in chunk order: the result is the same whatever the number of threads. Each thread
   // also counts its keys' digits for the sort.
-  const std::size_t threads =
-      std::clamp<std::size_t>(n / kSplatsPerThread, 1, std::max(1u, std::thread::hardware_concurrency()));
+  const unsigned threads = partsFor(n, kSplatsPerThread);
   const bool sorting = composite == Composite::Over || composite == Composite::Under;
   std::vector<std::size_t> visible(threads, 0);
   std::vector<Histograms> histograms(sorting ? threads : 0);
-  auto project = [&](std::size_t t) {
-    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
+  parallelFor(threads, [&](unsigned t) {
+    const auto [begin, end] = partOf(n, t, threads);
     DrawOrderEntry* out = work + begin;
     std::size_t count = 0;
     for (std::size_t i = begin; i < end; ++i) {
@@ -176,16 +176,11 @@ void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Com
     }
     visible[t] = count;
     if (sorting) addToHistograms(out, count, histograms[t]);
-  };
-  {
-    std::vector<std::thread> workers;
-    for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(project, t);
-    project(0);
-    for (auto& w : workers) w.join();
-  }
+  });
   std::size_t total = visible[0];
-  for (std::size_t t = 1; t < threads; ++t) {
-    std::memmove(static_cast<void*>(work + total), work + n * t / threads, visible[t] * sizeof(DrawOrderEntry));
+  for (unsigned t = 1; t < threads; ++t) {
+    const DrawOrderEntry* part = work + partOf(n, t, threads).begin;
+    std::memmove(static_cast<void*>(work + total), part, visible[t] * sizeof(DrawOrderEntry));
     total += visible[t];
   }
   auto& entries = order.entries;
@@ -194,7 +189,7 @@ void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Com
 
   if (sorting) {
     // Back to front by eye depth; equal depths keep input order (the radix sort is stable).
-    for (std::size_t t = 1; t < threads; ++t)
+    for (unsigned t = 1; t < threads; ++t)
       for (int d = 0; d < kDigits; ++d)
         for (std::size_t b = 0; b < kBuckets; ++b) histograms[0][d][b] += histograms[t][d][b];
     radixSortBackToFront(work, entries.data(), total, histograms.front());

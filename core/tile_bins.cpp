@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <string>
-#include <thread>
 
+#include "core/parallel.h"
 #include "core/primitive.h"
 #include "core/raster_rules.h"
 
@@ -16,14 +16,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-template <class Work>
-void onThreads(unsigned threads, Work&& work) {
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0u);
-  for (auto& th : pool) th.join();
 }
 
 }  // namespace
@@ -67,9 +59,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   const std::uint32_t* tileOfColumn = tileOfColumn_.data();
   const std::uint32_t* tileOfRow = tileOfRow_.data();
 
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = unsigned(std::clamp<std::size_t>(n / 20000, 1, threads));
-  auto chunk = [&](unsigned t) { return std::pair<std::size_t, std::size_t>(n * t / threads, n * (t + 1) / threads); };
+  threads = partsFor(n, 20000, int(threads));
   covered_.resize(n);
   records_.resize(n);
   const std::size_t shapeTexels = !in.ellipsoids                                      ? 0
@@ -80,8 +70,8 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   binCounts_.assign(binCount * threads, 0);
 
   // 1. Each chunk: set up its splats as splat.vert does, find their pixels, count per tile and bin.
-  onThreads(threads, [&](unsigned t) {
-    const auto [begin, end] = chunk(t);
+  parallelFor(threads, [&](unsigned t) {
+    const auto [begin, end] = partOf(n, t, threads);
     std::uint32_t* tiles = &tileCounts_[tileCount * t];
     std::uint32_t* binCounts = &binCounts_[binCount * t];
     // The draw order visits the scene at random, and the gather waits for memory: fetch ahead,
@@ -174,8 +164,8 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   std::uint32_t* list = storage.list(total);
 
   // 3. Each chunk writes its records and list entries where the prefix sums put them.
-  onThreads(threads, [&](unsigned t) {
-    const auto [begin, end] = chunk(t);
+  parallelFor(threads, [&](unsigned t) {
+    const auto [begin, end] = partOf(n, t, threads);
     std::uint32_t* tiles = &tileCounts_[tileCount * t];
     std::uint32_t* next = &binCounts_[binCount * t];
     for (std::size_t i = begin; i < end; ++i) {

@@ -1,7 +1,6 @@
 #include "hwmodel/draw_list.h"
 
-#include <algorithm>
-#include <thread>
+#include "core/parallel.h"
 
 namespace psplat::hw {
 
@@ -15,7 +14,11 @@ DrawList prepareDrawList(const Scene& scene, bool showK, double maxPointSize) {
   list.splatsInput = scene.splats.size();
   // Each item depends on its entry alone: filled in contiguous chunks, one per thread.
   list.items.resize(order.entries.size());
-  auto fill = [&](std::size_t begin, std::size_t end) {
+  const std::size_t n = list.items.size();
+  constexpr std::size_t kItemsPerThread = 50000;  // below this a thread costs more than it saves
+  const unsigned threads = partsFor(n, kItemsPerThread);
+  parallelFor(threads, [&](unsigned t) {
+    const auto [begin, end] = partOf(n, t, threads);
     for (std::size_t i = begin; i < end; ++i) {
       const DrawOrderEntry& entry = order.entries[i];
       const Splat& s = scene.splats[entry.index];
@@ -34,15 +37,7 @@ DrawList prepareDrawList(const Scene& scene, bool showK, double maxPointSize) {
       item.splatF.colorAlpha = glm::vec4(glm::vec3(item.color), float(item.alpha));
       if (list.frame.ellipsoids) item.shapeF = gpuShape(scene, entry.index);
     }
-  };
-  const std::size_t n = list.items.size();
-  constexpr std::size_t kItemsPerThread = 50000;  // below this a thread costs more than it saves
-  const std::size_t threads =
-      std::clamp<std::size_t>(n / kItemsPerThread, 1, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> workers;
-  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(fill, n * t / threads, n * (t + 1) / threads);
-  fill(0, n / threads);
-  for (auto& w : workers) w.join();
+  });
   return list;
 }
 

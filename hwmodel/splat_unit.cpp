@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <map>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include "core/footprint.h"
+#include "core/parallel.h"
 #include "hwmodel/blend_kernels.h"
 #include "hwmodel/error_metrics.h"
 
@@ -147,8 +145,9 @@ kernels::ChannelPlan channelPlan(const ColorFacts& facts, BlendOperator op, cons
   return kernels::ChannelPlan::from(copyOf);
 }
 
-// Tiles drawn by a pool of threads that take them from a shared counter (tiles own disjoint
-// pixels, so nothing is locked). `draw(tile)` returns the fragments it blended.
+// Tiles drawn on threads that take them one by one (tiles own disjoint pixels, so nothing is
+// locked), with progress counted over `passes` runs. `draw(tile)` returns the fragments it
+// blended.
 class TilePool {
  public:
   TilePool(const Preparation& p, const SplatUnitConfig& config, int passes)
@@ -156,37 +155,21 @@ class TilePool {
 
   template <class Draw>
   std::size_t run(Draw&& draw) {
-    std::atomic<std::size_t> next{0}, fragments{0};
-    auto worker = [&] {
-      std::size_t mine = 0;
-      for (std::size_t w; (w = next.fetch_add(1)) < p_.work.size();) {
-        mine += draw(p_.work[w]);
-        const std::size_t finished = ++done_;
-        if (!config_.progress) continue;
-        std::lock_guard<std::mutex> lock(progressMutex_);
-        const auto now = std::chrono::steady_clock::now();
-        if (now - lastReport_ > std::chrono::milliseconds(500) || finished == total_) {
-          lastReport_ = now;
-          config_.progress(finished, total_);
-        }
-      }
-      fragments += mine;
-    };
-    const int threads = config_.threads > 0 ? config_.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads && std::size_t(t) < p_.work.size(); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+    std::atomic<std::size_t> fragments{0};
+    std::function<void(std::size_t)> progress;
+    const std::size_t before = done_;
+    if (config_.progress) progress = [&](std::size_t done) { config_.progress(before + done, total_); };
+    parallelForEach(
+        p_.work.size(), threadCount(config_.threads), [&](std::size_t w, unsigned) { fragments += draw(p_.work[w]); },
+        progress);
+    done_ += p_.work.size();
     return fragments;
   }
 
  private:
   const Preparation& p_;
   const SplatUnitConfig& config_;
-  std::size_t total_;
-  std::atomic<std::size_t> done_{0};
-  std::mutex progressMutex_;
-  std::chrono::steady_clock::time_point lastReport_ = std::chrono::steady_clock::now();
+  std::size_t total_, done_ = 0;
 };
 
 // The fragment stage (shadeFragment) for any mapping and shape. bind(n) gives splat n's shader.

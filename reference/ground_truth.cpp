@@ -1,13 +1,11 @@
 #include "reference/ground_truth.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <mutex>
+#include <functional>
 #include <string>
-#include <thread>
 
+#include "core/parallel.h"
 #include "core/primitive.h"
 #include "reference/line_integral.h"
 
@@ -69,80 +67,70 @@ std::vector<double> trace(const Scene& scene, const View& view, const std::vecto
   }
 
   std::vector<double> samples(std::size_t(grid.width) * grid.height * 4, 0.0);
-  std::atomic<std::size_t> next{0}, done{0}, counted{0};
-  std::mutex progressMutex;
-  auto lastReport = std::chrono::steady_clock::now();
   const bool over = scene.composite != Composite::Xray;  // under is the same image
-  auto worker = [&] {
-    std::vector<Contribution> along;
+  const unsigned threads = threadCount(options.threads);
+  std::vector<std::vector<Contribution>> alongOf(threads);  // each thread's scratch
+  std::vector<std::size_t> evaluationsOf(threads, 0);
+  std::function<void(std::size_t)> progress;
+  if (options.progress)
+    progress = [&](std::size_t done) {
+      options.progress(progressBase + progressShare * double(done) / double(tiles.size()));
+    };
+  parallelForEach(tiles.size(), threads, [&](std::size_t tile, unsigned thread) {
+    std::vector<Contribution>& along = alongOf[thread];
     std::size_t localEvaluations = 0;
-    for (std::size_t tile; (tile = next.fetch_add(1)) < tiles.size();) {
-      const auto& list = tiles[tile];
-      const std::uint32_t sx0 = std::uint32_t(tile % tilesX) * kTile, sy0 = std::uint32_t(tile / tilesX) * kTile;
-      for (std::uint32_t j = sy0; j < std::min(sy0 + kTile, grid.height) && !list.empty(); ++j)
-        for (std::uint32_t i = sx0; i < std::min(sx0 + kTile, grid.width); ++i) {
-          const glm::dvec3 dir = glm::normalize(view.forward * view.focalPx +
-                                                view.right * (grid.pixelX(i) - 0.5 * view.width) +
-                                                view.down * (grid.pixelY(j) - 0.5 * view.height));
-          along.clear();
-          for (std::uint32_t s : list) {
-            const Prepared& p = splats[s];
-            ++localEvaluations;
-            double t, value;
-            if (p.ellipsoid) {
-              const glm::dvec3 cw(glm::dot(p.whiten[0], p.rel), glm::dot(p.whiten[1], p.rel), glm::dot(p.whiten[2], p.rel));
-              const glm::dvec3 ww(glm::dot(p.whiten[0], dir), glm::dot(p.whiten[1], dir), glm::dot(p.whiten[2], dir));
-              const double lambda = glm::length(ww);
-              const double m = glm::length(glm::cross(cw, ww)) / lambda;
-              if (!(m < 1.0)) continue;
-              t = glm::dot(cw, ww) / (lambda * lambda);
-              value = p.alpha * (p.lambdaC / lambda) * normalisedLineIntegral(kernel, m);
-            } else {
-              t = glm::dot(p.rel, dir);
-              const double b = glm::length(glm::cross(p.rel, dir));
-              if (!(b < p.radius)) continue;
-              value = p.alpha * normalisedLineIntegral(kernel, b / p.radius);
-            }
-            if (t > 0.0 && value > 0.0) along.push_back({t, value, s});
-          }
-          double* out = &samples[(std::size_t(j) * grid.width + i) * 4];
-          if (over) {
-            // Front to back along this ray: C += T a c, T *= 1 - a; equal distances keep input order.
-            std::sort(along.begin(), along.end(), [](const Contribution& a, const Contribution& b) {
-              return a.t != b.t ? a.t < b.t : a.splat < b.splat;
-            });
-            double transmittance = 1.0;
-            for (const Contribution& c : along) {
-              const glm::dvec3& colour = splats[c.splat].color;
-              for (int ch = 0; ch < 3; ++ch) out[ch] += transmittance * c.value * colour[ch];
-              out[3] += transmittance * c.value;
-              transmittance *= 1.0 - c.value;
-            }
+    const auto& list = tiles[tile];
+    const std::uint32_t sx0 = std::uint32_t(tile % tilesX) * kTile, sy0 = std::uint32_t(tile / tilesX) * kTile;
+    for (std::uint32_t j = sy0; j < std::min(sy0 + kTile, grid.height) && !list.empty(); ++j)
+      for (std::uint32_t i = sx0; i < std::min(sx0 + kTile, grid.width); ++i) {
+        const glm::dvec3 dir = glm::normalize(view.forward * view.focalPx +
+                                              view.right * (grid.pixelX(i) - 0.5 * view.width) +
+                                              view.down * (grid.pixelY(j) - 0.5 * view.height));
+        along.clear();
+        for (std::uint32_t s : list) {
+          const Prepared& p = splats[s];
+          ++localEvaluations;
+          double t, value;
+          if (p.ellipsoid) {
+            const glm::dvec3 cw(glm::dot(p.whiten[0], p.rel), glm::dot(p.whiten[1], p.rel), glm::dot(p.whiten[2], p.rel));
+            const glm::dvec3 ww(glm::dot(p.whiten[0], dir), glm::dot(p.whiten[1], dir), glm::dot(p.whiten[2], dir));
+            const double lambda = glm::length(ww);
+            const double m = glm::length(glm::cross(cw, ww)) / lambda;
+            if (!(m < 1.0)) continue;
+            t = glm::dot(cw, ww) / (lambda * lambda);
+            value = p.alpha * (p.lambdaC / lambda) * normalisedLineIntegral(kernel, m);
           } else {
-            for (const Contribution& c : along) {
-              const glm::dvec3& colour = splats[c.splat].color;
-              for (int ch = 0; ch < 3; ++ch) out[ch] += c.value * colour[ch];
-              out[3] += c.value;
-            }
+            t = glm::dot(p.rel, dir);
+            const double b = glm::length(glm::cross(p.rel, dir));
+            if (!(b < p.radius)) continue;
+            value = p.alpha * normalisedLineIntegral(kernel, b / p.radius);
+          }
+          if (t > 0.0 && value > 0.0) along.push_back({t, value, s});
+        }
+        double* out = &samples[(std::size_t(j) * grid.width + i) * 4];
+        if (over) {
+          // Front to back along this ray: C += T a c, T *= 1 - a; equal distances keep input order.
+          std::sort(along.begin(), along.end(), [](const Contribution& a, const Contribution& b) {
+            return a.t != b.t ? a.t < b.t : a.splat < b.splat;
+          });
+          double transmittance = 1.0;
+          for (const Contribution& c : along) {
+            const glm::dvec3& colour = splats[c.splat].color;
+            for (int ch = 0; ch < 3; ++ch) out[ch] += transmittance * c.value * colour[ch];
+            out[3] += transmittance * c.value;
+            transmittance *= 1.0 - c.value;
+          }
+        } else {
+          for (const Contribution& c : along) {
+            const glm::dvec3& colour = splats[c.splat].color;
+            for (int ch = 0; ch < 3; ++ch) out[ch] += c.value * colour[ch];
+            out[3] += c.value;
           }
         }
-      const std::size_t finished = ++done;
-      if (!options.progress) continue;
-      std::lock_guard<std::mutex> lock(progressMutex);
-      const auto now = std::chrono::steady_clock::now();
-      if (now - lastReport > std::chrono::milliseconds(500) || finished == tiles.size()) {
-        lastReport = now;
-        options.progress(progressBase + progressShare * double(finished) / double(tiles.size()));
       }
-    }
-    counted += localEvaluations;
-  };
-  const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  evaluations += counted;
+    evaluationsOf[thread] += localEvaluations;
+  }, progress);
+  for (std::size_t e : evaluationsOf) evaluations += e;
   return samples;
 }
 
