@@ -13,7 +13,8 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <png.h>
-#include <unistd.h>
+
+#include "core/atomic_file.h"
 
 namespace psplat {
 namespace fs = std::filesystem;
@@ -23,30 +24,6 @@ std::string extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
-}
-
-std::string temporaryName(const std::string& path) {
-  const fs::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()))).string();
-}
-
-// Run `write` on a temporary file, then rename it over `path`; remove it on any failure.
-template <class F>
-void writeAtomically(const std::string& path, F&& write) {
-  const std::string tmp = temporaryName(path);
-  try {
-    write(tmp);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path + ": cannot be written (" + ec.message() + ")");
-  }
 }
 
 }  // namespace
@@ -78,7 +55,7 @@ void writePng(const std::string& path, const ImageData& image) {
       const float v = image.rgba[p * 4 + c];
       rgb[p * 3 + c] = png_byte(std::lround(std::clamp(std::isfinite(v) ? v : 0.0f, 0.0f, 1.0f) * 255.0f));
     }
-  writeAtomically(path, [&](const std::string& tmp) {
+  writeFileAtomically(path, [&](const std::string& tmp) {
     FILE* file = std::fopen(tmp.c_str(), "wb");
     if (!file) throw Error(path + ": cannot be written (" + std::strerror(errno) + ")");
     png_image png{};
@@ -98,7 +75,7 @@ void writePng(const std::string& path, const ImageData& image) {
 }
 
 void writeExr(const std::string& path, const ImageData& image) {
-  writeAtomically(path, [&](const std::string& tmp) {
+  writeFileAtomically(path, [&](const std::string& tmp) {
     try {
       Imf::Header header(int(image.width), int(image.height));
       const char* names[4] = {"R", "G", "B", "A"};
@@ -121,7 +98,7 @@ void writeTextFile(const std::string& path, const std::string& text) {
   std::error_code ec;
   if (!dir.empty() && !fs::is_directory(dir, ec))
     throw Error(path + ": cannot be written, the directory " + dir.string() + " does not exist");
-  writeAtomically(path, [&](const std::string& tmp) {
+  writeFileAtomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
     out.close();

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include <cairo.h>
 
+#include "core/atomic_file.h"
 #include "model/scene.h"
 
 namespace psplat {
@@ -153,19 +153,16 @@ void writeScatterPlot(const std::string& path, const std::vector<PlotPoint>& all
   if (used[1]) legend(1, false, spec.seriesNames[1], 0.2, 0.35, 0.7);
 
   cairo_destroy(cr);
-  const std::string temporary = path + ".tmp";
-  const cairo_status_t status = cairo_surface_write_to_png(surface, temporary.c_str());
+  try {
+    writeFileAtomically(path, [&](const std::string& temporary) {
+      const cairo_status_t status = cairo_surface_write_to_png(surface, temporary.c_str());
+      if (status != CAIRO_STATUS_SUCCESS) throw Error(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
+    });
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
+  }
   cairo_surface_destroy(surface);
-  std::error_code ec;
-  if (status != CAIRO_STATUS_SUCCESS) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(path + ": cannot be written (" + ec.message() + ")");
-  }
 }
 
 }  // namespace psplat

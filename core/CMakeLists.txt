@@ -10,6 +10,7 @@ add_library(psplat_core STATIC
   draw_order_cache.cpp
   metrics.cpp
   parallel.cpp
+  atomic_file.cpp
 )
 target_include_directories(psplat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(psplat_core PUBLIC psplat_model glm::glm Threads::Threads)

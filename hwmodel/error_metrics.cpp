@@ -1,7 +1,6 @@
 #include "hwmodel/error_metrics.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -9,6 +8,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfOutputFile.h>
 
+#include "core/atomic_file.h"
 #include "core/metrics.h"
 #include "model/scene.h"
 
@@ -30,27 +30,23 @@ ErrorMetrics measureError(const std::vector<double>& model, const std::vector<do
 void writeErrorExr(const std::string& path, const SimulationResult& r) {
   std::vector<float> error(r.model.size());
   for (std::size_t i = 0; i < error.size(); ++i) error[i] = float(r.model[i] - r.reference[i]);
-  const std::string temporary = path + ".tmp";
-  try {
-    Imf::Header header(int(r.width), int(r.height));
-    const char* names[4] = {"R", "G", "B", "A"};
-    Imf::FrameBuffer frame;
-    for (int c = 0; c < 4; ++c) {
-      header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-      frame.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(error.data() + c), 4 * sizeof(float),
-                                        4 * sizeof(float) * r.width));
+  writeFileAtomically(path, [&](const std::string& temporary) {
+    try {
+      Imf::Header header(int(r.width), int(r.height));
+      const char* names[4] = {"R", "G", "B", "A"};
+      Imf::FrameBuffer frame;
+      for (int c = 0; c < 4; ++c) {
+        header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+        frame.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(error.data() + c), 4 * sizeof(float),
+                                          4 * sizeof(float) * r.width));
+      }
+      Imf::OutputFile file(temporary.c_str(), header);
+      file.setFrameBuffer(frame);
+      file.writePixels(int(r.height));
+    } catch (const std::exception& e) {
+      throw Error("cannot write the error image " + path + ": " + e.what());
     }
-    Imf::OutputFile file(temporary.c_str(), header);
-    file.setFrameBuffer(frame);
-    file.writePixels(int(r.height));
-  } catch (const std::exception& e) {
-    std::remove(temporary.c_str());
-    throw Error("cannot write the error image " + path + ": " + e.what());
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw Error("cannot write the error image " + path + ": renaming the temporary file failed");
-  }
+  });
 }
 
 }  // namespace psplat::hw

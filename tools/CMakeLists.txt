@@ -8,4 +8,4 @@ psplat_exact_float(psplat_footprint_error)
 
 # A region of a PNG, enlarged: for figures (docs/make_figures.sh).
 add_executable(psplat_png_crop png_crop.cpp)
-target_link_libraries(psplat_png_crop PRIVATE PNG::PNG)
+target_link_libraries(psplat_png_crop PRIVATE psplat_core PNG::PNG)

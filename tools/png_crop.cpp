@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.h"
+#include "model/error.h"
+
 int main(int argc, char** argv) {
   if (argc != 8) {
     std::fprintf(stderr, "usage: psplat_png_crop IN.png X Y W H ZOOM OUT.png\n");
@@ -41,11 +44,13 @@ int main(int argc, char** argv) {
     for (long x = 0; x < long(out.width); ++x)
       for (int c = 0; c < 3; ++c)
         crop[(std::size_t(y) * out.width + x) * 3 + c] = pixels[(std::size_t(y0 + y / zoom) * in.width + x0 + x / zoom) * 3 + c];
-  const std::string temporary = std::string(argv[7]) + ".tmp";
-  if (!png_image_write_to_file(&out, temporary.c_str(), 0, crop.data(), 0, nullptr) ||
-      std::rename(temporary.c_str(), argv[7]) != 0) {
-    std::remove(temporary.c_str());
-    std::fprintf(stderr, "psplat_png_crop: %s: cannot be written\n", argv[7]);
+  try {
+    psplat::writeFileAtomically(argv[7], [&](const std::string& temporary) {
+      if (!png_image_write_to_file(&out, temporary.c_str(), 0, crop.data(), 0, nullptr))
+        throw psplat::Error(std::string(argv[7]) + ": cannot be written (" + out.message + ")");
+    });
+  } catch (const psplat::Error& e) {
+    std::fprintf(stderr, "psplat_png_crop: %s\n", e.what());
     return 1;
   }
   return 0;
