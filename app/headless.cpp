@@ -5,6 +5,7 @@
 
 #include <Imath/half.h>
 
+#include "engine/commands.h"
 #include "engine/compute_renderer.h"
 #include "engine/vk_check.h"
 
@@ -79,23 +80,10 @@ ImageData toImageData(const std::uint8_t* raw, VkExtent2D extent, TargetFormat f
 
 HeadlessTarget::HeadlessTarget(Context& ctx, TargetFormat format, VkExtent2D extent) : ctx_(ctx), format_(format) {
   image_ = createColorTarget(ctx_, vkFormat(format), extent);
-  readback_ = createHostBuffer(ctx_, VkDeviceSize(extent.width) * extent.height * bytesPerPixel(format),
-                               VK_BUFFER_USAGE_TRANSFER_DST_BIT, "read-back buffer");
-  VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  poolInfo.queueFamilyIndex = ctx_.queueFamily();
-  VkCommandPool pool = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateCommandPool(ctx_.device(), &poolInfo, nullptr, &pool));
-  pool_ = UniqueCommandPool(ctx_.device(), pool);
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = pool;
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  PSPLAT_VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &alloc, &cmd_));
-  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateFence(ctx_.device(), &fenceInfo, nullptr, &fence));
-  fence_ = UniqueFence(ctx_.device(), fence);
+  readback_ = ImageReadback(ctx_, extent, bytesPerPixel(format), "read-back buffer");
+  pool_ = createCommandPool(ctx_);
+  cmd_ = allocateCommandBuffer(ctx_, pool_.get());
+  fence_ = createFence(ctx_);
 }
 
 HeadlessTarget::~HeadlessTarget() {
@@ -104,10 +92,7 @@ HeadlessTarget::~HeadlessTarget() {
 
 double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& recordInside,
                               const std::function<void(VkCommandBuffer)>& recordBefore) {
-  PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+  beginOneTimeCommands(cmd_);
   if (recordBefore) recordBefore(cmd_);
   imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -116,19 +101,7 @@ double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& record
   recordInside(cmd_);
   vkCmdEndRendering(cmd_);
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
-  return submitAndWait();
-}
-
-double HeadlessTarget::submitAndWait() {
-  const auto start = std::chrono::steady_clock::now();
-  VkSubmitInfo submitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submitInfo.commandBufferCount = 1;
-  submitInfo.pCommandBuffers = &cmd_;
-  const VkFence fence = fence_.get();
-  PSPLAT_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
-  PSPLAT_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submitInfo, fence));
-  PSPLAT_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return submitAndWait(ctx_, cmd_, fence_.get());
 }
 
 HeadlessTimings HeadlessTarget::draw(SplatRenderer& renderer) {
@@ -139,10 +112,7 @@ HeadlessTimings HeadlessTarget::draw(SplatRenderer& renderer) {
 }
 
 HeadlessTimings HeadlessTarget::draw(ComputeSplatRenderer& renderer) {
-  PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+  beginOneTimeCommands(cmd_);
   imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   renderer.record(cmd_, image_.image.get(), image_.extent);
@@ -153,41 +123,20 @@ HeadlessTimings HeadlessTarget::draw(ComputeSplatRenderer& renderer) {
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
   HeadlessTimings t;
-  t.gpuMs = submitAndWait();
+  t.gpuMs = submitAndWait(ctx_, cmd_, fence_.get());
   return t;
 }
 
 ImageData HeadlessTarget::readback(HeadlessTimings* timings) {
   const auto start = std::chrono::steady_clock::now();
-  PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+  beginOneTimeCommands(cmd_);
   imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  VkBufferImageCopy region{};
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {image_.extent.width, image_.extent.height, 1};
-  vkCmdCopyImageToBuffer(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer.get(), 1,
-                         &region);
-  VkBufferMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-  toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  toHost.srcQueueFamilyIndex = toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  toHost.buffer = readback_.buffer.get();
-  toHost.size = VK_WHOLE_SIZE;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.bufferMemoryBarrierCount = 1;
-  dep.pBufferMemoryBarriers = &toHost;
-  vkCmdPipelineBarrier2(cmd_, &dep);
+  readback_.record(cmd_, image_.image.get());
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
-  submitAndWait();
-
-  // Coherent memory: no invalidate needed.
-  ImageData out = toImageData(static_cast<const std::uint8_t*>(readback_.mapped), image_.extent, format_);
+  submitAndWait(ctx_, cmd_, fence_.get());
+  ImageData out = toImageData(readback_.bytes(), image_.extent, format_);
   if (timings)
     timings->readbackMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;

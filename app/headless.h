@@ -1,5 +1,5 @@
 // Headless rendering: an offscreen colour target of one of four formats, a command buffer and
-// a fence, and read-back through a buffer (copy, barrier to host read, fence, map).
+// a fence, and read-back through a buffer (engine/readback.h).
 #pragma once
 
 #include <cstdint>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/context.h"
+#include "engine/readback.h"
 #include "engine/resources.h"
 #include "engine/splat_renderer.h"
 
@@ -61,15 +62,15 @@ class HeadlessTarget {
 
  private:
   // `recordBefore` (optional) records outside the rendering, before it begins (uploads).
+  // Milliseconds from the submit to the fence.
   double submit(const std::function<void(VkCommandBuffer)>& recordInside,
                 const std::function<void(VkCommandBuffer)>& recordBefore = {});
-  double submitAndWait();  // the recorded command buffer; milliseconds to the fence
   Context& ctx_;
   TargetFormat format_;
   // Owned objects go in reverse order of declaration; a constructor that throws half-way
   // destroys those it had made.
   Image image_;
-  Buffer readback_;
+  ImageReadback readback_;
   UniqueCommandPool pool_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
   UniqueFence fence_;

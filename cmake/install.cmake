@@ -29,6 +29,8 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/engine/vk_object.h
   ${PROJECT_SOURCE_DIR}/engine/context.h
   ${PROJECT_SOURCE_DIR}/engine/resources.h
+  ${PROJECT_SOURCE_DIR}/engine/commands.h
+  ${PROJECT_SOURCE_DIR}/engine/readback.h
   ${PROJECT_SOURCE_DIR}/engine/host_view.h
   ${PROJECT_SOURCE_DIR}/engine/splat_renderer.h
   ${PROJECT_SOURCE_DIR}/engine/compute_renderer.h

@@ -7,6 +7,8 @@ add_library(psplat_engine STATIC
   vk_check.cpp
   context.cpp
   resources.cpp
+  commands.cpp
+  readback.cpp
   host_view.cpp
   renderer_parts.cpp
   splat_renderer.cpp

@@ -8,8 +8,10 @@
 
 
 #include "app/image_io.h"
-#include "engine/resources.h"
+#include "engine/commands.h"
 #include "engine/compute_renderer.h"
+#include "engine/readback.h"
+#include "engine/resources.h"
 #include "engine/splat_renderer.h"
 #include "app/viewer/fly_camera.h"
 #include "app/viewer/swapchain.h"
@@ -129,38 +131,17 @@ void Viewer::State::open() {
   surface.surface = window->createSurface(ctx->instance());
   swapchain = std::make_unique<Swapchain>(*ctx, surface.surface, window->framebufferSize());
 
-  VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  poolInfo.queueFamilyIndex = ctx->queueFamily();
-  VkCommandPool commandPool = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateCommandPool(ctx->device(), &poolInfo, nullptr, &commandPool));
-  pool = UniqueCommandPool(ctx->device(), commandPool);
-  const auto allocate = [&] {
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = commandPool;
-    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    alloc.commandBufferCount = 1;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkAllocateCommandBuffers(ctx->device(), &alloc, &cmd));
-    return cmd;
-  };
-  const auto fence = [&](bool signalled) {
-    VkFenceCreateInfo info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    if (signalled) info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-    VkFence f = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateFence(ctx->device(), &info, nullptr, &f));
-    return UniqueFence(ctx->device(), f);
-  };
+  pool = createCommandPool(*ctx);
   for (FrameSlot& slot : slots) {
-    slot.cmd = allocate();
-    slot.done = fence(true);
+    slot.cmd = allocateCommandBuffer(*ctx, pool.get());
+    slot.done = createFence(*ctx, /*signalled=*/true);
     VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore semaphore = VK_NULL_HANDLE;
     PSPLAT_VK_CHECK(vkCreateSemaphore(ctx->device(), &semaphoreInfo, nullptr, &semaphore));
     slot.acquired = UniqueSemaphore(ctx->device(), semaphore);
   }
-  shotCmd = allocate();
-  shotFence = fence(false);
+  shotCmd = allocateCommandBuffer(*ctx, pool.get());
+  shotFence = createFence(*ctx);
 }
 
 void Viewer::State::closeAll() {
@@ -242,10 +223,7 @@ void Viewer::State::ensureSlot(FrameSlot& slot) {
 
 void Viewer::State::record(FrameSlot& slot, std::uint32_t imageIndex) {
   const VkCommandBuffer cmd = slot.cmd;
-  PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  beginOneTimeCommands(cmd);
   // The frame, as HeadlessTarget draws it: cleared to transparent black, then the splats; or the
   // compute backend's pixels copied in (every pixel written, outside any rendering).
   const VkImage target = slot.target.image.get();
@@ -365,39 +343,12 @@ void Viewer::State::screenshot(const std::string& path) {
   const VkFence frameFence = slot.done.get();
   PSPLAT_VK_CHECK(vkWaitForFences(ctx->device(), 1, &frameFence, VK_TRUE, UINT64_MAX));
   const VkExtent2D extent = slot.target.extent;
-  Buffer readback = createHostBuffer(*ctx, VkDeviceSize(extent.width) * extent.height * bytesPerPixel(slot.targetFormat),
-                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, "screenshot read-back buffer");
-  PSPLAT_VK_CHECK(vkResetCommandBuffer(shotCmd, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  PSPLAT_VK_CHECK(vkBeginCommandBuffer(shotCmd, &begin));
-  VkBufferImageCopy region{};
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {extent.width, extent.height, 1};
-  vkCmdCopyImageToBuffer(shotCmd, slot.target.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         readback.buffer.get(), 1, &region);
-  VkBufferMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
-  toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  toHost.srcQueueFamilyIndex = toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  toHost.buffer = readback.buffer.get();
-  toHost.size = VK_WHOLE_SIZE;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.bufferMemoryBarrierCount = 1;
-  dep.pBufferMemoryBarriers = &toHost;
-  vkCmdPipelineBarrier2(shotCmd, &dep);
+  const ImageReadback readback(*ctx, extent, bytesPerPixel(slot.targetFormat), "screenshot read-back buffer");
+  beginOneTimeCommands(shotCmd);
+  readback.record(shotCmd, slot.target.image.get());
   PSPLAT_VK_CHECK(vkEndCommandBuffer(shotCmd));
-  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &shotCmd;
-  const VkFence fence = shotFence.get();
-  PSPLAT_VK_CHECK(vkResetFences(ctx->device(), 1, &fence));
-  PSPLAT_VK_CHECK(vkQueueSubmit(ctx->queue(), 1, &submit, fence));
-  PSPLAT_VK_CHECK(vkWaitForFences(ctx->device(), 1, &fence, VK_TRUE, UINT64_MAX));
-  // Coherent memory: no invalidate needed.
-  writeImage(path, toImageData(static_cast<const std::uint8_t*>(readback.mapped), extent, slot.targetFormat));
+  submitAndWait(*ctx, shotCmd, shotFence.get());
+  writeImage(path, toImageData(readback.bytes(), extent, slot.targetFormat));
 
   // The render command that draws the same image, for the user and the tests.
   const Camera& c = slot.camera;

@@ -11,7 +11,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/commands.h"
 #include "engine/context.h"
+#include "engine/readback.h"
 #include "engine/resources.h"
 #include "engine/vk_check.h"
 #include "model/scene.h"
@@ -41,22 +43,10 @@ class HostSubmission {
   HostSubmission(Context& ctx, VkFormat format, VkExtent2D extent)
       : ctx_(ctx), extent_(extent), bytesPerPixel_(format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4) {
     color_ = createColorTarget(ctx, format, extent);
-    readback_ = createHostBuffer(ctx, VkDeviceSize(extent.width) * extent.height * bytesPerPixel_,
-                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, "test read-back");
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    poolInfo.queueFamilyIndex = ctx.queueFamily();
-    VkCommandPool pool = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateCommandPool(ctx.device(), &poolInfo, nullptr, &pool));
-    pool_ = UniqueCommandPool(ctx.device(), pool);
-    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    alloc.commandPool = pool;
-    alloc.commandBufferCount = 1;
-    PSPLAT_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    VkFence fence = VK_NULL_HANDLE;
-    PSPLAT_VK_CHECK(vkCreateFence(ctx.device(), &fenceInfo, nullptr, &fence));
-    fence_ = UniqueFence(ctx.device(), fence);
+    readback_ = ImageReadback(ctx, extent, bytesPerPixel_, "test read-back");
+    pool_ = createCommandPool(ctx);
+    cmd_ = allocateCommandBuffer(ctx, pool_.get());
+    fence_ = createFence(ctx);
   }
   ~HostSubmission() { vkDeviceWaitIdle(ctx_.device()); }
   HostSubmission(const HostSubmission&) = delete;
@@ -66,37 +56,26 @@ class HostSubmission {
   std::vector<std::uint8_t> wait() {
     const VkFence fence = fence_.get();
     PSPLAT_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
-    const auto* bytes = static_cast<const std::uint8_t*>(readback_.mapped);
-    return {bytes, bytes + readback_.size};
+    const std::uint8_t* bytes = readback_.bytes();
+    return {bytes, bytes + readback_.size()};
   }
 
  protected:
   // Record `draw`, which leaves the colour image in TRANSFER_SRC_OPTIMAL with its writes done,
   // then the read-back copy, and submit with the frame's fence (no wait).
   void submitWith(const std::function<void(VkCommandBuffer)>& draw) {
-    PSPLAT_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    PSPLAT_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    beginOneTimeCommands(cmd_);
     draw(cmd_);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {extent_.width, extent_.height, 1};
-    vkCmdCopyImageToBuffer(cmd_, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer.get(), 1,
-                           &region);
+    readback_.record(cmd_, color_.image.get());
     PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
-    VkSubmitInfo submitInfo{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submitInfo.commandBufferCount = 1;
-    submitInfo.pCommandBuffers = &cmd_;
-    const VkFence fence = fence_.get();
-    PSPLAT_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence));
-    PSPLAT_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &submitInfo, fence));
+    submit(ctx_, cmd_, fence_.get());
   }
 
   Context& ctx_;
   VkExtent2D extent_;
   std::size_t bytesPerPixel_;
   Image color_;
-  Buffer readback_;
+  ImageReadback readback_;
 
  private:
   UniqueCommandPool pool_;
