@@ -1,9 +1,12 @@
 #include "core/footprint.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "core/splat_math.h"
 
 namespace psplat {
 namespace {
@@ -158,10 +161,8 @@ double tableEnergy(const std::vector<double>& table) {
 
 double sampleTable(const std::vector<double>& table, double u) {
   if (u >= 1.0) return 0.0;
-  const double x = std::max(u, 0.0) * (table.size() - 1);
-  const std::size_t i = std::min(std::size_t(x), table.size() - 2);
-  const double t = x - double(i);
-  return table[i] + (table[i + 1] - table[i]) * t;
+  const f64::TablePosition at = f64::tablePosition(std::max(u, 0.0), std::uint32_t(table.size()));
+  return f64::interpolateTable(table[at.index], table[at.index + 1], at.fraction);
 }
 
 }  // namespace psplat

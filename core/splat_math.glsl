@@ -1,7 +1,8 @@
 // The splat primitive's mathematics, written once in the common subset of GLSL 4.50 and C++:
 // the per-splat set-up of the vertex stage (Eq. 3 per splat, Eq. 4 and Eq. 12, the EWA and Mip
-// filters, the sprite that covers the footprint) and the per-pixel footprint coordinate of the
-// fragment stage (the plane, ray and exact mappings, for spheres and ellipsoids).
+// filters, the sprite that covers the footprint), the per-pixel footprint coordinate of the
+// fragment stage (the plane, ray and exact mappings, for spheres and ellipsoids) and its linear
+// interpolation in the footprint table.
 //
 // shaders/splat.vert and splat.frag include it as GLSL with real = float; core/splat_math.h
 // includes it twice into C++, with real = float for the hardware model (which must reproduce the
@@ -332,4 +333,30 @@ PSPLAT_FN vec2 ellipsoidCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint 
   PSPLAT_PRECISE real wpLength = sqrt(wpx * wpx + wpy * wpy + f2);
   PSPLAT_PRECISE real lambdaP = awpLength / wpLength;
   return vec2(u, s.lambdaC / lambdaP);
+}
+
+// The footprint table's linear interpolation, the fragment stage's last step before alpha: the
+// table holds `entries` values at u = i / (entries - 1), and u in [0, 1) lies a fraction t past
+// entry i (at most entries - 2). splat.frag, the compute backend's tile pass and the hardware
+// model sample the table so in float32, the reference (core/footprint.h's sampleTable) in
+// double.
+struct TablePosition {
+  uint index;
+  real fraction;
+};
+
+PSPLAT_FN TablePosition tablePosition(real u, uint entries) {
+  PSPLAT_PRECISE real x = u * real(entries - 1u);
+  TablePosition p;
+  p.index = min(uint(x), entries - 2u);
+  p.fraction = x - real(p.index);
+  return p;
+}
+
+// The value a fraction t of the way from entry a = table[i] to entry b = table[i + 1].
+PSPLAT_FN real interpolateTable(real a, real b, real t) {
+  PSPLAT_PRECISE real difference = b - a;
+  PSPLAT_PRECISE real step = difference * t;
+  PSPLAT_PRECISE real value = a + step;
+  return value;
 }

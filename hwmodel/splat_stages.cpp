@@ -52,14 +52,8 @@ float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const Fra
                                                      v.setup, {pixelX, pixelY});
   const float u = coordinate.x;
   if (!(u < 1.0f)) return -1.0f;
-  const std::uint32_t entries = std::uint32_t(table.size());
-  const float x = u * float(entries - 1u);
-  const std::uint32_t i = std::min(std::uint32_t(x), entries - 2u);
-  const float t = x - float(i);
-  const float a = table[i], b = table[i + 1];
-  const float difference = b - a;
-  const float step = difference * t;
-  float value = a + step;
+  const f32::TablePosition at = f32::tablePosition(u, std::uint32_t(table.size()));
+  float value = f32::interpolateTable(table[at.index], table[at.index + 1], at.fraction);
   if (frame.ellipsoids) value = value * coordinate.y;  // the exact mapping's lambda_c / lambda_p
   return v.colorAlpha.a * value;
 }

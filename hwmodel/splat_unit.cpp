@@ -199,15 +199,8 @@ struct SpherePlaneShader {
     float operator()(float x, float y) const {
       const float u = f32::sphereCoordinate(setup, glm::vec2(x, y), shader.frame.math, PSPLAT_FOOTPRINT_PLANE);
       if (!(u < 1.0f)) return -1.0f;
-      const std::uint32_t entries = shader.entries;
-      const float scaled = u * float(entries - 1u);
-      const std::uint32_t i = std::min(std::uint32_t(scaled), entries - 2u);
-      const float t = scaled - float(i);
-      const float a = shader.table[i], b = shader.table[i + 1];
-      const float difference = b - a;
-      const float step = difference * t;
-      const float value = a + step;
-      return alpha * value;
+      const f32::TablePosition at = f32::tablePosition(u, shader.entries);
+      return alpha * f32::interpolateTable(shader.table[at.index], shader.table[at.index + 1], at.fraction);
     }
   };
   Bound bind(std::uint32_t n) const {

@@ -17,16 +17,13 @@ layout(location = 6) flat in vec4 inWhite1;
 layout(location = 7) flat in vec3 inWhite2;
 layout(location = 0) out vec4 outColor;
 
-// Linear interpolation in the kernel's table of `entries` values at u = i/(entries-1).
+// The kernel's table of `entries` values at u = i/(entries-1), interpolated linearly
+// (core/splat_math.glsl).
 float sampleFootprint(float u) {
   const uint entries = uint(frame.lut.x);
-  const uint base = kKernel * entries;
-  precise float x = u * float(entries - 1u);
-  const uint i = min(uint(x), entries - 2u);
-  precise float t = x - float(i);
-  const float a = table[base + i], b = table[base + i + 1u];
-  precise float value = a + (b - a) * t;
-  return value;
+  const TablePosition at = tablePosition(u, entries);
+  const uint i = kKernel * entries + at.index;
+  return interpolateTable(table[i], table[i + 1u], at.fraction);
 }
 
 void main() {

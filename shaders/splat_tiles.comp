@@ -31,18 +31,12 @@ layout(std430, set = 0, binding = PSPLAT_CBINDING_ACCUMULATION) buffer Accumulat
 
 #include "core/composite.glsl"
 
-// splat.frag's linear interpolation in the kernel's table, operation for operation; texel i
-// holds entries i and i + 1.
+// splat.frag's sampleFootprint, operation for operation; texel i holds entries i and i + 1.
 float sampleFootprint(float u) {
   const uint entries = uint(frame.lut.x);
-  const uint base = kKernel * entries;
-  precise float x = u * float(entries - 1u);
-  const uint i = min(uint(x), entries - 2u);
-  precise float t = x - float(i);
-  const vec2 ab = texelFetch(table, int(base + i)).xy;
-  const float a = ab.x, b = ab.y;
-  precise float value = a + (b - a) * t;
-  return value;
+  const TablePosition at = tablePosition(u, entries);
+  const vec2 ab = texelFetch(table, int(kKernel * entries + at.index)).xy;
+  return interpolateTable(ab.x, ab.y, at.fraction);
 }
 
 void main() {
