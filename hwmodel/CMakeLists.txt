@@ -8,6 +8,10 @@ add_library(psplat_hwmodel STATIC
   draw_list.cpp
   splat_stages.cpp
   splat_unit.cpp
+  simulation_setup.cpp
+  model_pass.cpp
+  reference_pass.cpp
+  format_reuse.cpp
   error_metrics.cpp
   advisor.cpp
   compute_model.cpp

@@ -1,7 +1,7 @@
 // The splat unit's stages, one splat and one pixel at a time: the vertex stage (its coverage by
 // the rasterizer's rules, core/raster_rules.h) and the fragment stage's footprint and table
 // arithmetic, in float32 as lavapipe computes them (splat_unit.h declares them). The frame's
-// simulation, tile by tile with the blend unit, is splat_unit.cpp.
+// simulation, tile by tile with the blend unit, is splat_unit.cpp and its parts (simulation.h).
 #include "hwmodel/splat_unit.h"
 
 #include <cmath>
