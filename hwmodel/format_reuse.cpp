@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "hwmodel/error_metrics.h"
+#include "hwmodel/exact_blender.h"
 #include "hwmodel/simulation.h"
 
 namespace psplat::hw {

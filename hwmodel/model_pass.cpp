@@ -4,6 +4,7 @@
 // blended for each format.
 #include <algorithm>
 
+#include "hwmodel/blend_kernels.h"
 #include "hwmodel/simulation.h"
 
 namespace psplat::hw::sim {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/parallel.h"
-#include "hwmodel/blend_kernels.h"
+#include "hwmodel/blend_plan.h"
 #include "hwmodel/splat_unit.h"
 
 namespace psplat::hw::sim {
