@@ -12,6 +12,9 @@ add_library(psplat_viewer STATIC
   window.cpp
   swapchain.cpp
   viewer.cpp
+  viewer_input.cpp
+  viewer_frame.cpp
+  viewer_screenshot.cpp
 )
 target_include_directories(psplat_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_viewer PUBLIC psplat_app PRIVATE glfw Imath::Imath)
