@@ -1,6 +1,7 @@
 #include "scenes/robust_extent.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace psplat {
@@ -49,6 +50,32 @@ std::string shortNumber(double v) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.4g", v);
   return text;
+}
+
+std::vector<bool> setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii) {
+  const std::vector<bool> far = farOutFlags(scene, first, scene.splats.size());
+  std::vector<float> radii;
+  if (perSplatRadii)
+    for (std::size_t i = first; i < scene.splats.size(); ++i)
+      if (!far[i - first] && scene.splats[i].radius > 0.0f) radii.push_back(scene.splats[i].radius);
+  if (!radii.empty()) {
+    const std::size_t n = radii.size();
+    std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(n / 2), radii.end());
+    scene.spacing = 0.5 * radii[n / 2];
+  } else {
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    std::size_t n = 0;
+    for (std::size_t i = first; i < scene.splats.size(); ++i) {
+      if (far[i - first]) continue;
+      lo = glm::min(lo, scene.splats[i].position);
+      hi = glm::max(hi, scene.splats[i].position);
+      ++n;
+    }
+    const double diagonal = glm::length(hi - lo);
+    if (n > 0 && diagonal > 0.0 && std::isfinite(diagonal)) scene.spacing = diagonal / std::sqrt(double(n));
+  }
+  scene.kernel.radius = 2.0 * scene.spacing;
+  return far;
 }
 
 }  // namespace psplat

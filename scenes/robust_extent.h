@@ -35,4 +35,11 @@ std::vector<bool> farOutFlags(const Scene& scene, std::size_t first, std::size_t
 std::string describePosition(const glm::dvec3& p);
 std::string shortNumber(double v);
 
+// scene.spacing for the splats from `first` on: half the median of their positive radii when
+// they carry radii (radius = 2 spacings), else the bounding-box diagonal over sqrt(N), as for N
+// points spread over a surface. The kernel radius becomes two spacings. Splats far out by the
+// rule above are left out of both estimates; the result flags them, one flag per splat from
+// `first` on, for the caller's warning. The PLY and glTF point loaders use it.
+std::vector<bool> setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii);
+
 }  // namespace psplat

@@ -173,33 +173,228 @@ double unitScale(SampleType t) {
   }
 }
 
-}  // namespace
-
-std::vector<bool> setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii) {
-  const std::vector<bool> far = farOutFlags(scene, first, scene.splats.size());
-  std::vector<float> radii;
-  if (perSplatRadii)
-    for (std::size_t i = first; i < scene.splats.size(); ++i)
-      if (!far[i - first] && scene.splats[i].radius > 0.0f) radii.push_back(scene.splats[i].radius);
-  if (!radii.empty()) {
-    const std::size_t n = radii.size();
-    std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(n / 2), radii.end());
-    scene.spacing = 0.5 * radii[n / 2];
-  } else {
-    glm::dvec3 lo(INFINITY), hi(-INFINITY);
-    std::size_t n = 0;
-    for (std::size_t i = first; i < scene.splats.size(); ++i) {
-      if (far[i - first]) continue;
-      lo = glm::min(lo, scene.splats[i].position);
-      hi = glm::max(hi, scene.splats[i].position);
-      ++n;
-    }
-    const double diagonal = glm::length(hi - lo);
-    if (n > 0 && diagonal > 0.0 && std::isfinite(diagonal)) scene.spacing = diagonal / std::sqrt(double(n));
-  }
-  scene.kernel.radius = 2.0 * scene.spacing;
-  return far;
+// The fewest bytes a record of `e` can take (a list may be empty; an ascii value is at least one
+// character and a separator): a count the data cannot hold is refused before allocating.
+void checkElementFits(const Element& e, Format format, const Body& body, const std::string& origin) {
+  std::size_t minRecordBytes = 0;
+  for (const Property& p : e.properties)
+    minRecordBytes += format == Format::Ascii ? 2 : sampleBytes(p.isList ? p.countType : p.type);
+  const std::size_t needed = checkedProduct(e.count, minRecordBytes, origin, "the " + e.name + " data");
+  if (needed > body.remaining() + (format == Format::Ascii ? 1 : 0))
+    throw Error(origin + ": is shorter than its header says: " + std::to_string(e.count) + " " + e.name +
+                " records need at least " + std::to_string(needed) + " bytes, " + std::to_string(body.remaining()) +
+                " remain");
 }
+
+// Read past a list property's items.
+void skipList(const Property& p, Body& body, const std::string& origin, const std::string& what) {
+  const double n = body.value(p.countType, what);
+  if (!(n >= 0.0) || n > double(body.remaining()) + 1.0)
+    throw Error(origin + ": " + what + " has a list of " + std::to_string(n) + " items, more than the file holds");
+  for (std::size_t k = 0; k < std::size_t(n); ++k) body.value(p.type, what);
+}
+
+// Read past an element psplat does not use, record by record (lists make the records' sizes vary).
+void skipElement(const Element& e, Body& body, const std::string& origin) {
+  for (std::size_t r = 0; r < e.count; ++r)
+    for (const Property& p : e.properties) {
+      const std::string what = e.name + " " + std::to_string(r);
+      if (p.isList) skipList(p, body, origin, what);
+      else body.value(p.type, what);
+    }
+}
+
+// One record's values, one per property (a list's items are read past, its value left as it was).
+void readRecord(const Element& e, Body& body, const std::string& origin, const std::string& what,
+                std::vector<double>& v) {
+  for (std::size_t i = 0; i < e.properties.size(); ++i) {
+    const Property& p = e.properties[i];
+    if (p.isList) skipList(p, body, origin, what);
+    else v[i] = body.value(p.type, what);
+  }
+}
+
+// Where the vertex element keeps what psplat reads: each property's index in the record, -1
+// where it has none, and which of the layouts (Gaussian splatting, colours, normals) it carries.
+struct VertexLayout {
+  int x, y, z, red, green, blue, alpha, nx, ny, nz;
+  int size;  // `radius`, else `psz`, a point size taken as a diameter (as OpenGL's point size is)
+  double sizeToRadius;
+  const char* sizeName;
+  int dc0, dc1, dc2, opacity, s0, s1, s2, q0, q1, q2, q3;
+  bool gaussian, rotated, rgb, normals;
+};
+
+VertexLayout vertexLayout(const Element& e, const std::string& origin) {
+  auto find = [&](const char* name) -> int {
+    for (std::size_t i = 0; i < e.properties.size(); ++i)
+      if (e.properties[i].name == name && !e.properties[i].isList) return int(i);
+    return -1;
+  };
+  VertexLayout l;
+  l.x = find("x"), l.y = find("y"), l.z = find("z");
+  if (l.x < 0 || l.y < 0 || l.z < 0) throw Error(origin + ": PLY vertex element has no x, y and z properties");
+  l.red = find("red"), l.green = find("green"), l.blue = find("blue"), l.alpha = find("alpha");
+  l.nx = find("nx"), l.ny = find("ny"), l.nz = find("nz");
+  const int radius = find("radius");
+  l.size = radius >= 0 ? radius : find("psz");
+  l.sizeToRadius = radius >= 0 ? 1.0 : 0.5;
+  l.sizeName = radius >= 0 ? "radius" : "psz";
+  l.dc0 = find("f_dc_0"), l.dc1 = find("f_dc_1"), l.dc2 = find("f_dc_2"), l.opacity = find("opacity");
+  l.s0 = find("scale_0"), l.s1 = find("scale_1"), l.s2 = find("scale_2");
+  l.q0 = find("rot_0"), l.q1 = find("rot_1"), l.q2 = find("rot_2"), l.q3 = find("rot_3");
+  l.gaussian = l.dc0 >= 0 && l.dc1 >= 0 && l.dc2 >= 0 && l.opacity >= 0 && l.s0 >= 0 && l.s1 >= 0 && l.s2 >= 0;
+  l.rotated = l.q0 >= 0 && l.q1 >= 0 && l.q2 >= 0 && l.q3 >= 0;
+  if (l.gaussian && !l.rotated && (l.q0 >= 0 || l.q1 >= 0 || l.q2 >= 0 || l.q3 >= 0))
+    throw Error(origin + ": PLY vertex element has some of rot_0..rot_3 but not all four");
+  l.rgb = l.red >= 0 && l.green >= 0 && l.blue >= 0;
+  l.normals = l.nx >= 0 && l.ny >= 0 && l.nz >= 0;
+  return l;
+}
+
+// A Gaussian splatting record's ellipsoid, colour and opacity into `s` and `shape`; what makes
+// it no Gaussian ("" when it is one): a scale or rotation that makes no ellipsoid, or a colour
+// or opacity that is not a number.
+std::string readGaussian(const std::vector<double>& v, const VertexLayout& l, Splat& s, std::optional<SplatShape>& shape) {
+  std::string bad;
+  const int scales[3] = {l.s0, l.s1, l.s2};
+  for (int a = 0; a < 3 && bad.empty(); ++a)
+    if (!std::isfinite(v[scales[a]]))
+      bad = "scale_" + std::to_string(a) + " = " + std::to_string(v[scales[a]]) + " (log sigma; it must be finite)";
+  glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
+  if (l.rotated) {
+    rotation = glm::dquat(v[l.q0], v[l.q1], v[l.q2], v[l.q3]);  // rot_0..rot_3 are w, x, y, z
+    if (bad.empty() && !(std::isfinite(v[l.q0]) && std::isfinite(v[l.q1]) && std::isfinite(v[l.q2]) && std::isfinite(v[l.q3])))
+      bad = "a rotation quaternion (rot_0..rot_3) that is not finite";
+  }
+  if (bad.empty()) {
+    std::string why;
+    shape = shapeFromScaleRotation(glm::dvec3(std::exp(v[l.s0]), std::exp(v[l.s1]), std::exp(v[l.s2])), rotation, &why);
+    if (!shape) {
+      const bool zeroRotation = why.find("rotation quaternion is zero") != std::string::npos;
+      bad = zeroRotation ? "a zero rotation quaternion (rot_0..rot_3)"
+                         : "scales (scale_0..scale_2, log sigma) out of range: " + why;
+    }
+  }
+  if (bad.empty()) {
+    const glm::dvec3 dc(v[l.dc0], v[l.dc1], v[l.dc2]);
+    if (!std::isfinite(dc.x + dc.y + dc.z)) bad = "a colour (f_dc_0..f_dc_2) that is not finite";
+    else if (std::isnan(v[l.opacity])) bad = "an opacity that is not a number";
+    s.color = glm::vec3(glm::clamp(0.5 + kShC0 * dc, 0.0, 1.0));
+    s.alpha = float(1.0 / (1.0 + std::exp(-v[l.opacity])));
+  }
+  return bad;
+}
+
+// A plain point's colour, alpha and size into `s`. A size that is not a positive number gives
+// radius 0, the scene kernel's (setPointSpacing sets it from the other sizes); it returns false.
+bool readPoint(const std::vector<double>& v, const VertexLayout& l, const Element& e, Splat& s) {
+  if (l.rgb) {
+    s.color = glm::vec3(float(v[l.red] * unitScale(e.properties[l.red].type)),
+                        float(v[l.green] * unitScale(e.properties[l.green].type)),
+                        float(v[l.blue] * unitScale(e.properties[l.blue].type)));
+    s.color = glm::clamp(s.color, 0.0f, 1.0f);
+  }
+  if (l.alpha >= 0) s.alpha = std::clamp(float(v[l.alpha] * unitScale(e.properties[l.alpha].type)), 0.0f, 1.0f);
+  if (l.size < 0) return true;
+  const double radiusValue = v[l.size] * l.sizeToRadius;
+  const bool usable = radiusValue > 0.0 && radiusValue <= 3.4e38;
+  s.radius = usable ? float(radiusValue) : 0.0f;
+  return usable;
+}
+
+// What reading the vertex records set aside, for the warnings: the Gaussian records skipped
+// and the sizes that make no radius, each counted with its first, and each splat's record.
+struct SetAside {
+  std::size_t skipped = 0, badSizes = 0;
+  std::string firstSkipped, firstBadSize;  // "vertex 7, has ...", "vertex 7 (psz = -1)"
+  std::vector<std::size_t> recordOf;       // each splat's record (Gaussians may be skipped)
+};
+
+// The scene's spacing from the new splats, and one warning for what was set aside: far-out
+// records and sizes that make no radius.
+void setSpacingAndWarn(const VertexLayout& l, const std::string& origin, std::size_t first, const SetAside& aside,
+                       Scene& scene) {
+  const std::vector<bool> far = setPointSpacing(scene, first, l.gaussian || l.size >= 0);
+  std::size_t farCount = 0, firstFar = 0;
+  for (std::size_t i = far.size(); i-- > 0;)
+    if (far[i]) ++farCount, firstFar = i;
+  std::string message;
+  if (farCount > 0)
+    message = std::to_string(farCount) + " of " + std::to_string(far.size()) +
+              " vertices lie far outside the others (more than " + std::to_string(int(kFarOutIqrs)) +
+              " inter-quartile ranges beyond the quartiles); the first, vertex " +
+              std::to_string(aside.recordOf[firstFar]) + ", is at " +
+              describePosition(scene.splats[first + firstFar].position) +
+              ". They are kept, but the spacing and the default camera come from the others";
+  if (aside.badSizes > 0)
+    message += std::string(message.empty() ? "" : "; ") + std::to_string(aside.badSizes) + " of " +
+               std::to_string(far.size()) + " vertices have a " + l.sizeName +
+               " that is not a positive number and take the scene's kernel radius (" +
+               shortNumber(scene.kernel.radius) + "); the first, " + aside.firstBadSize;
+  if (!message.empty()) scene.warnings.push_back(origin + ": " + message);
+}
+
+// The vertex element's records as splats (and, for Gaussian splatting, their ellipsoids)
+// appended to the scene, then the scene's kernel, spacing and shapes, and the warnings.
+void readVertices(const Element& e, Body& body, const std::string& origin, Scene& scene) {
+  const VertexLayout l = vertexLayout(e, origin);
+  requireMemory(checkedProduct(e.count, sizeof(Splat) + (l.gaussian ? sizeof(SplatShape) : 0), origin, "the splat list"),
+                origin, "the splat list");
+  std::vector<double> v(e.properties.size());
+  const std::size_t first = scene.splats.size();
+  scene.splats.reserve(first + e.count);
+  std::vector<SplatShape> shapes;  // the Gaussians' ellipsoids, one per splat from `first` on
+  if (l.gaussian) shapes.reserve(e.count);
+  SetAside aside;
+  aside.recordOf.reserve(e.count);
+  for (std::size_t r = 0; r < e.count; ++r) {
+    const std::string what = "vertex " + std::to_string(r);
+    readRecord(e, body, origin, what, v);
+    Splat s;
+    s.position = {v[l.x], v[l.y], v[l.z]};
+    if (!std::isfinite(s.position.x) || !std::isfinite(s.position.y) || !std::isfinite(s.position.z))
+      throw Error(origin + ": " + what + " has a position that is not finite");
+    if (l.gaussian) {
+      std::optional<SplatShape> shape;
+      const std::string bad = readGaussian(v, l, s, shape);
+      if (!bad.empty()) {  // skipped; one warning after the loop counts them
+        if (aside.skipped++ == 0) aside.firstSkipped = what + ", has " + bad;
+        continue;
+      }
+      s.radius = float(largestRadius(*shape));
+      shapes.push_back(*shape);
+    } else if (!readPoint(v, l, e, s) && aside.badSizes++ == 0) {
+      aside.firstBadSize = what + " (" + l.sizeName + " = " + shortNumber(v[l.size]) + ")";
+    }
+    if (!std::isfinite(s.color.x + s.color.y + s.color.z) || !std::isfinite(s.alpha))
+      throw Error(origin + ": " + what + " has a colour or opacity that is not finite");
+    if (l.normals) {
+      const glm::vec3 n = glm::vec3(glm::dvec3(v[l.nx], v[l.ny], v[l.nz]));
+      const float length = glm::length(n);
+      if (std::isfinite(length) && length > 0.0f) s.normal = n / length;
+    }
+    scene.splats.push_back(s);
+    aside.recordOf.push_back(r);
+  }
+  if (l.gaussian && aside.skipped > 0) {
+    if (aside.skipped == e.count)
+      throw Error(origin + ": none of its " + std::to_string(e.count) +
+                  " Gaussian records makes a usable Gaussian; the first, " + aside.firstSkipped);
+    scene.warnings.push_back(origin + ": " + std::to_string(aside.skipped) + " of " + std::to_string(e.count) +
+                             " Gaussian records were skipped; the first, " + aside.firstSkipped);
+  }
+  if (l.gaussian) scene.kernel.type = KernelType::Gaussian;
+  if (scene.splats.size() > first) setSpacingAndWarn(l, origin, first, aside, scene);
+  if (l.gaussian && !shapes.empty()) {
+    addSphereShapes(scene, first);  // splats already in the scene become spheres
+    scene.shapes.insert(scene.shapes.end(), shapes.begin(), shapes.end());
+  } else {
+    completeShapes(scene);
+  }
+}
+
+}  // namespace
 
 void parsePly(const std::uint8_t* data, std::size_t size, const std::string& origin, Scene& scene) {
   Format format = Format::Ascii;
@@ -208,184 +403,14 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
   Body body(data + bodyStart, size - bodyStart, format, origin);
   bool sawVertex = false;
   for (const Element& e : elements) {
-    // The fewest bytes a record can take (a list may be empty; an ascii value is at least one
-    // character and a separator): a count the data cannot hold is refused before allocating.
-    std::size_t minRecordBytes = 0;
-    for (const Property& p : e.properties)
-      minRecordBytes += format == Format::Ascii ? 2 : sampleBytes(p.isList ? p.countType : p.type);
     if (e.properties.empty()) continue;
-    const std::size_t needed = checkedProduct(e.count, minRecordBytes, origin, "the " + e.name + " data");
-    if (needed > body.remaining() + (format == Format::Ascii ? 1 : 0))
-      throw Error(origin + ": is shorter than its header says: " + std::to_string(e.count) + " " + e.name +
-                  " records need at least " + std::to_string(needed) + " bytes, " + std::to_string(body.remaining()) +
-                  " remain");
+    checkElementFits(e, format, body, origin);
     if (e.name != "vertex" || sawVertex) {
-      // Skip this element, record by record (lists make the records' sizes vary).
-      for (std::size_t r = 0; r < e.count; ++r)
-        for (const Property& p : e.properties) {
-          const std::string what = e.name + " " + std::to_string(r);
-          const double n = p.isList ? body.value(p.countType, what) : 1.0;
-          if (!(n >= 0.0) || n > double(body.remaining()) + 1.0)
-            throw Error(origin + ": " + what + " has a list of " + std::to_string(n) + " items, more than the file holds");
-          for (std::size_t k = 0; k < std::size_t(n); ++k) body.value(p.type, what);
-        }
+      skipElement(e, body, origin);
       continue;
     }
     sawVertex = true;
-    auto find = [&](const char* name) -> int {
-      for (std::size_t i = 0; i < e.properties.size(); ++i)
-        if (e.properties[i].name == name && !e.properties[i].isList) return int(i);
-      return -1;
-    };
-    const int x = find("x"), y = find("y"), z = find("z");
-    if (x < 0 || y < 0 || z < 0) throw Error(origin + ": PLY vertex element has no x, y and z properties");
-    const int red = find("red"), green = find("green"), blue = find("blue"), alpha = find("alpha");
-    const int nx = find("nx"), ny = find("ny"), nz = find("nz");
-    // A per-point size: `radius`, else `psz`, a point size, taken as a diameter (as OpenGL's
-    // point size is): radius psz / 2.
-    const int radiusProperty = find("radius"), pszProperty = find("psz");
-    const int sizeProperty = radiusProperty >= 0 ? radiusProperty : pszProperty;
-    const double sizeToRadius = radiusProperty >= 0 ? 1.0 : 0.5;
-    const char* sizeName = radiusProperty >= 0 ? "radius" : "psz";
-    const int dc0 = find("f_dc_0"), dc1 = find("f_dc_1"), dc2 = find("f_dc_2"), opacity = find("opacity");
-    const int s0 = find("scale_0"), s1 = find("scale_1"), s2 = find("scale_2");
-    const int q0 = find("rot_0"), q1 = find("rot_1"), q2 = find("rot_2"), q3 = find("rot_3");
-    const bool gaussian = dc0 >= 0 && dc1 >= 0 && dc2 >= 0 && opacity >= 0 && s0 >= 0 && s1 >= 0 && s2 >= 0;
-    const bool rotated = q0 >= 0 && q1 >= 0 && q2 >= 0 && q3 >= 0;
-    if (gaussian && !rotated && (q0 >= 0 || q1 >= 0 || q2 >= 0 || q3 >= 0))
-      throw Error(origin + ": PLY vertex element has some of rot_0..rot_3 but not all four");
-    const bool rgb = red >= 0 && green >= 0 && blue >= 0;
-    const bool normals = nx >= 0 && ny >= 0 && nz >= 0;
-    requireMemory(checkedProduct(e.count, sizeof(Splat) + (gaussian ? sizeof(SplatShape) : 0), origin, "the splat list"),
-                  origin, "the splat list");
-    std::vector<double> v(e.properties.size());
-    const std::size_t first = scene.splats.size();
-    scene.splats.reserve(first + e.count);
-    std::vector<SplatShape> shapes;  // the Gaussians' ellipsoids, one per splat from `first` on
-    if (gaussian) shapes.reserve(e.count);
-    std::size_t skipped = 0;
-    std::string firstSkipped;  // "vertex 7, has ...": the first record skipped and why
-    std::vector<std::size_t> recordOf;  // each splat's record, from `first` on (Gaussians may be skipped)
-    recordOf.reserve(e.count);
-    std::size_t badSizes = 0;  // sizes that are not positive (or not finite): the scene's radius instead
-    std::string firstBadSize;
-    for (std::size_t r = 0; r < e.count; ++r) {
-      const std::string what = "vertex " + std::to_string(r);
-      for (std::size_t i = 0; i < e.properties.size(); ++i) {
-        const Property& p = e.properties[i];
-        if (!p.isList) {
-          v[i] = body.value(p.type, what);
-          continue;
-        }
-        const double n = body.value(p.countType, what);
-        if (!(n >= 0.0) || n > double(body.remaining()) + 1.0)
-          throw Error(origin + ": " + what + " has a list of " + std::to_string(n) + " items, more than the file holds");
-        for (std::size_t k = 0; k < std::size_t(n); ++k) body.value(p.type, what);
-      }
-      Splat s;
-      s.position = {v[x], v[y], v[z]};
-      if (!std::isfinite(s.position.x) || !std::isfinite(s.position.y) || !std::isfinite(s.position.z))
-        throw Error(origin + ": " + what + " has a position that is not finite");
-      if (gaussian) {
-        // A record that is no Gaussian (a scale or rotation that makes no ellipsoid, a colour or
-        // opacity that is not a number) is skipped; one warning after the loop counts them.
-        std::string bad;
-        const int scales[3] = {s0, s1, s2};
-        for (int a = 0; a < 3 && bad.empty(); ++a)
-          if (!std::isfinite(v[scales[a]]))
-            bad = "scale_" + std::to_string(a) + " = " + std::to_string(v[scales[a]]) + " (log sigma; it must be finite)";
-        glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
-        if (rotated) {
-          rotation = glm::dquat(v[q0], v[q1], v[q2], v[q3]);  // rot_0..rot_3 are w, x, y, z
-          if (bad.empty() && !(std::isfinite(v[q0]) && std::isfinite(v[q1]) && std::isfinite(v[q2]) && std::isfinite(v[q3])))
-            bad = "a rotation quaternion (rot_0..rot_3) that is not finite";
-        }
-        std::optional<SplatShape> shape;
-        if (bad.empty()) {
-          std::string why;
-          shape = shapeFromScaleRotation(glm::dvec3(std::exp(v[s0]), std::exp(v[s1]), std::exp(v[s2])), rotation, &why);
-          if (!shape) {
-            const bool zeroRotation = why.find("rotation quaternion is zero") != std::string::npos;
-            bad = zeroRotation ? "a zero rotation quaternion (rot_0..rot_3)"
-                               : "scales (scale_0..scale_2, log sigma) out of range: " + why;
-          }
-        }
-        if (bad.empty()) {
-          const glm::dvec3 dc(v[dc0], v[dc1], v[dc2]);
-          if (!std::isfinite(dc.x + dc.y + dc.z)) bad = "a colour (f_dc_0..f_dc_2) that is not finite";
-          else if (std::isnan(v[opacity])) bad = "an opacity that is not a number";
-          s.color = glm::vec3(glm::clamp(0.5 + kShC0 * dc, 0.0, 1.0));
-          s.alpha = float(1.0 / (1.0 + std::exp(-v[opacity])));
-        }
-        if (!bad.empty()) {
-          if (skipped++ == 0) firstSkipped = what + ", has " + bad;
-          continue;
-        }
-        s.radius = float(largestRadius(*shape));
-        shapes.push_back(*shape);
-      } else {
-        if (rgb) {
-          s.color = glm::vec3(float(v[red] * unitScale(e.properties[red].type)),
-                              float(v[green] * unitScale(e.properties[green].type)),
-                              float(v[blue] * unitScale(e.properties[blue].type)));
-          s.color = glm::clamp(s.color, 0.0f, 1.0f);
-        }
-        if (alpha >= 0) s.alpha = std::clamp(float(v[alpha] * unitScale(e.properties[alpha].type)), 0.0f, 1.0f);
-        if (sizeProperty >= 0) {
-          const double radiusValue = v[sizeProperty] * sizeToRadius;
-          if (radiusValue > 0.0 && radiusValue <= 3.4e38) {
-            s.radius = float(radiusValue);
-          } else {
-            // Radius 0 is the scene kernel's, which setPointSpacing sets from the other sizes.
-            if (badSizes++ == 0) firstBadSize = what + " (" + sizeName + " = " + shortNumber(v[sizeProperty]) + ")";
-            s.radius = 0.0f;
-          }
-        }
-      }
-      if (!std::isfinite(s.color.x + s.color.y + s.color.z) || !std::isfinite(s.alpha))
-        throw Error(origin + ": " + what + " has a colour or opacity that is not finite");
-      if (normals) {
-        const glm::vec3 n = glm::vec3(glm::dvec3(v[nx], v[ny], v[nz]));
-        const float length = glm::length(n);
-        if (std::isfinite(length) && length > 0.0f) s.normal = n / length;
-      }
-      scene.splats.push_back(s);
-      recordOf.push_back(r);
-    }
-    if (gaussian && skipped > 0) {
-      if (skipped == e.count)
-        throw Error(origin + ": none of its " + std::to_string(e.count) +
-                    " Gaussian records makes a usable Gaussian; the first, " + firstSkipped);
-      scene.warnings.push_back(origin + ": " + std::to_string(skipped) + " of " + std::to_string(e.count) +
-                               " Gaussian records were skipped; the first, " + firstSkipped);
-    }
-    if (gaussian) scene.kernel.type = KernelType::Gaussian;
-    if (scene.splats.size() > first) {
-      const std::vector<bool> far = setPointSpacing(scene, first, gaussian || sizeProperty >= 0);
-      std::size_t farCount = 0, firstFar = 0;
-      for (std::size_t i = far.size(); i-- > 0;)
-        if (far[i]) ++farCount, firstFar = i;
-      // One warning for what was set aside: far-out records and sizes that make no radius.
-      std::string message;
-      if (farCount > 0)
-        message = std::to_string(farCount) + " of " + std::to_string(far.size()) +
-                  " vertices lie far outside the others (more than " + std::to_string(int(kFarOutIqrs)) +
-                  " inter-quartile ranges beyond the quartiles); the first, vertex " +
-                  std::to_string(recordOf[firstFar]) + ", is at " + describePosition(scene.splats[first + firstFar].position) +
-                  ". They are kept, but the spacing and the default camera come from the others";
-      if (badSizes > 0)
-        message += std::string(message.empty() ? "" : "; ") + std::to_string(badSizes) + " of " +
-                   std::to_string(far.size()) + " vertices have a " + sizeName +
-                   " that is not a positive number and take the scene's kernel radius (" +
-                   shortNumber(scene.kernel.radius) + "); the first, " + firstBadSize;
-      if (!message.empty()) scene.warnings.push_back(origin + ": " + message);
-    }
-    if (gaussian && !shapes.empty()) {
-      addSphereShapes(scene, first);  // splats already in the scene become spheres
-      scene.shapes.insert(scene.shapes.end(), shapes.begin(), shapes.end());
-    } else {
-      completeShapes(scene);
-    }
+    readVertices(e, body, origin, scene);
   }
   if (!sawVertex) throw Error(origin + ": PLY file has no vertex element");
 }

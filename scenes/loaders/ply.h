@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/scene.h"
+#include "scenes/robust_extent.h"
 
 namespace psplat {
 
@@ -23,6 +24,8 @@ void parsePly(const std::uint8_t* data, std::size_t size, const std::string& ori
 
 void loadPly(const std::string& path, Scene& scene);
 
+// The points' spacing comes from setPointSpacing (scenes/robust_extent.h), robust to far-out ones.
+
 // 3D Gaussian splatting: each record's Gaussian, of standard deviations exp(scale_0..2) along the
 // axes of the rotation rot_0..rot_3 (w, x, y, z, normalised here; axis-aligned without rot_*),
 // becomes an ellipsoid in scene.shapes (support at 3 sigma: psplat's gaussian kernel has
@@ -31,13 +34,6 @@ void loadPly(const std::string& path, Scene& scene);
 // number is skipped, and one warning counts the skipped records and names the first; a file
 // whose every record is skipped is an Error. Colour is 0.5 + C0 * f_dc with C0 = 0.28209479
 // (the degree-0 spherical harmonic); opacity is the logistic of the stored logit.
-// scene.spacing for the splats from `first` on: half the median of their positive radii when
-// they carry radii (radius = 2 spacings), else the bounding-box diagonal over sqrt(N), as for N
-// points spread over a surface. The kernel radius becomes two spacings. Splats far outside the
-// others (scenes/robust_extent.h) are left out of both estimates; the result flags them, one
-// flag per splat from `first` on, for the caller's warning.
-std::vector<bool> setPointSpacing(Scene& scene, std::size_t first, bool perSplatRadii);
-
 constexpr double kShC0 = 0.28209479177387814;
 
 }  // namespace psplat
