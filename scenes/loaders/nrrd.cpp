@@ -36,26 +36,22 @@ std::vector<std::string> words(const std::string& s) {
 }
 
 SampleType parseType(const std::string& value, const std::string& origin) {
-  static const std::map<std::string, SampleType> names = {
-      {"signed char", SampleType::Int8},         {"int8", SampleType::Int8},
-      {"int8_t", SampleType::Int8},              {"uchar", SampleType::UInt8},
-      {"unsigned char", SampleType::UInt8},      {"uint8", SampleType::UInt8},
-      {"uint8_t", SampleType::UInt8},            {"short", SampleType::Int16},
-      {"short int", SampleType::Int16},          {"signed short", SampleType::Int16},
-      {"signed short int", SampleType::Int16},   {"int16", SampleType::Int16},
-      {"int16_t", SampleType::Int16},            {"ushort", SampleType::UInt16},
-      {"unsigned short", SampleType::UInt16},    {"unsigned short int", SampleType::UInt16},
-      {"uint16", SampleType::UInt16},            {"uint16_t", SampleType::UInt16},
-      {"int", SampleType::Int32},                {"signed int", SampleType::Int32},
-      {"int32", SampleType::Int32},              {"int32_t", SampleType::Int32},
-      {"uint", SampleType::UInt32},              {"unsigned int", SampleType::UInt32},
-      {"uint32", SampleType::UInt32},            {"uint32_t", SampleType::UInt32},
-      {"float", SampleType::Float32},            {"double", SampleType::Float64}};
-  const auto it = names.find(lower(value));
-  if (it == names.end())
-    throw Error(origin + ": NRRD type \"" + value +
-                "\" is not supported; psplat reads 8, 16 and 32-bit integers, float and double");
-  return it->second;
+  // teem's names for each type, in lower case.
+  static const std::pair<SampleType, std::vector<const char*>> names[] = {
+      {SampleType::Int8, {"signed char", "int8", "int8_t"}},
+      {SampleType::UInt8, {"uchar", "unsigned char", "uint8", "uint8_t"}},
+      {SampleType::Int16, {"short", "short int", "signed short", "signed short int", "int16", "int16_t"}},
+      {SampleType::UInt16, {"ushort", "unsigned short", "unsigned short int", "uint16", "uint16_t"}},
+      {SampleType::Int32, {"int", "signed int", "int32", "int32_t"}},
+      {SampleType::UInt32, {"uint", "unsigned int", "uint32", "uint32_t"}},
+      {SampleType::Float32, {"float"}},
+      {SampleType::Float64, {"double"}}};
+  const std::string name = lower(value);
+  for (const auto& [type, spellings] : names)
+    for (const char* spelling : spellings)
+      if (name == spelling) return type;
+  throw Error(origin + ": NRRD type \"" + value +
+              "\" is not supported; psplat reads 8, 16 and 32-bit integers, float and double");
 }
 
 std::size_t parseSize(const std::string& word, const std::string& origin) {
@@ -124,97 +120,112 @@ bool isComponentKind(const std::string& kind) {
   return k == "rgb-color" || k == "3-color" || k == "3-vector" || k == "vector" || k == "list";
 }
 
-}  // namespace
-
-Volume parseNrrd(const std::uint8_t* data, std::size_t size, const std::string& origin, const std::string& baseDir) {
-  // Header: lines up to the first empty line (or the end, for a detached header).
-  HeaderLines lines(data, size);
-  std::string line;
-  if (!lines.next(line) || line.size() != 8 || line.compare(0, 7, "NRRD000") != 0 || line[7] < '1' || line[7] > '5')
-    throw Error(origin + ": is not a NRRD file (it must start with NRRD0001 to NRRD0005)");
-  std::map<std::string, std::string> fields;
-  bool sawBlank = false;
-  while (lines.next(line)) {
-    if (line.empty()) {
-      sawBlank = true;
-      break;
+// The header's fields, up to the first empty line (or the end, for a detached header), by their
+// canonical names; `sawBlank` says whether an empty line ended it.
+class Fields {
+ public:
+  Fields(HeaderLines& lines, const std::string& origin) : origin_(origin) {
+    std::string line;
+    if (!lines.next(line) || line.size() != 8 || line.compare(0, 7, "NRRD000") != 0 || line[7] < '1' || line[7] > '5')
+      throw Error(origin + ": is not a NRRD file (it must start with NRRD0001 to NRRD0005)");
+    while (lines.next(line)) {
+      if (line.empty()) {
+        sawBlank = true;
+        break;
+      }
+      if (line[0] == '#') continue;
+      if (line.find(":=") != std::string::npos) continue;  // key/value pairs carry no layout
+      const std::size_t colon = line.find(": ");
+      if (colon == std::string::npos)
+        throw Error(origin + ": NRRD header line \"" + line.substr(0, 60) + "\" is not \"field: value\"");
+      fields_[canonicalField(line.substr(0, colon))] = trim(line.substr(colon + 2));
     }
-    if (line[0] == '#') continue;
-    if (line.find(":=") != std::string::npos) continue;  // key/value pairs carry no layout
-    const std::size_t colon = line.find(": ");
-    if (colon == std::string::npos)
-      throw Error(origin + ": NRRD header line \"" + line.substr(0, 60) + "\" is not \"field: value\"");
-    fields[canonicalField(line.substr(0, colon))] = trim(line.substr(colon + 2));
   }
-  auto field = [&](const char* name) -> const std::string* {
-    const auto it = fields.find(name);
-    return it == fields.end() ? nullptr : &it->second;
-  };
-  auto required = [&](const char* name) -> const std::string& {
-    const std::string* v = field(name);
-    if (!v) throw Error(origin + ": NRRD header has no \"" + name + "\" field");
+  const std::string* find(const char* name) const {
+    const auto it = fields_.find(name);
+    return it == fields_.end() ? nullptr : &it->second;
+  }
+  const std::string& required(const char* name) const {
+    const std::string* v = find(name);
+    if (!v) throw Error(origin_ + ": NRRD header has no \"" + name + "\" field");
     return *v;
-  };
+  }
+  bool sawBlank = false;
 
-  const SampleType type = parseType(required("type"), origin);
-  const std::string& dimText = required("dimension");
-  const std::size_t dimension = parseSize(dimText, origin);
-  const std::vector<std::string> sizeWords = words(required("sizes"));
-  if (sizeWords.size() != dimension)
+ private:
+  const std::string& origin_;
+  std::map<std::string, std::string> fields_;
+};
+
+// The samples' type and the axes: `dimension` axes, a first axis of three components when its
+// kind says so, then two or three spatial ones.
+struct Layout {
+  SampleType type = SampleType::UInt8;
+  std::size_t dimension = 0, firstSpatial = 0, spatial = 0;
+  std::size_t count = 0, rawBytes = 0;  // samples, and the bytes they take raw
+};
+
+Layout readLayout(const Fields& fields, const std::string& origin, Volume& volume) {
+  Layout l;
+  l.type = parseType(fields.required("type"), origin);
+  const std::string& dimText = fields.required("dimension");
+  l.dimension = parseSize(dimText, origin);
+  const std::vector<std::string> sizeWords = words(fields.required("sizes"));
+  if (sizeWords.size() != l.dimension)
     throw Error(origin + ": NRRD dimension is " + dimText + " but sizes lists " + std::to_string(sizeWords.size()) +
                 " axes");
   std::vector<std::size_t> sizes;
   for (const auto& w : sizeWords) sizes.push_back(parseSize(w, origin));
   std::vector<std::string> kinds;
-  if (const std::string* k = field("kinds")) kinds = words(*k);
-
-  Volume volume;
-  volume.origin = origin;
-  std::size_t firstSpatial = 0;
-  if (dimension >= 2 && sizes[0] == 3 && !kinds.empty() && isComponentKind(kinds[0])) {
+  if (const std::string* k = fields.find("kinds")) kinds = words(*k);
+  if (l.dimension >= 2 && sizes[0] == 3 && !kinds.empty() && isComponentKind(kinds[0])) {
     volume.components = 3;
-    firstSpatial = 1;
+    l.firstSpatial = 1;
   }
-  const std::size_t spatial = dimension - firstSpatial;
-  if (spatial < 2 || spatial > 3)
-    throw Error(origin + ": NRRD has " + std::to_string(spatial) +
+  l.spatial = l.dimension - l.firstSpatial;
+  if (l.spatial < 2 || l.spatial > 3)
+    throw Error(origin + ": NRRD has " + std::to_string(l.spatial) +
                 " spatial axes; psplat reads 2D height fields and 3D volumes");
-  for (std::size_t a = 0; a < spatial; ++a) volume.size[a] = sizes[firstSpatial + a];
+  for (std::size_t a = 0; a < l.spatial; ++a) volume.size[a] = sizes[l.firstSpatial + a];
+  l.count = volume.components;
+  for (std::size_t a = 0; a < 3; ++a) l.count = checkedProduct(l.count, volume.size[a], origin, "the sample count");
+  l.rawBytes = checkedProduct(l.count, sampleBytes(l.type), origin, "the data size");
+  requireMemory(l.rawBytes, origin, "the data");
+  requireMemory(checkedProduct(l.count, sizeof(float), origin, "the sample array"), origin, "the sample array");
+  return l;
+}
 
-  std::size_t count = volume.components;
-  for (std::size_t a = 0; a < 3; ++a) count = checkedProduct(count, volume.size[a], origin, "the sample count");
-  const std::size_t rawBytes = checkedProduct(count, sampleBytes(type), origin, "the data size");
-  requireMemory(rawBytes, origin, "the data");
-  requireMemory(checkedProduct(count, sizeof(float), origin, "the sample array"), origin, "the sample array");
-
-  // Orientation: a patient space names the anatomical direction of each world axis.
-  if (const std::string* space = field("space")) {
-    static const std::map<std::string, std::pair<glm::dvec3, glm::dvec3>> patientSpaces = {
-        // name -> (superior, anterior) in world coordinates
-        {"right-anterior-superior", {{0, 0, 1}, {0, 1, 0}}},
-        {"left-anterior-superior", {{0, 0, 1}, {0, 1, 0}}},
-        {"left-posterior-superior", {{0, 0, 1}, {0, -1, 0}}}};
-    static const std::map<std::string, std::string> shortNames = {
-        {"ras", "right-anterior-superior"}, {"las", "left-anterior-superior"}, {"lps", "left-posterior-superior"},
-        {"rast", "right-anterior-superior"}, {"last", "left-anterior-superior"}, {"lpst", "left-posterior-superior"}};
-    std::string name = lower(*space);
-    if (const auto it = shortNames.find(name); it != shortNames.end()) name = it->second;
-    if (name.size() > 5 && name.compare(name.size() - 5, 5, "-time") == 0) name.resize(name.size() - 5);
-    if (const auto it = patientSpaces.find(name); it != patientSpaces.end()) {
-      volume.anatomical = true;
-      volume.superior = it->second.first;
-      volume.anterior = it->second.second;
-    }
+// Orientation: a patient space names the anatomical direction of each world axis.
+void readOrientation(const Fields& fields, Volume& volume) {
+  const std::string* space = fields.find("space");
+  if (!space) return;
+  static const std::map<std::string, std::pair<glm::dvec3, glm::dvec3>> patientSpaces = {
+      // name -> (superior, anterior) in world coordinates
+      {"right-anterior-superior", {{0, 0, 1}, {0, 1, 0}}},
+      {"left-anterior-superior", {{0, 0, 1}, {0, 1, 0}}},
+      {"left-posterior-superior", {{0, 0, 1}, {0, -1, 0}}}};
+  static const std::map<std::string, std::string> shortNames = {
+      {"ras", "right-anterior-superior"}, {"las", "left-anterior-superior"}, {"lps", "left-posterior-superior"},
+      {"rast", "right-anterior-superior"}, {"last", "left-anterior-superior"}, {"lpst", "left-posterior-superior"}};
+  std::string name = lower(*space);
+  if (const auto it = shortNames.find(name); it != shortNames.end()) name = it->second;
+  if (name.size() > 5 && name.compare(name.size() - 5, 5, "-time") == 0) name.resize(name.size() - 5);
+  if (const auto it = patientSpaces.find(name); it != patientSpaces.end()) {
+    volume.anatomical = true;
+    volume.superior = it->second.first;
+    volume.anterior = it->second.second;
   }
+}
 
-  // Geometry: space directions (with space origin) or spacings.
-  if (const std::string* dirs = field("space directions")) {
+// Geometry: space directions (with space origin) or spacings.
+void readGeometry(const Fields& fields, const Layout& l, const std::string& origin, Volume& volume) {
+  if (const std::string* dirs = fields.find("space directions")) {
     const std::vector<std::string> entries = vectorWords(*dirs);
-    if (entries.size() != dimension)
+    if (entries.size() != l.dimension)
       throw Error(origin + ": NRRD space directions lists " + std::to_string(entries.size()) + " entries for " +
-                  std::to_string(dimension) + " axes");
-    for (std::size_t a = 0; a < spatial; ++a) {
-      const std::vector<double> v = parseVector(entries[firstSpatial + a], origin, "space directions");
+                  std::to_string(l.dimension) + " axes");
+    for (std::size_t a = 0; a < l.spatial; ++a) {
+      const std::vector<double> v = parseVector(entries[l.firstSpatial + a], origin, "space directions");
       glm::dvec3 d(0.0);
       for (std::size_t c = 0; c < v.size(); ++c) d[int(c)] = v[c];
       const double length = glm::length(d);
@@ -222,116 +233,150 @@ Volume parseNrrd(const std::uint8_t* data, std::size_t size, const std::string& 
       volume.spacing[int(a)] = length;
       volume.axes[a] = d / length;
     }
-    if (spatial == 2) volume.axes[2] = glm::normalize(glm::cross(volume.axes[0], volume.axes[1]));
-    if (const std::string* o = field("space origin")) {
+    if (l.spatial == 2) volume.axes[2] = glm::normalize(glm::cross(volume.axes[0], volume.axes[1]));
+    if (const std::string* o = fields.find("space origin")) {
       const std::vector<double> v = parseVector(*o, origin, "space origin");
       for (std::size_t c = 0; c < v.size(); ++c) volume.position[int(c)] = v[c];
     }
-  } else if (const std::string* sp = field("spacings")) {
+  } else if (const std::string* sp = fields.find("spacings")) {
     const std::vector<std::string> entries = words(*sp);
-    if (entries.size() != dimension)
+    if (entries.size() != l.dimension)
       throw Error(origin + ": NRRD spacings lists " + std::to_string(entries.size()) + " entries for " +
-                  std::to_string(dimension) + " axes");
-    for (std::size_t a = 0; a < spatial; ++a) {
-      const double s = parseNumber(entries[firstSpatial + a], origin, "spacings");
+                  std::to_string(l.dimension) + " axes");
+    for (std::size_t a = 0; a < l.spatial; ++a) {
+      const double s = parseNumber(entries[l.firstSpatial + a], origin, "spacings");
       if (std::isnan(s)) continue;  // NRRD writes nan for an axis without spacing: keep 1
       if (!(s > 0.0) || !std::isfinite(s))
-        throw Error(origin + ": NRRD spacing of axis " + std::to_string(a) + " is " + entries[firstSpatial + a] +
+        throw Error(origin + ": NRRD spacing of axis " + std::to_string(a) + " is " + entries[l.firstSpatial + a] +
                     "; it must be positive and finite");
       volume.spacing[int(a)] = s;
     }
   }
+}
 
-  // Where the samples are.
-  const Bytes* source = nullptr;
-  Bytes detached;
-  std::size_t dataStart = lines.position();
-  std::string dataName = origin;
-  if (const std::string* file = field("data file")) {
+// Where the samples are: after the header, or in the data file a detached header names, past
+// `line skip` lines.
+struct Source {
+  Bytes detached;  // a detached header's data file
+  const std::uint8_t* base = nullptr;
+  std::size_t size = 0, start = 0;
+  std::string name;  // the file the samples are in, for messages
+};
+
+void findData(const Fields& fields, const std::uint8_t* data, std::size_t size, std::size_t headerEnd,
+              const std::string& origin, const std::string& baseDir, Source& source) {
+  source.base = data;
+  source.size = size;
+  source.start = headerEnd;
+  source.name = origin;
+  if (const std::string* file = fields.find("data file")) {
     const std::vector<std::string> parts = words(*file);
     if (parts.size() != 1 || parts[0] == "LIST")
       throw Error(origin + ": NRRD data file \"" + *file + "\" lists several files; psplat reads one data file");
     std::filesystem::path p(parts[0]);
     if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
-    dataName = p.string();
-    detached = readFileBytes(dataName);
-    source = &detached;
-    dataStart = 0;
-  } else if (!sawBlank) {
+    source.name = p.string();
+    source.detached = readFileBytes(source.name);
+    source.base = source.detached.data();
+    source.size = source.detached.size();
+    source.start = 0;
+  } else if (!fields.sawBlank) {
     throw Error(origin + ": NRRD header has neither a data file field nor a blank line before attached data");
   }
-  const std::uint8_t* base = source ? source->data() : data;
-  const std::size_t baseSize = source ? source->size() : size;
-  if (const std::string* ls = field("line skip")) {
+  if (const std::string* ls = fields.find("line skip")) {
     const double skip = parseNumber(*ls, origin, "line skip");
-    if (!(skip >= 0.0 && skip <= double(baseSize)))
+    if (!(skip >= 0.0 && skip <= double(source.size)))
       throw Error(origin + ": NRRD line skip " + *ls + " is negative or past the end of the data");
     std::size_t lines = std::size_t(skip);
-    while (lines > 0 && dataStart < baseSize)
-      if (base[dataStart++] == '\n') --lines;
+    while (lines > 0 && source.start < source.size)
+      if (source.base[source.start++] == '\n') --lines;
   }
+}
 
-  const std::string encoding = lower(required("encoding"));
-  const std::string* endianText = field("endian");
-  if (sampleBytes(type) > 1 && encoding != "ascii" && encoding != "text" && encoding != "txt" && !endianText)
-    throw Error(origin + ": NRRD header has no \"endian\" field, which " + toString(type) + " samples need");
+// `count` ascii samples, separated by white space or commas.
+std::vector<float> decodeAscii(const Source& source, std::size_t count) {
+  const std::size_t available = source.size - source.start;
+  // Each value takes at least one character and a separator.
+  if (count - 1 > available / 2)
+    throw Error(source.name + ": is shorter than its header says: " + std::to_string(available) +
+                " bytes of ascii data cannot hold " + std::to_string(count) + " samples");
+  std::vector<float> samples(count);
+  const char* p = reinterpret_cast<const char*>(source.base + source.start);
+  const char* end = reinterpret_cast<const char*>(source.base + source.size);
+  for (std::size_t i = 0; i < count; ++i) {
+    while (p < end && (std::isspace((unsigned char)*p) || *p == ',')) ++p;
+    std::size_t n = 0;
+    char text[64];
+    while (p < end && n < sizeof(text) - 1 && !std::isspace((unsigned char)*p) && *p != ',') text[n++] = *p++;
+    text[n] = '\0';
+    char* stop = nullptr;
+    const double v = std::strtod(text, &stop);
+    if (n == 0 || *stop != '\0')
+      throw Error(source.name + ": ascii data ends or breaks at sample " + std::to_string(i) + " of " +
+                  std::to_string(count));
+    if (!std::isfinite(v) || std::fabs(v) > 3.4e38)
+      throw Error(source.name + ": sample " + std::to_string(i) + " is not finite; every sample must be finite");
+    samples[i] = float(v);
+  }
+  return samples;
+}
+
+// The samples in their encoding (raw, gzip or ascii), byte order and byte skip.
+std::vector<float> decodeData(const Fields& fields, const Layout& l, const std::string& origin, Source& source) {
+  const std::string encoding = lower(fields.required("encoding"));
+  const bool ascii = encoding == "ascii" || encoding == "text" || encoding == "txt";
+  const std::string* endianText = fields.find("endian");
+  if (sampleBytes(l.type) > 1 && !ascii && !endianText)
+    throw Error(origin + ": NRRD header has no \"endian\" field, which " + toString(l.type) + " samples need");
   const bool bigEndian = endianText && lower(*endianText) == "big";
   if (endianText && !bigEndian && lower(*endianText) != "little")
     throw Error(origin + ": NRRD endian is \"" + *endianText + "\"; it must be little or big");
   long long byteSkip = 0;
-  if (const std::string* bs = field("byte skip")) {
+  if (const std::string* bs = fields.find("byte skip")) {
     const double skip = parseNumber(*bs, origin, "byte skip");
-    if (!(skip >= -1.0 && skip <= double(baseSize)) || skip != std::floor(skip))
+    if (!(skip >= -1.0 && skip <= double(source.size)) || skip != std::floor(skip))
       throw Error(origin + ": NRRD byte skip " + *bs + " is not -1 or a whole number within the data");
     byteSkip = (long long)skip;
   }
-
   if (encoding == "raw") {
     if (byteSkip == -1) {
-      if (rawBytes > baseSize - dataStart)
-        throw Error(dataName + ": holds " + std::to_string(baseSize - dataStart) + " bytes of data, but the header says " +
-                    std::to_string(rawBytes));
-      dataStart = baseSize - rawBytes;
-    } else if (byteSkip < 0 || std::size_t(byteSkip) > baseSize - dataStart) {
+      if (l.rawBytes > source.size - source.start)
+        throw Error(source.name + ": holds " + std::to_string(source.size - source.start) +
+                    " bytes of data, but the header says " + std::to_string(l.rawBytes));
+      source.start = source.size - l.rawBytes;
+    } else if (byteSkip < 0 || std::size_t(byteSkip) > source.size - source.start) {
       throw Error(origin + ": NRRD byte skip " + std::to_string(byteSkip) + " is past the end of the data");
     } else {
-      dataStart += std::size_t(byteSkip);
+      source.start += std::size_t(byteSkip);
     }
-    if (rawBytes > baseSize - dataStart)
-      throw Error(dataName + ": is shorter than its header says: " + std::to_string(baseSize - dataStart) +
-                  " bytes of data, " + std::to_string(rawBytes) + " expected (" + std::to_string(count) + " " +
-                  toString(type) + " samples)");
-    volume.samples = decodeSamples(base + dataStart, count, type, bigEndian, dataName);
-  } else if (encoding == "gzip" || encoding == "gz") {
-    if (byteSkip != 0) throw Error(origin + ": NRRD byte skip with gzip encoding is not supported");
-    const Bytes raw = inflateExact(base + dataStart, baseSize - dataStart, rawBytes, dataName);
-    volume.samples = decodeSamples(raw.data(), count, type, bigEndian, dataName);
-  } else if (encoding == "ascii" || encoding == "text" || encoding == "txt") {
-    // Each value takes at least one character and a separator.
-    if (count - 1 > (baseSize - dataStart) / 2)
-      throw Error(dataName + ": is shorter than its header says: " + std::to_string(baseSize - dataStart) +
-                  " bytes of ascii data cannot hold " + std::to_string(count) + " samples");
-    volume.samples.resize(count);
-    const char* p = reinterpret_cast<const char*>(base + dataStart);
-    const char* end = reinterpret_cast<const char*>(base + baseSize);
-    for (std::size_t i = 0; i < count; ++i) {
-      while (p < end && (std::isspace((unsigned char)*p) || *p == ',')) ++p;
-      std::size_t n = 0;
-      char text[64];
-      while (p < end && n < sizeof(text) - 1 && !std::isspace((unsigned char)*p) && *p != ',') text[n++] = *p++;
-      text[n] = '\0';
-      char* stop = nullptr;
-      const double v = std::strtod(text, &stop);
-      if (n == 0 || *stop != '\0')
-        throw Error(dataName + ": ascii data ends or breaks at sample " + std::to_string(i) + " of " +
-                    std::to_string(count));
-      if (!std::isfinite(v) || std::fabs(v) > 3.4e38)
-        throw Error(dataName + ": sample " + std::to_string(i) + " is not finite; every sample must be finite");
-      volume.samples[i] = float(v);
-    }
-  } else {
-    throw Error(origin + ": NRRD encoding \"" + encoding + "\" is not supported; psplat reads raw, gzip and ascii");
+    if (l.rawBytes > source.size - source.start)
+      throw Error(source.name + ": is shorter than its header says: " + std::to_string(source.size - source.start) +
+                  " bytes of data, " + std::to_string(l.rawBytes) + " expected (" + std::to_string(l.count) + " " +
+                  toString(l.type) + " samples)");
+    return decodeSamples(source.base + source.start, l.count, l.type, bigEndian, source.name);
   }
+  if (encoding == "gzip" || encoding == "gz") {
+    if (byteSkip != 0) throw Error(origin + ": NRRD byte skip with gzip encoding is not supported");
+    const Bytes raw = inflateExact(source.base + source.start, source.size - source.start, l.rawBytes, source.name);
+    return decodeSamples(raw.data(), l.count, l.type, bigEndian, source.name);
+  }
+  if (ascii) return decodeAscii(source, l.count);
+  throw Error(origin + ": NRRD encoding \"" + encoding + "\" is not supported; psplat reads raw, gzip and ascii");
+}
+
+}  // namespace
+
+Volume parseNrrd(const std::uint8_t* data, std::size_t size, const std::string& origin, const std::string& baseDir) {
+  HeaderLines lines(data, size);
+  const Fields fields(lines, origin);
+  Volume volume;
+  volume.origin = origin;
+  const Layout layout = readLayout(fields, origin, volume);
+  readOrientation(fields, volume);
+  readGeometry(fields, layout, origin, volume);
+  Source source;
+  findData(fields, data, size, lines.position(), origin, baseDir, source);
+  volume.samples = decodeData(fields, layout, origin, source);
   return volume;
 }
 
