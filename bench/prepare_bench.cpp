@@ -1,11 +1,9 @@
-// The CPU prepare of a frame (cull, project, sort back to front, choose the path), today's
-// against the implementation it replaced, which is kept here only to measure the ratio in one
-// run; and the draw-order cache's hit. Run: build/psplat_prepare_bench (docs/performance.md).
+// The CPU prepare of a frame (cull, project, sort back to front, choose the path), the radix
+// sort against std::sort, and the draw-order cache's hit. Run: build/psplat_prepare_bench
+// (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <functional>
-#include <thread>
 
 #include "core/draw_order.h"
 #include "core/draw_order_cache.h"
@@ -14,53 +12,6 @@
 
 namespace psplat {
 namespace {
-
-// The draw order as prepared before the radix sort (commit 712b5a9): per-thread vectors joined
-// by copying, then std::sort with the index as the tie-break. `threads` 0: as it chose them.
-DrawOrder previousPrepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Composite composite,
-                                   bool showK, double maxPointSize, std::size_t threadsWanted = 0) {
-  DrawOrder order;
-  order.frame = makePrimitiveFrame(scene, settings);
-  const View& view = order.frame.view;
-  auto project = [&](std::size_t begin, std::size_t end, std::vector<DrawOrderEntry>& out) {
-    out.reserve(end - begin);
-    for (std::size_t i = begin; i < end; ++i) {
-      const ProjectedSplat p = projectSplat(order.frame, scene, i);
-      if (!p.visible) continue;
-      const bool centreOnScreen = p.centerPx.x >= kCentreMargin && p.centerPx.x <= view.width - kCentreMargin &&
-                                  p.centerPx.y >= kCentreMargin && p.centerPx.y <= view.height - kCentreMargin;
-      const bool fitsPoint = 2.0 * p.coverPx <= maxPointSize;
-      const double spacing = scene.spacing * p.k / order.frame.k;
-      out.push_back({p.depth, std::uint32_t(i), centreOnScreen && fitsPoint ? DrawPath::Point : DrawPath::Quad,
-                     showK && atKDistance(p.depth, p.k, spacing)});
-    }
-  };
-  const std::size_t n = scene.splats.size();
-  constexpr std::size_t kSplatsPerThread = 50000;
-  const std::size_t threads =
-      threadsWanted ? threadsWanted
-                    : std::clamp<std::size_t>(n / kSplatsPerThread, 1, std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::vector<DrawOrderEntry>> chunks(threads);
-  {
-    std::vector<std::thread> workers;
-    for (std::size_t t = 1; t < threads; ++t)
-      workers.emplace_back(project, n * t / threads, n * (t + 1) / threads, std::ref(chunks[t]));
-    project(0, n / threads, chunks[0]);
-    for (auto& w : workers) w.join();
-  }
-  auto& entries = order.entries;
-  entries = std::move(chunks[0]);
-  for (std::size_t t = 1; t < threads; ++t) entries.insert(entries.end(), chunks[t].begin(), chunks[t].end());
-  if (composite == Composite::Over) {
-    std::sort(entries.begin(), entries.end(), [](const DrawOrderEntry& a, const DrawOrderEntry& b) {
-      return a.depth != b.depth ? a.depth > b.depth : a.index < b.index;
-    });
-  } else {
-    std::stable_partition(entries.begin(), entries.end(), [](const DrawOrderEntry& a) { return a.path == DrawPath::Point; });
-  }
-  if (showK) std::stable_partition(entries.begin(), entries.end(), [](const DrawOrderEntry& a) { return !a.atK; });
-  return order;
-}
 
 const PrimitiveSettings kSettings{AAMode::None, FootprintMode::Plane, KernelType::Gaussian};
 
@@ -80,15 +31,6 @@ const Scene& headCt() {
 
 void report(benchmark::State& state, std::size_t splats) {
   state.counters["splats_per_s"] = benchmark::Counter(double(splats), benchmark::Counter::kIsIterationInvariantRate);
-}
-
-void previous(benchmark::State& state) {
-  const Scene& scene = benchScene(std::size_t(state.range(0)));
-  for (auto _ : state) {
-    const DrawOrder order = previousPrepareDrawOrder(scene, kSettings, Composite::Over, false, 255.0, std::size_t(state.range(1)));
-    benchmark::DoNotOptimize(order.entries.data());
-  }
-  report(state, scene.splats.size());
 }
 
 void current(benchmark::State& state) {
@@ -121,7 +63,7 @@ std::vector<DrawOrderEntry> unsortedEntries(const Scene& scene) {
   return order.entries;
 }
 
-void sortPrevious(benchmark::State& state) {
+void sortWithStdSort(benchmark::State& state) {
   const std::vector<DrawOrderEntry> input = unsortedEntries(benchScene(std::size_t(state.range(0))));
   std::vector<DrawOrderEntry> entries;
   for (auto _ : state) {
@@ -144,16 +86,6 @@ void sortRadix(benchmark::State& state) {
     benchmark::DoNotOptimize(entries.data());
   }
   report(state, input.size());
-}
-
-void headCtPrevious(benchmark::State& state) {
-  const Scene& scene = headCt();
-  const PrimitiveSettings settings{scene.aa, scene.footprint, scene.kernel.type};
-  for (auto _ : state) {
-    const DrawOrder order = previousPrepareDrawOrder(scene, settings, scene.composite, false, 255.0);
-    benchmark::DoNotOptimize(order.entries.data());
-  }
-  report(state, scene.splats.size());
 }
 
 void headCtCurrent(benchmark::State& state) {
@@ -195,14 +127,11 @@ void cacheHit(benchmark::State& state) {
   report(state, scene.splats.size());
 }
 
-// Arguments: splats, and for `previous` the projection threads (0: as many as it chose, 2 here).
-BENCHMARK(previous)->Args({100000, 0})->Args({400000, 1})->Args({400000, 0})->Args({1000000, 0})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+// Argument: splats.
 BENCHMARK(current)->Arg(100000)->Arg(400000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(currentReusingStorage)->Arg(100000)->Arg(400000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(sortPrevious)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(sortWithStdSort)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(sortRadix)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(headCtPrevious)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(headCtCurrent)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(gpuSplats)->Arg(400000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(cacheHit)->Arg(400000)->Unit(benchmark::kMicrosecond)->UseRealTime();

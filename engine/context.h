@@ -64,7 +64,6 @@ class Context {
   std::string deviceName() const { return properties_.deviceName; }
   float maxPointSize() const { return properties_.limits.pointSizeRange[1]; }
 
-  bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
   // Validation-layer messages (warnings and errors) recorded so far; a message is a bug.
   std::vector<std::string> validationMessages() const;
 

@@ -86,7 +86,6 @@ VkExtent2D Window::framebufferSize() const {
 void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 void Window::setSize(ImageSize size) { glfwSetWindowSize(window_, int(size.width), int(size.height)); }
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
-void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
 InputEvents Window::poll() {
   glfwPollEvents();

@@ -47,7 +47,6 @@ class Window {
   void setTitle(const std::string& title);
   void setSize(ImageSize size);
   bool shouldClose() const;
-  void requestClose();
   // Collect the events that arrived since the last call.
   InputEvents poll();
   void waitEvents();
