@@ -77,15 +77,7 @@ UniquePipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout
 }
 
 void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-  barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-  barrier.dstStageMask = dstStage;
-  barrier.dstAccessMask = dstAccess;
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, dstStage, dstAccess);
 }
 
 template <class F>
@@ -121,13 +113,8 @@ ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, const RendererOptions& 
     for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b)
       bindings.push_back({b, descriptorType(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FrameParams)};
-    FrameDescriptors descriptors = createFrameDescriptors(ctx_, bindings, push, options.framesInFlight);
-    setLayout_ = std::move(descriptors.setLayout);
-    layout_ = std::move(descriptors.layout);
-    pool_ = std::move(descriptors.pool);
-    const std::uint32_t frames = options.framesInFlight;
-    slots_.resize(frames);
-    for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = descriptors.sets[i];
+    adoptFrameDescriptors(createFrameDescriptors(ctx_, bindings, push, options.framesInFlight), setLayout_, layout_, pool_,
+                          slots_);
   });
 }
 
@@ -174,9 +161,7 @@ void ComputeSplatRenderer::ensureFootprintTables(FrameSlot& slot, int entries) {
 
 void ComputeSplatRenderer::beginFrame(std::uint32_t frameIndex) {
   guarded("beginFrame", [&] {
-    if (frameIndex >= slots_.size())
-      throw Error("beginFrame(" + std::to_string(frameIndex) + ") on a renderer with " + std::to_string(slots_.size()) +
-                  " frames in flight; the frame index must be below that");
+    checkFrameIndex(frameIndex, slots_.size());
     explicitFrames_ = true;
     frame_ = frameIndex;
     frameBegun_ = true;

@@ -55,4 +55,10 @@ FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<Vk
   return d;
 }
 
+void checkFrameIndex(std::uint32_t frameIndex, std::size_t framesInFlight) {
+  if (frameIndex >= framesInFlight)
+    throw Error("beginFrame(" + std::to_string(frameIndex) + ") on a renderer with " + std::to_string(framesInFlight) +
+                " frames in flight; the frame index must be below that");
+}
+
 }  // namespace psplat

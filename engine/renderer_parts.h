@@ -47,4 +47,18 @@ struct FrameDescriptors {
 FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
                                         const VkPushConstantRange& push, std::uint32_t frames);
 
+// Hand `d`'s objects to a renderer's members, and each of its frame slots (one per set) its set.
+template <class Slot>
+void adoptFrameDescriptors(FrameDescriptors&& d, UniqueDescriptorSetLayout& setLayout, UniquePipelineLayout& layout,
+                           UniqueDescriptorPool& pool, std::vector<Slot>& slots) {
+  setLayout = std::move(d.setLayout);
+  layout = std::move(d.layout);
+  pool = std::move(d.pool);
+  slots.resize(d.sets.size());
+  for (std::size_t i = 0; i < d.sets.size(); ++i) slots[i].set = d.sets[i];
+}
+
+// beginFrame's refusal of a frame index that is not below the number of frames in flight.
+void checkFrameIndex(std::uint32_t frameIndex, std::size_t framesInFlight);
+
 }  // namespace psplat

@@ -25,6 +25,35 @@ bool hasMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyF
   return false;
 }
 
+namespace {
+// Memory for `req` of the first allowed type with all of `required`.
+UniqueMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
+                            const char* purpose) {
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, required, purpose);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  PSPLAT_VK_CHECK(vkAllocateMemory(ctx.device(), &alloc, nullptr, &memory));
+  return UniqueMemory(ctx.device(), memory);
+}
+
+// Memory of the first allowed type with all of `required`, bound to `buffer` or `image`.
+UniqueMemory boundMemory(const Context& ctx, VkBuffer buffer, VkMemoryPropertyFlags required, const char* purpose) {
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
+  UniqueMemory memory = allocateMemory(ctx, req, required, purpose);
+  PSPLAT_VK_CHECK(vkBindBufferMemory(ctx.device(), buffer, memory.get(), 0));
+  return memory;
+}
+UniqueMemory boundMemory(const Context& ctx, VkImage image, VkMemoryPropertyFlags required, const char* purpose) {
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(ctx.device(), image, &req);
+  UniqueMemory memory = allocateMemory(ctx, req, required, purpose);
+  PSPLAT_VK_CHECK(vkBindImageMemory(ctx.device(), image, memory.get(), 0));
+  return memory;
+}
+}  // namespace
+
 Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags required,
                     const char* purpose) {
   const VkDevice device = ctx.device();
@@ -37,17 +66,9 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
   VkBuffer buffer = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer));
   b.buffer = UniqueBuffer(device, buffer);
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(device, buffer, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, required, purpose);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-  b.memory = UniqueMemory(device, memory);
-  PSPLAT_VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
+  b.memory = boundMemory(ctx, buffer, required, purpose);
   if (required & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-    PSPLAT_VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));  // freeing unmaps
+    PSPLAT_VK_CHECK(vkMapMemory(device, b.memory.get(), 0, VK_WHOLE_SIZE, 0, &b.mapped));  // freeing unmaps
   return b;
 }
 
@@ -99,15 +120,7 @@ Image createTargetImage(const Context& ctx, VkFormat format, VkExtent2D extent, 
   VkImage image = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
   img.image = UniqueImage(device, image);
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(device, image, &req);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, purpose);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-  img.memory = UniqueMemory(device, memory);
-  PSPLAT_VK_CHECK(vkBindImageMemory(device, image, memory, 0));
+  img.memory = boundMemory(ctx, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, purpose);
   VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = image;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -265,6 +278,19 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.imageMemoryBarrierCount = 1;
   dep.pImageMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = srcStage;
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstStageMask = dstStage;
+  barrier.dstAccessMask = dstAccess;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &barrier;
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 

@@ -75,13 +75,8 @@ SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
         {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
     const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
-    FrameDescriptors descriptors = createFrameDescriptors(ctx_, bindings, push, options_.framesInFlight);
-    setLayout_ = std::move(descriptors.setLayout);
-    layout_ = std::move(descriptors.layout);
-    pool_ = std::move(descriptors.pool);
-    const std::uint32_t frames = options_.framesInFlight;
-    slots_.resize(frames);
-    for (std::uint32_t i = 0; i < frames; ++i) slots_[i].set = descriptors.sets[i];
+    adoptFrameDescriptors(createFrameDescriptors(ctx_, bindings, push, options_.framesInFlight), setLayout_, layout_, pool_,
+                          slots_);
   });
 }
 
@@ -91,9 +86,7 @@ SplatRenderer::~SplatRenderer() {
 
 void SplatRenderer::beginFrame(std::uint32_t frameIndex) {
   guarded("beginFrame", [&] {
-    if (frameIndex >= slots_.size())
-      throw Error("beginFrame(" + std::to_string(frameIndex) + ") on a renderer with " + std::to_string(slots_.size()) +
-                  " frames in flight; the frame index must be below that");
+    checkFrameIndex(frameIndex, slots_.size());
     explicitFrames_ = true;
     beginSlot(frameIndex);
   });
@@ -347,15 +340,8 @@ void SplatRenderer::recordUpload(VkCommandBuffer cmd) {
         const VkBufferCopy shapes{0, 0, splatCount_ * sizeof(gpu::GpuShape)};
         vkCmdCopyBuffer(cmd, slot.shapeStaging.buffer.get(), slot.shapes.buffer.get(), 1, &shapes);
       }
-      VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-      barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-      barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-      barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
-      barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
-      VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-      dep.memoryBarrierCount = 1;
-      dep.pMemoryBarriers = &barrier;
-      vkCmdPipelineBarrier2(cmd, &dep);
+      memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     }
     uploaded_ = true;
   });
