@@ -133,60 +133,64 @@ std::uint32_t BlendUnit::blendChannel(int c, float s, float sa, std::uint32_t d,
   return blendLavapipe(c, s, sa, d, da);
 }
 
+// The source clamped to the channel's range (a minifloat keeps its sign), the source alpha and
+// the stored code's value in code units, as exact values; the channel's format, its code scale
+// and its operator's equation.
+struct BlendUnit::Operands {
+  const NumberFormat& f;
+  std::uint64_t scale;
+  Equation eq;
+  Dyadic S, A, D;
+};
+
+BlendUnit::Operands BlendUnit::operands(int c, float s, float sa, std::uint32_t d) const {
+  const NumberFormat& f = formats_[c];
+  const double sClamped = f.family == FormatFamily::Minifloat ? double(s) : std::clamp(double(s), 0.0, f.maxFinite());
+  return {f, f.codeScale(), equation(c), dyadic(sClamped), dyadic(sa), scaled(f, d)};
+}
+
+std::uint64_t BlendUnit::addSourceTerm(ExactSum& sum, const Operands& o, std::uint32_t da) const {
+  const Dyadic& S = o.S;
+  switch (o.eq.source) {
+    case Factor::One: sum.addProduct(S.negative, S.m, o.scale, 1, S.e); return 1;
+    case Factor::SrcAlpha: sum.addProduct(S.negative, S.m, o.A.m, o.scale, S.e + o.A.e); return 1;
+    case Factor::OneMinusDstAlpha: {  // S*(Ca - Da) in alpha code units
+      const NumberFormat& fa = formats_[3];
+      const Dyadic Da = scaled(fa, da);
+      const std::uint64_t divisor = fa.codeScale();
+      sum.addProduct(S.negative, S.m, o.scale, divisor, S.e);
+      sum.addProduct(S.negative != !Da.negative, S.m, o.scale, Da.m, S.e + Da.e);
+      return divisor;
+    }
+    case Factor::OneMinusSrcAlpha: break;  // not a source factor of any operator
+  }
+  return 1;
+}
+
 // S*Fs + D*Fd in the channel's code units. When Fs = 1 - Da reads a unorm alpha, whose value
 // Da/Ca is no dyadic rational, the sum is formed times Ca and divided by it before rounding.
 std::uint32_t BlendUnit::blendExact(int c, float s, float sa, std::uint32_t d, std::uint32_t da,
                                     std::uint64_t key) const {
-  const NumberFormat& f = formats_[c];
-  const NumberFormat& fa = formats_[3];
-  const Equation eq = equation(c);
-  const double sClamped = f.family == FormatFamily::Minifloat ? double(s) : std::clamp(double(s), 0.0, f.maxFinite());
-  const Dyadic S = dyadic(sClamped), A = dyadic(sa), D = scaled(f, d);
-  const std::uint64_t scale = f.codeScale();
-  const std::uint64_t divisor = eq.source == Factor::OneMinusDstAlpha ? fa.codeScale() : 1;
+  const Operands o = operands(c, s, sa, d);
   ExactSum sum;
-  switch (eq.source) {
-    case Factor::One: sum.addProduct(S.negative, S.m, scale, divisor, S.e); break;
-    case Factor::SrcAlpha: sum.addProduct(S.negative, S.m, A.m, scale, S.e + A.e); break;
-    case Factor::OneMinusDstAlpha: {  // S*(Ca - Da) in alpha code units, divided below
-      const Dyadic Da = scaled(fa, da);
-      sum.addProduct(S.negative, S.m, scale, divisor, S.e);
-      sum.addProduct(S.negative != !Da.negative, S.m, scale, Da.m, S.e + Da.e);
-      break;
-    }
-    case Factor::OneMinusSrcAlpha: break;  // not a source factor of any operator
-  }
+  const std::uint64_t divisor = addSourceTerm(sum, o, da);
+  const Dyadic& D = o.D;
   sum.addProduct(D.negative, D.m, divisor, 1, D.e);
-  if (eq.destination == Factor::OneMinusSrcAlpha) sum.addProduct(!D.negative, D.m, A.m, 1, D.e + A.e);
+  if (o.eq.destination == Factor::OneMinusSrcAlpha) sum.addProduct(!D.negative, D.m, o.A.m, 1, D.e + o.A.e);
   if (divisor > 1) sum.divide(divisor);
-  return sum.round(f, rounding_, key);
+  return sum.round(o.f, rounding_, key);
 }
 
 std::uint32_t BlendUnit::blendRoundEach(int c, float s, float sa, std::uint32_t d, std::uint32_t da,
                                         std::uint64_t key) const {
-  const NumberFormat& f = formats_[c];
-  const NumberFormat& fa = formats_[3];
-  const Equation eq = equation(c);
-  const double sClamped = f.family == FormatFamily::Minifloat ? double(s) : std::clamp(double(s), 0.0, f.maxFinite());
-  const Dyadic S = dyadic(sClamped), A = dyadic(sa), D = scaled(f, d);
-  const std::uint64_t scale = f.codeScale();
+  const Operands o = operands(c, s, sa, d);
+  const NumberFormat& f = o.f;
   ExactSum sourceTerm, destinationTerm;
-  std::uint64_t divisor = 1;
-  switch (eq.source) {
-    case Factor::One: sourceTerm.addProduct(S.negative, S.m, scale, 1, S.e); break;
-    case Factor::SrcAlpha: sourceTerm.addProduct(S.negative, S.m, A.m, scale, S.e + A.e); break;
-    case Factor::OneMinusDstAlpha: {
-      const Dyadic Da = scaled(fa, da);
-      divisor = fa.codeScale();
-      sourceTerm.addProduct(S.negative, S.m, scale, divisor, S.e);
-      sourceTerm.addProduct(S.negative != !Da.negative, S.m, scale, Da.m, S.e + Da.e);
-      if (divisor > 1) sourceTerm.divide(divisor);
-      break;
-    }
-    case Factor::OneMinusSrcAlpha: break;
-  }
+  const std::uint64_t divisor = addSourceTerm(sourceTerm, o, da);
+  if (divisor > 1) sourceTerm.divide(divisor);
+  const Dyadic& D = o.D;
   destinationTerm.addProduct(D.negative, D.m, 1, 1, D.e);
-  if (eq.destination == Factor::OneMinusSrcAlpha) destinationTerm.addProduct(!D.negative, D.m, A.m, 1, D.e + A.e);
+  if (o.eq.destination == Factor::OneMinusSrcAlpha) destinationTerm.addProduct(!D.negative, D.m, o.A.m, 1, D.e + o.A.e);
   const std::uint32_t t1 = sourceTerm.round(f, rounding_, subKey(key, 0));
   const std::uint32_t t2 = destinationTerm.round(f, rounding_, subKey(key, 1));
   if (f.family != FormatFamily::Minifloat) return std::uint32_t(std::min<std::uint64_t>(f.codeMask(), std::uint64_t(t1) + t2));

@@ -29,6 +29,8 @@
 
 namespace psplat::hw {
 
+class ExactSum;
+
 enum class BlendOperator { OverPremultiplied, OverStraight, Under, Additive };
 enum class ArithmeticPolicy { Exact, RoundEach, Lavapipe };
 
@@ -80,6 +82,12 @@ class BlendUnit {
     Factor source, destination;
   };
   Equation equation(int channel) const;
+  // The exact operands of channel c's blend (blend_unit.cpp), and its source term S*Fs in code
+  // units added to `sum`. With Fs = 1 - Da, no dyadic rational for a unorm alpha, the term is
+  // added times Ca, the alpha's code scale, which it returns for the caller to divide by (else 1).
+  struct Operands;
+  Operands operands(int c, float s, float sa, std::uint32_t d) const;
+  std::uint64_t addSourceTerm(ExactSum& sum, const Operands& o, std::uint32_t da) const;
   std::uint32_t blendExact(int c, float s, float sa, std::uint32_t d, std::uint32_t da, std::uint64_t key) const;
   std::uint32_t blendRoundEach(int c, float s, float sa, std::uint32_t d, std::uint32_t da, std::uint64_t key) const;
   std::uint32_t blendLavapipe(int c, float s, float sa, std::uint32_t d, std::uint32_t da) const;
