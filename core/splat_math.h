@@ -1,7 +1,8 @@
 // core/splat_math.glsl in C++, twice: psplat::f32 in float, operation for operation what the
 // GPU computes (the hardware model's vertex and fragment stages), and psplat::f64 in double (the
 // reference, and the CPU's culling and draw-path choice). Both come from the one GLSL source, so
-// the engine, the model and the reference cannot drift apart.
+// the engine, the model and the reference cannot drift apart; each namespace names its `real`
+// and core/splat_math_instance.h does the rest.
 //
 // Code including this header must be compiled without floating-point contraction
 // (-ffp-contract=off): core/CMakeLists.txt sets it for core/, hwmodel/ and the tests that use it.
@@ -19,26 +20,12 @@
 #define PSPLAT_FN inline
 namespace psplat::f32 {
 using real = float;
-using vec2 = glm::vec2;
-using vec3 = glm::vec3;
-using uint = std::uint32_t;
-using std::abs;
-using std::max;
-using std::min;
-using std::sqrt;
-#include "core/splat_math.glsl"
+#include "core/splat_math_instance.h"
 }  // namespace psplat::f32
 
 namespace psplat::f64 {
 using real = double;
-using vec2 = glm::dvec2;
-using vec3 = glm::dvec3;
-using uint = std::uint32_t;
-using std::abs;
-using std::max;
-using std::min;
-using std::sqrt;
-#include "core/splat_math.glsl"
+#include "core/splat_math_instance.h"
 }  // namespace psplat::f64
 #undef PSPLAT_PRECISE
 #undef PSPLAT_FN
