@@ -8,23 +8,21 @@
 #include "engine/commands.h"
 #include "engine/compute_renderer.h"
 #include "engine/vk_check.h"
+#include "model/names.h"
 
 namespace psplat {
 
-const char* toString(TargetFormat f) {
-  switch (f) {
-    case TargetFormat::Rgba8: return "rgba8";
-    case TargetFormat::Rgba16: return "rgba16";
-    case TargetFormat::Rgba16f: return "rgba16f";
-    case TargetFormat::Rgba32f: return "rgba32f";
-  }
-  return "?";
-}
+namespace {
+constexpr Named<TargetFormat> kTargetFormatNames[] = {{TargetFormat::Rgba8, "rgba8"},
+                                                      {TargetFormat::Rgba16, "rgba16"},
+                                                      {TargetFormat::Rgba16f, "rgba16f"},
+                                                      {TargetFormat::Rgba32f, "rgba32f"}};
+}  // namespace
+
+const char* toString(TargetFormat f) { return nameIn(kTargetFormatNames, f); }
 
 TargetFormat parseTargetFormat(const std::string& name, const std::string& what) {
-  for (TargetFormat f : {TargetFormat::Rgba8, TargetFormat::Rgba16, TargetFormat::Rgba16f, TargetFormat::Rgba32f})
-    if (name == toString(f)) return f;
-  throw Error(what + " is \"" + name + "\"; it must be rgba8, rgba16, rgba16f or rgba32f");
+  return parseIn(kTargetFormatNames, name, what);
 }
 
 VkFormat vkFormat(TargetFormat f) {

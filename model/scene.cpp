@@ -3,58 +3,38 @@
 #include <cmath>
 #include <sstream>
 
+#include "model/names.h"
+
 namespace psplat {
 
-const char* toString(KernelType t) { return t == KernelType::Gaussian ? "gaussian" : "cubic"; }
-const char* toString(AAMode m) {
-  switch (m) {
-    case AAMode::None: return "none";
-    case AAMode::Swan: return "swan";
-    case AAMode::Ewa: return "ewa";
-    case AAMode::Mip: return "mip";
-  }
-  return "?";
-}
-const char* toString(FootprintMode m) {
-  switch (m) {
-    case FootprintMode::Plane: return "plane";
-    case FootprintMode::Ray: return "ray";
-    case FootprintMode::Exact: return "exact";
-  }
-  return "?";
-}
-const char* toString(Composite c) { return c == Composite::Over ? "over" : c == Composite::Under ? "under" : "xray"; }
-const char* toString(Backend b) { return b == Backend::Raster ? "raster" : "compute"; }
+namespace {
+constexpr Named<KernelType> kKernelNames[] = {{KernelType::Gaussian, "gaussian"}, {KernelType::Cubic, "cubic"}};
+constexpr Named<AAMode> kAANames[] = {
+    {AAMode::None, "none"}, {AAMode::Swan, "swan"}, {AAMode::Ewa, "ewa"}, {AAMode::Mip, "mip"}};
+constexpr Named<FootprintMode> kFootprintNames[] = {
+    {FootprintMode::Plane, "plane"}, {FootprintMode::Ray, "ray"}, {FootprintMode::Exact, "exact"}};
+constexpr Named<Composite> kCompositeNames[] = {
+    {Composite::Over, "over"}, {Composite::Under, "under"}, {Composite::Xray, "xray"}};
+constexpr Named<Backend> kBackendNames[] = {{Backend::Raster, "raster"}, {Backend::Compute, "compute"}};
+}  // namespace
+
+const char* toString(KernelType t) { return nameIn(kKernelNames, t); }
+const char* toString(AAMode m) { return nameIn(kAANames, m); }
+const char* toString(FootprintMode m) { return nameIn(kFootprintNames, m); }
+const char* toString(Composite c) { return nameIn(kCompositeNames, c); }
+const char* toString(Backend b) { return nameIn(kBackendNames, b); }
 
 KernelType parseKernelType(const std::string& name, const std::string& what) {
-  if (name == "gaussian") return KernelType::Gaussian;
-  if (name == "cubic") return KernelType::Cubic;
-  throw Error(what + " is \"" + name + "\"; it must be gaussian or cubic");
+  return parseIn(kKernelNames, name, what);
 }
-AAMode parseAAMode(const std::string& name, const std::string& what) {
-  if (name == "none") return AAMode::None;
-  if (name == "swan") return AAMode::Swan;
-  if (name == "ewa") return AAMode::Ewa;
-  if (name == "mip") return AAMode::Mip;
-  throw Error(what + " is \"" + name + "\"; it must be none, swan, ewa or mip");
-}
+AAMode parseAAMode(const std::string& name, const std::string& what) { return parseIn(kAANames, name, what); }
 FootprintMode parseFootprintMode(const std::string& name, const std::string& what) {
-  if (name == "plane") return FootprintMode::Plane;
-  if (name == "ray") return FootprintMode::Ray;
-  if (name == "exact") return FootprintMode::Exact;
-  throw Error(what + " is \"" + name + "\"; it must be plane, ray or exact");
+  return parseIn(kFootprintNames, name, what);
 }
 Composite parseComposite(const std::string& name, const std::string& what) {
-  if (name == "over") return Composite::Over;
-  if (name == "xray") return Composite::Xray;
-  if (name == "under") return Composite::Under;
-  throw Error(what + " is \"" + name + "\"; it must be over, under or xray");
+  return parseIn(kCompositeNames, name, what);
 }
-Backend parseBackend(const std::string& name, const std::string& what) {
-  if (name == "raster") return Backend::Raster;
-  if (name == "compute") return Backend::Compute;
-  throw Error(what + " is \"" + name + "\"; it must be raster or compute");
-}
+Backend parseBackend(const std::string& name, const std::string& what) { return parseIn(kBackendNames, name, what); }
 
 namespace {
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
