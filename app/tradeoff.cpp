@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "app/plot.h"
+#include "app/render.h"
 #include "engine/splat_renderer.h"
 #include "hwmodel/splat_unit.h"
+#include "model/names.h"
 
 namespace psplat::tradeoff {
 
@@ -122,29 +124,16 @@ std::vector<Config> expand(const std::vector<Axis>& axes, const Config& base) {
   return configs;
 }
 
-Metric parseMetric(const std::string& text, const std::string& what) {
-  if (text == "rmse") return Metric::Rmse;
-  if (text == "max") return Metric::MaxAbs;
-  if (text == "psnr") return Metric::Psnr;
-  if (text == "energy") return Metric::Energy;
-  throw Error(what + " is \"" + text + "\"; it must be rmse, max, psnr or energy");
-}
-Cost parseCost(const std::string& text, const std::string& what) {
-  if (text == "time") return Cost::Time;
-  if (text == "bits") return Cost::Bits;
-  if (text == "bytes") return Cost::Bytes;
-  throw Error(what + " is \"" + text + "\"; it must be time, bits or bytes");
-}
-const char* toString(Metric m) {
-  switch (m) {
-    case Metric::Rmse: return "rmse";
-    case Metric::MaxAbs: return "max";
-    case Metric::Psnr: return "psnr";
-    case Metric::Energy: return "energy";
-  }
-  return "?";
-}
-const char* toString(Cost c) { return c == Cost::Time ? "time" : c == Cost::Bits ? "bits" : "bytes"; }
+namespace {
+constexpr Named<Metric> kMetricNames[] = {
+    {Metric::Rmse, "rmse"}, {Metric::MaxAbs, "max"}, {Metric::Psnr, "psnr"}, {Metric::Energy, "energy"}};
+constexpr Named<Cost> kCostNames[] = {{Cost::Time, "time"}, {Cost::Bits, "bits"}, {Cost::Bytes, "bytes"}};
+}  // namespace
+
+Metric parseMetric(const std::string& text, const std::string& what) { return parseIn(kMetricNames, text, what); }
+Cost parseCost(const std::string& text, const std::string& what) { return parseIn(kCostNames, text, what); }
+const char* toString(Metric m) { return nameIn(kMetricNames, m); }
+const char* toString(Cost c) { return nameIn(kCostNames, c); }
 
 double Row::cost(Cost c) const {
   switch (c) {
@@ -174,13 +163,9 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
   row.config = config;
   std::vector<double> image;
   if (config.accum.empty()) {
-    RenderSettings settings;
-    settings.aa = config.aa;
-    settings.footprint = config.footprint;
-    settings.kernel = config.kernel;
-    settings.composite = scene.composite;
-    settings.lutEntries = config.lutEntries;
-    settings.backend = scene.backend;
+    RenderOptions options;  // the scene's choices, which are the configuration's above
+    options.lutEntries = config.lutEntries;
+    const RenderSettings settings = resolveSettings(scene, options);
     HeadlessTarget target(ctx, config.format, {scene.image.width, scene.image.height});
     std::vector<double> prepare, draw;
     auto measure = [&](auto& renderer, auto&& forget) {

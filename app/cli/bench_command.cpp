@@ -167,8 +167,7 @@ int runBench(int argc, char** argv) {
     }
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat bench: %s\n", e.what());
-    return 1;
+    return command.failed(e);
   }
 }
 

@@ -100,6 +100,11 @@ int Command::usageError(const std::string& sentence) const {
   return 2;
 }
 
+int Command::failed(const Error& error) const {
+  std::fprintf(stderr, "psplat %s: %s\n", name_.c_str(), error.what());
+  return 1;
+}
+
 std::optional<int> Command::parse(int argc, char** argv, const std::function<void()>& check) {
   try {
     try {
@@ -136,6 +141,20 @@ std::optional<int> Command::parse(int argc, char** argv, const std::function<voi
   return std::nullopt;
 }
 
+namespace {
+// Run an option's `set`: the Error it throws for a bad value becomes a usage error.
+template <class F>
+void asUsageError(F&& set) {
+  try {
+    set();
+  } catch (const UsageError&) {
+    throw;
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
+}  // namespace
+
 void startGroup(CLI::App& app, const std::string& heading) { app.option_defaults()->group(heading); }
 
 void addValueOption(CLI::App& app, const std::string& names, const std::string& valueName,
@@ -145,13 +164,7 @@ void addValueOption(CLI::App& app, const std::string& names, const std::string& 
          names,
          [name, set = std::move(set)](const CLI::results_t& values) {
            if (values.size() > 1) throw UsageError(name + " was given more than once");
-           try {
-             set(values.front());
-           } catch (const UsageError&) {
-             throw;
-           } catch (const Error& e) {
-             throw UsageError(e.what());
-           }
+           asUsageError([&] { set(values.front()); });
            return true;
          },
          description)
@@ -164,13 +177,7 @@ void addListOption(CLI::App& app, const std::string& names, const std::string& v
   app.add_option(
          names,
          [set = std::move(set)](const CLI::results_t& values) {
-           try {
-             set(values);
-           } catch (const UsageError&) {
-             throw;
-           } catch (const Error& e) {
-             throw UsageError(e.what());
-           }
+           asUsageError([&] { set(values); });
            return true;
          },
          description)

@@ -49,6 +49,8 @@ class Command {
 
   // Print a usage error found later; returns 2.
   int usageError(const std::string& sentence) const;
+  // Print the Error that stopped the command ("psplat NAME: SENTENCE" on stderr); returns 1.
+  int failed(const Error& error) const;
 
  private:
   std::string name_;

@@ -88,8 +88,7 @@ int runFlythrough(int argc, char** argv) {
     }
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat flythrough: %s\n", e.what());
-    return 1;
+    return command.failed(e);
   }
 }
 

@@ -319,8 +319,7 @@ int runHw(int argc, char** argv) {
     if (!f.advise) return runModel(f, scene, config);
     return runAdvise(f, scene, hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize), config);
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat %s: %s\n", command.name().c_str(), e.what());
-    return 1;
+    return command.failed(e);
   }
 }
 

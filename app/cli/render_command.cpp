@@ -71,8 +71,7 @@ int runRender(int argc, char** argv) {
     }
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat render: %s\n", e.what());
-    return 1;
+    return command.failed(e);
   }
 }
 

@@ -204,19 +204,23 @@ void addSceneFlags(CLI::App& app, SceneFlags& f, const OutputHelp& output) {
   startGroup(app, "Scene options");
   addSceneArgument(app, f.scene);
   addOutputFlag(app, f.output, output);
+  addSceneOverrideFlags(app, f, "the scene's");
+  addStatsFlag(app, f.stats);
+}
+
+void addSceneOverrideFlags(CLI::App& app, SceneFlags& f, const std::string& sizeDefault) {
   addAAFlag(app, f.aa, "the scene's, swan");
   addFootprintFlag(app, f.footprint, "the scene's, plane");
   addKernelFlag(app, f.kernel, "the scene's, gaussian");
   addCompositeFlag(app, f.composite, "the scene's, over");
   addBackendFlag(app, f.backend, "the scene's, raster");
-  addSizeFlag(app, f.size, "the scene's");
+  addSizeFlag(app, f.size, sizeDefault);
   addEyeFlag(app, f.eye);
   addTargetFlag(app, f.target);
   addFovFlag(app, f.fov);
   addShowKFlag(app, f.showK);
   addSpheresFlag(app, f.spheres);
   addLutEntriesFlag(app, f.lutEntries);
-  addStatsFlag(app, f.stats);
 }
 
 Scene loadSceneWithFlags(const SceneFlags& f) {

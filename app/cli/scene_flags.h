@@ -39,6 +39,9 @@ struct OutputHelp {
   std::string valueName, description;
 };
 void addSceneFlags(CLI::App& app, SceneFlags& flags, const OutputHelp& output);
+// The options that override the scene file, --aa to --lut-entries (addSceneFlags less the scene,
+// -o and --stats: the viewer's). `sizeDefault` ends --size's help.
+void addSceneOverrideFlags(CLI::App& app, SceneFlags& flags, const std::string& sizeDefault);
 
 // The options one by one. `defaultText` ends the help's description: "(default: TEXT)".
 void addSceneArgument(CLI::App& app, std::string& scene);

@@ -275,8 +275,7 @@ int runTradeoff(int argc, char** argv) {
   } catch (const UsageError& e) {
     return command.usageError(e.what());
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat tradeoff: %s\n", e.what());
-    return 1;
+    return command.failed(e);
   }
 }
 

@@ -28,18 +28,7 @@ int runView(int argc, char** argv) {
   // render's scene options, less -o and --stats: the viewer writes screenshots instead.
   startGroup(app, "Scene options");
   addSceneArgument(app, flags.scene);
-  addAAFlag(app, flags.aa, "the scene's, swan");
-  addFootprintFlag(app, flags.footprint, "the scene's, plane");
-  addKernelFlag(app, flags.kernel, "the scene's, gaussian");
-  addCompositeFlag(app, flags.composite, "the scene's, over");
-  addBackendFlag(app, flags.backend, "the scene's, raster");
-  addSizeFlag(app, flags.size, "the scene's; the window's size");
-  addEyeFlag(app, flags.eye);
-  addTargetFlag(app, flags.target);
-  addFovFlag(app, flags.fov);
-  addShowKFlag(app, flags.showK);
-  addSpheresFlag(app, flags.spheres);
-  addLutEntriesFlag(app, flags.lutEntries);
+  addSceneOverrideFlags(app, flags, "the scene's; the window's size");
   addEngineFlags(app, format, contextOptions);
   startGroup(app, "Viewer options");
   addValueOption(app, "--script", "FILE",
@@ -98,8 +87,7 @@ int runView(int argc, char** argv) {
     std::printf("psplat view: %s\n", summary.c_str());
     return 0;
   } catch (const Error& e) {
-    std::fprintf(stderr, "psplat view: %s\n", e.what());
-    return 1;
+    return command.failed(e);
   }
 }
 
