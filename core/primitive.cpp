@@ -63,20 +63,7 @@ gpu::FrameParams frameParams(const PrimitiveFrame& frame, int lutEntries) {
   return p;
 }
 
-f32::SplatFrame splatFrame32(const gpu::FrameParams& p) {
-  f32::SplatFrame f;
-  f.right = glm::vec3(p.right);
-  f.down = glm::vec3(p.down);
-  f.forward = glm::vec3(p.forward);
-  f.width = p.viewport.x;
-  f.height = p.viewport.y;
-  f.focal = p.viewport.z;
-  f.k = p.viewport.w;
-  f.kernelRadius = p.lut.y;
-  f.unitVariance = p.lut.z;
-  f.filterVariance = p.filterParams.x;
-  return f;
-}
+f32::SplatFrame splatFrame32(const gpu::FrameParams& p) { return f32::splatFrameFrom(p); }
 
 f64::SplatFrame splatFrame64(const PrimitiveFrame& frame) {
   f64::SplatFrame f;

@@ -53,6 +53,23 @@ struct SplatFrame {
   real filterVariance;  // ewa / mip: the screen filter's variance, px^2
 };
 
+// The frame's constants from its push constants (core/splat_shared.h's FrameParams): the
+// shaders' splatFrame(), and the hardware model's and the compute backend's from the same floats.
+PSPLAT_FN SplatFrame splatFrameFrom(FrameParams p) {
+  SplatFrame f;
+  f.right = vec3(p.right.x, p.right.y, p.right.z);
+  f.down = vec3(p.down.x, p.down.y, p.down.z);
+  f.forward = vec3(p.forward.x, p.forward.y, p.forward.z);
+  f.width = p.viewport.x;
+  f.height = p.viewport.y;
+  f.focal = p.viewport.z;
+  f.k = p.viewport.w;
+  f.kernelRadius = p.lut.y;
+  f.unitVariance = p.lut.z;
+  f.filterVariance = p.filterParams.x;
+  return f;
+}
+
 PSPLAT_FN SplatSetup emptySetup() {
   SplatSetup s;
   s.depth = real(0);

@@ -5,6 +5,7 @@
 using vec2 = glm::vec<2, real>;
 using vec3 = glm::vec<3, real>;
 using uint = std::uint32_t;
+using gpu::FrameParams;
 using std::abs;
 using std::max;
 using std::min;

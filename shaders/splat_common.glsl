@@ -15,18 +15,5 @@ layout(push_constant) uniform Push { FrameParams frame; };
 
 #include "core/splat_math.glsl"
 
-// The same construction as splatFrame32() in core/primitive.cpp.
-SplatFrame splatFrame() {
-  SplatFrame f;
-  f.right = frame.right.xyz;
-  f.down = frame.down.xyz;
-  f.forward = frame.forward.xyz;
-  f.width = frame.viewport.x;
-  f.height = frame.viewport.y;
-  f.focal = frame.viewport.z;
-  f.k = frame.viewport.w;
-  f.kernelRadius = frame.lut.y;
-  f.unitVariance = frame.lut.z;
-  f.filterVariance = frame.filterParams.x;
-  return f;
-}
+// The frame's constants, as core/splat_math.glsl builds them on the CPU too.
+SplatFrame splatFrame() { return splatFrameFrom(frame); }
