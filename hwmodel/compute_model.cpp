@@ -46,10 +46,7 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
 
   const std::uint32_t width = std::uint32_t(list.frame.view.width), height = std::uint32_t(list.frame.view.height);
   const FrameConstants frame = frameConstants(list, config.lutEntries);
-  const std::vector<double> tableD = footprintTable(kernel, config.lutEntries);
-  std::vector<float> table(tableD.size());
-  for (std::size_t i = 0; i < tableD.size(); ++i)
-    table[i] = float(config.tableFormat.decode(config.tableFormat.encode(double(float(tableD[i])), config.rounding)));
+  const std::vector<float> table = modelTable(footprintTable(kernel, config.lutEntries), config);
 
   // Splat-major in draw order gives every pixel its splats in the tile pass's order.
   const std::uint32_t composite = compositeId(list.composite);

@@ -24,9 +24,7 @@ Preparation prepare(const DrawList& list, KernelType kernel, const SplatUnitConf
 
   // Only the scene kernel's table, in double for the reference and rounded for the model.
   p.tableD = footprintTable(kernel, config.lutEntries);
-  p.tableF.resize(p.tableD.size());
-  for (std::size_t i = 0; i < p.tableD.size(); ++i)
-    p.tableF[i] = float(config.tableFormat.decode(config.tableFormat.encode(double(float(p.tableD[i])), config.rounding)));
+  p.tableF = modelTable(p.tableD, config);
 
   // Vertex stage and binning into tiles.
   p.frame = frameConstants(list, config.lutEntries);

@@ -46,6 +46,13 @@ VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, cons
   return v;
 }
 
+std::vector<float> modelTable(const std::vector<double>& table, const SplatUnitConfig& config) {
+  std::vector<float> out(table.size());
+  for (std::size_t i = 0; i < table.size(); ++i)
+    out[i] = float(config.tableFormat.decode(config.tableFormat.encode(double(float(table[i])), config.rounding)));
+  return out;
+}
+
 float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const FrameConstants& frame,
                     const std::vector<float>& table) {
   const glm::vec2 coordinate = footprintCoordinate32(frame.math, frame.ellipsoids, FootprintMode(frame.mapping),

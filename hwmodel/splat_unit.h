@@ -75,6 +75,10 @@ VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, cons
 using psplat::coveredRange;
 using psplat::snapToSubpixel;
 
+// The footprint table as the fragment stage reads it: each float64 entry as float32, rounded to
+// config.tableFormat (with config.rounding).
+std::vector<float> modelTable(const std::vector<double>& table, const SplatUnitConfig& config);
+
 // The fragment stage: alpha at a pixel centre, or a negative value when the fragment is
 // discarded (u >= 1). `table` holds the entries as float32 after rounding to the entry format.
 float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const FrameConstants& frame,
