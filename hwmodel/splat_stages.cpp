@@ -1,7 +1,7 @@
 // The splat unit's stages, one splat and one pixel at a time: the vertex stage (its coverage by
 // the rasterizer's rules, core/raster_rules.h) and the fragment stage's footprint and table
 // arithmetic, in float32 as lavapipe computes them (splat_unit.h declares them). The frame's
-// simulation, tile by tile with the blend unit, is splat_unit.cpp.
+// simulation, tile by tile with the blend unit, is splat_unit.cpp and its parts (simulation.h).
 #include "hwmodel/splat_unit.h"
 
 #include <cmath>
@@ -46,20 +46,21 @@ VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, cons
   return v;
 }
 
+std::vector<float> modelTable(const std::vector<double>& table, const SplatUnitConfig& config) {
+  std::vector<float> out(table.size());
+  for (std::size_t i = 0; i < table.size(); ++i)
+    out[i] = float(config.tableFormat.decode(config.tableFormat.encode(double(float(table[i])), config.rounding)));
+  return out;
+}
+
 float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const FrameConstants& frame,
                     const std::vector<float>& table) {
   const glm::vec2 coordinate = footprintCoordinate32(frame.math, frame.ellipsoids, FootprintMode(frame.mapping),
                                                      v.setup, {pixelX, pixelY});
   const float u = coordinate.x;
   if (!(u < 1.0f)) return -1.0f;
-  const std::uint32_t entries = std::uint32_t(table.size());
-  const float x = u * float(entries - 1u);
-  const std::uint32_t i = std::min(std::uint32_t(x), entries - 2u);
-  const float t = x - float(i);
-  const float a = table[i], b = table[i + 1];
-  const float difference = b - a;
-  const float step = difference * t;
-  float value = a + step;
+  const f32::TablePosition at = f32::tablePosition(u, std::uint32_t(table.size()));
+  float value = f32::interpolateTable(table[at.index], table[at.index + 1], at.fraction);
   if (frame.ellipsoids) value = value * coordinate.y;  // the exact mapping's lambda_c / lambda_p
   return v.colorAlpha.a * value;
 }
