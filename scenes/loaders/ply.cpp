@@ -58,23 +58,9 @@ class Body {
     if (format_ == Format::Ascii) return asciiValue(what);
     const std::size_t n = sampleBytes(type);
     if (std::size_t(end_ - p_) < n) throw Error(origin_ + ": is shorter than its header says: the data end inside " + what);
-    std::uint8_t b[8];
-    std::memcpy(b, p_, n);
+    const double v = decodeSample(p_, type, format_ == Format::BinaryBig);
     p_ += n;
-    const bool big = format_ == Format::BinaryBig;
-    if (big != (std::endian::native == std::endian::big))
-      for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
-    switch (type) {
-      case SampleType::Int8: return double(std::int8_t(b[0]));
-      case SampleType::UInt8: return double(b[0]);
-      case SampleType::Int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-      case SampleType::UInt16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case SampleType::Int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-      case SampleType::UInt32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case SampleType::Float32: { float v; std::memcpy(&v, b, 4); return v; }
-      case SampleType::Float64: { double v; std::memcpy(&v, b, 8); return v; }
-    }
-    return 0.0;
+    return v;
   }
 
   std::size_t remaining() const { return std::size_t(end_ - p_); }

@@ -171,6 +171,25 @@ void decodeAll(const std::uint8_t* data, std::size_t count, bool swap, std::vect
 }
 }  // namespace
 
+double decodeSample(const std::uint8_t* data, SampleType type, bool bigEndian) {
+  std::uint8_t b[8] = {};
+  const std::size_t n = sampleBytes(type);
+  std::memcpy(b, data, n);
+  if (bigEndian != (std::endian::native == std::endian::big))
+    for (std::size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
+  switch (type) {
+    case SampleType::Int8: return double(std::int8_t(b[0]));
+    case SampleType::UInt8: return double(b[0]);
+    case SampleType::Int16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+    case SampleType::UInt16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+    case SampleType::Int32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+    case SampleType::UInt32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+    case SampleType::Float32: { float v; std::memcpy(&v, b, 4); return v; }
+    case SampleType::Float64: { double v; std::memcpy(&v, b, 8); return v; }
+  }
+  return 0.0;
+}
+
 std::vector<float> decodeSamples(const std::uint8_t* data, std::size_t count, SampleType type, bool bigEndian,
                                  const std::string& origin) {
   const bool swap = bigEndian != (std::endian::native == std::endian::big);

@@ -36,6 +36,9 @@ std::size_t sampleBytes(SampleType);
 const char* toString(SampleType);
 bool isFloat(SampleType);
 
+// One sample at `data` (sampleBytes(type) bytes there) as a double, without float rounding.
+double decodeSample(const std::uint8_t* data, SampleType type, bool bigEndian);
+
 // Convert `count` samples starting at `data` to float. The caller has checked that
 // count * sampleBytes(type) bytes are there. Float inputs that are NaN or Inf raise Error naming
 // origin and the sample index.

@@ -21,10 +21,10 @@
 
 namespace psplat::test {
 
-// `raw` compressed as a gzip stream, as .nii.gz files and NRRD's gzip encoding hold it.
-inline std::string gzip(const std::string& raw) {
+// `raw` deflated by zlib with `windowBits` (15 + 16: a gzip stream; -15: no wrapper).
+inline std::string deflated(const std::string& raw, int windowBits) {
   z_stream z{};
-  deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+  deflateInit2(&z, 6, Z_DEFLATED, windowBits, 8, Z_DEFAULT_STRATEGY);
   std::string out(deflateBound(&z, uLong(raw.size())) + 32, '\0');
   z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
   z.avail_in = uInt(raw.size());
@@ -35,21 +35,11 @@ inline std::string gzip(const std::string& raw) {
   deflateEnd(&z);
   return out;
 }
+// `raw` compressed as a gzip stream, as .nii.gz files and NRRD's gzip encoding hold it.
+inline std::string gzip(const std::string& raw) { return deflated(raw, 15 + 16); }
 
 // `raw` as a raw deflate stream (no wrapper), as a zip entry holds it.
-inline std::string rawDeflate(const std::string& raw) {
-  z_stream z{};
-  deflateInit2(&z, 6, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY);
-  std::string out(deflateBound(&z, uLong(raw.size())) + 32, '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(raw.data()));
-  z.avail_in = uInt(raw.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = uInt(out.size());
-  deflate(&z, Z_FINISH);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
-}
+inline std::string rawDeflate(const std::string& raw) { return deflated(raw, -15); }
 
 inline std::string le16(std::uint32_t v) { return {char(v & 0xff), char((v >> 8) & 0xff)}; }
 inline std::string le32(std::uint32_t v) { return le16(v & 0xffff) + le16(v >> 16); }
