@@ -30,6 +30,7 @@ install(FILES
   ${PROJECT_SOURCE_DIR}/engine/context.h
   ${PROJECT_SOURCE_DIR}/engine/resources.h
   ${PROJECT_SOURCE_DIR}/engine/host_view.h
+  ${PROJECT_SOURCE_DIR}/engine/device_workarounds.h
   ${PROJECT_SOURCE_DIR}/engine/splat_renderer.h
   ${PROJECT_SOURCE_DIR}/engine/compute_renderer.h
   DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/engine)

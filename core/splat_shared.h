@@ -39,6 +39,9 @@ using uint = std::uint32_t;
 #define PSPLAT_SPEC_FOOTPRINT 2
 #define PSPLAT_SPEC_PATH 3
 #define PSPLAT_SPEC_SHAPE 4
+// splat.vert only: llvmpipe's vector width, else 0 (engine/device_workarounds.h; 5-9 are
+// core/compute_shared.h's).
+#define PSPLAT_SPEC_LANE_BITS 10
 
 // Draw paths (specialization constant PSPLAT_SPEC_PATH). A point sprite is one vertex; splats
 // wider than the device's largest point, or whose centre lies off screen (a point is clipped by

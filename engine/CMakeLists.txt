@@ -8,6 +8,7 @@ add_library(psplat_engine STATIC
   context.cpp
   resources.cpp
   host_view.cpp
+  device_workarounds.cpp
   renderer_parts.cpp
   splat_renderer.cpp
   compute_renderer.cpp

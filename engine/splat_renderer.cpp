@@ -66,6 +66,8 @@ SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
       if ((type.propertyFlags & writableFlags) == writableFlags) largestWritable = std::max(largestWritable, heap);
     }
     staging_ = options_.forceStaging || (largestLocal > 0 && largestWritable < largestLocal / 2);
+    laneBits_ = llvmpipeVectorBits(ctx_.deviceName());
+    workarounds_ = rasterWorkarounds(ctx_.deviceName());
 
     vert_ = createShaderModule(ctx_, psplat_splat_vert_spv, sizeof(psplat_splat_vert_spv));
     frag_ = createShaderModule(ctx_, psplat_splat_frag_spv, sizeof(psplat_splat_frag_spv));
@@ -246,6 +248,7 @@ FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings&
   runs_.clear();
   FrameStats stats;
   stats.reusedPrepare = drawOrders_.lastWasHit();
+  stats.workarounds = workarounds_;
   for (std::size_t n = 0; n < order.entries.size(); ++n) {
     const DrawOrderEntry& entry = order.entries[n];
     out[n] = gpuSplat(scene, entry.index, view);
@@ -296,14 +299,14 @@ VkPipeline SplatRenderer::ensurePipeline(const RenderSettings& settings, std::ui
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
 
   const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
-  const std::uint32_t spec[5] = {std::uint32_t(settings.kernel), std::uint32_t(settings.aa),
-                                 std::uint32_t(settings.footprint), path, shape};
-  const VkSpecializationMapEntry entries[5] = {{PSPLAT_SPEC_KERNEL, 0, 4},
-                                               {PSPLAT_SPEC_AA, 4, 4},
-                                               {PSPLAT_SPEC_FOOTPRINT, 8, 4},
-                                               {PSPLAT_SPEC_PATH, 12, 4},
-                                               {PSPLAT_SPEC_SHAPE, 16, 4}};
-  VkSpecializationInfo specInfo{5, entries, sizeof(spec), spec};
+  // kLaneBits (splat.vert) makes each llvmpipe vector width's vertex shader a shader cache entry
+  // of its own (engine/device_workarounds.h); splat.frag does not declare it.
+  const std::uint32_t spec[6] = {std::uint32_t(settings.kernel), std::uint32_t(settings.aa),
+                                 std::uint32_t(settings.footprint), path, shape, laneBits_};
+  const VkSpecializationMapEntry entries[6] = {{PSPLAT_SPEC_KERNEL, 0, 4},    {PSPLAT_SPEC_AA, 4, 4},
+                                               {PSPLAT_SPEC_FOOTPRINT, 8, 4}, {PSPLAT_SPEC_PATH, 12, 4},
+                                               {PSPLAT_SPEC_SHAPE, 16, 4},    {PSPLAT_SPEC_LANE_BITS, 20, 4}};
+  VkSpecializationInfo specInfo{6, entries, sizeof(spec), spec};
   PipelineDesc desc;
   desc.layout = layout_.get();
   desc.vertex = vert_.get();

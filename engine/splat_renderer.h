@@ -11,12 +11,14 @@
 #pragma once
 
 #include <map>
+#include <string>
 #include <tuple>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
 #include "engine/context.h"
+#include "engine/device_workarounds.h"
 #include "engine/host_view.h"
 #include "engine/resources.h"
 #include "core/draw_order_cache.h"
@@ -58,6 +60,9 @@ struct FrameStats {
   std::uint64_t pixelEvaluations = 0;    // list entries times the tile's pixels: the most the tile pass evaluates
   std::uint64_t skippedEvaluations = 0;  // under: of those, skipped by early termination (after the frame)
   bool reusedPrepare = false;            // the view, scene and settings were the last frame's: the order (raster) or everything (compute) kept
+  // The driver defects the renderer worked around on this device (engine/device_workarounds.h):
+  // the raster renderer on lavapipe lists kLavapipeVectorWidthWorkaround; otherwise empty.
+  std::vector<std::string> workarounds;
 };
 
 // What a renderer draws into, fixed for its lifetime (its pipelines are made for it).
@@ -136,6 +141,9 @@ class SplatRenderer {
   const RendererOptions& options() const { return options_; }
   std::size_t pipelineCount() const { return pipelines_.size(); }
   std::uint32_t currentFrame() const { return frame_; }
+  // What this renderer works around on its device (rasterWorkarounds of the device's name),
+  // fixed at construction; each prepare()'s FrameStats::workarounds repeats it.
+  const std::vector<std::string>& workarounds() const { return workarounds_; }
   // Replaced footprint tables kept until every slot that may read them has begun again.
   std::size_t retiredBuffers() const { return retired_.size(); }
 
@@ -171,6 +179,8 @@ class SplatRenderer {
   RendererOptions options_;
   VkFormat format_;
   bool staging_ = false;  // splats in device-local memory the host cannot write
+  std::uint32_t laneBits_ = 0;  // splat.vert's kLaneBits: llvmpipeVectorBits of the device's name
+  std::vector<std::string> workarounds_;
   // Owned objects go in reverse order of declaration; a constructor that throws half-way
   // destroys those it had made.
   UniqueDescriptorSetLayout setLayout_;

@@ -8,6 +8,9 @@
 layout(std430, set = 0, binding = PSPLAT_BINDING_SPLATS) readonly buffer Splats { GpuSplat splats[]; };
 layout(std430, set = 0, binding = PSPLAT_BINDING_SHAPES) readonly buffer Shapes { GpuShape shapes[]; };
 
+// llvmpipe's vector width, 0 on other devices: see the end of main().
+layout(constant_id = PSPLAT_SPEC_LANE_BITS) const uint kLaneBits = 0u;
+
 layout(location = 0) flat out vec2 outCenter;  // sub-pixel centre, framebuffer pixels
 layout(location = 1) flat out float outRadius; // sphere: footprint radius, pixels
 layout(location = 2) flat out vec4 outColor;   // straight colour, alpha after Eq. 12 or the filter
@@ -50,4 +53,10 @@ void main() {
   outWhite0 = vec4(setup.awc, setup.depthOverFocal);
   outWhite1 = vec4(setup.ar, setup.lambdaC);
   outWhite2 = setup.ad;
+  // Mesa 22.3's on-disk shader cache keys llvmpipe's code without the vector width: a vertex
+  // shader cached at 256 bits and loaded at 128 writes 8 vertices a step into a buffer sized for
+  // steps of 4, corrupting the heap when a draw's vertex count modulo 8 is 1 to 4
+  // (docs/lavapipe.md#vector-widths). A test on kLaneBits that no vertex passes (no index is
+  // ~kLaneBits) makes each width's shader a cache entry of its own.
+  if (kLaneBits != 0u && uint(gl_VertexIndex) == ~kLaneBits) gl_PointSize = 0.0;
 }

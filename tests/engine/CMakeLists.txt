@@ -5,3 +5,5 @@ psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app)
 psplat_add_test(test_context SOURCES context_test.cpp LIBS psplat_app)
 psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp LIBS psplat_app psplat_hwmodel)
 add_dependencies(test_compute psplat)
+# The device-name parser of the lavapipe vector-width workaround: no device needed.
+psplat_add_test(test_device_workarounds SOURCES device_workarounds_test.cpp LIBS psplat_engine)
