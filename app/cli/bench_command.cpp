@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -93,6 +94,8 @@ int runBench(int argc, char** argv) {
       return timedScene ? *timedScene : makeBenchScene(std::size_t(count), diameter, size, 1);
     };
     auto ctx = Context::create(contextOptions);
+    if (std::find(backends.begin(), backends.end(), Backend::Raster) != backends.end())
+      noteWorkarounds(ctx->deviceName(), rasterWorkarounds(ctx->deviceName()));
     nlohmann::json results = nlohmann::json::array();
     // An untimed first case: the first renderer of a process runs markedly slower on llvmpipe
     // (measured: 200K splats at 219 ms a frame first, 43 ms for 150K after).

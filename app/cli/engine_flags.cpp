@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <string>
 
+#include "engine/device_workarounds.h"
+
 namespace psplat::cli {
 
 RenderOptions renderOptionsFrom(const SceneFlags& flags, TargetFormat format) {
@@ -34,6 +36,21 @@ void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context
   startGroup(app, "Engine options");
   addFormatFlag(app, format);
   addDeviceFlag(app, context);
+}
+
+void noteWorkarounds(const std::string& device, const std::vector<std::string>& workarounds) {
+  static bool noted = false;
+  if (noted || workarounds.empty()) return;
+  noted = true;
+  for (const std::string& w : workarounds) {
+    if (w == kLavapipeVectorWidthWorkaround)
+      std::fprintf(stderr,
+                   "psplat: Mesa's on-disk shader cache does not tell llvmpipe's vector widths apart, so psplat "
+                   "keys its vertex shader to this device's width, %u bits (docs/lavapipe.md#vector-widths)\n",
+                   llvmpipeVectorBits(device));
+    else
+      std::fprintf(stderr, "psplat: working around %s on %s\n", w.c_str(), device.c_str());
+  }
 }
 
 bool reportValidation(const Context& ctx, const char* command) {

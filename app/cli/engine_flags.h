@@ -4,9 +4,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/cli/scene_flags.h"
 #include "app/render.h"
+#include "engine/device_workarounds.h"
 
 namespace psplat::cli {
 
@@ -20,6 +22,11 @@ void addFormatFlag(CLI::App& app, TargetFormat& format);
 void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose = "");
 // Both, under the help heading "Engine options" (render and flythrough).
 void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context);
+
+// Say on standard error, once per process however many frames or renderers follow, what psplat
+// works around on the device named `device` (`workarounds`: FrameStats::workarounds, or
+// rasterWorkarounds of the device's name), one sentence each (docs/cli.md).
+void noteWorkarounds(const std::string& device, const std::vector<std::string>& workarounds);
 
 // Print every validation message and a closing sentence; true when there was any (exit code 3).
 bool reportValidation(const Context& ctx, const char* command);

@@ -72,6 +72,8 @@ int runFlythrough(int argc, char** argv) {
     path.rowBegin = rowBegin >= 0 ? std::uint32_t(rowBegin) : scene.image.height / 2 - std::min(25u, scene.image.height / 2);
     path.rowEnd = rowEnd >= 0 ? std::uint32_t(rowEnd) : std::min(scene.image.height, path.rowBegin + 50);
     auto ctx = Context::create(contextOptions);
+    if (resolveSettings(scene, options).backend == Backend::Raster)
+      noteWorkarounds(ctx->deviceName(), rasterWorkarounds(ctx->deviceName()));
     const FlythroughResult result = renderFlythrough(*ctx, scene, options, path, [&](int f) {
       if ((f + 1) % 10 == 0 || f + 1 == path.frames)
         std::fprintf(stderr, "psplat flythrough: frame %d of %d\n", f + 1, path.frames);

@@ -205,6 +205,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
     // The compute policy is the compute backend's arithmetic; the others model the rasterizer's.
     options.backend = f.computePolicy ? Backend::Compute : Backend::Raster;
     const RenderResult gpu = renderScene(*ctx, scene, options);
+    noteWorkarounds(gpu.device, gpu.stats.workarounds);
     if (reportValidation(*ctx, "hw")) return 3;
     const hw::TargetComparison cmp =
         hw::compareWithReadback(result, gpu.image.raw, int(bytesPerPixel(*target) / 4), config.formats);
@@ -213,6 +214,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
     stats["backend"] = toString(*options.backend);
     stats["gpu_mismatched_pixels"] = cmp.mismatchedPixels;
     stats["gpu_max_lsb_diff"] = cmp.maxLsbDiff;
+    stats["workarounds"] = gpu.stats.workarounds;
     std::printf("device           %s (%s target)\n", gpu.device.c_str(), toString(*target));
     std::printf("gpu_mismatched_pixels %zu", cmp.mismatchedPixels);
     if (cmp.mismatchedPixels)

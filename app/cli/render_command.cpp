@@ -35,6 +35,7 @@ int runRender(int argc, char** argv) {
 
     auto ctx = Context::create(contextOptions);
     const RenderResult result = renderScene(*ctx, scene, options);
+    noteWorkarounds(result.device, result.stats.workarounds);
     if (reportValidation(*ctx, "render")) return 3;
     writeImage(flags.output, result.image);
     if (!flags.stats.empty()) {
@@ -66,6 +67,7 @@ int runRender(int argc, char** argv) {
           {"prepare_ms", result.stats.prepareMs},
           {"gpu_ms", result.timings.gpuMs},
           {"readback_ms", result.timings.readbackMs},
+          {"workarounds", result.stats.workarounds},
       };
       writeTextFile(flags.stats, stats.dump(2) + "\n");
     }

@@ -182,6 +182,8 @@ int runTradeoff(int argc, char** argv) {
     }
 
     auto ctx = Context::create(contextOptions);
+    if (scene.backend == Backend::Raster)
+      noteWorkarounds(ctx->deviceName(), rasterWorkarounds(ctx->deviceName()));
     // The ground truth of each kernel the sweep uses (the other keys do not change it).
     std::map<KernelType, ref::GroundTruth> truths;
     nlohmann::json referenceJson = nlohmann::json::object();

@@ -89,6 +89,8 @@ int runView(int argc, char** argv) {
     viewer.run();
     const std::string summary = viewer.summary();
     viewer.close();
+    // The viewer switches backends on a key: the raster renderer may have drawn any frame.
+    noteWorkarounds(viewer.context().deviceName(), rasterWorkarounds(viewer.context().deviceName()));
     if (reportValidation(viewer.context(), "view")) return 3;
     if (!recordPath.empty()) {
       writeTextFile(recordPath, cameraPathText(viewer.cameras()));

@@ -60,6 +60,42 @@ TEST_F(CliTest, RendersASceneFileAndWritesStats) {
   EXPECT_NEAR(stats["k"].get<double>(), 12.0 / std::tan(M_PI / 6.0), 1e-9);  // (24/2)/tan(30 deg) * s
 }
 
+std::size_t occurrences(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size())) ++n;
+  return n;
+}
+
+// On lavapipe the raster renderer keys its vertex shader to llvmpipe's vector width
+// (docs/lavapipe.md#vector-widths): the user is told once, in one sentence naming Mesa's shader
+// cache and the width, however many frames are drawn, and the stats list the workaround; the
+// compute backend, which needs none, lists none and says nothing.
+TEST_F(CliTest, SaysOnceThatItKeysTheVertexShaderToLavapipesVectorWidth) {
+  const std::string scene = write("one.json", kOneSplat);
+  Outcome r = run("render " + scene + " -o " + path("out.png") + " --stats " + path("s.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto stats = nlohmann::json::parse(std::ifstream(path("s.json")));
+  const std::string device = stats["device"];
+  const std::size_t bits = device.rfind(", ");
+  if (device.rfind("llvmpipe", 0) != 0 || bits == std::string::npos)
+    GTEST_SKIP() << "the device is " << device << ", not lavapipe: psplat works around nothing there";
+  const std::string width = device.substr(bits + 2, device.size() - bits - 2 - std::string(" bits)").size());
+  const std::string sentence = "psplat: Mesa's on-disk shader cache does not tell llvmpipe's vector widths apart, so "
+                               "psplat keys its vertex shader to this device's width, " +
+                               width + " bits (docs/lavapipe.md#vector-widths)\n";
+  EXPECT_EQ(occurrences(r.output, sentence), 1u) << r.output;
+  EXPECT_EQ(stats["workarounds"], nlohmann::json::array({"lavapipe-vector-width-shader-cache"}));
+
+  r = run("flythrough " + scene + " --frames 12 -o " + path("strip.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(occurrences(r.output, "Mesa's on-disk shader cache"), 1u) << r.output;
+
+  r = run("render " + scene + " --backend compute -o " + path("c.png") + " --stats " + path("c.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(occurrences(r.output, "shader cache"), 0u) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(path("c.json")))["workarounds"], nlohmann::json::array());
+}
+
 // An 8-bit RGB PNG as psplat writes it, row 0 at the top.
 struct Rgb8 {
   int width = 0, height = 0;
