@@ -2,7 +2,8 @@
 # Run the whole psplat test suite: every test in build/ (render tests on lavapipe with the
 # Khronos validation layer on), then the data loaders again under AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-sanitize/. Builds what is missing first.
-#   ./test.sh                  the default suite
+#   ./test.sh                  the default suite: everything but the label exhaustive, so also the
+#                              render and GPU tests again at 128 bits (label vector128, docs/ci.md)
 #   ./test.sh -L exhaustive    also pass ctest arguments, e.g. a label
 set -euo pipefail
 cd "$(dirname "$0")"

@@ -24,6 +24,16 @@ function(psplat_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# psplat_test_at_vector_width(NAME BITS): NAME's tests once more, named "wBITS.<test>", with
+# LP_NATIVE_VECTOR_WIDTH=BITS in their environment and the label vectorBITS only, so that a
+# runner whose CPU has the other width runs them too (docs/ci.md; .ci/run runs
+# `ctest -L vector128`). Called after psplat_add_test(NAME ...) for the render and GPU tests;
+# an ENVIRONMENT that psplat_add_test gives its tests belongs beside LP_NATIVE_VECTOR_WIDTH here.
+function(psplat_test_at_vector_width name bits)
+  gtest_discover_tests(${name} TEST_PREFIX "w${bits}." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "vector${bits}" ENVIRONMENT "LP_NATIVE_VECTOR_WIDTH=${bits}")
+endfunction()
+
 # One folder per source folder (tests/core tests core/, ...); tests/common holds the fixtures
 # several of them share.
 add_subdirectory(model)

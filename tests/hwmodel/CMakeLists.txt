@@ -13,8 +13,10 @@ psplat_add_test(test_hwmodel
 # Against the Vulkan device (lavapipe in CI): needs the engine.
 if(TARGET psplat_engine)
   psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_loaders psplat_app)
+  psplat_test_at_vector_width(test_hwmodel_gpu 128)
   psplat_add_test(test_hw_cli SOURCES hw_cli_test.cpp LIBS nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
   add_dependencies(test_hw_cli psplat)
+  psplat_test_at_vector_width(test_hw_cli 128)
 endif()
 
 # Exact conversion checks against GMP rationals: small formats in the fast suite, every format
