@@ -13,3 +13,7 @@ find_package(ZLIB REQUIRED)
 psplat_add_test(test_compare SOURCES compare_test.cpp LIBS nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(test_compare psplat)
 psplat_test_at_vector_width(test_compare 128)
+# Determinism (docs/rendering.md#determinism): the same bytes across llvmpipe's thread counts and
+# vector widths, repeated runs and, where promised, the two backends. It sets the widths itself.
+psplat_add_test(test_determinism SOURCES determinism_test.cpp LIBS psplat_loaders nlohmann_json::nlohmann_json)
+add_dependencies(test_determinism psplat)

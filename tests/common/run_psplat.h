@@ -15,8 +15,10 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
-inline Outcome runPsplat(const std::string& args) {
-  const std::string command = std::string("PSPLAT_VALIDATION=1 ") + PSPLAT_BINARY_DIR + "/psplat " + args + " 2>&1";
+// `environment`, when given, is put before the program: "LP_NUM_THREADS=1 LP_NATIVE_VECTOR_WIDTH=128".
+inline Outcome runPsplat(const std::string& args, const std::string& environment = "") {
+  const std::string command =
+      "PSPLAT_VALIDATION=1 " + environment + (environment.empty() ? "" : " ") + PSPLAT_BINARY_DIR + "/psplat " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   Outcome out{-1, ""};
   if (!pipe) return out;
