@@ -10,6 +10,7 @@ add_library(psplat_engine STATIC
   commands.cpp
   readback.cpp
   host_view.cpp
+  device_workarounds.cpp
   renderer_parts.cpp
   splat_renderer.cpp
   compute_renderer.cpp

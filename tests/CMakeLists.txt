@@ -43,6 +43,22 @@ function(psplat_add_test name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${properties}")
 endfunction()
 
+# psplat_test_at_vector_width(NAME BITS): NAME's tests once more, named "wBITS.<test>", with
+# LP_NATIVE_VECTOR_WIDTH=BITS in their environment and the label vectorBITS only, so that a
+# runner whose CPU has the other width runs them too (docs/ci.md; .ci/run runs
+# `ctest -L vector128`). Called after psplat_add_test(NAME ...) for the render and GPU tests;
+# they draw on the same pinned device (PSPLAT_DEVICE) as NAME's own.
+function(psplat_test_at_vector_width name bits)
+  gtest_discover_tests(${name} TEST_PREFIX "w${bits}." TEST_LIST ${name}_w${bits}_TESTS DISCOVERY_TIMEOUT 60)
+  set(properties "${CMAKE_CURRENT_BINARY_DIR}/${name}_w${bits}_properties.cmake")
+  file(WRITE "${properties}"
+    "if(DEFINED ${name}_w${bits}_TESTS)\n"
+    "  set_tests_properties(\${${name}_w${bits}_TESTS} PROPERTIES LABELS \"vector${bits}\"\n"
+    "    ENVIRONMENT \"LP_NATIVE_VECTOR_WIDTH=${bits};PSPLAT_DEVICE=${PSPLAT_TEST_DEVICE}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${properties}")
+endfunction()
+
 # One folder per source folder (tests/core tests core/, ...); tests/common holds the fixtures
 # several of them share.
 add_subdirectory(model)

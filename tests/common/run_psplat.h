@@ -29,8 +29,10 @@ inline Outcome runCommand(const std::string& command) {
   return out;
 }
 
-inline Outcome runPsplat(const std::string& args) {
-  return runCommand(std::string("PSPLAT_VALIDATION=1 ") + PSPLAT_BINARY_DIR + "/psplat " + args);
+// `environment`, when given, is put before the program: "LP_NUM_THREADS=1 LP_NATIVE_VECTOR_WIDTH=128".
+inline Outcome runPsplat(const std::string& args, const std::string& environment = "") {
+  return runCommand("PSPLAT_VALIDATION=1 " + environment + (environment.empty() ? "" : " ") + PSPLAT_BINARY_DIR +
+                    "/psplat " + args);
 }
 
 }  // namespace psplat::test

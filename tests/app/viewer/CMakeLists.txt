@@ -6,3 +6,4 @@ psplat_add_test(test_viewer_parts SOURCES viewer_parts_test.cpp context_options_
   LABELS "fast;device")
 psplat_add_test(test_viewer SOURCES viewer_test.cpp LIBS psplat_app PNG::PNG OpenEXR::OpenEXR LABELS "fast;device")
 add_dependencies(test_viewer psplat)
+psplat_test_at_vector_width(test_viewer 128)
