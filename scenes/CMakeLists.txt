@@ -11,7 +11,10 @@ add_library(psplat_loaders STATIC
   loaders/raw_data.cpp
   loaders/nrrd.cpp
   loaders/nifti.cpp
+  loaders/tar.cpp
+  loaders/plist.cpp
   loaders/inv3.cpp
+  loaders/zip.cpp
   loaders/npz.cpp
   loaders/classification.cpp
   loaders/terrain.cpp

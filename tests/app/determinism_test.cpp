@@ -23,6 +23,7 @@
 
 #include "tests/common/random_scenes.h"
 #include "tests/common/run_psplat.h"
+#include "tests/common/scene_data.h"
 
 namespace {
 namespace fs = std::filesystem;

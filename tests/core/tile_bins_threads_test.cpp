@@ -54,7 +54,7 @@ bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
 // 160,000 splats: the binner gives a thread at least 20,000, so all 8 threads take part.
 TEST(TileBinnerThreads, WritesTheSameBytesOnOneThreeAndEightThreads) {
   for (const bool ellipsoids : {false, true}) {
-    Scene scene = psplat::test::randomSplats(11, 160000, ellipsoids);
+    Scene scene = psplat::test::randomSplats({.seed = 11, .count = 160000, .ellipsoids = ellipsoids});
     scene.image = {256, 192};
     // Spheres in the plane mapping, ellipsoids in the exact one (four shape texels each).
     const FootprintMode mapping = ellipsoids ? FootprintMode::Exact : FootprintMode::Plane;
