@@ -3,9 +3,9 @@
 # installed package (find_package(psplat CONFIG REQUIRED), psplat::engine), run it with the
 # validation layer on, and check its frame: the splats hidden behind the near mesh, visible in
 # front of the far one and over the background (tests/install/check_frame.cpp, built in
-# BUILD_DIR as psplat_check_host_frame). Then tests/install/engine_consumer, which links
+# BUILD_DIR as psplat_check_host_frame). Then examples/engine_only, which links
 # psplat::engine alone, configured with ZLIB, TinyGLTF and nlohmann_json disabled, must include
-# none of their headers; and tests/install/loaders_consumer asks for the component `loaders` (and an unknown
+# none of their headers; and examples/loaders asks for the component `loaders` (and an unknown
 # component, which must fail with a sentence naming it).
 #   tests/install/check_host_example.sh [BUILD_DIR [CHECKER]]     (default: build)
 set -euo pipefail
@@ -30,7 +30,7 @@ PSPLAT_VALIDATION=1 "$work/build/psplat_host_example" "$work/frame.png"
 # itself writes PNG, whose find module needs ZLIB, so a consumer of its own checks this).
 no_loader_deps=(-DCMAKE_DISABLE_FIND_PACKAGE_ZLIB=TRUE -DCMAKE_DISABLE_FIND_PACKAGE_TinyGLTF=TRUE
   -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=TRUE)
-cmake -S "$root/tests/install/engine_consumer" -B "$work/engine" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+cmake -S "$root/examples/engine_only" -B "$work/engine" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" "${no_loader_deps[@]}" >"$work/engine.log" 2>&1 || { cat "$work/engine.log"; exit 1; }
 cmake --build "$work/engine" >>"$work/engine.log" 2>&1 || { cat "$work/engine.log"; exit 1; }
 if [ ${#generator[@]} -gt 0 ]; then
@@ -40,12 +40,12 @@ fi
 PSPLAT_VALIDATION=1 "$work/engine/psplat_engine_consumer" >/dev/null
 
 # The optional component: found and linked on its own, and an unknown one refused by name.
-cmake -S "$root/tests/install/loaders_consumer" -B "$work/loaders" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+cmake -S "$root/examples/loaders" -B "$work/loaders" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/loaders.log" 2>&1 || { cat "$work/loaders.log"; exit 1; }
 cmake --build "$work/loaders" >>"$work/loaders.log" 2>&1 || { cat "$work/loaders.log"; exit 1; }
 count=$("$work/loaders/psplat_loaders_consumer")
 [ "$count" = "198204 splats" ] || { echo "check_host_example: the loaders component loaded '$count', not the checkerboard's 198204 splats"; exit 1; }
-if cmake -S "$root/tests/install/loaders_consumer" -B "$work/unknown" "${generator[@]}" -DPSPLAT_COMPONENT=nosuch \
+if cmake -S "$root/examples/loaders" -B "$work/unknown" "${generator[@]}" -DPSPLAT_COMPONENT=nosuch \
     -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/unknown.log" 2>&1; then
   echo "check_host_example: find_package(psplat COMPONENTS nosuch) succeeded"; exit 1
 fi

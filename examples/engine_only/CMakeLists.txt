@@ -1,6 +1,6 @@
-# A consumer of the installed psplat::engine alone (check_host_example.sh configures it with
-# ZLIB, TinyGLTF and nlohmann_json disabled): it must configure, build without any of their
-# headers, and run.
+# A host that links the installed psplat::engine alone: the engine needs Vulkan, GLM and
+# Threads, nothing else (tests/install/check_host_example.sh builds it with ZLIB, TinyGLTF and
+# nlohmann_json disabled and checks that it includes none of their headers).
 cmake_minimum_required(VERSION 3.22)
 project(psplat_engine_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)

@@ -1,4 +1,5 @@
-# A consumer of the installed package's optional component `loaders` (check_host_example.sh):
+# A program that reads scenes through the installed package's optional component `loaders`
+# (tests/install/check_host_example.sh builds and runs it):
 # find_package(psplat COMPONENTS <PSPLAT_COMPONENT>, default loaders), psplat::loaders linked
 # alone, a built-in scene loaded.
 cmake_minimum_required(VERSION 3.22)
