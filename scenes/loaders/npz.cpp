@@ -268,13 +268,12 @@ NpyArray parseNpy(const std::uint8_t* data, std::size_t size, const std::string&
 
 NpzArchive::NpzArchive(const std::uint8_t* data, std::size_t size, std::string origin)
     : data_(data), size_(size), origin_(std::move(origin)) {
-  for (const ZipEntry& z : loaders::detail::readZipDirectory(data_, size_, origin_))
-    entries_.push_back(Entry{z.name, z.flags, z.method, z.crc, z.compressedSize, z.size, z.localHeader});
+  entries_ = loaders::detail::readZipDirectory(data_, size_, origin_);
 }
 
 std::vector<std::string> NpzArchive::names() const {
   std::vector<std::string> out;
-  for (const Entry& e : entries_) {
+  for (const ZipEntry& e : entries_) {
     const bool npy = e.name.size() > 4 && e.name.compare(e.name.size() - 4, 4, ".npy") == 0;
     out.push_back(npy ? e.name.substr(0, e.name.size() - 4) : e.name);
   }
@@ -287,9 +286,8 @@ bool NpzArchive::has(const std::string& name) const {
   return false;
 }
 
-Bytes NpzArchive::contents(const Entry& e) const {
-  return loaders::detail::readZipEntry(
-      data_, size_, ZipEntry{e.name, e.flags, e.method, e.crc, e.compressedSize, e.size, e.localHeader}, origin_);
+Bytes NpzArchive::contents(const ZipEntry& e) const {
+  return loaders::detail::readZipEntry(data_, size_, e, origin_);
 }
 
 NpyArray NpzArchive::array(const std::string& name) const {

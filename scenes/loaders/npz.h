@@ -11,6 +11,7 @@
 
 #include "scenes/loaders/raw_data.h"
 #include "scenes/loaders/volume.h"
+#include "scenes/loaders/zip.h"
 
 namespace psplat {
 
@@ -39,18 +40,12 @@ class NpzArchive {
   Bytes npy(const std::string& name) const;
 
  private:
-  struct Entry {
-    std::string name;  // as stored, "elevation.npy"
-    std::uint16_t flags = 0, method = 0;
-    std::uint32_t crc = 0;
-    std::uint64_t compressedSize = 0, size = 0, localHeader = 0;
-  };
-  Bytes contents(const Entry& entry) const;
+  Bytes contents(const loaders::detail::ZipEntry& entry) const;
 
   const std::uint8_t* data_;
   std::size_t size_;
   std::string origin_;
-  std::vector<Entry> entries_;
+  std::vector<loaders::detail::ZipEntry> entries_;
 };
 
 // The height field in array `array` of a .npz in memory. Spacing: matplotlib's sample DEMs
