@@ -53,6 +53,9 @@ add_subdirectory(scenes)
 add_subdirectory(reference)
 add_subdirectory(hwmodel)
 if(PSPLAT_BUILD_ENGINE)
+  # The engine needs Vulkan's headers only (it loads the functions itself); the application and
+  # the tests link the loader.
+  find_package(Vulkan REQUIRED)
   add_subdirectory(shaders)
   add_subdirectory(engine)
   add_subdirectory(app)

@@ -17,7 +17,7 @@ add_library(psplat_app STATIC
 )
 target_include_directories(psplat_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_app
-  PUBLIC psplat_engine psplat_loaders
+  PUBLIC psplat_engine psplat_loaders Vulkan::Vulkan
   PRIVATE psplat_shaders PNG::PNG OpenEXR::OpenEXR)
 psplat_exact_float(psplat_app)
 

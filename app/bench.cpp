@@ -103,7 +103,7 @@ FillThroughput measureFill(Context& ctx, TargetFormat format, VkExtent2D extent,
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   VkPipelineLayout rawLayout = VK_NULL_HANDLE;
   PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &rawLayout));
-  const UniquePipelineLayout layout(device, rawLayout);
+  const UniquePipelineLayout layout(ctx, rawLayout);
   PipelineDesc desc;
   desc.layout = layout.get();
   desc.vertex = vert.get();

@@ -7,7 +7,7 @@
 #include "engine/context.h"
 #include "app/headless.h"
 #include "engine/splat_renderer.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

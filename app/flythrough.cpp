@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include "model/error.h"
 
 namespace psplat {
 

@@ -90,12 +90,12 @@ HeadlessTarget::~HeadlessTarget() {
 
 double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& recordInside,
                               const std::function<void(VkCommandBuffer)>& recordBefore) {
-  beginOneTimeCommands(cmd_);
+  beginOneTimeCommands(ctx_, cmd_);
   if (recordBefore) recordBefore(cmd_);
-  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+  imageBarrier(ctx_, cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-  beginRendering(cmd_, image_.view.get(), image_.extent, /*clear=*/true);
+  beginRendering(ctx_, cmd_, image_.view.get(), image_.extent, /*clear=*/true);
   recordInside(cmd_);
   vkCmdEndRendering(cmd_);
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
@@ -110,12 +110,12 @@ HeadlessTimings HeadlessTarget::draw(SplatRenderer& renderer) {
 }
 
 HeadlessTimings HeadlessTarget::draw(ComputeSplatRenderer& renderer) {
-  beginOneTimeCommands(cmd_);
-  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+  beginOneTimeCommands(ctx_, cmd_);
+  imageBarrier(ctx_, cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   renderer.record(cmd_, image_.image.get(), image_.extent);
   // Leave the target as the raster path does, so that readback() serves both.
-  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+  imageBarrier(ctx_, cmd_, image_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
@@ -127,8 +127,8 @@ HeadlessTimings HeadlessTarget::draw(ComputeSplatRenderer& renderer) {
 
 ImageData HeadlessTarget::readback(HeadlessTimings* timings) {
   const auto start = std::chrono::steady_clock::now();
-  beginOneTimeCommands(cmd_);
-  imageBarrier(cmd_, image_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+  beginOneTimeCommands(ctx_, cmd_);
+  imageBarrier(ctx_, cmd_, image_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   readback_.record(cmd_, image_.image.get());

@@ -15,6 +15,7 @@
 #include <png.h>
 
 #include "core/atomic_file.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace fs = std::filesystem;

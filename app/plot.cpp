@@ -7,7 +7,8 @@
 #include <cairo.h>
 
 #include "core/atomic_file.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat {
 namespace {

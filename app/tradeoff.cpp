@@ -1,4 +1,5 @@
 #include "app/tradeoff.h"
+#include "model/scene_checks.h"
 
 #include "engine/compute_renderer.h"
 
@@ -14,6 +15,7 @@
 #include "engine/splat_renderer.h"
 #include "hwmodel/splat_unit.h"
 #include "model/names.h"
+#include "model/error.h"
 
 namespace psplat::tradeoff {
 

@@ -16,7 +16,7 @@
 #include "engine/context.h"
 #include "app/headless.h"
 #include "reference/ground_truth.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat::tradeoff {
 

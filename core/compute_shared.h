@@ -14,7 +14,7 @@ namespace psplat::gpu {
 
 // Specialization constants beyond core/splat_shared.h's (ids 0-4). The workgroup is
 // TILE_X x TILE_Y pixels, a whole number of bins.
-#define PSPLAT_SPEC_COMPOSITE 5  // 0 over, 1 xray, 2 under (model/scene.h's Composite)
+#define PSPLAT_SPEC_COMPOSITE 5  // 0 over, 1 xray, 2 under (psplat/scene.h's Composite)
 #define PSPLAT_SPEC_OUTPUT 6     // PSPLAT_OUTPUT_*: how the tile pass packs its pixels
 #define PSPLAT_SPEC_TILE_X 7     // tile width = workgroup width, pixels
 #define PSPLAT_SPEC_TILE_Y 8     // tile height

@@ -145,8 +145,8 @@ void sortBackToFront(std::vector<DrawOrderEntry>& entries) {
 }
 
 void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
-                      double maxPointSize, DrawOrder& order, DrawOrderScratch& scratch) {
-  order.frame = makePrimitiveFrame(scene, settings);
+                      double maxPointSize, DrawOrder& order, DrawOrderScratch& scratch, const FrameCamera* camera) {
+  order.frame = makePrimitiveFrame(scene, settings, camera);
   const PrimitiveFrame& frame = order.frame;
   const View& view = frame.view;
   const std::size_t n = scene.splats.size();

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/primitive.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 
@@ -53,8 +53,10 @@ class DrawOrderScratch {
 
 // The same into `order`, reusing its storage and that of `scratch`: a caller that prepares
 // every frame allocates nothing once both are large enough.
+// `camera`: draw with it instead of the scene's own (core/primitive.h's FrameCamera).
 void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
-                      double maxPointSize, DrawOrder& order, DrawOrderScratch& scratch);
+                      double maxPointSize, DrawOrder& order, DrawOrderScratch& scratch,
+                      const FrameCamera* camera = nullptr);
 
 // Back to front by depth, equal depths in their present order: the `over` order. A stable
 // least-significant-digit radix sort on the float64 depth's bits (docs/performance.md measures

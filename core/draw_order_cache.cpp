@@ -61,23 +61,25 @@ std::uint64_t hashBytes(const void* data, std::size_t bytes) {
 }
 
 FrameKey::FrameKey(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
-                   double maxPointSize, std::span<const std::uint64_t> extra) {
+                   double maxPointSize, std::span<const std::uint64_t> extra, std::optional<std::uint64_t> revision,
+                   const FrameCamera* camera) {
   std::vector<std::uint64_t>& k = words_;
   k.reserve(32 + extra.size());
-  const Camera& c = scene.camera;
+  const Camera& c = camera ? camera->camera : scene.camera;
+  const ImageSize& image = camera ? camera->image : scene.image;
   put(k, c.eye);
   put(k, c.target);
   put(k, c.up);
   put(k, c.fovYDeg);
   put(k, c.nearDepth);
-  put(k, std::uint64_t(scene.image.width) << 32 | scene.image.height);
+  put(k, std::uint64_t(image.width) << 32 | image.height);
   put(k, scene.spacing);
   put(k, std::uint64_t(scene.kernel.type));
   put(k, scene.kernel.radius);
   put(k, std::uint64_t(scene.splats.size()));
-  put(k, hashBytes(scene.splats.data(), scene.splats.size() * sizeof(Splat)));
+  put(k, revision ? *revision : hashBytes(scene.splats.data(), scene.splats.size() * sizeof(Splat)));
   put(k, std::uint64_t(scene.shapes.size()));
-  put(k, hashBytes(scene.shapes.data(), scene.shapes.size() * sizeof(SplatShape)));
+  put(k, revision ? *revision : hashBytes(scene.shapes.data(), scene.shapes.size() * sizeof(SplatShape)));
   put(k, std::uint64_t(settings.aa));
   put(k, std::uint64_t(settings.footprint));
   put(k, std::uint64_t(settings.kernel));
@@ -90,13 +92,15 @@ FrameKey::FrameKey(const Scene& scene, const PrimitiveSettings& settings, Compos
 }
 
 const DrawOrder& DrawOrderCache::get(const Scene& scene, const PrimitiveSettings& settings, Composite composite,
-                                     bool showK, double maxPointSize, std::span<const std::uint64_t> extra) {
-  FrameKey key(scene, settings, composite, showK, maxPointSize, extra);
+                                     bool showK, double maxPointSize, std::span<const std::uint64_t> extra,
+                                     std::optional<std::uint64_t> revision, const FrameCamera* camera) {
+  FrameKey key(scene, settings, composite, showK, maxPointSize, extra, revision, camera);
   lastWasHit_ = key == key_;
   if (!lastWasHit_) {
+    ++generation_;
     // Invalid until prepared: an Error from a degenerate camera leaves nothing stale behind.
     key_ = FrameKey{};
-    prepareDrawOrder(scene, settings, composite, showK, maxPointSize, order_, scratch_);
+    prepareDrawOrder(scene, settings, composite, showK, maxPointSize, order_, scratch_, camera);
     key_ = std::move(key);
   }
   return order_;

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -20,12 +21,15 @@ namespace psplat {
 // its prepare depends on, such as the table size or the compute backend's tile and bin shape).
 // The scene's address and name are not part of it: two scenes of the same contents are the
 // same frame. Building one reads every splat and shape once (hashBytes); docs/rendering.md
-// measures it against the prepare it saves.
+// measures it against the prepare it saves. With `revision`, the splats and shapes are keyed
+// by that number instead (and their counts), read nowhere: the engine's renderers count
+// their scene's explicit updates (psplat/psplat.h's Renderer::update) so.
 class FrameKey {
  public:
   FrameKey() = default;  // matches no frame
   FrameKey(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK, double maxPointSize,
-           std::span<const std::uint64_t> extra = {});
+           std::span<const std::uint64_t> extra = {}, std::optional<std::uint64_t> revision = {},
+           const FrameCamera* camera = nullptr);
   bool operator==(const FrameKey& other) const = default;
 
  private:
@@ -44,7 +48,11 @@ class DrawOrderCache {
   // is needed after one. The reference stays valid until the next get() or the cache's
   // destruction.
   const DrawOrder& get(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
-                       double maxPointSize, std::span<const std::uint64_t> extra = {});
+                       double maxPointSize, std::span<const std::uint64_t> extra = {},
+                       std::optional<std::uint64_t> revision = {}, const FrameCamera* camera = nullptr);
+
+  // Counts the orders prepared (not kept): a holder of the last order's copy compares it.
+  std::uint64_t generation() const { return generation_; }
 
   // Whether the last get() returned the kept order without preparing (false before any get()).
   bool lastWasHit() const { return lastWasHit_; }
@@ -55,6 +63,7 @@ class DrawOrderCache {
  private:
   FrameKey key_;  // of the kept order; empty when there is none
   bool lastWasHit_ = false;
+  std::uint64_t generation_ = 0;
   DrawOrder order_;
   DrawOrderScratch scratch_;
 };

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/splat_math.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

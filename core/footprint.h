@@ -10,9 +10,11 @@
 // docs/kernels.md derives each function.
 #pragma once
 
+#include <psplat/settings.h>
+
 #include <vector>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 
@@ -49,6 +51,6 @@ double tableEnergy(const std::vector<double>& table);
 // Linear interpolation in the table as the fragment stage does it, in float64.
 double sampleTable(const std::vector<double>& table, double u);
 
-constexpr int kDefaultLutEntries = 4096;
+// kDefaultLutEntries (4096) is psplat/psplat.h's: the public RenderSettings' default.
 
 }  // namespace psplat

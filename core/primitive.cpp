@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/footprint.h"
+#include "model/error.h"
 
 namespace psplat {
 
@@ -39,9 +40,9 @@ double filterVariance(AAMode aa) {
   }
 }
 
-PrimitiveFrame makePrimitiveFrame(const Scene& scene, const PrimitiveSettings& settings) {
+PrimitiveFrame makePrimitiveFrame(const Scene& scene, const PrimitiveSettings& settings, const FrameCamera* camera) {
   PrimitiveFrame frame;
-  frame.view = makeView(scene.camera, scene.image);
+  frame.view = camera ? makeView(camera->camera, camera->image) : makeView(scene.camera, scene.image);
   frame.settings = settings;
   frame.spacing = scene.spacing;
   frame.k = kDistance(frame.view.focalPx, scene.spacing);
@@ -80,10 +81,22 @@ f64::SplatFrame splatFrame64(const PrimitiveFrame& frame) {
   return f;
 }
 
-gpu::GpuSplat gpuSplat(const Scene& scene, std::size_t index, const View& view) {
+glm::dvec3 sceneOrigin(const Scene& scene) { return scene.splats.empty() ? glm::dvec3(0.0) : scene.splats[0].position; }
+
+gpu::GpuSplat storedSplat(const Scene& scene, std::size_t index, const glm::dvec3& origin) {
   const Splat& s = scene.splats[index];
-  const float radius = s.radius > 0.0f ? s.radius : float(scene.kernel.radius);
-  return {glm::vec4(glm::vec3(s.position - view.eye), radius), glm::vec4(s.color, s.alpha)};
+  return {glm::vec4(glm::vec3(s.position - origin), s.radius > 0.0f ? s.radius : 0.0f), glm::vec4(s.color, s.alpha)};
+}
+
+glm::vec3 eyeOffset(const View& view, const glm::dvec3& origin) { return glm::vec3(view.eye - origin); }
+
+gpu::GpuSplat gpuSplat(const Scene& scene, std::size_t index, const View& view) {
+  const glm::dvec3 origin = sceneOrigin(scene);
+  gpu::GpuSplat g = storedSplat(scene, index, origin);
+  const glm::vec3 rel = glm::vec3(g.relPosition) - eyeOffset(view, origin);  // float32, as splat.vert
+  // Radius 0: the scene kernel's, which the vertex stage reads from FrameParams::lut.y.
+  g.relPosition = glm::vec4(rel, g.relPosition.w > 0.0f ? g.relPosition.w : float(scene.kernel.radius));
+  return g;
 }
 
 gpu::GpuShape gpuShape(const Scene& scene, std::size_t index) {

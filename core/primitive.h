@@ -10,7 +10,7 @@
 
 #include "core/splat_math.h"
 #include "core/splat_shared.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 
@@ -64,7 +64,15 @@ struct PrimitiveFrame {
   f64::SplatFrame math;       // the same in the shared mathematics' terms (splatFrame64)
 };
 
-PrimitiveFrame makePrimitiveFrame(const Scene& scene, const PrimitiveSettings& settings);
+// A camera and image size to draw a scene's splats with instead of the scene's own (a host's
+// camera, engine/host_view.h), so that the scene itself stays untouched.
+struct FrameCamera {
+  Camera camera;
+  ImageSize image;
+};
+
+PrimitiveFrame makePrimitiveFrame(const Scene& scene, const PrimitiveSettings& settings,
+                                  const FrameCamera* camera = nullptr);
 
 // The push constants the GPU's stages read, and the float32 frame they build from them (the
 // hardware model builds its frame the same way, so both start from the same floats).
@@ -72,7 +80,19 @@ gpu::FrameParams frameParams(const PrimitiveFrame& frame, int lutEntries);
 f32::SplatFrame splatFrame32(const gpu::FrameParams& params);
 f64::SplatFrame splatFrame64(const PrimitiveFrame& frame);
 
-// The float32 values the GPU's vertex stage reads for one splat (GpuSplat, GpuShape).
+// Where the device keeps a scene's positions relative to: its first splat's position (float64;
+// zero for an empty scene). The engine uploads each splat once as storedSplat(), in float32
+// relative to this origin, and the vertex stage subtracts the eye's float32 offset from the same
+// origin (eyeOffset): positions keep float32's precision relative to the scene's extent, where a
+// scene lies far from the world origin too.
+glm::dvec3 sceneOrigin(const Scene& scene);
+// storedSplat's radius is the splat's own, or 0 for the scene kernel's (read per frame, so an
+// edit of Scene::kernel needs no upload).
+gpu::GpuSplat storedSplat(const Scene& scene, std::size_t index, const glm::dvec3& origin);
+glm::vec3 eyeOffset(const View& view, const glm::dvec3& origin);
+// The float32 values the GPU's vertex stage works with for one splat: storedSplat's position
+// minus eyeOffset, one float32 subtraction per axis as the vertex stage makes it (GpuSplat's
+// relPosition, relative to the eye), and its GpuShape.
 gpu::GpuSplat gpuSplat(const Scene& scene, std::size_t index, const View& view);
 gpu::GpuShape gpuShape(const Scene& scene, std::size_t index);
 

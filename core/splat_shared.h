@@ -55,10 +55,12 @@ using uint = std::uint32_t;
 #define PSPLAT_BINDING_FOOTPRINT 1
 #define PSPLAT_BINDING_SHAPES 2
 
-// One splat as the vertex stage reads it (std430, 32 bytes).
-// relPosition.xyz: world position minus the eye, rounded to float32 on the CPU from float64, so
-// that scenes far from the origin keep their precision near the camera.
-// relPosition.w: world-space kernel radius r of this splat (for an ellipsoid: its largest semi-axis).
+// One splat as the device stores it (std430, 32 bytes), uploaded once.
+// relPosition.xyz: world position minus the scene's origin (core/primitive.h's sceneOrigin),
+// rounded to float32 on the CPU from float64; the vertex stage subtracts FrameParams::eye.
+// (core/primitive.h's gpuSplat returns the difference, relative to the eye, in this field.)
+// relPosition.w: world-space kernel radius r of this splat (for an ellipsoid: its largest semi-axis);
+// stored as 0 for the scene kernel's radius, which the vertex stage takes from FrameParams::lut.y.
 // colorAlpha: straight (not premultiplied) colour and the splat's peak opacity.
 struct GpuSplat {
   vec4 relPosition;
@@ -71,7 +73,12 @@ struct GpuShape {
   vec4 axis[3];
 };
 
-// Per-draw parameters (push constants, 96 bytes).
+// The raster backend's draw order (binding PSPLAT_BINDING_ORDER): one word per drawn splat, its
+// index in the scene, with PSPLAT_ORDER_AT_K set for the splats the paper's line at k marks.
+#define PSPLAT_BINDING_ORDER 3
+#define PSPLAT_ORDER_AT_K 0x80000000u
+
+// Per-draw parameters (push constants, 112 bytes).
 struct FrameParams {
   vec4 right;     // xyz: eye-space +x in world coordinates
   vec4 down;      // xyz: eye-space +y (image rows grow downward)
@@ -81,12 +88,14 @@ struct FrameParams {
                   // z: the kernel's per-axis variance in units of its radius squared, w: 0
   vec4 filterParams;  // x: the screen filter's variance in px^2 (ewa, mip); y, z: a host's depth of a
                       // centre at eye depth d is y + z / d (engine/host_view.h; else 0, 0); w: 0
+  vec4 eye;       // xyz: the eye minus the scene's origin, float32 (core/primitive.h's eyeOffset);
+                  // w: the grey of the splats at k (0 black; 1 white in X-ray mode)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuSplat) == 32, "GpuSplat must match std430");
 static_assert(sizeof(GpuShape) == 48, "GpuShape must match std430");
-static_assert(sizeof(FrameParams) == 96, "FrameParams must match the push-constant block");
+static_assert(sizeof(FrameParams) == 112, "FrameParams must match the push-constant block");
 }  // namespace psplat::gpu
 #endif
 

@@ -9,6 +9,7 @@
 #include "core/parallel.h"
 #include "core/primitive.h"
 #include "core/raster_rules.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

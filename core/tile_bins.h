@@ -20,7 +20,7 @@
 #include "core/draw_order.h"
 #include "core/splat_math.h"
 #include "core/splat_shared.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

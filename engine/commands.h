@@ -17,7 +17,7 @@ VkCommandBuffer allocateCommandBuffer(const Context& ctx, VkCommandPool pool);
 UniqueFence createFence(const Context& ctx, bool signalled = false);
 
 // Reset `cmd` and begin it for one submission.
-void beginOneTimeCommands(VkCommandBuffer cmd);
+void beginOneTimeCommands(const Context& ctx, VkCommandBuffer cmd);
 // Submit `cmd` (recorded and ended) alone with `fence`, reset first, without waiting.
 void submit(const Context& ctx, VkCommandBuffer cmd, VkFence fence);
 // The same, then wait for the fence: milliseconds from the submit to the fence.

@@ -11,6 +11,7 @@
 #include "core/primitive.h"
 #include "engine/vk_check.h"
 #include "splat_tiles_comp_spv.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {
@@ -62,12 +63,12 @@ UniquePipeline createComputePipeline(const Context& ctx, VkPipelineLayout layout
   info.stage.pSpecializationInfo = &spec;
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  return UniquePipeline(ctx.device(), pipeline);
+  PSPLAT_VK_CHECK(ctx.vk().CreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, ctx.allocationCallbacks(), &pipeline));
+  return UniquePipeline(ctx, pipeline);
 }
 
-void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, dstStage, dstAccess);
+void computeBarrier(const Context& ctx, VkCommandBuffer cmd, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  memoryBarrier(ctx, cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, dstStage, dstAccess);
 }
 
 template <class F>
@@ -79,9 +80,6 @@ const RendererOptions& checkOptions(const RendererOptions& options) {
   if (options.depthFormat != VK_FORMAT_UNDEFINED)
     throw Error("the compute backend has no depth test against a host's depth attachment (depth format " +
                 formatName(options.depthFormat) + "); draw with the raster backend (SplatRenderer) to test depth");
-  if (options.forceStaging)
-    throw Error("the compute backend has no staging upload (its buffers are host-visible); forceStaging is for "
-                "the raster backend");
   if (options.framesInFlight < 1 || options.framesInFlight > 8)
     throw Error("framesInFlight is " + std::to_string(options.framesInFlight) + "; it must lie between 1 and 8");
   return options;
@@ -108,8 +106,37 @@ ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, const RendererOptions& 
   });
 }
 
-ComputeSplatRenderer::~ComputeSplatRenderer() {
-  vkDeviceWaitIdle(ctx_.device());  // then the members destroy their objects
+ComputeSplatRenderer::~ComputeSplatRenderer() = default;
+
+// What each binding's memory is for: the tile pass's own scratch and output stay on the device,
+// the counters come back to the host, and the rest the host writes each prepared frame.
+MemoryUse ComputeSplatRenderer::memoryUse(std::uint32_t binding) {
+  switch (binding) {
+    case PSPLAT_CBINDING_PIXELS:
+    case PSPLAT_CBINDING_ACCUMULATION: return MemoryUse::DeviceOnly;
+    case PSPLAT_CBINDING_SKIPPED: return MemoryUse::Readback;
+    default: return MemoryUse::HostWrite;
+  }
+}
+
+void ComputeSplatRenderer::setScene(const Scene& scene) {
+  adoptedHash_.reset();
+  scene_ = &scene;
+  sceneSplats_ = scene.splats.size();
+  sceneShapes_ = scene.shapes.size();
+  ++revision_;
+}
+
+void ComputeSplatRenderer::update(std::size_t first, std::size_t count) {
+  guarded("update", [&] {
+    if (!scene_) throw Error("ComputeSplatRenderer::update was called with no scene; call setScene(scene) first");
+    if (first > sceneSplats_ || count > sceneSplats_ - first)
+      throw Error("the update range [" + std::to_string(first) + ", " + std::to_string(first + count) +
+                  ") lies outside the scene's " + std::to_string(sceneSplats_) + " splats");
+    // The set-up is made from the scene on the CPU each prepared frame: a new revision is all.
+    ++revision_;
+    adoptedHash_.reset();
+  });
 }
 
 void ComputeSplatRenderer::ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes,
@@ -125,10 +152,10 @@ void ComputeSplatRenderer::ensureBuffer(FrameSlot& slot, std::uint32_t binding, 
   const std::size_t capacity = std::max(bytes, std::size_t(buffer.size) * 3 / 2);
   slot.views[binding] = UniqueBufferView{};
   buffer = Buffer{};  // the old one goes first (memory); a failed creation leaves an empty one
-  buffer = createHostBuffer(ctx_, capacity,
-                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                            purpose);
+  buffer = createBuffer(ctx_, capacity,
+                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                        memoryUse(binding), purpose);
 }
 
 void ComputeSplatRenderer::ensureFootprintTables(FrameSlot& slot, int entries) {
@@ -137,7 +164,7 @@ void ComputeSplatRenderer::ensureFootprintTables(FrameSlot& slot, int entries) {
   // Texel i of a kernel's table holds its entries i and i + 1: the tile pass interpolates
   // between the two with one fetch where two cost 12 of 65 ms (400k splats, llvmpipe).
   ensureBuffer(slot, PSPLAT_CBINDING_FOOTPRINT, 2 * sizeof(float) * entries * PSPLAT_KERNEL_COUNT, "footprint tables");
-  float* out = static_cast<float*>(slot.buffers[PSPLAT_CBINDING_FOOTPRINT].mapped);
+  float* out = static_cast<float*>(slot.buffers[PSPLAT_CBINDING_FOOTPRINT].mapped);  // flushed with the frame
   for (KernelType type : {KernelType::Gaussian, KernelType::Cubic}) {
     const std::vector<double> values = footprintTable(type, entries);
     float* pairs = out + 2 * std::size_t(type) * entries;
@@ -163,8 +190,34 @@ void ComputeSplatRenderer::invalidate() {
   for (FrameSlot& slot : slots_) slot.key = FrameKey{};
 }
 
+FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings) {
+  return guarded("prepare", [&] { return prepareFrame(settings, nullptr); });
+}
+
+FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings, const HostView& view) {
+  return guarded("prepare", [&] {
+    const HostCamera host = hostCamera(view);
+    const FrameCamera camera{host.camera, host.image};
+    return prepareFrame(settings, &camera);
+  });
+}
+
+void ComputeSplatRenderer::adopt(const Scene& scene) {
+  // The older forms see another scene, or an edit in place of this one, by its contents.
+  const std::uint64_t hash = sceneContentHash(scene);
+  if (adoptedHash_ && *adoptedHash_ == hash) {  // the same contents (another copy of them too): the same splats
+    scene_ = &scene;
+    return;
+  }
+  setScene(scene);
+  adoptedHash_ = hash;
+}
+
 FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
-  return guarded("prepare", [&] { return prepareFrame(scene, settings); });
+  return guarded("prepare", [&] {
+    adopt(scene);
+    return prepareFrame(settings, nullptr);
+  });
 }
 
 FrameStats ComputeSplatRenderer::prepare(Scene& scene, const RenderSettings& settings, const HostView& view) {
@@ -172,11 +225,15 @@ FrameStats ComputeSplatRenderer::prepare(Scene& scene, const RenderSettings& set
     const HostCamera host = hostCamera(view);
     scene.camera = host.camera;
     scene.image = host.image;
-    return prepareFrame(scene, settings);
+    adopt(scene);
+    return prepareFrame(settings, nullptr);
   });
 }
 
-FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSettings& settings) {
+FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, const FrameCamera* camera) {
+  if (!scene_) throw Error("ComputeSplatRenderer::prepare was called with no scene; call setScene(scene) first");
+  const Scene& scene = *scene_;
+  const ImageSize& image = camera ? camera->image : scene.image;
   const auto start = std::chrono::steady_clock::now();
   // A renderer never told its frame slot (the headless path) reuses its slot, whose last
   // command buffer the caller has waited for. One that was told must be told every frame.
@@ -187,11 +244,11 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   slot.prepared = false;
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
   binLayout(settings, {1, 1});  // its refusals of a bad tile size or bin width
-  if (scene.image.width == 0 || scene.image.height == 0)
-    throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+  if (image.width == 0 || image.height == 0)
+    throw Error("the image size is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                 "; both sides must be at least one pixel");
-  // The slot's last frame, unchanged (FrameKey: camera, image, every splat and shape, settings).
-  FrameKey key = frameKey(scene, settings, ctx_);
+  // The slot's last frame, unchanged (FrameKey: camera, image, settings, the scene's revision).
+  FrameKey key = frameKey(scene, settings, ctx_, revision_, camera);
   if (key == slot.key) {
     FrameStats stats = slot.stats;
     stats.reusedPrepare = true;
@@ -205,13 +262,13 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   slot.settings = settings;
   const auto orderStart = std::chrono::steady_clock::now();
   prepareDrawOrder(scene, primitiveSettings(settings), settings.composite, settings.showK, ctx_.maxPointSize(), order_,
-                   orderScratch_);
+                   orderScratch_, camera);
   const DrawOrder& order = order_;
   const View& view = order.frame.view;
   slot.ellipsoids = order.frame.ellipsoids;
   const std::size_t n = order.entries.size();
   slot.params = frameParams(order.frame, settings.lutEntries);
-  slot.extent = {scene.image.width, scene.image.height};
+  slot.extent = {image.width, image.height};
 
   FrameStats stats;
   for (const DrawOrderEntry& entry : order.entries) (entry.path == DrawPath::Quad ? stats.quadPath : stats.pointPath)++;
@@ -236,15 +293,19 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   slot.tileWidth = layout.tileWidth;
   slot.tileHeight = layout.tileHeight;
   TileStorage storage;
+  std::uint64_t uploaded = 0;
   storage.records = [&](std::size_t records) {
+    uploaded += records * sizeof(gpu::TileSplat);
     ensureBuffer(slot, PSPLAT_CBINDING_SPLATS, records * sizeof(gpu::TileSplat), "splat set-up buffer");
     return static_cast<gpu::TileSplat*>(slot.buffers[PSPLAT_CBINDING_SPLATS].mapped);
   };
   storage.shapes = [&](std::size_t texels) {
+    uploaded += texels * sizeof(glm::vec4);
     ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, texels * sizeof(glm::vec4), "ellipsoid set-up buffer");
     return static_cast<glm::vec4*>(slot.buffers[PSPLAT_CBINDING_SHAPES].mapped);
   };
   storage.list = [&](std::size_t entries) {
+    uploaded += entries * sizeof(std::uint32_t);
     ensureBuffer(slot, PSPLAT_CBINDING_LIST, entries * sizeof(std::uint32_t), "bin lists");
     return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
   };
@@ -265,6 +326,10 @@ FrameStats ComputeSplatRenderer::prepareFrame(const Scene& scene, const RenderSe
   ensureBuffer(slot, PSPLAT_CBINDING_PARAMS, sizeof(gpu::ComputeParams), "compute parameters");
   const gpu::ComputeParams params{layout.binsX(), slot.passes, 0, 0};
   std::memcpy(slot.buffers[PSPLAT_CBINDING_PARAMS].mapped, &params, sizeof(params));
+  // What the host wrote becomes visible to the device (a no-op where memory is coherent).
+  for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b)
+    if (memoryUse(b) == MemoryUse::HostWrite) slot.buffers[b].flush();
+  stats.bytesUploaded = uploaded + bins_.ranges.size() * sizeof(std::uint32_t) + sizeof(params);
 
   stats.splatsInput = scene.splats.size();
   stats.splatsDrawn = n;
@@ -363,12 +428,12 @@ void ComputeSplatRenderer::writeDescriptors(FrameSlot& slot) {
     viewInfo.range = texels * texelBytes(format);
     VkBufferView view = VK_NULL_HANDLE;
     slot.views[b] = UniqueBufferView{};
-    PSPLAT_VK_CHECK(vkCreateBufferView(ctx_.device(), &viewInfo, nullptr, &view));
-    slot.views[b] = UniqueBufferView(ctx_.device(), view);
+    PSPLAT_VK_CHECK(ctx_.vk().CreateBufferView(ctx_.device(), &viewInfo, ctx_.allocationCallbacks(), &view));
+    slot.views[b] = UniqueBufferView(ctx_, view);
     views[b] = view;
     writes[b].pTexelBufferView = &views[b];
   }
-  vkUpdateDescriptorSets(ctx_.device(), PSPLAT_CBINDING_COUNT, writes, 0, nullptr);
+  ctx_.vk().UpdateDescriptorSets(ctx_.device(), PSPLAT_CBINDING_COUNT, writes, 0, nullptr);
   slot.descriptorsDirty = false;
 }
 
@@ -389,24 +454,24 @@ void ComputeSplatRenderer::recordFrame(VkCommandBuffer cmd, VkImage target, VkEx
                 " but the prepared scene is " + std::to_string(slot.extent.width) + "x" +
                 std::to_string(slot.extent.height));
   if (target == VK_NULL_HANDLE) throw Error("ComputeSplatRenderer::record was given a null target image");
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &slot.set, 0, nullptr);
-  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(slot.params), &slot.params);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, slot.pipeline);
+  ctx_.vk().CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &slot.set, 0, nullptr);
+  ctx_.vk().CmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(slot.params), &slot.params);
+  ctx_.vk().CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, slot.pipeline);
   for (std::uint32_t pass = 0; pass < slot.passes; ++pass) {
     if (pass > 0)
-      computeBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+      computeBarrier(ctx_, cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    vkCmdDispatchBase(cmd, 0, 0, pass, (slot.extent.width + slot.tileWidth - 1) / slot.tileWidth,
+    ctx_.vk().CmdDispatchBase(cmd, 0, 0, pass, (slot.extent.width + slot.tileWidth - 1) / slot.tileWidth,
                       (slot.extent.height + slot.tileHeight - 1) / slot.tileHeight, 1);  // gl_WorkGroupID.z = pass
   }
   // The copy below reads the pixels; the host reads the skipped-evaluation counters
   // (collectFrameStats) after the fence, which alone makes no device write visible to it.
-  computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
+  computeBarrier(ctx_, cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {extent.width, extent.height, 1};
-  vkCmdCopyBufferToImage(cmd, slot.buffers[PSPLAT_CBINDING_PIXELS].buffer.get(), target,
+  ctx_.vk().CmdCopyBufferToImage(cmd, slot.buffers[PSPLAT_CBINDING_PIXELS].buffer.get(), target,
                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 }
 
@@ -414,6 +479,7 @@ void ComputeSplatRenderer::collectFrameStats(FrameStats& stats) const {
   stats.skippedEvaluations = 0;
   const FrameSlot& slot = slots_[frame_];
   if (slot.settings.composite != Composite::Under || !slot.buffers[PSPLAT_CBINDING_SKIPPED].mapped) return;
+  slot.buffers[PSPLAT_CBINDING_SKIPPED].invalidate();
   const auto* skipped = static_cast<const std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_SKIPPED].mapped);
   const std::size_t pixels = std::size_t(slot.extent.width) * slot.extent.height;
   std::uint64_t sum = 0;

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -21,7 +22,7 @@
 #include "engine/host_view.h"
 #include "engine/resources.h"
 #include "engine/splat_renderer.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 
@@ -36,12 +37,19 @@ class ComputeSplatRenderer {
   ComputeSplatRenderer(Context& ctx, VkFormat colorFormat);
   // The host form (docs/embedding.md, "Either backend"): colorFormat and framesInFlight as for
   // SplatRenderer. The compute backend has no depth test: a depth format is refused with an
-  // Error (the raster backend has one), and so is forceStaging (its buffers are host-visible).
+  // Error (the raster backend has one). forceStaging changes nothing here: the set-up is
+  // host-written every prepared frame, into memory the device reads where it is.
   ComputeSplatRenderer(Context& ctx, const RendererOptions& options);
-  ~ComputeSplatRenderer();  // waits for the device to be idle: destroy it between frames
+  ~ComputeSplatRenderer();  // waits for nothing: destroy it once its submissions have completed
   ComputeSplatRenderer(const ComputeSplatRenderer&) = delete;
   ComputeSplatRenderer& operator=(const ComputeSplatRenderer&) = delete;
 
+  // The scene, kept by reference, as SplatRenderer's: the set-up is made from it on the CPU each
+  // prepared frame; update() says it was edited (a new revision: the next frame prepares).
+  void setScene(const Scene& scene);
+  void update(std::size_t first, std::size_t count);
+  void updateAll() { update(0, sceneSplats_); }
+  const Scene* scene() const { return scene_; }
   // Compile the tile pipelines `settings` can need (spheres, and ellipsoids unless
   // settings.spheres, at settings' tile size), outside any command buffer. A frame whose
   // settings were warmed up never compiles; one that was not compiles at prepare(), never in
@@ -59,9 +67,12 @@ class ComputeSplatRenderer {
   // spacing, kernel, every splat and shape, and the settings), nothing is redone and
   // stats.reusedPrepare is set; an edit in place of any of them prepares again. invalidate()
   // makes the next prepare() of every slot start afresh (to time a prepare).
+  FrameStats prepare(const RenderSettings& settings);
+  // The same for a host's camera (hostCamera, with its refusals). There is no depth test.
+  FrameStats prepare(const RenderSettings& settings, const HostView& view);
+  // The older forms, as SplatRenderer's: `scene` becomes the set scene when it is another object
+  // or its contents changed (sceneContentHash).
   FrameStats prepare(const Scene& scene, const RenderSettings& settings);
-  // The same for a host's camera: scene.camera and scene.image are set from `view` (hostCamera,
-  // with its refusals), as SplatRenderer's form does. There is no depth test.
   FrameStats prepare(Scene& scene, const RenderSettings& settings, const HostView& view);
   void invalidate();
 
@@ -85,12 +96,11 @@ class ComputeSplatRenderer {
   std::uint32_t framesInFlight() const { return std::uint32_t(slots_.size()); }
 
  private:
-  using UniqueBufferView = DeviceObject<VkBufferView, vkDestroyBufferView>;
   // One frame slot's buffers, views and descriptor set, and what it last prepared; only the
   // slot's own submissions read them, so replacing one never waits on the device.
   struct FrameSlot {
-    // One buffer per binding (PSPLAT_CBINDING_*), grown as needed; all host-visible (lavapipe's
-    // memory is the host's; a discrete GPU would keep setup, lists and pixels device-local).
+    // One buffer per binding (PSPLAT_CBINDING_*), grown as needed, in memory for its use
+    // (memoryUse: pixels and accumulation device-only, counters read back, the rest host-written).
     // The footprint tables are per slot too: a few kilobytes, and no slot's change of table
     // can touch what another slot's pending submission reads.
     std::array<Buffer, PSPLAT_CBINDING_COUNT> buffers;
@@ -113,16 +123,22 @@ class ComputeSplatRenderer {
   };
   using PipelineKey = std::array<std::uint32_t, 9>;
   static BinLayout binLayout(const RenderSettings& settings, VkExtent2D extent);
+  static MemoryUse memoryUse(std::uint32_t binding);
   PipelineKey pipelineKey(const RenderSettings& settings, bool ellipsoids) const;
   VkPipeline ensurePipeline(const RenderSettings& settings, bool ellipsoids);
   void ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes, const char* purpose);
   void ensureFootprintTables(FrameSlot& slot, int entries);
   void writeDescriptors(FrameSlot& slot);
-  FrameStats prepareFrame(const Scene& scene, const RenderSettings& settings);
+  FrameStats prepareFrame(const RenderSettings& settings, const FrameCamera* camera);
+  void adopt(const Scene& scene);
   void recordFrame(VkCommandBuffer cmd, VkImage target, VkExtent2D extent);
 
   Context& ctx_;
   VkFormat format_;
+  const Scene* scene_ = nullptr;
+  std::size_t sceneSplats_ = 0, sceneShapes_ = 0;
+  std::uint64_t revision_ = 0;  // counts setScene and update
+  std::optional<std::uint64_t> adoptedHash_;  // the older forms' sceneContentHash at setScene
   std::uint32_t output_;  // PSPLAT_OUTPUT_*
   UniqueDescriptorSetLayout setLayout_;
   UniquePipelineLayout layout_;

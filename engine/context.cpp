@@ -7,6 +7,8 @@
 #include <string>
 
 #include "engine/vk_check.h"
+#include "engine/vma.h"
+#include "model/error.h"
 
 namespace psplat {
 
@@ -43,11 +45,11 @@ std::string refusalReason(const DeviceSupport& s) {
 
 namespace {
 
-bool hasLayer(const char* name) {
+bool hasLayer(const VulkanFunctions& vk, const char* name) {
   std::uint32_t count = 0;
-  vkEnumerateInstanceLayerProperties(&count, nullptr);
+  vk.EnumerateInstanceLayerProperties(&count, nullptr);
   std::vector<VkLayerProperties> layers(count);
-  vkEnumerateInstanceLayerProperties(&count, layers.data());
+  vk.EnumerateInstanceLayerProperties(&count, layers.data());
   for (const auto& l : layers)
     if (std::strcmp(l.layerName, name) == 0) return true;
   return false;
@@ -69,23 +71,23 @@ int typeScore(VkPhysicalDeviceType type) {
 }
 
 // What psplat needs of `device`. Sets `family` to its graphics queue.
-DeviceSupport support(VkPhysicalDevice device, std::uint32_t& family) {
+DeviceSupport support(const VulkanFunctions& vk, VkPhysicalDevice device, std::uint32_t& family) {
   DeviceSupport s;
   VkPhysicalDeviceProperties props;
-  vkGetPhysicalDeviceProperties(device, &props);
+  vk.GetPhysicalDeviceProperties(device, &props);
   s.apiVersion = props.apiVersion;
   if (props.apiVersion >= VK_API_VERSION_1_3) {  // a 1.2 device does not know the 1.3 feature struct
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
-    vkGetPhysicalDeviceFeatures2(device, &features);
+    vk.GetPhysicalDeviceFeatures2(device, &features);
     s.largePoints = features.features.largePoints;
     s.dynamicRendering = f13.dynamicRendering;
     s.synchronization2 = f13.synchronization2;
   }
   std::uint32_t count = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+  vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);
-  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+  vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
   for (std::uint32_t i = 0; i < count && !s.graphicsQueue; ++i)
     if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
       family = i;
@@ -94,24 +96,26 @@ DeviceSupport support(VkPhysicalDevice device, std::uint32_t& family) {
   return s;
 }
 
-std::string refusal(VkPhysicalDevice device, std::uint32_t& family) { return refusalReason(support(device, family)); }
+std::string refusal(const VulkanFunctions& vk, VkPhysicalDevice device, std::uint32_t& family) {
+  return refusalReason(support(vk, device, family));
+}
 
 // What `options` asks of a device beyond psplat's needs: its device extensions, and a graphics
 // queue that passes presentSupport (which then becomes `family`). "" when it has them.
-std::string optionsRefusal(const ContextOptions& options, VkInstance instance, VkPhysicalDevice device,
+std::string optionsRefusal(const VulkanFunctions& vk, const ContextOptions& options, VkInstance instance, VkPhysicalDevice device,
                            std::uint32_t& family) {
   std::uint32_t count = 0;
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  vk.EnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
   std::vector<VkExtensionProperties> available(count);
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, available.data());
+  vk.EnumerateDeviceExtensionProperties(device, nullptr, &count, available.data());
   std::vector<std::string> missing;
   for (const std::string& name : options.deviceExtensions)
     if (std::none_of(available.begin(), available.end(), [&](const VkExtensionProperties& e) { return name == e.extensionName; }))
       missing.push_back("the " + name + " extension");
   if (options.presentSupport) {
-    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+    vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
-    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+    vk.GetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
     bool found = false;
     for (std::uint32_t i = 0; i < count && !found; ++i)
       if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && options.presentSupport(instance, device, i)) {
@@ -141,10 +145,12 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
 std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   std::unique_ptr<Context> ctx(new Context);
   ctx->owned_ = true;
+  VulkanFunctions& vk = ctx->vk_;
+  vk.loadLoader(systemGetInstanceProcAddr(), "the system loader libvulkan.so.1");
 
   std::vector<const char*> layers, extensions;
   if (options.validation) {
-    if (!hasLayer("VK_LAYER_KHRONOS_validation"))
+    if (!hasLayer(vk, "VK_LAYER_KHRONOS_validation"))
       throw Error("Vulkan validation was asked for, but VK_LAYER_KHRONOS_validation is not installed "
                   "(Debian package vulkan-validationlayers)");
     layers.push_back("VK_LAYER_KHRONOS_validation");
@@ -169,7 +175,7 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = std::uint32_t(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
-  const VkResult created = vkCreateInstance(&info, nullptr, &ctx->instance_);
+  const VkResult created = vk.CreateInstance(&info, nullptr, &ctx->instance_);
   if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
     throw Error("no Vulkan driver is installed (on Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
   if (created == VK_ERROR_EXTENSION_NOT_PRESENT && !options.instanceExtensions.empty()) {
@@ -178,16 +184,16 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
     throw Error("the Vulkan driver lacks an instance extension among those asked for (" + names + ")");
   }
   PSPLAT_VK_CHECK(created);
+  vk.loadInstance(ctx->instance_);
   if (options.validation) {
-    auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
-    PSPLAT_VK_CHECK(createMessenger(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_));
+    if (!vk.CreateDebugUtilsMessengerEXT) throw Error("the Vulkan loader returned no vkCreateDebugUtilsMessengerEXT");
+    PSPLAT_VK_CHECK(vk.CreateDebugUtilsMessengerEXT(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_));
   }
 
   std::uint32_t count = 0;
-  PSPLAT_VK_CHECK(vkEnumeratePhysicalDevices(ctx->instance_, &count, nullptr));
+  PSPLAT_VK_CHECK(vk.EnumeratePhysicalDevices(ctx->instance_, &count, nullptr));
   std::vector<VkPhysicalDevice> devices(count);
-  PSPLAT_VK_CHECK(vkEnumeratePhysicalDevices(ctx->instance_, &count, devices.data()));
+  PSPLAT_VK_CHECK(vk.EnumeratePhysicalDevices(ctx->instance_, &count, devices.data()));
   if (devices.empty())
     throw Error("Vulkan found no device (on Debian: apt-get install mesa-vulkan-drivers for lavapipe)");
 
@@ -195,13 +201,13 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   int bestScore = -1;
   for (VkPhysicalDevice device : devices) {
     VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(device, &props);
+    vk.GetPhysicalDeviceProperties(device, &props);
     const std::string name = props.deviceName;
     available += (available.empty() ? "" : ", ") + ("\"" + name + "\"");
     if (!options.deviceName.empty() && lower(name).find(lower(options.deviceName)) == std::string::npos) continue;
     std::uint32_t family = 0;
-    std::string why = refusal(device, family);
-    if (why.empty()) why = optionsRefusal(options, ctx->instance_, device, family);
+    std::string why = refusal(vk, device, family);
+    if (why.empty()) why = optionsRefusal(vk, options, ctx->instance_, device, family);
     if (!why.empty()) {
       refused += (refused.empty() ? "" : "; ") + ("\"" + name + "\" was refused: " + why);
       continue;
@@ -213,13 +219,10 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
     }
   }
   if (ctx->physicalDevice_ == VK_NULL_HANDLE) {
-    if (!refused.empty()) throw Error("no usable Vulkan device: " + refused);
+    if (!refused.empty()) throw Error("no usable Vulkan device: " + refused, Error::Kind::Unsupported);
     throw Error("no Vulkan device matches " + options.deviceNameSource + " \"" + options.deviceName +
                 "\"; available: " + available);
   }
-  vkGetPhysicalDeviceProperties(ctx->physicalDevice_, &ctx->properties_);
-  vkGetPhysicalDeviceMemoryProperties(ctx->physicalDevice_, &ctx->memoryProperties_);
-
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   queueInfo.queueFamilyIndex = ctx->queueFamily_;
@@ -236,57 +239,110 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   deviceInfo.pQueueCreateInfos = &queueInfo;
   std::vector<const char*> deviceExtensions;
   for (const std::string& name : options.deviceExtensions) deviceExtensions.push_back(name.c_str());
+  // VK_EXT_memory_budget where the device has it: VMA then reports the driver's budgets.
+  {
+    std::uint32_t count = 0;
+    vk.EnumerateDeviceExtensionProperties(ctx->physicalDevice_, nullptr, &count, nullptr);
+    std::vector<VkExtensionProperties> available(count);
+    vk.EnumerateDeviceExtensionProperties(ctx->physicalDevice_, nullptr, &count, available.data());
+    for (const auto& e : available)
+      if (std::strcmp(e.extensionName, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME) == 0) {
+        deviceExtensions.push_back(VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
+        ctx->memoryBudget_ = true;
+      }
+  }
   deviceInfo.enabledExtensionCount = std::uint32_t(deviceExtensions.size());
   deviceInfo.ppEnabledExtensionNames = deviceExtensions.data();
-  PSPLAT_VK_CHECK(vkCreateDevice(ctx->physicalDevice_, &deviceInfo, nullptr, &ctx->device_));
-  vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+  PSPLAT_VK_CHECK(vk.CreateDevice(ctx->physicalDevice_, &deviceInfo, nullptr, &ctx->device_));
+  ctx->loadDevice(nullptr);
   return ctx;
 }
 
-std::unique_ptr<Context> Context::wrap(VkInstance instance, VkPhysicalDevice physicalDevice, VkDevice device,
-                                       VkQueue queue, std::uint32_t queueFamily) try {
-  if (instance == VK_NULL_HANDLE || physicalDevice == VK_NULL_HANDLE || device == VK_NULL_HANDLE || queue == VK_NULL_HANDLE)
-    throw Error(std::string("Context::wrap was given a null ") +
-                (instance == VK_NULL_HANDLE         ? "VkInstance"
-                 : physicalDevice == VK_NULL_HANDLE ? "VkPhysicalDevice"
-                 : device == VK_NULL_HANDLE         ? "VkDevice"
-                                                    : "VkQueue") +
-                "; pass the host's own objects");
-  std::uint32_t familyCount = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &familyCount, nullptr);
-  std::vector<VkQueueFamilyProperties> families(familyCount);
-  vkGetPhysicalDeviceQueueFamilyProperties(physicalDevice, &familyCount, families.data());
-  if (queueFamily >= familyCount || !(families[queueFamily].queueFlags & VK_QUEUE_GRAPHICS_BIT))
-    throw Error("the host's queue family " + std::to_string(queueFamily) +
-                " has no graphics queue; psplat draws on a graphics queue");
+void Context::loadDevice(VmaAllocator hostAllocator) {
+  vk_.loadDevice(device_);
+  vk_.GetDeviceQueue(device_, queueFamily_, 0, &queue_);
+  vk_.GetPhysicalDeviceProperties(physicalDevice_, &properties_);
+  vk_.GetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
+  if (hostAllocator) {
+    allocator_ = hostAllocator;
+    return;
+  }
+  VmaVulkanFunctions functions{};
+  functions.vkGetInstanceProcAddr = vk_.GetInstanceProcAddr;
+  functions.vkGetDeviceProcAddr = vk_.GetDeviceProcAddr;
+  VmaAllocatorCreateInfo info{};
+  info.flags = memoryBudget_ ? VMA_ALLOCATOR_CREATE_EXT_MEMORY_BUDGET_BIT : 0;
+  info.physicalDevice = physicalDevice_;
+  info.device = device_;
+  info.pAllocationCallbacks = allocationCallbacks_;
+  info.pVulkanFunctions = &functions;
+  info.instance = instance_;
+  info.vulkanApiVersion = VK_API_VERSION_1_3;
+  PSPLAT_VK_CHECK(vmaCreateAllocator(&info, &allocator_));
+  ownsAllocator_ = true;
+}
+
+std::unique_ptr<Context> Context::wrap(const HostDevice& host) try {
+  if (!host.getInstanceProcAddr)
+    throw Error("HostDevice::getInstanceProcAddr is null; pass the host's vkGetInstanceProcAddr (its loader's or "
+                "volk's), through which psplat loads every Vulkan function");
+  if (host.instance == VK_NULL_HANDLE || host.physicalDevice == VK_NULL_HANDLE || host.device == VK_NULL_HANDLE ||
+      host.queue == VK_NULL_HANDLE)
+    throw Error(std::string("HostDevice::") +
+                (host.instance == VK_NULL_HANDLE         ? "instance"
+                 : host.physicalDevice == VK_NULL_HANDLE ? "physicalDevice"
+                 : host.device == VK_NULL_HANDLE         ? "device"
+                                                         : "queue") +
+                " is null; pass the host's own objects");
   std::unique_ptr<Context> ctx(new Context);
-  ctx->instance_ = instance;
-  ctx->physicalDevice_ = physicalDevice;
-  ctx->device_ = device;
-  ctx->queue_ = queue;
-  ctx->queueFamily_ = queueFamily;
+  VulkanFunctions& vk = ctx->vk_;
+  vk.loadLoader(host.getInstanceProcAddr, "the host's vkGetInstanceProcAddr");
+  vk.loadInstance(host.instance);
+  std::uint32_t familyCount = 0;
+  vk.GetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &familyCount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(familyCount);
+  vk.GetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &familyCount, families.data());
+  if (host.queueFamily >= familyCount || !(families[host.queueFamily].queueFlags & VK_QUEUE_GRAPHICS_BIT))
+    throw Error("the host's queue family " + std::to_string(host.queueFamily) +
+                " has no graphics queue; psplat draws on a graphics queue");
   std::uint32_t family = 0;
-  const std::string why = refusal(physicalDevice, family);
-  if (!why.empty()) throw Error("the host's Vulkan device cannot run psplat: " + why);
-  vkGetPhysicalDeviceProperties(physicalDevice, &ctx->properties_);
-  vkGetPhysicalDeviceMemoryProperties(physicalDevice, &ctx->memoryProperties_);
+  const std::string why = refusal(vk, host.physicalDevice, family);
+  if (!why.empty()) throw Error("the host's Vulkan device cannot run psplat: " + why, Error::Kind::Unsupported);
+  ctx->instance_ = host.instance;
+  ctx->physicalDevice_ = host.physicalDevice;
+  ctx->device_ = host.device;
+  ctx->queueFamily_ = host.queueFamily;
+  ctx->allocationCallbacks_ = host.allocationCallbacks;
+  ctx->memoryBudget_ = host.memoryBudgetEnabled;
+  ctx->loadDevice(host.allocator);
+  ctx->queue_ = host.queue;
   return ctx;
 } catch (const std::bad_alloc&) {
   throw Error("psplat ran out of host memory in Context::wrap");
 }
 
+std::unique_ptr<Context> Context::wrap(VkInstance instance, VkPhysicalDevice physicalDevice, VkDevice device,
+                                       VkQueue queue, std::uint32_t queueFamily) {
+  HostDevice host;
+  host.getInstanceProcAddr = systemGetInstanceProcAddr();
+  host.instance = instance;
+  host.physicalDevice = physicalDevice;
+  host.device = device;
+  host.queue = queue;
+  host.queueFamily = queueFamily;
+  return wrap(host);
+}
+
 Context::~Context() {
+  if (ownsAllocator_) vmaDestroyAllocator(allocator_);
   if (!owned_) return;
+  // psplat's own device (headless programs): nothing of a host's is in flight on it.
   if (device_) {
-    vkDeviceWaitIdle(device_);
-    vkDestroyDevice(device_, nullptr);
+    vk_.DeviceWaitIdle(device_);
+    vk_.DestroyDevice(device_, nullptr);
   }
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    destroy(instance_, messenger_, nullptr);
-  }
-  if (instance_) vkDestroyInstance(instance_, nullptr);
+  if (messenger_ && vk_.DestroyDebugUtilsMessengerEXT) vk_.DestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
+  if (instance_) vk_.DestroyInstance(instance_, nullptr);
 }
 
 std::vector<std::string> Context::validationMessages() const {

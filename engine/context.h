@@ -1,6 +1,8 @@
-// The Vulkan instance, device and queue psplat draws with. Either psplat creates them
-// (headless: a real GPU if present, else lavapipe), or a host engine hands over its own and
-// keeps ownership (Context::wrap).
+// The Vulkan instance, device and queue psplat draws with, the functions it calls them through
+// (engine/vk_dispatch.h) and the memory allocator. Either psplat creates them (headless: the
+// system loader, a real GPU if present, else lavapipe), or a host hands over its own and keeps
+// ownership (Context::wrap), with its loader, its VmaAllocator and its allocation callbacks.
+// Internal: hosts reach it through psplat/psplat.h's Engine.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,11 @@
 #include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include <psplat/psplat.h>
+
+#include "engine/vk_dispatch.h"
+#include "engine/vk_object.h"
 
 namespace psplat {
 
@@ -48,16 +55,25 @@ class Context {
   // Create an instance and pick a device. Throws Error listing each refused device and why, or,
   // when no device's name contains deviceName, naming deviceNameSource and every device found.
   static std::unique_ptr<Context> create(const ContextOptions& options);
-  // Use a host's objects; nothing is destroyed by psplat. The device must have been created
-  // with the features listed by requiredFeaturesText(), and `queueFamily` must have graphics.
-  // Throws Error (one sentence) for a null handle, a queue family without graphics, or a
-  // device that lacks what psplat needs.
+  // Use a host's objects; nothing of the host's is destroyed by psplat. The device must have
+  // been created with deviceRequirements() (psplat/psplat.h), and `queueFamily` must have
+  // graphics. Throws Error (one sentence) for a null handle or loader, a queue family without
+  // graphics, or a device that lacks what psplat needs.
+  static std::unique_ptr<Context> wrap(const HostDevice& host);
+  // The same through the system loader, for programs that link libvulkan themselves.
   static std::unique_ptr<Context> wrap(VkInstance instance, VkPhysicalDevice physicalDevice,
                                        VkDevice device, VkQueue queue, std::uint32_t queueFamily);
   static const char* requiredFeaturesText();
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
+
+  const VulkanFunctions& vk() const { return vk_; }
+  const VkAllocationCallbacks* allocationCallbacks() const { return allocationCallbacks_; }
+  VmaAllocator allocator() const { return allocator_; }
+  bool memoryBudget() const { return memoryBudget_; }
+  // What psplat's owned objects are destroyed through (vk_object.h).
+  operator DeviceRef() const { return {device_, &vk_, allocationCallbacks_}; }
 
   VkInstance instance() const { return instance_; }
   VkPhysicalDevice physicalDevice() const { return physicalDevice_; }
@@ -74,10 +90,15 @@ class Context {
 
  private:
   Context() = default;
+  void loadDevice(VmaAllocator hostAllocator);  // the device functions, properties, allocator
   static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                   VkDebugUtilsMessageTypeFlagsEXT type,
                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
   bool owned_ = false;
+  VulkanFunctions vk_;
+  const VkAllocationCallbacks* allocationCallbacks_ = nullptr;
+  VmaAllocator allocator_ = nullptr;
+  bool ownsAllocator_ = false, memoryBudget_ = false;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "model/error.h"
+
 namespace psplat {
 namespace {
 

@@ -7,24 +7,12 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
-#include "model/scene.h"
+#include <psplat/psplat.h>
+#include <psplat/scene.h>
 
 namespace psplat {
 
-// What a host draws its own geometry with (docs/embedding.md):
-//   view        world -> the host's eye space; a rigid transform (rotation and translation)
-//   projection  the host's eye space -> Vulkan clip space (x right, y down the framebuffer, z the
-//               depth buffer's value), a perspective with square pixels whose axis passes
-//               through the target's centre: glm::perspectiveRH_ZO or _NO with [1][1] negated
-//               for Vulkan's y, with a right-handed look-at, and reverse-Z or infinite-far
-//               variants qualify. Framebuffer right, down and the view direction must be
-//               right-handed (psplat's eye space is): a mirrored view is refused
-//   extent      the target's size in pixels, which is also the viewport the host draws with
-struct HostView {
-  glm::dmat4 view{1.0};
-  glm::dmat4 projection{1.0};
-  VkExtent2D extent{0, 0};
-};
+// HostView (psplat/psplat.h): the host's view and projection matrices and its target extent.
 
 struct HostCamera {
   Camera camera;     // eye, target, up, vertical field of view, near depth

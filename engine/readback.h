@@ -25,12 +25,13 @@ class ImageReadback {
   // transfers) into the buffer, then the barrier that makes the copy visible to host reads.
   void record(VkCommandBuffer cmd, VkImage image) const;
   // The image's bytes, row 0 (the top) first, once the fence of the submission that holds
-  // record() has been waited for (the memory is coherent: nothing to invalidate).
+  // record() has been waited for (invalidated first where the memory is not coherent).
   const std::uint8_t* bytes() const;
   VkDeviceSize size() const { return buffer_.size; }
   VkExtent2D extent() const { return extent_; }
 
  private:
+  const Context* ctx_ = nullptr;
   VkExtent2D extent_{0, 0};
   Buffer buffer_;
 };

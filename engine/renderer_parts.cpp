@@ -3,6 +3,7 @@
 #include <map>
 
 #include "engine/vk_check.h"
+#include "model/error.h"
 
 namespace psplat {
 
@@ -18,9 +19,18 @@ std::array<std::uint64_t, 4> settingsWords(const RenderSettings& s) {
           std::uint64_t(std::uint32_t(s.binWidth))};
 }
 
-FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx) {
-  return FrameKey(scene, primitiveSettings(settings), settings.composite, settings.showK, ctx.maxPointSize(),
-                  settingsWords(settings));
+FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx, std::uint64_t revision,
+                  const FrameCamera* camera) {
+  const std::array<std::uint64_t, 4> words = settingsWords(settings);
+  return FrameKey(scene, primitiveSettings(settings), settings.composite, settings.showK, ctx.maxPointSize(), words,
+                  revision, camera);
+}
+
+std::uint64_t sceneContentHash(const Scene& scene) {
+  const std::uint64_t words[4] = {hashBytes(scene.splats.data(), scene.splats.size() * sizeof(Splat)),
+                                  hashBytes(scene.shapes.data(), scene.shapes.size() * sizeof(SplatShape)),
+                                  scene.splats.size(), scene.shapes.size()};
+  return hashBytes(words, sizeof words);
 }
 
 RendererOptions colourOnly(VkFormat colorFormat) {
@@ -37,8 +47,8 @@ FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<Vk
   setInfo.bindingCount = std::uint32_t(bindings.size());
   setInfo.pBindings = bindings.data();
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-  d.setLayout = UniqueDescriptorSetLayout(device, setLayout);
+  PSPLAT_VK_CHECK(ctx.vk().CreateDescriptorSetLayout(device, &setInfo, ctx.allocationCallbacks(), &setLayout));
+  d.setLayout = UniqueDescriptorSetLayout(ctx, setLayout);
 
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layoutInfo.setLayoutCount = 1;
@@ -46,8 +56,8 @@ FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<Vk
   layoutInfo.pushConstantRangeCount = 1;
   layoutInfo.pPushConstantRanges = &push;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-  d.layout = UniquePipelineLayout(device, layout);
+  PSPLAT_VK_CHECK(ctx.vk().CreatePipelineLayout(device, &layoutInfo, ctx.allocationCallbacks(), &layout));
+  d.layout = UniquePipelineLayout(ctx, layout);
 
   // The pool holds each frame's descriptors, by type.
   std::map<VkDescriptorType, std::uint32_t> perType;
@@ -59,8 +69,8 @@ FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<Vk
   poolInfo.poolSizeCount = std::uint32_t(poolSizes.size());
   poolInfo.pPoolSizes = poolSizes.data();
   VkDescriptorPool pool = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-  d.pool = UniqueDescriptorPool(device, pool);
+  PSPLAT_VK_CHECK(ctx.vk().CreateDescriptorPool(device, &poolInfo, ctx.allocationCallbacks(), &pool));
+  d.pool = UniqueDescriptorPool(ctx, pool);
 
   const std::vector<VkDescriptorSetLayout> layouts(frames, setLayout);
   d.sets.resize(frames);
@@ -68,7 +78,7 @@ FrameDescriptors createFrameDescriptors(const Context& ctx, const std::vector<Vk
   alloc.descriptorPool = pool;
   alloc.descriptorSetCount = frames;
   alloc.pSetLayouts = layouts.data();
-  PSPLAT_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, d.sets.data()));
+  PSPLAT_VK_CHECK(ctx.vk().AllocateDescriptorSets(device, &alloc, d.sets.data()));
   return d;
 }
 

@@ -12,6 +12,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "model/error.h"
+
 #include "core/draw_order_cache.h"
 #include "engine/context.h"
 #include "engine/resources.h"
@@ -28,7 +30,7 @@ auto guardedCall(const char* renderer, const char* call, F&& body) -> decltype(b
   } catch (const Error&) {
     throw;
   } catch (const std::bad_alloc&) {
-    throw Error(std::string("psplat ran out of host memory in ") + renderer + "::" + call);
+    throw Error(std::string("psplat ran out of host memory in ") + renderer + "::" + call, Error::Kind::HostMemory);
   } catch (const std::exception& e) {
     throw Error(std::string(renderer) + "::" + call + " failed: " + e.what());
   }
@@ -39,7 +41,12 @@ auto guardedCall(const char* renderer, const char* call, F&& body) -> decltype(b
 // primitive takes, and the rest of RenderSettings as FrameKey's `extra` words.
 PrimitiveSettings primitiveSettings(const RenderSettings& settings);
 std::array<std::uint64_t, 4> settingsWords(const RenderSettings& settings);
-FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx);
+FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx, std::uint64_t revision,
+                  const FrameCamera* camera);
+
+// A hash of a scene's splats and shapes (their bytes and counts): the older prepare(scene, ...)
+// forms, which take a scene without setScene and update, see edits in place by it.
+std::uint64_t sceneContentHash(const Scene& scene);
 
 // The options of a renderer that draws into `colorFormat` alone.
 RendererOptions colourOnly(VkFormat colorFormat);

@@ -5,83 +5,138 @@
 
 #include "engine/vk_check.h"
 
+#define VULKAN_HPP_DISPATCH_LOADER_DYNAMIC 1  // the engine has no prototypes (vk_dispatch.h)
 #include <vulkan/vulkan.hpp>
 #include <vulkan/vulkan_to_string.hpp>
+#include "model/error.h"
 
 namespace psplat {
 
-std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags required,
-                             const char* purpose) {
-  const auto& mem = ctx.memoryProperties();
-  for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i)
-    if ((typeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & required) == required) return i;
-  throw Error(memoryTypeRefusal(ctx.deviceName(), required, purpose));
+Buffer& Buffer::operator=(Buffer&& other) noexcept {
+  if (this != &other) {
+    reset();
+    buffer = std::exchange(other.buffer, {});
+    size = std::exchange(other.size, 0);
+    mapped = std::exchange(other.mapped, nullptr);
+    memoryFlags = std::exchange(other.memoryFlags, 0);
+    allocator = std::exchange(other.allocator, nullptr);
+    allocation = std::exchange(other.allocation, nullptr);
+  }
+  return *this;
 }
 
-std::string memoryTypeRefusal(const std::string& deviceName, VkMemoryPropertyFlags required, const char* purpose) {
-  char hex[16];
-  std::snprintf(hex, sizeof hex, "0x%x", unsigned(required));
-  return "device \"" + deviceName + "\" has no memory type with properties " + hex + " (" +
-         vk::to_string(vk::MemoryPropertyFlags(required)) + ") for the " + purpose;
+void Buffer::reset() {
+  if (buffer) vmaDestroyBuffer(allocator, buffer.value, allocation);  // unmaps a mapped allocation
+  buffer = {};
+  allocation = nullptr;
+  mapped = nullptr;
+  size = 0;
 }
 
-bool hasMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags flags) {
-  const auto& mem = ctx.memoryProperties();
-  for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i)
-    if ((typeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & flags) == flags) return true;
-  return false;
+void Buffer::flush(VkDeviceSize offset, VkDeviceSize bytes) const {
+  if (allocation && !(memoryFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT))
+    PSPLAT_VK_CHECK(vmaFlushAllocation(allocator, allocation, offset, bytes));
 }
 
-namespace {
-// Memory for `req` of the first allowed type with all of `required`.
-UniqueMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags required,
-                            const char* purpose) {
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = findMemoryType(ctx, req.memoryTypeBits, required, purpose);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkAllocateMemory(ctx.device(), &alloc, nullptr, &memory));
-  return UniqueMemory(ctx.device(), memory);
+void Buffer::invalidate(VkDeviceSize offset, VkDeviceSize bytes) const {
+  if (allocation && !(memoryFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT))
+    PSPLAT_VK_CHECK(vmaInvalidateAllocation(allocator, allocation, offset, bytes));
 }
 
-// Memory of the first allowed type with all of `required`, bound to `buffer` or `image`.
-UniqueMemory boundMemory(const Context& ctx, VkBuffer buffer, VkMemoryPropertyFlags required, const char* purpose) {
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
-  UniqueMemory memory = allocateMemory(ctx, req, required, purpose);
-  PSPLAT_VK_CHECK(vkBindBufferMemory(ctx.device(), buffer, memory.get(), 0));
-  return memory;
+Image& Image::operator=(Image&& other) noexcept {
+  if (this != &other) {
+    reset();
+    view = std::move(other.view);
+    image = std::exchange(other.image, {});
+    format = other.format;
+    extent = other.extent;
+    allocator = std::exchange(other.allocator, nullptr);
+    allocation = std::exchange(other.allocation, nullptr);
+  }
+  return *this;
 }
-UniqueMemory boundMemory(const Context& ctx, VkImage image, VkMemoryPropertyFlags required, const char* purpose) {
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(ctx.device(), image, &req);
-  UniqueMemory memory = allocateMemory(ctx, req, required, purpose);
-  PSPLAT_VK_CHECK(vkBindImageMemory(ctx.device(), image, memory.get(), 0));
-  return memory;
-}
-}  // namespace
 
-Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags required,
-                    const char* purpose) {
-  const VkDevice device = ctx.device();
-  Buffer b;  // owns each object as soon as it exists: a later failure destroys the earlier ones
-  b.size = size;
+void Image::reset() {
+  view.reset();  // the view before its image
+  if (image) vmaDestroyImage(allocator, image.value, allocation);
+  image = {};
+  allocation = nullptr;
+}
+
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, const char* purpose) {
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VmaAllocationCreateInfo alloc{};
+  switch (use) {
+    case MemoryUse::DeviceOnly: alloc.usage = VMA_MEMORY_USAGE_AUTO_PREFER_DEVICE; break;
+    case MemoryUse::Upload:
+      alloc.usage = VMA_MEMORY_USAGE_AUTO_PREFER_DEVICE;
+      alloc.flags = VMA_ALLOCATION_CREATE_HOST_ACCESS_SEQUENTIAL_WRITE_BIT |
+                    VMA_ALLOCATION_CREATE_HOST_ACCESS_ALLOW_TRANSFER_INSTEAD_BIT | VMA_ALLOCATION_CREATE_MAPPED_BIT;
+      break;
+    case MemoryUse::HostWrite:
+      alloc.usage = VMA_MEMORY_USAGE_AUTO;
+      alloc.flags = VMA_ALLOCATION_CREATE_HOST_ACCESS_SEQUENTIAL_WRITE_BIT | VMA_ALLOCATION_CREATE_MAPPED_BIT;
+      break;
+    case MemoryUse::Staging:
+      alloc.usage = VMA_MEMORY_USAGE_AUTO_PREFER_HOST;
+      alloc.flags = VMA_ALLOCATION_CREATE_HOST_ACCESS_SEQUENTIAL_WRITE_BIT | VMA_ALLOCATION_CREATE_MAPPED_BIT;
+      break;
+    case MemoryUse::Readback:
+      alloc.usage = VMA_MEMORY_USAGE_AUTO_PREFER_HOST;
+      alloc.flags = VMA_ALLOCATION_CREATE_HOST_ACCESS_RANDOM_BIT | VMA_ALLOCATION_CREATE_MAPPED_BIT;
+      break;
+  }
+  Buffer b;
   VkBuffer buffer = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer));
-  b.buffer = UniqueBuffer(device, buffer);
-  b.memory = boundMemory(ctx, buffer, required, purpose);
-  if (required & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
-    PSPLAT_VK_CHECK(vkMapMemory(device, b.memory.get(), 0, VK_WHOLE_SIZE, 0, &b.mapped));  // freeing unmaps
+  VmaAllocation allocation = nullptr;
+  VmaAllocationInfo allocated{};
+  const VkResult result = ::psplat::vulkanFailureInjected() ? VK_ERROR_OUT_OF_DEVICE_MEMORY
+                                                            : vmaCreateBuffer(ctx.allocator(), &info, &alloc, &buffer,
+                                                                              &allocation, &allocated);
+  ++::psplat::vulkanChecksMade;
+  if (result != VK_SUCCESS)
+    throw Error("psplat could not allocate " + std::to_string(size) + " bytes for the " + purpose + " on device \"" +
+                    ctx.deviceName() + "\": vmaCreateBuffer failed with " + vkResultName(result),
+                Error::Kind::Vulkan, int(result));
+  b.buffer.value = buffer;
+  b.allocator = ctx.allocator();
+  b.allocation = allocation;
+  b.size = size;
+  b.mapped = allocated.pMappedData;
+  vmaGetAllocationMemoryProperties(ctx.allocator(), allocation, &b.memoryFlags);
   return b;
 }
 
-Buffer createHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose) {
-  return createBuffer(ctx, size, usage, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-                      purpose);
+void UploadBuffer::wrote(VkDeviceSize offset, VkDeviceSize bytes) {
+  if (bytes == 0) return;
+  if (device.mapped) {
+    device.flush(offset, bytes);
+  } else {
+    staging.flush(offset, bytes);
+    pending = true;
+  }
+}
+
+bool UploadBuffer::recordCopy(const Context& ctx, VkCommandBuffer cmd) {
+  if (!pending) return false;
+  const VkBufferCopy region{0, 0, device.size};
+  ctx.vk().CmdCopyBuffer(cmd, staging.buffer.get(), device.buffer.get(), 1, &region);
+  pending = false;
+  return true;
+}
+
+UploadBuffer createUploadBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose,
+                                bool forceStaging) {
+  UploadBuffer u;
+  u.device = createBuffer(ctx, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          forceStaging ? MemoryUse::DeviceOnly : MemoryUse::Upload, purpose);
+  if (forceStaging) u.device.mapped = nullptr;
+  if (!u.device.mapped)
+    u.staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Staging, purpose);
+  return u;
 }
 
 std::string formatName(VkFormat format) {
@@ -124,18 +179,31 @@ Image createTargetImage(const Context& ctx, VkFormat format, VkExtent2D extent, 
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VmaAllocationCreateInfo alloc{};
+  alloc.usage = VMA_MEMORY_USAGE_AUTO_PREFER_DEVICE;
+  alloc.flags = VMA_ALLOCATION_CREATE_DEDICATED_MEMORY_BIT;  // render targets: VMA's advice
   VkImage image = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateImage(device, &info, nullptr, &image));
-  img.image = UniqueImage(device, image);
-  img.memory = boundMemory(ctx, image, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, purpose);
+  VmaAllocation allocation = nullptr;
+  const VkResult result = ::psplat::vulkanFailureInjected()
+                              ? VK_ERROR_OUT_OF_DEVICE_MEMORY
+                              : vmaCreateImage(ctx.allocator(), &info, &alloc, &image, &allocation, nullptr);
+  ++::psplat::vulkanChecksMade;
+  if (result != VK_SUCCESS)
+    throw Error(std::string("psplat could not allocate the ") + purpose + " (" + std::to_string(extent.width) + "x" +
+                std::to_string(extent.height) + ") on device \"" + ctx.deviceName() + "\": vmaCreateImage failed with " +
+                    vkResultName(result),
+                Error::Kind::Vulkan, int(result));
+  img.image.value = image;
+  img.allocator = ctx.allocator();
+  img.allocation = allocation;
   VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = image;
   viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
   viewInfo.format = format;
   viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateImageView(device, &viewInfo, nullptr, &view));
-  img.view = UniqueImageView(device, view);
+  PSPLAT_VK_CHECK(ctx.vk().CreateImageView(device, &viewInfo, ctx.allocationCallbacks(), &view));
+  img.view = UniqueImageView(ctx, view);
   return img;
 }
 
@@ -143,7 +211,7 @@ Image createTargetImage(const Context& ctx, VkFormat format, VkExtent2D extent, 
 
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) {
   VkFormatProperties fp;
-  vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &fp);
+  ctx.vk().GetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &fp);
   const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
                                       VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
                                       VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
@@ -159,7 +227,7 @@ Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) 
 
 Image createDepthTarget(const Context& ctx, VkFormat format, VkExtent2D extent) {
   VkFormatProperties fp;
-  vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &fp);
+  ctx.vk().GetPhysicalDeviceFormatProperties(ctx.physicalDevice(), format, &fp);
   if (!isDepthFormat(format) || !(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
     throw Error("device \"" + ctx.deviceName() + "\" cannot use " + formatName(format) + " as a depth attachment");
   return createTargetImage(ctx, format, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
@@ -171,8 +239,8 @@ UniqueShaderModule createShaderModule(const Context& ctx, const std::uint32_t* c
   info.codeSize = bytes;
   info.pCode = code;
   VkShaderModule module = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateShaderModule(ctx.device(), &info, nullptr, &module));
-  return UniqueShaderModule(ctx.device(), module);
+  PSPLAT_VK_CHECK(ctx.vk().CreateShaderModule(ctx.device(), &info, ctx.allocationCallbacks(), &module));
+  return UniqueShaderModule(ctx, module);
 }
 
 UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc) {
@@ -224,15 +292,16 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   info.pDynamicState = &dynamicState;
   info.layout = desc.layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  PSPLAT_VK_CHECK(vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  return UniquePipeline(ctx.device(), pipeline);
+  PSPLAT_VK_CHECK(
+      ctx.vk().CreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, ctx.allocationCallbacks(), &pipeline));
+  return UniquePipeline(ctx, pipeline);
 }
 
-void beginRendering(VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear) {
-  beginRendering(cmd, target, VK_NULL_HANDLE, VK_FORMAT_UNDEFINED, extent, clear);
+void beginRendering(const Context& ctx, VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear) {
+  beginRendering(ctx, cmd, target, VK_NULL_HANDLE, VK_FORMAT_UNDEFINED, extent, clear);
 }
 
-void beginRendering(VkCommandBuffer cmd, VkImageView target, VkImageView depth, VkFormat depthFormat,
+void beginRendering(const Context& ctx, VkCommandBuffer cmd, VkImageView target, VkImageView depth, VkFormat depthFormat,
                     VkExtent2D extent, bool clear) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = target;
@@ -255,20 +324,21 @@ void beginRendering(VkCommandBuffer cmd, VkImageView target, VkImageView depth, 
     info.pDepthAttachment = &depthAttachment;
     if (hasStencilAspect(depthFormat)) info.pStencilAttachment = &depthAttachment;
   }
-  vkCmdBeginRendering(cmd, &info);
+  const VulkanFunctions& vk = ctx.vk();
+  vk.CmdBeginRendering(cmd, &info);
   const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vk.CmdSetViewport(cmd, 0, 1, &viewport);
+  vk.CmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout oldLayout, VkImageLayout newLayout,
+void imageBarrier(const Context& ctx, VkCommandBuffer cmd, VkImage image, VkImageLayout oldLayout, VkImageLayout newLayout,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                   VkAccessFlags2 dstAccess) {
-  imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, oldLayout, newLayout, srcStage, srcAccess, dstStage, dstAccess);
+  imageBarrier(ctx, cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, oldLayout, newLayout, srcStage, srcAccess, dstStage, dstAccess);
 }
 
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+void imageBarrier(const Context& ctx, VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
                   VkImageLayout newLayout, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
   VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
@@ -285,10 +355,10 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.imageMemoryBarrierCount = 1;
   dep.pImageMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  ctx.vk().CmdPipelineBarrier2(cmd, &dep);
 }
 
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+void memoryBarrier(const Context& ctx, VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
   VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   barrier.srcStageMask = srcStage;
@@ -298,7 +368,7 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccess
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.memoryBarrierCount = 1;
   dep.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  ctx.vk().CmdPipelineBarrier2(cmd, &dep);
 }
 
 }  // namespace psplat

@@ -3,47 +3,99 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include <vulkan/vulkan.h>
 
 #include "engine/context.h"
 #include "engine/vk_object.h"
+#include "engine/vma.h"
 
 namespace psplat {
 
+// How a buffer's memory is used; VMA picks the memory type (engine/vma.h).
+enum class MemoryUse {
+  DeviceOnly,   // written and read by the device alone (device-local)
+  Upload,       // written by the host once or rarely, read by the device: device-local, mapped
+                // where the host can write it (lavapipe, integrated, resizable BAR); where not,
+                // `mapped` is null and the caller stages (UploadBuffer does)
+  HostWrite,    // written by the host every frame, read by the device: mapped, wherever VMA
+                // finds host-writable memory (device-local first)
+  Staging,      // a transfer source the host writes: host memory, mapped
+  Readback,     // written by the device, read by the host: host memory, mapped, cached
+};
+
+// A buffer and its VMA allocation (move-only; both go with the struct).
 struct Buffer {
-  UniqueMemory memory;  // declared first: destroyed after the buffer bound to it
-  UniqueBuffer buffer;
+  Buffer() = default;
+  Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+  Buffer& operator=(Buffer&& other) noexcept;
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+  ~Buffer() { reset(); }
+  void reset();
+
+  struct Handle {
+    VkBuffer value = VK_NULL_HANDLE;
+    VkBuffer get() const { return value; }
+    explicit operator bool() const { return value != VK_NULL_HANDLE; }
+  } buffer;
   VkDeviceSize size = 0;
-  void* mapped = nullptr;  // host-visible buffers stay mapped for their lifetime
+  void* mapped = nullptr;  // host-mapped buffers stay mapped for their lifetime
+  VkMemoryPropertyFlags memoryFlags = 0;  // of the memory type VMA chose
+  VmaAllocator allocator = nullptr;
+  VmaAllocation allocation = nullptr;
+
+  bool deviceLocal() const { return memoryFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; }
+  // After host writes to [offset, offset + bytes), before the device reads; a no-op where the
+  // memory is coherent.
+  void flush(VkDeviceSize offset = 0, VkDeviceSize bytes = VK_WHOLE_SIZE) const;
+  // After the device's writes are complete (the fence), before host reads; no-op if coherent.
+  void invalidate(VkDeviceSize offset = 0, VkDeviceSize bytes = VK_WHOLE_SIZE) const;
 };
 
 struct Image {
-  UniqueMemory memory;  // destroyed last: view, then image, then memory
-  UniqueImage image;
+  Image() = default;
+  Image(Image&& other) noexcept { *this = std::move(other); }
+  Image& operator=(Image&& other) noexcept;
+  Image(const Image&) = delete;
+  Image& operator=(const Image&) = delete;
+  ~Image() { reset(); }
+  void reset();
+
+  struct Handle {
+    VkImage value = VK_NULL_HANDLE;
+    VkImage get() const { return value; }
+    explicit operator bool() const { return value != VK_NULL_HANDLE; }
+  } image;
   UniqueImageView view;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkExtent2D extent{0, 0};
+  VmaAllocator allocator = nullptr;
+  VmaAllocation allocation = nullptr;
 };
 
-// The first memory type allowed by `typeBits` with all of `required`; throws Error naming the
-// missing properties (never falls back to another type).
-std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags required,
-                             const char* purpose);
-// findMemoryType's refusal, one sentence: the device, `required` in hexadecimal and by name,
-// and what the memory was for.
-std::string memoryTypeRefusal(const std::string& deviceName, VkMemoryPropertyFlags required, const char* purpose);
+// A buffer of `size` bytes for `use`. Throws Error (the Vulkan result, and `purpose`) when VMA
+// cannot allocate it.
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, const char* purpose);
 
-// Whether a memory type allowed by `typeBits` has all of `flags`.
-bool hasMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemoryPropertyFlags flags);
-
-// A buffer in memory with all of `required`, mapped for its lifetime when that includes
-// HOST_VISIBLE (which must then come with HOST_COHERENT: psplat never flushes).
-Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags required,
-                    const char* purpose);
-
-// A host-visible, coherent, persistently mapped buffer.
-Buffer createHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose);
+// A device-read buffer the host fills through `mapped` (write, then flush) where the memory is
+// host-writable, or through a staging buffer whose copy recordCopy() records (then `pending`).
+struct UploadBuffer {
+  Buffer device;
+  Buffer staging;  // only where `device` is not mapped
+  bool pending = false;  // staged bytes not yet copied
+  // Where the host writes: `device.mapped` or `staging.mapped`.
+  void* target() const { return device.mapped ? device.mapped : staging.mapped; }
+  // The host wrote [offset, offset + bytes) of target(): flush it, and mark a staged copy due.
+  void wrote(VkDeviceSize offset, VkDeviceSize bytes);
+  // Record the staged copy, when one is due; returns whether it recorded one (the caller then
+  // records the barrier to its readers).
+  bool recordCopy(const Context& ctx, VkCommandBuffer cmd);
+};
+// `forceStaging`: stage even where the device buffer could be mapped (a test seam).
+UploadBuffer createUploadBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose,
+                                bool forceStaging = false);
 
 // "VkFormat 97 (R16G16B16A16Sfloat)": the number and vulkan.hpp's name, for messages.
 std::string formatName(VkFormat format);
@@ -80,21 +132,21 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
 
 // Begin dynamic rendering on one colour attachment in COLOR_ATTACHMENT_OPTIMAL, cleared to
 // transparent black or loaded, and set the viewport and scissor to the whole extent.
-void beginRendering(VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear);
+void beginRendering(const Context& ctx, VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear);
 // The same with a depth attachment (DEPTH_ATTACHMENT_OPTIMAL, or DEPTH_STENCIL_ATTACHMENT_OPTIMAL
 // and bound as the stencil attachment too for a format with stencil), loaded and stored.
-void beginRendering(VkCommandBuffer cmd, VkImageView target, VkImageView depth, VkFormat depthFormat,
+void beginRendering(const Context& ctx, VkCommandBuffer cmd, VkImageView target, VkImageView depth, VkFormat depthFormat,
                     VkExtent2D extent, bool clear);
 
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout oldLayout, VkImageLayout newLayout,
+void imageBarrier(const Context& ctx, VkCommandBuffer cmd, VkImage image, VkImageLayout oldLayout, VkImageLayout newLayout,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                   VkAccessFlags2 dstAccess);
 // The same for another aspect (VK_IMAGE_ASPECT_DEPTH_BIT for a depth target).
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
+void imageBarrier(const Context& ctx, VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout oldLayout,
                   VkImageLayout newLayout, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 // A global memory barrier: writes at srcStage/srcAccess made visible to dstStage/dstAccess.
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+void memoryBarrier(const Context& ctx, VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
 }  // namespace psplat

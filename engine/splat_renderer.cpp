@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <new>
 
 #include "engine/vk_check.h"
@@ -11,6 +12,7 @@
 #include "core/primitive.h"
 #include "splat_frag_spv.h"
 #include "splat_vert_spv.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {
@@ -22,7 +24,7 @@ auto guarded(const char* call, F&& body) -> decltype(body()) {
 
 void checkOptions(const Context& ctx, const RendererOptions& options) {
   VkFormatProperties colour;
-  vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), options.colorFormat, &colour);
+  ctx.vk().GetPhysicalDeviceFormatProperties(ctx.physicalDevice(), options.colorFormat, &colour);
   const VkFormatFeatureFlags blend = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT;
   if (options.colorFormat == VK_FORMAT_UNDEFINED || (colour.optimalTilingFeatures & blend) != blend)
     throw Error("device \"" + ctx.deviceName() + "\" cannot blend into " + formatName(options.colorFormat) +
@@ -32,7 +34,7 @@ void checkOptions(const Context& ctx, const RendererOptions& options) {
       throw Error("the depth format " + formatName(options.depthFormat) +
                   " is not a depth format; use D16_UNORM, X8_D24_UNORM_PACK32, D32_SFLOAT or one with stencil");
     VkFormatProperties depth;
-    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), options.depthFormat, &depth);
+    ctx.vk().GetPhysicalDeviceFormatProperties(ctx.physicalDevice(), options.depthFormat, &depth);
     if (!(depth.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
       throw Error("device \"" + ctx.deviceName() + "\" cannot use " + formatName(options.depthFormat) +
                   " as a depth attachment");
@@ -51,21 +53,6 @@ SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
     : ctx_(ctx), options_(options), format_(options.colorFormat) {
   guarded("SplatRenderer", [&] {
     checkOptions(ctx_, options_);
-    // Splats live in device-local memory. Where the host can write it (lavapipe, where all
-    // memory is; integrated GPUs; a discrete GPU with a resizable BAR) psplat writes it directly;
-    // where it cannot, or only through a small window (a discrete GPU's 256 MB BAR heap, less
-    // than half its largest device-local heap), the splats go through a staging buffer.
-    const auto& memory = ctx_.memoryProperties();
-    const VkMemoryPropertyFlags writableFlags =
-        VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    VkDeviceSize largestLocal = 0, largestWritable = 0;
-    for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
-      const VkMemoryType& type = memory.memoryTypes[i];
-      const VkDeviceSize heap = memory.memoryHeaps[type.heapIndex].size;
-      if (type.propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) largestLocal = std::max(largestLocal, heap);
-      if ((type.propertyFlags & writableFlags) == writableFlags) largestWritable = std::max(largestWritable, heap);
-    }
-    staging_ = options_.forceStaging || (largestLocal > 0 && largestWritable < largestLocal / 2);
     laneBits_ = llvmpipeVectorBits(ctx_.deviceName());
     workarounds_ = rasterWorkarounds(ctx_.deviceName());
 
@@ -75,16 +62,15 @@ SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
     const std::vector<VkDescriptorSetLayoutBinding> bindings = {
         {PSPLAT_BINDING_SPLATS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+        {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+        {PSPLAT_BINDING_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
     const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
     adoptFrameDescriptors(createFrameDescriptors(ctx_, bindings, push, options_.framesInFlight), setLayout_, layout_, pool_,
                           slots_);
   });
 }
 
-SplatRenderer::~SplatRenderer() {
-  vkDeviceWaitIdle(ctx_.device());  // then the members destroy their objects
-}
+SplatRenderer::~SplatRenderer() = default;
 
 void SplatRenderer::beginFrame(std::uint32_t frameIndex) {
   guarded("beginFrame", [&] {
@@ -110,91 +96,199 @@ void SplatRenderer::beginSlot(std::uint32_t frameIndex) {
   }
 }
 
-void SplatRenderer::ensureSplatCapacity(FrameSlot& slot, std::size_t count, bool shapes) {
-  count = std::max<std::size_t>(count, 1);
-  // Spheres need no shapes, but the binding is always written: one record stands in.
-  const std::size_t shapeCount = shapes ? count : 1;
-  if (count <= slot.splatCapacity && shapeCount <= slot.shapeCapacity) return;
-  // Only this slot's submissions read its buffers, and the last of them has completed
-  // (beginFrame): the old buffers go at once, with no wait on the device.
-  slot.descriptorsDirty = true;
-  const VkMemoryPropertyFlags hostWrite = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  const bool deviceLocal = hasMemoryType(ctx_, ~0u, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VkMemoryPropertyFlags memory = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-  if (!staging_) memory = (deviceLocal ? memory : 0u) | hostWrite;
-  VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  if (staging_) usage |= VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-  // Each old buffer goes before its successor is made (memory), and the capacity with it, so
-  // that a failed creation leaves a renderer that allocates again rather than one that writes
-  // into no buffer.
-  auto grow = [&](Buffer& buffer, Buffer& stage, std::size_t& capacityOut, std::size_t needed, std::size_t record,
-                  const char* purpose, const char* stagingPurpose) {
-    const std::size_t capacity = std::max(needed, capacityOut * 3 / 2);
-    buffer = Buffer{};
-    stage = Buffer{};
-    capacityOut = 0;
-    buffer = createBuffer(ctx_, capacity * record, usage, memory, purpose);
-    if (staging_)
-      stage = createBuffer(ctx_, capacity * record, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, hostWrite, stagingPurpose);
-    capacityOut = capacity;
+void SplatRenderer::retire(Buffer&& buffer) {
+  if (!buffer.buffer) return;
+  // Every slot whose submission may still read it: those prepared since they last began, but for
+  // the slot being prepared, whose last submission has completed (beginFrame).
+  Retired old;
+  for (std::uint32_t i = 0; i < slots_.size(); ++i)
+    if (slots_[i].pending && !(frameBegun_ && i == frame_)) old.waits.push_back({i, slots_[i].epoch});
+  old.buffer = std::move(buffer);
+  if (!old.waits.empty()) retired_.push_back(std::move(old));
+}
+
+void SplatRenderer::setScene(const Scene& scene) {
+  guarded("setScene", [&] {
+    adoptedHash_.reset();
+    // A failure half-way leaves no scene rather than half of one.
+    scene_ = nullptr;
+    sceneSplats_ = sceneShapes_ = 0;
+    const std::size_t count = std::max<std::size_t>(scene.splats.size(), 1);
+    const bool shapes = !scene.shapes.empty();
+    if (shapes && scene.shapes.size() != scene.splats.size())
+      throw Error("the scene has " + std::to_string(scene.shapes.size()) + " shapes for " +
+                  std::to_string(scene.splats.size()) + " splats; it needs one per splat, or none");
+    // The old buffers may be read by pending slots: retired, never overwritten in place.
+    const std::size_t shapeCount = shapes ? count : 1;  // spheres: one record stands in (every binding is written)
+    if (splats_.device.size < count * sizeof(gpu::GpuSplat)) {
+      retire(std::move(splats_.device));
+      retire(std::move(splats_.staging));
+      splats_ = {};
+      splats_ = createUploadBuffer(ctx_, count * sizeof(gpu::GpuSplat), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                   "splat buffer", options_.forceStaging);
+    } else if (splats_.device.mapped) {
+      // Host-written in place: pending slots may read it, so it is replaced.
+      Buffer fresh = createBuffer(ctx_, splats_.device.size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Upload, "splat buffer");
+      retire(std::exchange(splats_.device, std::move(fresh)));
+    }
+    if (shapes_.device.size < shapeCount * sizeof(gpu::GpuShape)) {
+      retire(std::move(shapes_.device));
+      retire(std::move(shapes_.staging));
+      shapes_ = {};
+      shapes_ = createUploadBuffer(ctx_, shapeCount * sizeof(gpu::GpuShape), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                   "shape buffer", options_.forceStaging);
+    } else if (shapes_.device.mapped && shapes) {
+      Buffer fresh = createBuffer(ctx_, shapes_.device.size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Upload, "shape buffer");
+      retire(std::exchange(shapes_.device, std::move(fresh)));
+    }
+    for (FrameSlot& slot : slots_) slot.descriptorsDirty = true;
+    origin_ = sceneOrigin(scene);
+    scene_ = &scene;
+    sceneSplats_ = scene.splats.size();
+    sceneShapes_ = scene.shapes.size();
+    writeSplats(0, scene.splats.size());
+    if (!shapes) {
+      std::memset(shapes_.target(), 0, sizeof(gpu::GpuShape));
+      shapes_.wrote(0, sizeof(gpu::GpuShape));
+    }
+    ++revision_;
+  });
+}
+
+void SplatRenderer::update(std::size_t first, std::size_t count) {
+  guarded("update", [&] {
+    if (!scene_) throw Error("SplatRenderer::update was called with no scene; call setScene(scene) first");
+    if (scene_->splats.size() != sceneSplats_ || scene_->shapes.size() != sceneShapes_)
+      throw Error("the scene now has " + std::to_string(scene_->splats.size()) + " splats and " +
+                  std::to_string(scene_->shapes.size()) + " shapes, setScene saw " + std::to_string(sceneSplats_) +
+                  " and " + std::to_string(sceneShapes_) + "; a scene that grows or shrinks is set again (setScene)");
+    if (first > sceneSplats_ || count > sceneSplats_ - first)
+      throw Error("the update range [" + std::to_string(first) + ", " + std::to_string(first + count) +
+                  ") lies outside the scene's " + std::to_string(sceneSplats_) + " splats");
+    if (count == 0) return;
+    if (splats_.device.mapped) {
+      // Written in place by the host, which pending slots may be reading: a fresh copy of the
+      // whole buffer instead (the staged path copies in the command buffer, after their reads).
+      setScene(*scene_);
+      return;
+    }
+    writeSplats(first, count);
+    ++revision_;
+    adoptedHash_.reset();
+  });
+}
+
+void SplatRenderer::writeSplats(std::size_t first, std::size_t count) {
+  const Scene& scene = *scene_;
+  auto* out = static_cast<gpu::GpuSplat*>(splats_.target());
+  for (std::size_t i = first; i < first + count; ++i) out[i] = storedSplat(scene, i, origin_);
+  splats_.wrote(0, splats_.device.size);  // a staged copy takes the whole buffer
+  if (!scene.shapes.empty()) {
+    auto* shapes = static_cast<gpu::GpuShape*>(shapes_.target());
+    for (std::size_t i = first; i < first + count; ++i) shapes[i] = gpuShape(scene, i);
+    shapes_.wrote(0, shapes_.device.size);
+  }
+}
+
+std::uint64_t SplatRenderer::deviceBytes(bool deviceLocalOnly) const {
+  std::uint64_t bytes = 0;
+  auto add = [&](const Buffer& b) {
+    if (b.buffer && (!deviceLocalOnly || b.deviceLocal())) bytes += b.size;
   };
-  if (count > slot.splatCapacity)
-    grow(slot.splats, slot.splatStaging, slot.splatCapacity, count, sizeof(gpu::GpuSplat), "splat buffer",
-         "splat staging buffer");
-  if (shapeCount > slot.shapeCapacity)
-    grow(slot.shapes, slot.shapeStaging, slot.shapeCapacity, shapeCount, sizeof(gpu::GpuShape), "shape buffer",
-         "shape staging buffer");
+  add(splats_.device);
+  add(shapes_.device);
+  add(footprint_);
+  for (const FrameSlot& slot : slots_) add(slot.order);
+  return bytes;
+}
+
+void SplatRenderer::ensureOrderCapacity(FrameSlot& slot, std::size_t count) {
+  count = std::max<std::size_t>(count, 1);
+  if (count <= slot.orderCapacity) return;
+  // Only this slot's submissions read its order, and the last of them has completed
+  // (beginFrame): the old buffer goes at once. It goes before its successor is made, and the
+  // capacity with it, so a failed creation leaves a renderer that allocates again.
+  slot.descriptorsDirty = true;
+  const std::size_t capacity = std::max(count, slot.orderCapacity * 3 / 2);
+  slot.order = Buffer{};
+  slot.orderCapacity = 0;
+  slot.orderGeneration = 0;
+  slot.order = createBuffer(ctx_, capacity * sizeof(std::uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                            MemoryUse::HostWrite, "draw order buffer");
+  slot.orderCapacity = capacity;
 }
 
 void SplatRenderer::ensureFootprintTables(int entries) {
   if (entries == lutEntries_) return;
   // Every slot's set reads the table: the old one waits for the slots that may still be on the
   // device, and each slot's set is rewritten at its next prepare().
-  if (footprint_.buffer) {
-    Retired old;
-    for (std::uint32_t i = 0; i < slots_.size(); ++i)
-      if (i != frame_ && slots_[i].pending) old.waits.push_back({i, slots_[i].epoch});
-    old.buffer = std::move(footprint_);
-    if (!old.waits.empty()) retired_.push_back(std::move(old));
-  }
+  retire(std::move(footprint_));
   for (FrameSlot& slot : slots_) slot.descriptorsDirty = true;
   footprint_ = Buffer{};
   lutEntries_ = 0;
-  footprint_ = createHostBuffer(ctx_, sizeof(float) * entries * PSPLAT_KERNEL_COUNT,
-                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "footprint tables");
+  footprint_ = createBuffer(ctx_, sizeof(float) * entries * PSPLAT_KERNEL_COUNT, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                            MemoryUse::HostWrite, "footprint tables");
   float* out = static_cast<float*>(footprint_.mapped);
   for (KernelType type : {KernelType::Gaussian, KernelType::Cubic}) {
     const std::vector<double> table = footprintTable(type, entries);
     for (int i = 0; i < entries; ++i) out[std::size_t(type) * entries + i] = float(table[i]);
   }
+  footprint_.flush();
   lutEntries_ = entries;
 }
 
 void SplatRenderer::writeDescriptors(FrameSlot& slot) {
   if (!slot.descriptorsDirty) return;
   // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
-  VkDescriptorBufferInfo splatInfo{slot.splats.buffer.get(), 0, VK_WHOLE_SIZE};
-  VkDescriptorBufferInfo footprintInfo{footprint_.buffer.get(), 0, VK_WHOLE_SIZE};
-  VkDescriptorBufferInfo shapeInfo{slot.shapes.buffer.get(), 0, VK_WHOLE_SIZE};
-  VkWriteDescriptorSet writes[3] = {};
-  for (int i = 0; i < 3; ++i) {
+  const VkDescriptorBufferInfo infos[4] = {{splats_.device.buffer.get(), 0, VK_WHOLE_SIZE},
+                                           {footprint_.buffer.get(), 0, VK_WHOLE_SIZE},
+                                           {shapes_.device.buffer.get(), 0, VK_WHOLE_SIZE},
+                                           {slot.order.buffer.get(), 0, VK_WHOLE_SIZE}};
+  const std::uint32_t bindings[4] = {PSPLAT_BINDING_SPLATS, PSPLAT_BINDING_FOOTPRINT, PSPLAT_BINDING_SHAPES,
+                                     PSPLAT_BINDING_ORDER};
+  VkWriteDescriptorSet writes[4] = {};
+  for (int i = 0; i < 4; ++i) {
     writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     writes[i].dstSet = slot.set;
+    writes[i].dstBinding = bindings[i];
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
   }
-  writes[0].dstBinding = PSPLAT_BINDING_SPLATS;
-  writes[0].pBufferInfo = &splatInfo;
-  writes[1].dstBinding = PSPLAT_BINDING_FOOTPRINT;
-  writes[1].pBufferInfo = &footprintInfo;
-  writes[2].dstBinding = PSPLAT_BINDING_SHAPES;
-  writes[2].pBufferInfo = &shapeInfo;
-  vkUpdateDescriptorSets(ctx_.device(), 3, writes, 0, nullptr);
+  ctx_.vk().UpdateDescriptorSets(ctx_.device(), 4, writes, 0, nullptr);
   slot.descriptorsDirty = false;
 }
 
+FrameStats SplatRenderer::prepare(const RenderSettings& settings) {
+  return guarded("prepare", [&] { return prepareFrame(settings, nullptr); });
+}
+
+FrameStats SplatRenderer::prepare(const RenderSettings& settings, const HostView& view) {
+  return guarded("prepare", [&] {
+    if (!scene_) throw Error("SplatRenderer::prepare was called with no scene; call setScene(scene) first");
+    const HostCamera host = hostCamera(view);
+    return prepareFrame(settings, &host);
+  });
+}
+
+void SplatRenderer::adopt(const Scene& scene) {
+  // The older forms see another scene, or an edit in place of this one, by its contents.
+  const std::uint64_t hash = sceneContentHash(scene);
+  if (adoptedHash_ && *adoptedHash_ == hash) {  // the same contents (another copy of them too): the same splats
+    scene_ = &scene;
+    return;
+  }
+  setScene(scene);
+  adoptedHash_ = hash;
+}
+
 FrameStats SplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
-  return guarded("prepare", [&] { return prepareFrame(scene, settings, nullptr); });
+  return guarded("prepare", [&] {
+    adopt(scene);
+    return prepareFrame(settings, nullptr);
+  });
 }
 
 FrameStats SplatRenderer::prepare(Scene& scene, const RenderSettings& settings, const HostView& view) {
@@ -202,12 +296,14 @@ FrameStats SplatRenderer::prepare(Scene& scene, const RenderSettings& settings, 
     const HostCamera host = hostCamera(view);
     scene.camera = host.camera;
     scene.image = host.image;
-    return prepareFrame(scene, settings, &host);
+    adopt(scene);
+    return prepareFrame(settings, &host);
   });
 }
 
-FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings& settings, const HostCamera* host) {
+FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const HostCamera* host) {
   const auto start = std::chrono::steady_clock::now();
+  if (!scene_) throw Error("SplatRenderer::prepare was called with no scene; call setScene(scene) first");
   // A renderer never told its frame slot (the headless path) reuses its slot, whose last
   // command buffer the caller has waited for. One that was told must be told every frame.
   if (!frameBegun_ && explicitFrames_)
@@ -217,37 +313,41 @@ FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings&
   prepared_ = false;
   if (!host && options_.depthFormat != VK_FORMAT_UNDEFINED)
     throw Error("this renderer tests the host's depth, which needs the host's projection; call "
-                "prepare(scene, settings, hostView)");
+                "prepare(settings, hostView)");
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
-  if (scene.image.width == 0 || scene.image.height == 0)
-    throw Error("the image size is " + std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+  // The host's camera instead of the scene's own (the set scene is the host's, and const).
+  const Scene& scene = *scene_;
+  FrameCamera hostFrame;
+  if (host) hostFrame = {host->camera, host->image};
+  const FrameCamera* camera = host ? &hostFrame : nullptr;
+  const ImageSize& image = host ? host->image : scene.image;
+  if (image.width == 0 || image.height == 0)
+    throw Error("the image size is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                 "; both sides must be at least one pixel");
   settings_ = settings;
-  // An unchanged frame (FrameKey: camera, image, every splat and shape, settings) keeps its
+  // An unchanged frame (FrameKey: camera, image, settings and the scene's revision) keeps its
   // order: no cull, projection or sort.
   const std::array<std::uint64_t, 4> words = settingsWords(settings);
   const DrawOrder& order = drawOrders_.get(scene, primitiveSettings(settings), settings.composite, settings.showK,
-                                           ctx_.maxPointSize(), words);
+                                           ctx_.maxPointSize(), words, revision_, camera);
   const View& view = order.frame.view;
   ellipsoids_ = order.frame.ellipsoids;
 
   FrameSlot& slot = slots_[frame_];
   slot.pending = true;  // from here on the host may submit what it records
-  ensureSplatCapacity(slot, order.entries.size(), ellipsoids_);
+  ensureOrderCapacity(slot, order.entries.size());
   ensureFootprintTables(settings.lutEntries);
   writeDescriptors(slot);
-  auto* out = static_cast<gpu::GpuSplat*>(staging_ ? slot.splatStaging.mapped : slot.splats.mapped);
-  auto* shapes = static_cast<gpu::GpuShape*>(staging_ ? slot.shapeStaging.mapped : slot.shapes.mapped);
-  runs_.clear();
   FrameStats stats;
   stats.reusedPrepare = drawOrders_.lastWasHit();
   stats.workarounds = workarounds_;
+  // The draw order: written only where this slot does not hold it yet.
+  const bool write = slot.orderGeneration != drawOrders_.generation();
+  auto* out = static_cast<std::uint32_t*>(slot.order.mapped);
+  runs_.clear();
   for (std::size_t n = 0; n < order.entries.size(); ++n) {
     const DrawOrderEntry& entry = order.entries[n];
-    out[n] = gpuSplat(scene, entry.index, view);
-    if (entry.atK)  // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
-      out[n].colorAlpha = glm::vec4(glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f), 1.0f);
-    if (ellipsoids_) shapes[n] = gpuShape(scene, entry.index);
+    if (write) out[n] = std::uint32_t(entry.index) | (entry.atK ? PSPLAT_ORDER_AT_K : 0u);
     const std::uint32_t path = entry.path == DrawPath::Point ? PSPLAT_PATH_POINT : PSPLAT_PATH_QUAD;
     (path == PSPLAT_PATH_POINT ? stats.pointPath : stats.quadPath)++;
     if (!runs_.empty() && runs_.back().path == path)
@@ -255,21 +355,26 @@ FrameStats SplatRenderer::prepareFrame(const Scene& scene, const RenderSettings&
     else
       runs_.push_back({path, std::uint32_t(n), 1});
   }
+  if (write) {
+    slot.order.flush(0, order.entries.size() * sizeof(std::uint32_t));
+    slot.orderGeneration = drawOrders_.generation();
+    stats.bytesUploaded = order.entries.size() * sizeof(std::uint32_t);
+  }
   // Every pipeline the draws need exists before recording starts.
   runPipelines_.clear();
   for (const Run& run : runs_) runPipelines_.push_back(ensurePipeline(settings_, run.path, ellipsoids_));
 
   params_ = frameParams(order.frame, settings.lutEntries);
+  params_.eye = glm::vec4(eyeOffset(view, origin_), settings.composite != Composite::Xray ? 0.0f : 1.0f);
   if (host) {
     // The vertex stage's z = filterParams.y + filterParams.z / d: the host's depth of the centre.
     params_.filterParams.y = float(host->depthScale);
     params_.filterParams.z = float(host->depthOffset);
   }
-  extent_ = {scene.image.width, scene.image.height};
+  extent_ = {image.width, image.height};
   splatCount_ = order.entries.size();
   prepared_ = true;
   frameBegun_ = false;  // a failed prepare() may be retried on the same slot
-  uploaded_ = !staging_;
 
   stats.splatsInput = scene.splats.size();
   stats.splatsDrawn = order.entries.size();
@@ -334,19 +439,14 @@ void SplatRenderer::recordUpload(VkCommandBuffer cmd) {
   guarded("recordUpload", [&] {
     if (!prepared_)
       throw Error("SplatRenderer::recordUpload was called with no prepared frame; call prepare() first");
-    if (uploaded_) return;
-    const FrameSlot& slot = slots_[frame_];
-    if (splatCount_ > 0) {
-      const VkBufferCopy splats{0, 0, splatCount_ * sizeof(gpu::GpuSplat)};
-      vkCmdCopyBuffer(cmd, slot.splatStaging.buffer.get(), slot.splats.buffer.get(), 1, &splats);
-      if (ellipsoids_) {
-        const VkBufferCopy shapes{0, 0, splatCount_ * sizeof(gpu::GpuShape)};
-        vkCmdCopyBuffer(cmd, slot.shapeStaging.buffer.get(), slot.shapes.buffer.get(), 1, &shapes);
-      }
-      memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    }
-    uploaded_ = true;
+    if (!needsUpload()) return;
+    // Earlier submissions' vertex stages may still read the device copy: the copy waits for
+    // them (queue order), then the draws wait for the copy.
+    memoryBarrier(ctx_, cmd, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, 0);
+    splats_.recordCopy(ctx_, cmd);
+    shapes_.recordCopy(ctx_, cmd);
+    memoryBarrier(ctx_, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   });
 }
 
@@ -355,24 +455,24 @@ void SplatRenderer::recordDraws(VkCommandBuffer cmd) {
     if (!prepared_)
       throw Error("SplatRenderer::recordDraws was called with no prepared frame; call prepare() (after "
                   "beginFrame, when frames are in flight) first");
-    if (!uploaded_)
+    if (needsUpload())
       throw Error("this renderer uploads its splats through a staging buffer: call recordUpload(cmd) before "
                   "beginning the rendering that recordDraws draws in");
     const FrameSlot& slot = slots_[frame_];
     VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, extent_};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &slot.set, 0, nullptr);
-    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+    ctx_.vk().CmdSetViewport(cmd, 0, 1, &viewport);
+    ctx_.vk().CmdSetScissor(cmd, 0, 1, &scissor);
+    ctx_.vk().CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &slot.set, 0, nullptr);
+    ctx_.vk().CmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(params_), &params_);
     for (std::size_t i = 0; i < runs_.size(); ++i) {
       const Run& run = runs_[i];
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, runPipelines_[i]);
+      ctx_.vk().CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, runPipelines_[i]);
       if (run.path == PSPLAT_PATH_POINT)
-        vkCmdDraw(cmd, run.count, 1, run.first, 0);
+        ctx_.vk().CmdDraw(cmd, run.count, 1, run.first, 0);
       else
-        vkCmdDraw(cmd, 6, run.count, 0, run.first);
+        ctx_.vk().CmdDraw(cmd, 6, run.count, 0, run.first);
     }
   });
 }
@@ -393,14 +493,19 @@ void SplatRenderer::record(VkCommandBuffer cmd, VkImageView target, VkImageView 
                   "; both sides must be at least one pixel");
     if (!prepared_)
       throw Error("SplatRenderer::record was called with no prepared frame; call prepare() first");
+    if (extent.width != extent_.width || extent.height != extent_.height)
+      throw Error("SplatRenderer::record was given a " + std::to_string(extent.width) + "x" +
+                  std::to_string(extent.height) + " target, but the frame was prepared for " +
+                  std::to_string(extent_.width) + "x" + std::to_string(extent_.height) +
+                  "; prepare with the target's size (the scene's image, or the host view's extent)");
     if ((depth != VK_NULL_HANDLE) != (options_.depthFormat != VK_FORMAT_UNDEFINED))
       throw Error(depth != VK_NULL_HANDLE ? "this renderer was made without a depth format; it cannot draw with a "
                                             "depth attachment (RendererOptions::depthFormat)"
                                           : "this renderer was made for a depth attachment; pass its depth view");
     recordUpload(cmd);
-    beginRendering(cmd, target, depth, options_.depthFormat, extent, clear);
+    beginRendering(ctx_, cmd, target, depth, options_.depthFormat, extent, clear);
     recordDraws(cmd);
-    vkCmdEndRendering(cmd);
+    ctx_.vk().CmdEndRendering(cmd);
   });
 }
 

@@ -6,6 +6,7 @@
 // so that every result the installed headers know is named; only this file pays for the header.
 #include <vulkan/vulkan.hpp>
 #include <vulkan/vulkan_to_string.hpp>
+#include "model/error.h"
 
 namespace psplat {
 
@@ -24,7 +25,8 @@ std::string vkResultName(VkResult result) {
 
 void vkFail(const char* call, VkResult result, const char* file, int line) {
   throw Error(std::string("Vulkan call ") + call + " failed with " + vkResultName(result) + " (" +
-              std::to_string(int(result)) + ") at " + file + ":" + std::to_string(line));
+                  std::to_string(int(result)) + ") at " + file + ":" + std::to_string(line),
+              Error::Kind::Vulkan, int(result));
 }
 
 namespace {

@@ -1,5 +1,6 @@
-// An owning handle of one object a VkDevice made: the holder destroys it with `Destroy` when it
-// goes, so that a constructor that throws half-way destroys what it had already made.
+// An owning handle of one object a VkDevice made: the holder destroys it, through the function
+// psplat loaded (vk_dispatch.h) and with the host's allocation callbacks, when it goes, so that
+// a constructor that throws half-way destroys what it had already made.
 //
 // A small holder rather than vulkan.hpp's vk::UniqueHandle or vk::raii: those need the C++
 // handle types (and vulkan.hpp, a large header, in every file that holds one) throughout an
@@ -10,13 +11,22 @@
 
 #include <vulkan/vulkan.h>
 
+#include "engine/vk_dispatch.h"
+
 namespace psplat {
 
-template <class Handle, auto Destroy>
+// A device, the functions to call on it and the host's allocation callbacks (Context converts).
+struct DeviceRef {
+  VkDevice device = VK_NULL_HANDLE;
+  const VulkanFunctions* vk = nullptr;
+  const VkAllocationCallbacks* allocator = nullptr;
+};
+
+template <class Handle, auto Destroy>  // Destroy: &VulkanFunctions::DestroyX
 class DeviceObject {
  public:
   DeviceObject() = default;
-  DeviceObject(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
+  DeviceObject(const DeviceRef& device, Handle handle) : device_(device), handle_(handle) {}
   DeviceObject(DeviceObject&& other) noexcept
       : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
   DeviceObject& operator=(DeviceObject&& other) noexcept {
@@ -34,25 +44,23 @@ class DeviceObject {
   Handle get() const { return handle_; }
   explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
   void reset() {
-    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    if (handle_ != VK_NULL_HANDLE) (device_.vk->*Destroy)(device_.device, handle_, device_.allocator);
     handle_ = VK_NULL_HANDLE;
   }
 
  private:
-  VkDevice device_ = VK_NULL_HANDLE;
+  DeviceRef device_;
   Handle handle_ = VK_NULL_HANDLE;
 };
 
-using UniqueBuffer = DeviceObject<VkBuffer, vkDestroyBuffer>;
-using UniqueMemory = DeviceObject<VkDeviceMemory, vkFreeMemory>;
-using UniqueImage = DeviceObject<VkImage, vkDestroyImage>;
-using UniqueImageView = DeviceObject<VkImageView, vkDestroyImageView>;
-using UniqueShaderModule = DeviceObject<VkShaderModule, vkDestroyShaderModule>;
-using UniquePipeline = DeviceObject<VkPipeline, vkDestroyPipeline>;
-using UniquePipelineLayout = DeviceObject<VkPipelineLayout, vkDestroyPipelineLayout>;
-using UniqueDescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
-using UniqueDescriptorPool = DeviceObject<VkDescriptorPool, vkDestroyDescriptorPool>;  // frees its sets
-using UniqueCommandPool = DeviceObject<VkCommandPool, vkDestroyCommandPool>;           // frees its buffers
-using UniqueFence = DeviceObject<VkFence, vkDestroyFence>;
+using UniqueImageView = DeviceObject<VkImageView, &VulkanFunctions::DestroyImageView>;
+using UniqueBufferView = DeviceObject<VkBufferView, &VulkanFunctions::DestroyBufferView>;
+using UniqueShaderModule = DeviceObject<VkShaderModule, &VulkanFunctions::DestroyShaderModule>;
+using UniquePipeline = DeviceObject<VkPipeline, &VulkanFunctions::DestroyPipeline>;
+using UniquePipelineLayout = DeviceObject<VkPipelineLayout, &VulkanFunctions::DestroyPipelineLayout>;
+using UniqueDescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, &VulkanFunctions::DestroyDescriptorSetLayout>;
+using UniqueDescriptorPool = DeviceObject<VkDescriptorPool, &VulkanFunctions::DestroyDescriptorPool>;  // frees its sets
+using UniqueCommandPool = DeviceObject<VkCommandPool, &VulkanFunctions::DestroyCommandPool>;  // frees its buffers
+using UniqueFence = DeviceObject<VkFence, &VulkanFunctions::DestroyFence>;
 
 }  // namespace psplat

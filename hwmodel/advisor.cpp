@@ -1,6 +1,7 @@
 #include "hwmodel/advisor.h"
 
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat::hw {
 namespace {

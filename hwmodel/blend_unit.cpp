@@ -5,7 +5,8 @@
 #include <cmath>
 
 #include "hwmodel/exact_sum.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat::hw {
 namespace {

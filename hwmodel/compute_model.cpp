@@ -7,6 +7,7 @@
 
 #include "core/composite.h"
 #include "core/footprint.h"
+#include "model/error.h"
 
 namespace psplat::hw {
 

@@ -10,7 +10,7 @@
 
 #include "core/draw_order.h"
 #include "core/splat_shared.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat::hw {
 

@@ -10,7 +10,8 @@
 
 #include "core/atomic_file.h"
 #include "core/metrics.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat::hw {
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "hwmodel/splat_unit.h"
+#include "model/error.h"
 
 namespace psplat::hw {
 

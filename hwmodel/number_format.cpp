@@ -5,7 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat::hw {
 namespace {

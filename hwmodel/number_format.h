@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include "model/error.h"
 
 namespace psplat::hw {
 

@@ -23,6 +23,7 @@
 #include "core/raster_rules.h"
 #include "hwmodel/draw_list.h"
 #include "hwmodel/number_format.h"
+#include "model/error.h"
 
 namespace psplat::hw {
 

@@ -4,7 +4,8 @@ add_library(psplat_model STATIC
   scene.cpp
   ellipsoid.cpp
 )
-target_include_directories(psplat_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(psplat_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(psplat_model PUBLIC glm::glm)
 set_target_properties(psplat_model PROPERTIES EXPORT_NAME model)
 add_library(psplat::model ALIAS psplat_model)

@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

@@ -1,9 +1,11 @@
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/scene_checks.h"
 
 #include <cmath>
 #include <sstream>
 
 #include "model/names.h"
+#include "model/error.h"
 
 namespace psplat {
 

@@ -8,6 +8,7 @@
 #include "core/parallel.h"
 #include "core/primitive.h"
 #include "reference/line_integral.h"
+#include "model/error.h"
 
 namespace psplat::ref {
 namespace {

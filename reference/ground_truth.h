@@ -21,7 +21,7 @@
 #include <functional>
 #include <vector>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat::ref {
 

@@ -3,7 +3,7 @@
 // so that the two routes check each other (tests/reference/).
 #pragma once
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat::ref {
 

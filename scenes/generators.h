@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "scenes/json_fields.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

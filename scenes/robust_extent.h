@@ -18,7 +18,7 @@
 
 #include <glm/glm.hpp>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

@@ -1,4 +1,5 @@
 #include "scenes/scene_loader.h"
+#include "model/scene_checks.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,6 +14,7 @@
 #include "scenes/json_fields.h"
 #include "scenes/robust_extent.h"
 #include "scenes/sources.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace fs = std::filesystem;

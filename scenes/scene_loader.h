@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

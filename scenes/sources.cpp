@@ -13,6 +13,7 @@
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/terrain.h"
 #include "scenes/scene_loader.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace fs = std::filesystem;

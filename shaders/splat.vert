@@ -7,6 +7,8 @@
 
 layout(std430, set = 0, binding = PSPLAT_BINDING_SPLATS) readonly buffer Splats { GpuSplat splats[]; };
 layout(std430, set = 0, binding = PSPLAT_BINDING_SHAPES) readonly buffer Shapes { GpuShape shapes[]; };
+// The frame's draw order: scene indices, back to front (or front to back for under).
+layout(std430, set = 0, binding = PSPLAT_BINDING_ORDER) readonly buffer Order { uint order[]; };
 
 // llvmpipe's vector width, 0 on other devices: see the end of main().
 layout(constant_id = PSPLAT_SPEC_LANE_BITS) const uint kLaneBits = 0u;
@@ -21,8 +23,15 @@ layout(location = 6) flat out vec4 outWhite1;  // A right, lambda_c
 layout(location = 7) flat out vec3 outWhite2;  // A down
 
 void main() {
-  const uint index = kPath == PSPLAT_PATH_QUAD ? gl_InstanceIndex : gl_VertexIndex;
-  const GpuSplat s = splats[index];
+  const uint entry = order[kPath == PSPLAT_PATH_QUAD ? gl_InstanceIndex : gl_VertexIndex];
+  const uint index = entry & ~PSPLAT_ORDER_AT_K;
+  GpuSplat s = splats[index];
+  // Stored relative to the scene's origin; the eye's offset from it makes it eye-relative, one
+  // float32 subtraction per axis (core/primitive.h's gpuSplat makes the same on the CPU).
+  precise vec3 rel = s.relPosition.xyz - frame.eye.xyz;
+  s.relPosition.xyz = rel;
+  if (!(s.relPosition.w > 0.0)) s.relPosition.w = frame.lut.y;  // the scene kernel's radius
+  if ((entry & PSPLAT_ORDER_AT_K) != 0u) s.colorAlpha = vec4(vec3(frame.eye.w), 1.0);
   const SplatFrame f = splatFrame();
   SplatSetup setup;
   if (kShape == PSPLAT_SHAPE_ELLIPSOID) {

@@ -19,6 +19,10 @@ function(psplat_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  # Tests that play the host call Vulkan themselves, through the system loader.
+  if(TARGET Vulkan::Vulkan)
+    target_link_libraries(${name} PRIVATE Vulkan::Vulkan)
+  endif()
   # Shared fixtures are included as "tests/common/...".
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   psplat_exact_float(${name})

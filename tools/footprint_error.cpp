@@ -15,6 +15,7 @@
 #include "app/flythrough.h"
 #include "app/image_io.h"
 #include "app/render.h"
+#include "model/error.h"
 
 using namespace psplat;
 

@@ -10,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/engine_flags.h"
 #include "app/image_io.h"
+#include "model/error.h"
 
 namespace psplat::cli {
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <CLI/CLI.hpp>
+#include "model/error.h"
 
 namespace psplat::cli {
 namespace {

@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace CLI {
 class App;

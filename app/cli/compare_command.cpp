@@ -11,6 +11,7 @@
 #include "app/cli/commands.h"
 #include "app/compare.h"
 #include "app/image_io.h"
+#include "model/error.h"
 
 namespace psplat::cli {
 namespace {

@@ -8,6 +8,7 @@
 #include "app/flythrough.h"
 #include "app/image_io.h"
 #include "app/viewer/camera_path.h"
+#include "model/error.h"
 
 namespace psplat::cli {
 

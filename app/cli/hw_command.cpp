@@ -20,6 +20,7 @@
 #include "core/raster_rules.h"
 #include "hwmodel/advisor.h"
 #include "hwmodel/compute_model.h"
+#include "model/error.h"
 
 namespace psplat::cli {
 namespace {

@@ -7,6 +7,7 @@
 #include "app/cli/engine_flags.h"
 #include "app/image_io.h"
 #include "app/render.h"
+#include "model/error.h"
 
 namespace psplat::cli {
 

@@ -1,4 +1,5 @@
 #include "app/cli/scene_flags.h"
+#include "model/scene_checks.h"
 
 #include <cerrno>
 #include <cmath>

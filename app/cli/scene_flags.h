@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "app/cli/command_line.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat::cli {
 

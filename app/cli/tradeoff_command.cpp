@@ -14,6 +14,7 @@
 #include "app/cli/engine_flags.h"
 #include "app/image_io.h"
 #include "app/tradeoff.h"
+#include "model/error.h"
 
 namespace psplat::cli {
 namespace {

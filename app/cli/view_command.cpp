@@ -9,6 +9,7 @@
 #include "app/viewer/view_modes.h"
 #include "app/viewer/viewer.h"
 #include "app/viewer/window.h"
+#include "model/error.h"
 
 namespace psplat::cli {
 

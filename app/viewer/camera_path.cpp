@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenes/json_fields.h"
+#include "model/error.h"
 
 namespace psplat {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

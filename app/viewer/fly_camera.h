@@ -2,7 +2,7 @@
 // first move it is the scene's camera exactly, so the first frame is psplat render's.
 #pragma once
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include "model/error.h"
 
 namespace psplat {
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

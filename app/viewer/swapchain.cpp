@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "engine/vk_check.h"
+#include "model/error.h"
 
 namespace psplat {
 

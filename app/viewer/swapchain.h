@@ -2,6 +2,8 @@
 // window changes size or the surface says it is out of date.
 #pragma once
 
+#include <utility>
+
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -13,8 +15,37 @@
 
 namespace psplat {
 
-using UniqueSemaphore = DeviceObject<VkSemaphore, vkDestroySemaphore>;
-using UniqueSwapchain = DeviceObject<VkSwapchainKHR, vkDestroySwapchainKHR>;
+// The viewer's own presentation objects, destroyed through the system loader it links (the
+// engine's DeviceObject calls through the functions psplat loaded, which have no swapchain).
+template <class Handle, auto Destroy>
+class ViewerObject {
+ public:
+  ViewerObject() = default;
+  ViewerObject(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
+  ViewerObject(ViewerObject&& other) noexcept
+      : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
+  ViewerObject& operator=(ViewerObject&& other) noexcept {
+    if (this != &other) {
+      reset();
+      device_ = other.device_;
+      handle_ = std::exchange(other.handle_, VK_NULL_HANDLE);
+    }
+    return *this;
+  }
+  ~ViewerObject() { reset(); }
+  Handle get() const { return handle_; }
+  explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
+  void reset() {
+    if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+    handle_ = VK_NULL_HANDLE;
+  }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  Handle handle_ = VK_NULL_HANDLE;
+};
+using UniqueSemaphore = ViewerObject<VkSemaphore, vkDestroySemaphore>;
+using UniqueSwapchain = ViewerObject<VkSwapchainKHR, vkDestroySwapchainKHR>;
 
 class Swapchain {
  public:

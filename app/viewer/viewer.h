@@ -11,7 +11,7 @@
 #include "engine/context.h"
 #include "app/viewer/script.h"
 #include "app/viewer/view_modes.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

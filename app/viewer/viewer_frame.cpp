@@ -6,6 +6,7 @@
 #include "app/viewer/viewer_state.h"
 #include "engine/commands.h"
 #include "engine/vk_check.h"
+#include "model/error.h"
 
 namespace psplat {
 
@@ -37,25 +38,25 @@ void Viewer::State::ensureSlot(FrameSlot& slot) {
 
 void Viewer::State::record(FrameSlot& slot, std::uint32_t imageIndex) {
   const VkCommandBuffer cmd = slot.cmd;
-  beginOneTimeCommands(cmd);
+  beginOneTimeCommands(*ctx, cmd);
   // The frame, as HeadlessTarget draws it: cleared to transparent black, then the splats; or the
   // compute backend's pixels copied in (every pixel written, outside any rendering).
   const VkImage target = slot.target.image.get();
   if (slot.computeRenderer) {
-    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
     slot.computeRenderer->record(cmd, target, slot.target.extent);
-    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT);
   } else {
-    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                  VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
     slot.renderer->record(cmd, slot.target.view.get(), slot.target.extent, /*clear=*/true);
     // Read by the blit now and by a screenshot's copy later.
-    imageBarrier(cmd, target, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   }
@@ -63,7 +64,7 @@ void Viewer::State::record(FrameSlot& slot, std::uint32_t imageIndex) {
   // (clamping to [0, 1], as the PNG writer does) and scales if the window's size differs.
   const VkImage shown = swapchain->image(imageIndex);
   const VkExtent2D extent = swapchain->extent();
-  imageBarrier(cmd, shown, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+  imageBarrier(*ctx, cmd, shown, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
                VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   VkImageBlit region{};
   region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
@@ -72,7 +73,7 @@ void Viewer::State::record(FrameSlot& slot, std::uint32_t imageIndex) {
   region.dstOffsets[1] = {std::int32_t(extent.width), std::int32_t(extent.height), 1};
   vkCmdBlitImage(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, shown, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
                  &region, VK_FILTER_NEAREST);
-  imageBarrier(cmd, shown, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+  imageBarrier(*ctx, cmd, shown, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd));
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "app/viewer/viewer_state.h"
+#include "model/error.h"
 
 namespace psplat {
 

@@ -8,6 +8,7 @@
 #include "engine/commands.h"
 #include "engine/readback.h"
 #include "engine/vk_check.h"
+#include "model/error.h"
 
 namespace psplat {
 
@@ -32,7 +33,7 @@ void Viewer::State::screenshot(const std::string& path) {
   PSPLAT_VK_CHECK(vkWaitForFences(ctx->device(), 1, &frameFence, VK_TRUE, UINT64_MAX));
   const VkExtent2D extent = slot.target.extent;
   const ImageReadback readback(*ctx, extent, bytesPerPixel(slot.targetFormat), "screenshot read-back buffer");
-  beginOneTimeCommands(shotCmd);
+  beginOneTimeCommands(*ctx, shotCmd);
   readback.record(shotCmd, slot.target.image.get());
   PSPLAT_VK_CHECK(vkEndCommandBuffer(shotCmd));
   submitAndWait(*ctx, shotCmd, shotFence.get());

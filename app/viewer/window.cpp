@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include "engine/vk_check.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

@@ -8,7 +8,8 @@
 
 #include <vulkan/vulkan.h>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 struct GLFWwindow;
 

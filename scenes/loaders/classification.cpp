@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "model/ellipsoid.h"
+#include "model/error.h"
 
 namespace psplat {
 

@@ -17,6 +17,7 @@
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/raw_data.h"
 #include "scenes/robust_extent.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

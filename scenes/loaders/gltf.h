@@ -12,7 +12,7 @@
 #include <string>
 
 #include "scenes/loaders/classification.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

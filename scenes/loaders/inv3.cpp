@@ -13,7 +13,8 @@
 #include "scenes/loaders/plist.h"
 #include "scenes/loaders/raw_data.h"
 #include "scenes/loaders/tar.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat {
 namespace {

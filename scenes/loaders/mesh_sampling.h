@@ -9,7 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "scenes/loaders/classification.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

@@ -6,7 +6,8 @@
 #include <cstring>
 
 #include "scenes/loaders/raw_data.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat {
 namespace {

@@ -8,9 +8,10 @@
 #include <cstring>
 #include <map>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 #include "scenes/loaders/header_fields.h"
 #include "scenes/loaders/zip.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

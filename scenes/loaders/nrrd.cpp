@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "scenes/loaders/raw_data.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat {
 namespace {

@@ -7,8 +7,9 @@
 #include <cstring>
 #include <map>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 #include "scenes/loaders/header_fields.h"
+#include "model/error.h"
 
 namespace psplat::loaders::detail {
 namespace {

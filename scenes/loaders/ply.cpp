@@ -12,6 +12,7 @@
 #include "model/ellipsoid.h"
 #include "scenes/loaders/raw_data.h"
 #include "scenes/robust_extent.h"
+#include "model/error.h"
 
 namespace psplat {
 

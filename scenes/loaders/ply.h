@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 #include "scenes/robust_extent.h"
 
 namespace psplat {

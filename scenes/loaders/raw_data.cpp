@@ -11,7 +11,8 @@
 
 #include <zlib.h>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat {
 

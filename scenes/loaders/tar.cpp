@@ -6,8 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 #include "scenes/loaders/header_fields.h"
+#include "model/error.h"
 
 namespace psplat::loaders::detail {
 namespace {

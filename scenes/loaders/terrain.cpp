@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/ellipsoid.h"
+#include "model/error.h"
 
 namespace psplat {
 

@@ -9,7 +9,7 @@
 #include "scenes/json_fields.h"
 #include "scenes/loaders/classification.h"
 #include "scenes/loaders/volume.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat {
 

@@ -10,7 +10,7 @@ psplat_add_test(test_image_io SOURCES image_io_test.cpp LIBS psplat_app OpenEXR:
 add_subdirectory(viewer)
 # psplat compare gating a golden image (tests/app/data/README.md says how it is regenerated).
 find_package(ZLIB REQUIRED)
-psplat_add_test(test_compare SOURCES compare_test.cpp LIBS nlohmann_json::nlohmann_json ZLIB::ZLIB)
+psplat_add_test(test_compare SOURCES compare_test.cpp LIBS psplat_model nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(test_compare psplat)
 psplat_test_at_vector_width(test_compare 128)
 # Determinism (docs/rendering.md#determinism): the same bytes across llvmpipe's thread counts and

@@ -18,6 +18,7 @@
 #include "app/image_io.h"
 #include "tests/common/png_image.h"
 #include "tests/common/temp_folder.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

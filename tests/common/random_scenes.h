@@ -17,7 +17,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "model/ellipsoid.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 
 namespace psplat::test {
 

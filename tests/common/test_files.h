@@ -15,9 +15,10 @@
 
 #include <glm/glm.hpp>
 
-#include "model/scene.h"
+#include <psplat/scene.h>
 #include "tests/common/error_of.h"
 #include "tests/common/temp_folder.h"
+#include "model/error.h"
 
 namespace psplat::test {
 

@@ -13,6 +13,7 @@
 #include "core/draw_order.h"
 #include "core/draw_order_cache.h"
 #include "tests/common/random_scenes.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

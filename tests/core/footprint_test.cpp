@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/footprint.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

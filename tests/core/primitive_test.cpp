@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/primitive.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

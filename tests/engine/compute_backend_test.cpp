@@ -23,6 +23,7 @@
 #include "tests/common/run_psplat.h"
 #include "tests/common/temp_folder.h"
 #include "scenes/scene_loader.h"
+#include "model/error.h"
 
 using namespace psplat;
 using namespace psplat::test;

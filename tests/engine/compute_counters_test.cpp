@@ -10,6 +10,7 @@
 #include "engine_fixture.h"
 #include "hwmodel/compute_model.h"
 #include "tests/common/lavapipe.h"
+#include "model/error.h"
 
 namespace psplat::test {
 namespace {

@@ -10,6 +10,7 @@
 #include "engine/context.h"
 #include "engine/vk_check.h"
 #include "tests/common/lavapipe.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace {

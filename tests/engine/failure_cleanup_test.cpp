@@ -9,14 +9,17 @@
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
 #include "tests/common/error_of.h"
+#include "model/error.h"
 
 namespace psplat::test {
 namespace {
 
 // One frame: a target and a renderer made, the frame prepared, drawn and read back.
+// The renderer is made first so that it goes last: the target, which submits, waits for the
+// device as it goes (a renderer waits for nothing; its host waits before destroying it).
 ImageData drawOneFrame(Context& ctx, const Scene& scene) {
-  HeadlessTarget target(ctx, TargetFormat::Rgba8, {scene.image.width, scene.image.height});
   SplatRenderer renderer(ctx, vkFormat(TargetFormat::Rgba8));
+  HeadlessTarget target(ctx, TargetFormat::Rgba8, {scene.image.width, scene.image.height});
   renderer.prepare(scene, RenderSettings{});
   target.draw(renderer);
   return target.readback();

@@ -12,6 +12,7 @@
 #include "engine/vk_check.h"
 #include "engine_fixture.h"
 #include "host_frame.h"
+#include "model/error.h"
 
 namespace psplat::test {
 namespace {
@@ -110,7 +111,7 @@ class HostFrame : public HostSubmission {
               float nearDepth = 0.0f, bool ownPass = false) {
     submitWith([&](VkCommandBuffer cmd) {
       if (!ownPass) renderer.recordUpload(cmd);
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      imageBarrier(ctx_, cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
       VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -125,7 +126,7 @@ class HostFrame : public HostSubmission {
       info.colorAttachmentCount = 1;
       info.pColorAttachments = &color;
       if (depth_.image) {
-        imageBarrier(cmd, depth_.image.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+        imageBarrier(ctx_, cmd, depth_.image.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
@@ -162,7 +163,7 @@ class HostFrame : public HostSubmission {
         renderer.recordDraws(cmd);
         vkCmdEndRendering(cmd);
       }
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      imageBarrier(ctx_, cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
@@ -283,8 +284,11 @@ TEST_F(RenderTest, FramesInFlightGrowAndChangeTablesWithoutTouchingAPendingFrame
         EXPECT_EQ(renderer.retiredBuffers(), 0u);
       }
       renderer.prepare(scenes[i], settings[(i + round) % 2], host);
-      // Slot 1 changes the table while slot 0's submission is pending: the old one waits.
-      EXPECT_EQ(renderer.retiredBuffers(), i == 1 ? 1u : 0u) << "round " << round << ", slot " << i;
+      // From the second frame on, each frame changes the scene while the other slot's submission
+      // is pending, and all but the third change the table too: the old splat buffer and the
+      // old table wait for that submission.
+      const std::size_t retired[2][2] = {{0, 2}, {1, 2}};
+      EXPECT_EQ(renderer.retiredBuffers(), retired[round][i]) << "round " << round << ", slot " << i;
       frames[i].submit(renderer);
     }
   for (std::uint32_t i = 0; i < 2; ++i) {
@@ -310,7 +314,9 @@ TEST_F(RenderTest, AStagingUploadDrawsWhatADirectWriteDraws) {
     RendererOptions options{VK_FORMAT_R8G8B8A8_UNORM};
     options.forceStaging = staging;
     SplatRenderer renderer(ctx, options);
-    EXPECT_EQ(renderer.needsUpload(), staging);
+    renderer.setScene(scene);
+    EXPECT_EQ(renderer.needsUpload(), staging);  // the scene's splats wait for the next recorded upload
+    EXPECT_EQ(renderer.staged(), staging);
     HostFrame frame(ctx, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_UNDEFINED, extent);
     for (int n = 0; n < 2; ++n) {  // the second frame reuses the slot's buffers
       renderer.prepare(scene, RenderSettings{}, host);
@@ -318,7 +324,12 @@ TEST_F(RenderTest, AStagingUploadDrawsWhatADirectWriteDraws) {
       images[staging] = frame.wait();
     }
     if (staging) {
+      // Uploaded once: the frames after the first copy nothing, until an edit is told.
       renderer.prepare(scene, RenderSettings{}, host);
+      EXPECT_FALSE(renderer.needsUpload());
+      renderer.update(0, 1);
+      renderer.prepare(scene, RenderSettings{}, host);
+      EXPECT_TRUE(renderer.needsUpload());
       EXPECT_NE(errorOf([&] { renderer.recordDraws(VK_NULL_HANDLE); }).find("call recordUpload(cmd) before"),
                 std::string::npos);
     }
@@ -373,7 +384,7 @@ TEST_F(RenderTest, BadHostInputIsAnErrorWithOneSentence) {
   // The host's objects: a null handle, a queue family that does not exist.
   EXPECT_TRUE(throwsOneSentence(
       [&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), VK_NULL_HANDLE, ctx.queue(), ctx.queueFamily()); },
-      "was given a null VkDevice"));
+      "HostDevice::device is null"));
   EXPECT_TRUE(throwsOneSentence(
       [&] { Context::wrap(ctx.instance(), ctx.physicalDevice(), ctx.device(), ctx.queue(), 99); },
       "queue family 99 has no graphics queue"));

@@ -15,6 +15,7 @@
 #include "engine_fixture.h"
 #include "tests/common/lavapipe.h"
 #include "host_frame.h"
+#include "model/error.h"
 
 namespace psplat::test {
 namespace {
@@ -158,10 +159,6 @@ TEST_F(RenderTest, BadComputeHostInputIsAnErrorWithOneSentence) {
   RendererOptions noFrames{VK_FORMAT_R8G8B8A8_UNORM};
   noFrames.framesInFlight = 0;
   EXPECT_TRUE(throwsOneSentence([&] { ComputeSplatRenderer r(ctx, noFrames); }, "framesInFlight is 0"));
-  RendererOptions staging{VK_FORMAT_R8G8B8A8_UNORM};
-  staging.forceStaging = true;
-  EXPECT_TRUE(throwsOneSentence([&] { ComputeSplatRenderer r(ctx, staging); },
-                                "the compute backend has no staging upload"));
 
   ComputeSplatRenderer renderer(ctx, RendererOptions{VK_FORMAT_R8G8B8A8_UNORM});
   // Recording with nothing prepared: refused before anything reaches the command buffer.

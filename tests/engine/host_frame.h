@@ -21,7 +21,7 @@
 #include "engine/resources.h"
 #include "engine/splat_renderer.h"
 #include "engine/vk_check.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
 #include "tests/common/error_of.h"
 
 namespace psplat::test {
@@ -105,7 +105,7 @@ class HostSubmission {
   // Record `draw`, which leaves the colour image in TRANSFER_SRC_OPTIMAL with its writes done,
   // then the read-back copy, and submit with the frame's fence (no wait).
   void submitWith(const std::function<void(VkCommandBuffer)>& draw) {
-    beginOneTimeCommands(cmd_);
+    beginOneTimeCommands(ctx_, cmd_);
     draw(cmd_);
     readback_.record(cmd_, color_.image.get());
     PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
@@ -132,11 +132,11 @@ class HostTarget : public HostSubmission {
   // The raster backend: psplat's own rendering pass, cleared.
   void submit(SplatRenderer& renderer) {
     submitWith([&](VkCommandBuffer cmd) {
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      imageBarrier(ctx_, cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
       renderer.record(cmd, color_.view.get(), extent_, /*clear=*/true);
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+      imageBarrier(ctx_, cmd, color_.image.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     });
@@ -144,11 +144,11 @@ class HostTarget : public HostSubmission {
   // The compute backend: outside any rendering, into the image in TRANSFER_DST_OPTIMAL.
   void submit(ComputeSplatRenderer& renderer) {
     submitWith([&](VkCommandBuffer cmd) {
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+      imageBarrier(ctx_, cmd, color_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
                    VK_ACCESS_2_TRANSFER_WRITE_BIT);
       renderer.record(cmd, color_.image.get(), extent_);
-      imageBarrier(cmd, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+      imageBarrier(ctx_, cmd, color_.image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                    VK_ACCESS_2_TRANSFER_READ_BIT);
     });

@@ -6,32 +6,53 @@
 
 #include "engine/context.h"
 #include "engine/resources.h"
+#include "engine/vk_check.h"
 #include "model/error.h"
 
 namespace psplat {
 namespace {
 
-TEST(MemoryTypeRefusal, PrintsThePropertiesInHexadecimalAndByName) {
-  EXPECT_EQ(memoryTypeRefusal("llvmpipe", VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-                              "splat buffer"),
-            "device \"llvmpipe\" has no memory type with properties 0x6 ({ HostVisible | HostCoherent }) for the "
-            "splat buffer");
-  const std::string protectedLocal = memoryTypeRefusal(
-      "GPU", VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_PROTECTED_BIT, "colour target");
-  EXPECT_NE(protectedLocal.find("properties 0x21 ({ DeviceLocal | Protected })"), std::string::npos) << protectedLocal;
+TEST(BufferMemory, AFailedAllocationNamesTheBufferItsSizeAndTheVulkanResult) {
+  const auto ctx = Context::create(contextOptionsFromEnvironment());
+  injectVulkanFailure(1);  // the allocation's check
+  try {
+    createBuffer(*ctx, 4096, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::Upload, "test buffer");
+    FAIL() << "the injected failure made no Error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("could not allocate 4096 bytes for the test buffer on device \"" + ctx->deviceName() + "\""),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("VK_ERROR_OUT_OF_DEVICE_MEMORY"), std::string::npos) << what;
+    EXPECT_EQ(e.kind(), Error::Kind::Vulkan);
+  }
+  injectVulkanFailure(0);
 }
 
-TEST(MemoryTypeRefusal, ABufferNoMemoryTypeCanHoldIsRefusedWithThatSentence) {
+// Where each use's memory lands: on lavapipe all memory is the host's and device-local, so an
+// upload buffer is written in place, while forceStaging's goes through a staging copy.
+TEST(BufferMemory, EachUseGetsMemoryItsAccessNeeds) {
   const auto ctx = Context::create(contextOptionsFromEnvironment());
-  // Bit 31 is no memory property a device has.
-  const VkMemoryPropertyFlags impossible = 0x80000000u | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
-  try {
-    createBuffer(*ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, impossible, "test buffer");
-    FAIL() << "a buffer with impossible memory properties was made";
-  } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), memoryTypeRefusal(ctx->deviceName(), impossible, "test buffer"));
-    EXPECT_NE(std::string(e.what()).find("properties 0x80000002 ("), std::string::npos) << e.what();
+  const Buffer device = createBuffer(*ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceOnly, "device");
+  EXPECT_TRUE(device.deviceLocal());
+  for (MemoryUse use : {MemoryUse::HostWrite, MemoryUse::Staging, MemoryUse::Readback}) {
+    const Buffer mapped = createBuffer(*ctx, 256, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, use, "mapped");
+    EXPECT_NE(mapped.mapped, nullptr) << int(use);
+    EXPECT_TRUE(mapped.memoryFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) << int(use);
   }
+  UploadBuffer direct = createUploadBuffer(*ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "direct");
+  UploadBuffer staged = createUploadBuffer(*ctx, 256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "staged", true);
+  if (ctx->deviceName().find("llvmpipe") != std::string::npos) {
+    EXPECT_NE(direct.device.mapped, nullptr);
+    EXPECT_FALSE(direct.staging.buffer);
+  }
+  EXPECT_EQ(staged.device.mapped, nullptr);
+  ASSERT_NE(staged.staging.mapped, nullptr);
+  EXPECT_EQ(staged.target(), staged.staging.mapped);
+  staged.wrote(0, 16);
+  EXPECT_TRUE(staged.pending);  // the copy is due at the next recorded upload
+  direct.wrote(0, 16);
+  EXPECT_FALSE(direct.pending);
 }
 
 // A library message names what a host set, never a flag of the psplat program (which words

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "scenes/loaders/gltf.h"
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,7 +4,8 @@
 #include <cstdint>
 
 #include "scenes/loaders/inv3.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

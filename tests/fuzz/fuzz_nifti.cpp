@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes as a .nii or .nii.gz. Either a Volume or a psplat::Error.
 #include "scenes/loaders/nifti.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

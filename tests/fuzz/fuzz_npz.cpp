@@ -6,7 +6,8 @@
 #include <cstring>
 
 #include "scenes/loaders/npz.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -5,7 +5,8 @@
 #include <string>
 
 #include "scenes/loaders/nrrd.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // A detached header would read whatever file it names; keep the fuzzer inside its input.

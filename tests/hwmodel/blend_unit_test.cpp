@@ -6,7 +6,8 @@
 
 #include "exact_reference.h"
 #include "hwmodel/blend_unit.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat::hw {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "hwmodel/blend_unit.h"
 #include "hwmodel/compute_model.h"
+#include "model/error.h"
 
 namespace psplat::hw {
 namespace {

@@ -9,7 +9,8 @@
 #include <random>
 
 #include "hwmodel/number_format.h"
-#include "model/scene.h"
+#include <psplat/scene.h>
+#include "model/error.h"
 
 namespace psplat::hw {
 namespace {

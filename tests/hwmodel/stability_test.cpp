@@ -2,6 +2,7 @@
 // depths far beyond k, many splats on one pixel, the near plane, a 170-degree view, world
 // coordinates near 1e6, and non-finite input.
 #include <gtest/gtest.h>
+#include "model/scene_checks.h"
 
 #include <cmath>
 
@@ -9,6 +10,7 @@
 #include "hwmodel/splat_unit.h"
 #include "scenes/generators.h"
 #include "tests/common/small_checkerboard.h"
+#include "model/error.h"
 
 namespace psplat::hw {
 namespace {

@@ -12,6 +12,7 @@
 #include "reference/ground_truth.h"
 #include "reference/line_integral.h"
 #include "model/ellipsoid.h"
+#include "model/error.h"
 
 namespace psplat::ref {
 namespace {

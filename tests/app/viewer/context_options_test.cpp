@@ -4,7 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/context.h"
-#include "model/scene.h"  // psplat::Error
+#include <psplat/scene.h>  // psplat::Error
+#include "model/error.h"
 
 namespace psplat {
 namespace {

@@ -1,6 +1,8 @@
 // The scene model shared by the engine, the hardware model, the reference and the loaders: a
 // camera, an image size, the volume's sample spacing `s`, a reconstruction kernel and a list of
-// splats. Positions are float64 here; the engine rounds them to float32 relative to the eye.
+// splats. Positions are float64 here; the engine keeps them on the device in float32 relative to
+// the scene's centre. Part of psplat's public API (psplat/psplat.h includes it): types only,
+// nothing here throws.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +11,6 @@
 
 #include <glm/glm.hpp>
 
-#include "model/error.h"
 
 namespace psplat {
 
@@ -27,12 +28,6 @@ const char* toString(AAMode);
 const char* toString(Composite);
 const char* toString(FootprintMode);
 const char* toString(Backend);
-// Parse a user-given name; throw Error naming `what` (e.g. "--kernel") and the value.
-KernelType parseKernelType(const std::string& name, const std::string& what);
-AAMode parseAAMode(const std::string& name, const std::string& what);
-Composite parseComposite(const std::string& name, const std::string& what);
-FootprintMode parseFootprintMode(const std::string& name, const std::string& what);
-Backend parseBackend(const std::string& name, const std::string& what);
 
 struct Kernel {
   KernelType type = KernelType::Gaussian;
@@ -89,9 +84,5 @@ struct Scene {
   // empty classification, a raised threshold). The program prints them; loading still succeeds.
   std::vector<std::string> warnings;
 };
-
-// Throw Error unless the scene can be rendered: finite camera and splats, non-degenerate view,
-// positive sizes. `origin` names the file or built-in for the message.
-void validateScene(const Scene& scene, const std::string& origin);
 
 }  // namespace psplat

@@ -1,0 +1,51 @@
+// What a frame is drawn with (RenderSettings) and what it reports (FrameStats): part of psplat's
+// public API (psplat/psplat.h includes it), without Vulkan, so that psplat's own Vulkan-free
+// parts (core/, hwmodel/) share the same settings.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <psplat/scene.h>
+
+namespace psplat {
+
+inline constexpr int kDefaultLutEntries = 4096;
+
+struct RenderSettings {
+  AAMode aa = AAMode::Swan;
+  FootprintMode footprint = FootprintMode::Plane;
+  KernelType kernel = KernelType::Gaussian;
+  Composite composite = Composite::Over;
+  int lutEntries = kDefaultLutEntries;  // footprint table entries per kernel, at least 2
+  double filterScale = 1.0;  // the AA filter's width against its default (1)
+  bool spheres = false;      // draw ellipsoids as their bounding spheres
+  bool showK = false;        // draw the splats at depth k black (the paper's line at k)
+  Backend backend = Backend::Raster;  // the headless and one-call paths choose the renderer by it
+  int tileSize = 0;          // compute backend: tile side in pixels; 0: its default (8)
+  int binWidth = 0;          // compute backend: bin width 8, 4 or 2 pixels; 0: the default (4)
+};
+
+struct FrameStats {
+  std::size_t splatsInput = 0;
+  std::size_t splatsDrawn = 0;  // after culling
+  std::size_t pointPath = 0;    // drawn as point sprites
+  std::size_t quadPath = 0;     // drawn as quads (wider than the largest point, or centre off screen)
+  bool ellipsoids = false;      // the scene's kernels are ellipsoids
+  double k = 0.0;               // Eq. 3, world units
+  double focalPx = 0.0;         // D/p
+  double prepareMs = 0.0;       // CPU: cull, sort, upload
+  // The compute backend's prepare by stage (CPU, ms; zero for the raster backend).
+  double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
+  std::size_t tiles = 0;                 // compute: screen tiles, one workgroup each
+  std::size_t tileEntries = 0;           // compute: entries of all tiles' splat lists
+  std::uint64_t pixelEvaluations = 0;    // compute: list entries times the tile's pixels
+  std::uint64_t skippedEvaluations = 0;  // compute, Composite::Under: skipped by early termination
+  bool reusedPrepare = false;            // the camera, settings and scene revision were the last frame's
+  std::uint64_t bytesUploaded = 0;       // host-written bytes this frame (splats, shapes, order, tiles)
+  std::vector<std::string> workarounds;  // driver defects worked around on this device
+};
+
+}  // namespace psplat
