@@ -8,7 +8,7 @@ namespace psplat {
 namespace {
 
 // A new field in one of these changes what a frame draws: add it to FrameKey.
-static_assert(sizeof(Camera) == 88, "Camera changed: key FrameKey on the new field");
+static_assert(sizeof(Camera) == 104, "Camera changed: key FrameKey on the new field");
 static_assert(sizeof(ImageSize) == 8, "ImageSize changed: key FrameKey on the new field");
 static_assert(sizeof(Kernel) == 16, "Kernel changed: key FrameKey on the new field");
 static_assert(sizeof(PrimitiveSettings) == 32, "PrimitiveSettings changed: key FrameKey on the new field");
@@ -70,6 +70,7 @@ FrameKey::FrameKey(const Scene& scene, const PrimitiveSettings& settings, Compos
   put(k, c.up);
   put(k, c.fovYDeg);
   put(k, c.nearDepth);
+  put(k, c.principalOffset);
   put(k, std::uint64_t(scene.image.width) << 32 | scene.image.height);
   put(k, scene.spacing);
   put(k, std::uint64_t(scene.kernel.type));

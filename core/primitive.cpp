@@ -21,6 +21,9 @@ View makeView(const Camera& camera, const ImageSize& image) {
   if (!(camera.fovYDeg > 0.0 && camera.fovYDeg < 180.0))
     throw Error("camera.fov_y_deg is " + std::to_string(camera.fovYDeg) +
                 "; it must lie strictly between 0 and 180 degrees");
+  if (!std::isfinite(camera.principalOffset.x) || !std::isfinite(camera.principalOffset.y))
+    throw Error("the camera's principal point offset is not finite; it must be a finite number of pixels");
+  view.principalOffset = camera.principalOffset;
   view.eye = camera.eye;
   view.width = image.width;
   view.height = image.height;
@@ -60,6 +63,7 @@ gpu::FrameParams frameParams(const PrimitiveFrame& frame, int lutEntries) {
   p.viewport = glm::vec4(float(view.width), float(view.height), float(view.focalPx), float(frame.k));
   p.lut = glm::vec4(float(lutEntries), float(frame.kernelRadius), float(kernelAxisVariance(frame.settings.kernel)), 0.0f);
   p.filterParams = glm::vec4(float(frame.math.filterVariance), 0.0f, 0.0f, 0.0f);
+  p.principal = glm::vec4(float(view.principalOffset.x), float(view.principalOffset.y), 0.0f, 0.0f);
   return p;
 }
 
@@ -72,6 +76,7 @@ f64::SplatFrame splatFrame64(const PrimitiveFrame& frame) {
   f.forward = frame.view.forward;
   f.width = frame.view.width;
   f.height = frame.view.height;
+  f.principal = frame.view.principalPoint();
   f.focal = frame.view.focalPx;
   f.k = frame.k;
   f.kernelRadius = frame.kernelRadius;
@@ -100,6 +105,7 @@ f64::SplatFrame onAxisFrame(double focalPx, double k, AAMode aa) {
   f.down = {0, 1, 0};
   f.forward = {0, 0, 1};
   f.width = f.height = 2.0;
+  f.principal = {1.0, 1.0};
   f.focal = focalPx;
   f.k = k;
   f.kernelRadius = 1.0;

@@ -15,8 +15,9 @@
 namespace psplat {
 
 // Eye space looks down +z (the paper's convention); +x is image right, +y image down, so
-// pixel coordinates are x = width/2 + f*x/z, y = height/2 + f*y/z with the origin at the
-// image's upper-left corner and pixel centres at half-integers.
+// pixel coordinates are x = cx + f*x/z, y = cy + f*y/z about the principal point
+// (cx, cy) = (width/2, height/2) + principalOffset, with the origin at the image's upper-left
+// corner and pixel centres at half-integers.
 struct View {
   glm::dvec3 eye{0.0};
   glm::dvec3 right{1, 0, 0};
@@ -26,10 +27,14 @@ struct View {
   double width = 1.0;    // image size in pixels
   double height = 1.0;
   double nearDepth = 0.0;
+  glm::dvec2 principalOffset{0.0};  // Camera::principalOffset, px
+  // The principal point (cx, cy), pixels from the upper-left corner.
+  glm::dvec2 principalPoint() const { return glm::dvec2(0.5 * width, 0.5 * height) + principalOffset; }
 };
 
 // Build the view of a camera for an image; throws Error for a degenerate camera (eye at the
-// target, up parallel to the view direction, field of view outside (0, 180) degrees).
+// target, up parallel to the view direction, field of view outside (0, 180) degrees, a
+// non-finite principal offset).
 View makeView(const Camera& camera, const ImageSize& image);
 
 // Eq. 3: k = D*s/p, with D/p the focal length in pixels.

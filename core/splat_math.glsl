@@ -46,6 +46,10 @@ struct SplatFrame {
   vec3 forward;
   real width;
   real height;
+  // The principal point, pixels from the upper-left corner: the image centre plus the camera's
+  // principal offset (Camera::principalOffset), where the view axis meets the image. Every
+  // projection to the screen and every ray through a pixel is taken about it.
+  vec2 principal;
   real focal;         // D/p, pixels
   real k;             // Eq. 3 for the scene's spacing
   real kernelRadius;  // the scene kernel's radius: a splat of radius r has k_i = k r / kernelRadius
@@ -62,6 +66,11 @@ PSPLAT_FN SplatFrame splatFrameFrom(FrameParams p) {
   f.forward = vec3(p.forward.x, p.forward.y, p.forward.z);
   f.width = p.viewport.x;
   f.height = p.viewport.y;
+  PSPLAT_PRECISE real halfWidth = real(0.5) * p.viewport.x;
+  PSPLAT_PRECISE real halfHeight = real(0.5) * p.viewport.y;
+  PSPLAT_PRECISE real principalX = halfWidth + p.principal.x;
+  PSPLAT_PRECISE real principalY = halfHeight + p.principal.y;
+  f.principal = vec2(principalX, principalY);
   f.focal = p.viewport.z;
   f.k = p.viewport.w;
   f.kernelRadius = p.lut.y;
@@ -140,14 +149,12 @@ PSPLAT_FN SplatSetup placeSplat(vec3 rel, SplatFrame f) {
   PSPLAT_PRECISE real depth = dot3(f.forward, rel);
   PSPLAT_PRECISE real ex = dot3(f.right, rel);
   PSPLAT_PRECISE real ey = dot3(f.down, rel);
-  PSPLAT_PRECISE real halfWidth = real(0.5) * f.width;
-  PSPLAT_PRECISE real halfHeight = real(0.5) * f.height;
   PSPLAT_PRECISE real px = f.focal * ex;
   PSPLAT_PRECISE real py = f.focal * ey;
   PSPLAT_PRECISE real qx = px / depth;
   PSPLAT_PRECISE real qy = py / depth;
   s.depth = depth;
-  s.center = vec2(halfWidth + qx, halfHeight + qy);
+  s.center = vec2(f.principal.x + qx, f.principal.y + qy);
   return s;
 }
 
@@ -156,8 +163,8 @@ PSPLAT_FN SplatSetup placeSplat(vec3 rel, SplatFrame f) {
 // ray's angle off the axis and sin(alpha) = radius / |w_c| its angular radius. Where the
 // silhouette approaches 90 degrees the sprite covers the whole image.
 PSPLAT_FN real sphereCover(vec2 center, real radius, SplatFrame f) {
-  PSPLAT_PRECISE real wcx = center.x - real(0.5) * f.width;
-  PSPLAT_PRECISE real wcy = center.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real wcx = center.x - f.principal.x;
+  PSPLAT_PRECISE real wcy = center.y - f.principal.y;
   PSPLAT_PRECISE real lateral2 = wcx * wcx + wcy * wcy;
   PSPLAT_PRECISE real wc = sqrt(lateral2 + f.focal * f.focal);
   PSPLAT_PRECISE real sinAlpha = radius / wc;
@@ -165,7 +172,11 @@ PSPLAT_FN real sphereCover(vec2 center, real radius, SplatFrame f) {
   PSPLAT_PRECISE real sinPhi = sqrt(lateral2) / wc;
   PSPLAT_PRECISE real cosAlpha = sqrt(max(real(1) - sinAlpha * sinAlpha, real(0)));
   PSPLAT_PRECISE real cosSum = cosPhi * cosAlpha - sinPhi * sinAlpha;
-  PSPLAT_PRECISE real whole = real(2) * (f.width + f.height) + real(2) * sqrt(lateral2);
+  // From the image's centre (not the principal point, which may lie off the image): the same
+  // value for a centred principal point.
+  PSPLAT_PRECISE real ccx = center.x - real(0.5) * f.width;
+  PSPLAT_PRECISE real ccy = center.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real whole = real(2) * (f.width + f.height) + real(2) * sqrt(ccx * ccx + ccy * ccy);
   if (!(sinAlpha < real(1)) || !(cosSum > real(0.015625))) return whole;
   PSPLAT_PRECISE real cover = radius / cosSum * real(1.00390625) + real(0.0625);
   return min(cover, whole);
@@ -208,7 +219,7 @@ PSPLAT_FN SplatSetup setupSphere(vec3 rel, real r, SplatFrame f, uint aa, uint m
 //  plane: |p - c| / R, the distance in the plane through the centre parallel to the view plane.
 //  ray:   the distance in the plane through the centre perpendicular to the centre ray.
 //  exact: the distance from the centre to the pixel's own ray.
-// With w_c = (c - size/2, f) and d = p - c, both the latter are |w_c x (d, 0)| over a length,
+// With w_c = (c - principal point, f) and d = p - c, both the latter are |w_c x (d, 0)| over a length,
 // computed from the small offset d so that nothing cancels for far or off-axis splats.
 PSPLAT_FN real sphereCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
   PSPLAT_PRECISE vec2 offset = pixel - s.center;
@@ -217,12 +228,12 @@ PSPLAT_FN real sphereCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint map
     PSPLAT_PRECISE real u = distance / s.radius;
     return u;
   }
-  PSPLAT_PRECISE real wcx = s.center.x - real(0.5) * f.width;
-  PSPLAT_PRECISE real wcy = s.center.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real wcx = s.center.x - f.principal.x;
+  PSPLAT_PRECISE real wcy = s.center.y - f.principal.y;
   PSPLAT_PRECISE real crossz = (wcx * offset.y - wcy * offset.x) / f.focal;
   PSPLAT_PRECISE real g = sqrt(offset.x * offset.x + offset.y * offset.y + crossz * crossz);
-  PSPLAT_PRECISE real wpx = pixel.x - real(0.5) * f.width;
-  PSPLAT_PRECISE real wpy = pixel.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real wpx = pixel.x - f.principal.x;
+  PSPLAT_PRECISE real wpy = pixel.y - f.principal.y;
   PSPLAT_PRECISE real f2 = f.focal * f.focal;
   PSPLAT_PRECISE real stretch;
   if (mapping == PSPLAT_FOOTPRINT_EXACT) {
@@ -259,8 +270,8 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
   PSPLAT_PRECISE vec3 widenedRadii = radii;
   // The energy the footprint deposits is proportional to sqrt(det Q) lambda_c: the support's
   // volume over the whitened length of the centre ray (docs/kernels.md).
-  PSPLAT_PRECISE real wcx = s.center.x - real(0.5) * f.width;
-  PSPLAT_PRECISE real wcy = s.center.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real wcx = s.center.x - f.principal.x;
+  PSPLAT_PRECISE real wcy = s.center.y - f.principal.y;
   PSPLAT_PRECISE vec3 wc = f.right * wcx + f.down * wcy + f.forward * f.focal;
   if (aa == PSPLAT_AA_SWAN) {
     if (depth > k) {
@@ -331,12 +342,12 @@ PSPLAT_FN vec2 ellipsoidCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint 
   }
   PSPLAT_PRECISE vec3 adelta = s.ar * offset.x + s.ad * offset.y;
   PSPLAT_PRECISE real crossLength = norm3(cross3(s.awc, adelta));
-  PSPLAT_PRECISE real wpx = pixel.x - real(0.5) * f.width;
-  PSPLAT_PRECISE real wpy = pixel.y - real(0.5) * f.height;
+  PSPLAT_PRECISE real wpx = pixel.x - f.principal.x;
+  PSPLAT_PRECISE real wpy = pixel.y - f.principal.y;
   PSPLAT_PRECISE real f2 = f.focal * f.focal;
   if (mapping == PSPLAT_FOOTPRINT_RAY) {
-    PSPLAT_PRECISE real wcx = s.center.x - real(0.5) * f.width;
-    PSPLAT_PRECISE real wcy = s.center.y - real(0.5) * f.height;
+    PSPLAT_PRECISE real wcx = s.center.x - f.principal.x;
+    PSPLAT_PRECISE real wcy = s.center.y - f.principal.y;
     PSPLAT_PRECISE real along = wpx * wcx + wpy * wcy + f2;
     if (!(along > real(0))) return vec2(real(2), real(1));
     PSPLAT_PRECISE real wcLength = sqrt(wcx * wcx + wcy * wcy + f2);

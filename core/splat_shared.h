@@ -71,7 +71,7 @@ struct GpuShape {
   vec4 axis[3];
 };
 
-// Per-draw parameters (push constants, 96 bytes).
+// Per-draw parameters (push constants, 112 bytes; Vulkan guarantees 128).
 struct FrameParams {
   vec4 right;     // xyz: eye-space +x in world coordinates
   vec4 down;      // xyz: eye-space +y (image rows grow downward)
@@ -81,12 +81,14 @@ struct FrameParams {
                   // z: the kernel's per-axis variance in units of its radius squared, w: 0
   vec4 filterParams;  // x: the screen filter's variance in px^2 (ewa, mip); y, z: a host's depth of a
                       // centre at eye depth d is y + z / d (engine/host_view.h; else 0, 0); w: 0
+  vec4 principal;  // xy: the principal point's offset from the image centre, px, x right and y down
+                   // (Camera::principalOffset; 0, 0 for a centred view axis); zw: 0
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuSplat) == 32, "GpuSplat must match std430");
 static_assert(sizeof(GpuShape) == 48, "GpuShape must match std430");
-static_assert(sizeof(FrameParams) == 96, "FrameParams must match the push-constant block");
+static_assert(sizeof(FrameParams) == 112, "FrameParams must match the push-constant block");
 }  // namespace psplat::gpu
 #endif
 

@@ -61,6 +61,10 @@ void validateScene(const Scene& scene, const std::string& origin) {
   if (!(scene.camera.fovYDeg > 0.0 && scene.camera.fovYDeg < 180.0))
     throw Error(at + "camera.fov_y_deg is " + std::to_string(scene.camera.fovYDeg) +
                 "; it must lie strictly between 0 and 180");
+  const glm::dvec2 principal = scene.camera.principalOffset;
+  if (!std::isfinite(principal.x) || !std::isfinite(principal.y))
+    throw Error(at + "camera principal point offset is [" + std::to_string(principal.x) + ", " +
+                std::to_string(principal.y) + "] px; it must be finite");
   if (!(scene.camera.nearDepth >= 0.0) || !std::isfinite(scene.camera.nearDepth))
     throw Error(at + "camera.near is " + std::to_string(scene.camera.nearDepth) + "; it must be finite and >= 0");
   if (scene.image.width == 0 || scene.image.height == 0)

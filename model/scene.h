@@ -45,6 +45,13 @@ struct Camera {
   glm::dvec3 up{0.0, 1.0, 0.0};
   double fovYDeg = 60.0;  // full vertical field of view
   double nearDepth = 0.01;  // splats whose centre depth is not beyond this are culled
+  // The principal point (where the view direction meets the image) as an offset from the
+  // image's centre, in pixels: x right, y down the image. A point at eye depth d, x right and y
+  // down of the view axis lands at (width/2 + principalOffset.x + f x/d, height/2 +
+  // principalOffset.y + f y/d). 0, 0 (the default; scene files and the command line leave it
+  // there): the axis passes through the centre. A host's temporal anti-aliasing jitter or an
+  // asymmetric (VR) frustum moves it (engine/host_view.h).
+  glm::dvec2 principalOffset{0.0, 0.0};
 };
 
 struct ImageSize {

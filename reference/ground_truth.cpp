@@ -44,12 +44,13 @@ std::vector<double> trace(const Scene& scene, const View& view, const std::vecto
   const KernelType kernel = scene.kernel.type;
   const std::uint32_t tilesX = (grid.width + kTile - 1) / kTile, tilesY = (grid.height + kTile - 1) / kTile;
   std::vector<std::vector<std::uint32_t>> tiles(std::size_t(tilesX) * tilesY);
+  const glm::dvec2 principal = view.principalPoint();  // where the view axis meets the image
   for (std::uint32_t s = 0; s < splats.size(); ++s) {
     const Prepared& p = splats[s];
     // The sphere's silhouette reaches R / cos(phi + alpha) from its projected centre.
     const double depth = glm::dot(p.rel, view.forward), distance = glm::length(p.rel);
-    const glm::dvec2 centre(0.5 * view.width + view.focalPx * glm::dot(p.rel, view.right) / depth,
-                            0.5 * view.height + view.focalPx * glm::dot(p.rel, view.down) / depth);
+    const glm::dvec2 centre(principal.x + view.focalPx * glm::dot(p.rel, view.right) / depth,
+                            principal.y + view.focalPx * glm::dot(p.rel, view.down) / depth);
     const double sinAlpha = p.radius / distance, cosPhi = depth / distance;
     const double cosSum = cosPhi * std::sqrt(std::max(0.0, 1.0 - sinAlpha * sinAlpha)) -
                           std::sqrt(std::max(0.0, 1.0 - cosPhi * cosPhi)) * sinAlpha;
@@ -84,8 +85,8 @@ std::vector<double> trace(const Scene& scene, const View& view, const std::vecto
     for (std::uint32_t j = sy0; j < std::min(sy0 + kTile, grid.height) && !list.empty(); ++j)
       for (std::uint32_t i = sx0; i < std::min(sx0 + kTile, grid.width); ++i) {
         const glm::dvec3 dir = glm::normalize(view.forward * view.focalPx +
-                                              view.right * (grid.pixelX(i) - 0.5 * view.width) +
-                                              view.down * (grid.pixelY(j) - 0.5 * view.height));
+                                              view.right * (grid.pixelX(i) - principal.x) +
+                                              view.down * (grid.pixelY(j) - principal.y));
         along.clear();
         for (std::uint32_t s : list) {
           const Prepared& p = splats[s];

@@ -69,6 +69,7 @@ TEST(FrameKey, ChangesWithEveryInputEditedInPlaceAtAnySplat) {
       {"camera eye", [](Scene& s) { s.camera.eye.x += 1e-12; }},
       {"camera up", [](Scene& s) { s.camera.up = {0, 0, 1}; }},
       {"near depth", [](Scene& s) { s.camera.nearDepth = 0.02; }},
+      {"principal point", [](Scene& s) { s.camera.principalOffset.x = 0.25; }},
       {"image", [](Scene& s) { s.image.height = 257; }},
       {"a splat fewer", [](Scene& s) { s.splats.pop_back(), s.shapes.pop_back(); }},
       {"no shapes", [](Scene& s) { s.shapes.clear(); }},

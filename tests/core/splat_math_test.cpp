@@ -20,6 +20,7 @@ Frame frameFor(double focal, double width, double height) {
   f.forward = {0, 0, 1};
   f.width = width;
   f.height = height;
+  f.principal = {0.5 * width, 0.5 * height};  // the view axis through the image's centre
   f.focal = focal;
   f.k = focal;
   f.kernelRadius = 1.0;

@@ -181,6 +181,7 @@ TEST(Stability, NonFiniteInputIsRefusedWithASentence) {
       {"alpha", [](Scene& s) { s.splats[0].alpha = NAN; }},
       {"radius", [](Scene& s) { s.splats[0].radius = INFINITY; }},
       {"camera.eye", [](Scene& s) { s.camera.eye.z = -INFINITY; }},
+      {"camera principal point offset", [](Scene& s) { s.camera.principalOffset.y = NAN; }},
   };
   for (const auto& [field, spoil] : cases) {
     Scene scene = emptyScene(Composite::Over);

@@ -172,5 +172,29 @@ TEST(GroundTruth, TheGaussianPixelFilterKeepsTheEnergy) {
   EXPECT_LT(peakB, peakA);  // and blurs
 }
 
+TEST(GroundTruth, APrincipalOffsetOfWholePixelsMovesTheImageByThemExactly) {
+  // Every sub-sample ray is taken about the principal point: 5 px right and 3 px up, pixel
+  // (x + 5, y - 3) sees along exactly the ray pixel (x, y) saw (whole and quarter pixels are
+  // exact in binary), so its value is the same to the bit.
+  const Scene centred = oneSplat(KernelType::Cubic, {1.3, -0.7, 12.0}, 3.0);
+  Scene moved = centred;
+  moved.camera.principalOffset = {5.0, -3.0};
+  GroundTruthOptions options;
+  options.samples = 4;
+  options.convergence = false;
+  const GroundTruth a = renderGroundTruth(centred, options), b = renderGroundTruth(moved, options);
+  double lit = 0.0, movedSum = 0.0;
+  for (std::size_t i = 3; i < b.rgba.size(); i += 4) movedSum += b.rgba[i];
+  for (std::uint32_t y = 3; y < 64; ++y)
+    for (std::uint32_t x = 0; x + 5 < 64; ++x)
+      for (int c = 0; c < 4; ++c) {
+        const double before = a.rgba[(y * 64 + x) * 4 + c];
+        EXPECT_EQ(b.rgba[((y - 3) * 64 + x + 5) * 4 + c], before) << x << ", " << y;
+        if (c == 3) lit += before;
+      }
+  EXPECT_GT(lit, 10.0);
+  EXPECT_EQ(lit, movedSum) << "the footprint must lie inside both images";
+}
+
 }  // namespace
 }  // namespace psplat::ref
