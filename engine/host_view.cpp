@@ -47,18 +47,26 @@ HostCamera hostCamera(const HostView& host) {
 
   // The projection: clip w = p32 z_e (p[2][3]) with nothing else in the last row.
   const double p00 = p[0][0], p11 = p[1][1], p22 = p[2][2], p23 = p[3][2], p32 = p[2][3];
-  const double scale = std::max({std::abs(p00), std::abs(p11), std::abs(p32)});
+  const double scale = std::max({std::abs(p00), std::abs(p11), std::abs(p32), std::abs(p[3][3])});
+  if (nearlyZero(p32, scale) && !nearlyZero(p[3][3], scale) && nearlyZero(p[0][3], scale) &&
+      nearlyZero(p[1][3], scale))
+    throw Error("the host's projection is not a perspective but orthographic (its last row is 0 0 0 w); "
+                "orthographic projections are not supported yet, psplat draws only perspective views");
   if (p32 == 0.0 || !nearlyZero(p[0][3], scale) || !nearlyZero(p[1][3], scale) || !nearlyZero(p[3][3], scale))
     throw Error("the host's projection is not a perspective (its last row must be 0 0 c 0 with c != 0); psplat "
                 "draws only perspective views");
   if (!nearlyZero(p[1][0], scale) || !nearlyZero(p[0][1], scale) || !nearlyZero(p[0][2], scale) ||
       !nearlyZero(p[1][2], scale))
     throw Error("the host's projection is skewed or mixes depth into z (an off-diagonal element of its first two "
-                "columns is not zero); psplat needs a symmetric, unskewed perspective");
-  if (!nearlyZero(p[2][0], scale) || !nearlyZero(p[2][1], scale) || !nearlyZero(p[3][0], scale) ||
-      !nearlyZero(p[3][1], scale))
-    throw Error("the host's projection is off-centre (an asymmetric frustum: elements [2][0], [2][1], [3][0] or "
-                "[3][1] are not zero); psplat needs the view axis through the target's centre");
+                "columns is not zero); psplat needs an unskewed perspective");
+  // An off-centre frustum or a jitter puts p[2][0] z_e and p[2][1] z_e into clip x and y: an
+  // offset in proportion to w, a principal point off the centre. A constant p[3][0], p[3][1]
+  // shifts a point by p[3][0] / w, more the nearer it is: no camera has that image.
+  if (!nearlyZero(p[3][0], scale) || !nearlyZero(p[3][1], scale))
+    throw Error("the host's projection adds a constant to clip x or y (elements [3][0], [3][1] are " + number(p[3][0]) +
+                ", " + number(p[3][1]) + "), which in a perspective shifts each point by an amount that depends on "
+                "its depth; an off-centre frustum or a jitter belongs in [2][0] and [2][1] (translate after "
+                "projecting, P' = T * P)");
   if (p00 == 0.0 || p11 == 0.0)
     throw Error("the host's projection has a zero focal length ([0][0] or [1][1] is zero)");
   const double fx = 0.5 * extent.width * std::abs(p00) / std::abs(p32);
@@ -80,6 +88,9 @@ HostCamera hostCamera(const HostView& host) {
 
   HostCamera out;
   out.focalPx = fy;
+  // ndc x = p00 x_e / (p32 z_e) + p20 / p32: the view axis meets the image p20 / p32 of the
+  // half-width right of the centre (and p21 / p32 of the half-height down).
+  out.camera.principalOffset = {0.5 * extent.width * p[2][0] / p32, 0.5 * extent.height * p[2][1] / p32};
   // A point at eye depth d (along `forward`) has z_e = sign(p32) d and clip w = |p32| d.
   out.depthScale = p22 / p32;
   out.depthOffset = p23 / std::abs(p32);

@@ -14,11 +14,14 @@ namespace psplat {
 // What a host draws its own geometry with (docs/embedding.md):
 //   view        world -> the host's eye space; a rigid transform (rotation and translation)
 //   projection  the host's eye space -> Vulkan clip space (x right, y down the framebuffer, z the
-//               depth buffer's value), a perspective with square pixels whose axis passes
-//               through the target's centre: glm::perspectiveRH_ZO or _NO with [1][1] negated
-//               for Vulkan's y, with a right-handed look-at, and reverse-Z or infinite-far
-//               variants qualify. Framebuffer right, down and the view direction must be
-//               right-handed (psplat's eye space is): a mirrored view is refused
+//               depth buffer's value), a perspective with square pixels: glm::perspectiveRH_ZO
+//               or _NO with [1][1] negated for Vulkan's y, with a right-handed look-at, and
+//               reverse-Z or infinite-far variants qualify, and so do off-centre ones: a
+//               temporal anti-aliasing jitter (translate(2 jx / W, 2 jy / H, 0) * P, jx, jy in
+//               pixels) or an asymmetric frustum (glm::frustumRH_ZO, left != -right), whose
+//               [2][0] and [2][1] move the principal point. Framebuffer right, down and the view
+//               direction must be right-handed (psplat's eye space is): a mirrored view is
+//               refused
 //   extent      the target's size in pixels, which is also the viewport the host draws with
 struct HostView {
   glm::dmat4 view{1.0};
@@ -27,7 +30,11 @@ struct HostView {
 };
 
 struct HostCamera {
-  Camera camera;     // eye, target, up, vertical field of view, near depth
+  // Eye, target, up, near depth, the vertical field of view and the principal point. The field
+  // of view is the symmetric frustum's of the same focal length, 2 atan((height / 2) / f),
+  // whatever the host's frustum's own top and bottom; principalOffset is where the host's view
+  // axis meets the image, in pixels from its centre: ((W/2) [2][0], (H/2) [2][1]) / [2][3].
+  Camera camera;
   ImageSize image;   // the extent
   double focalPx = 0.0;      // D/p: the projection's focal length in pixels
   // The host's depth-buffer value of a point at eye depth d > 0 (along the view direction):
@@ -36,9 +43,10 @@ struct HostCamera {
 };
 
 // Throws Error, one sentence naming what is wrong, when psplat cannot represent the host's
-// camera: a zero extent, a view matrix that is not rigid, a projection that is not a
-// perspective (orthographic), is skewed or off-centre (an asymmetric frustum), has non-square
-// pixels (its aspect is not the extent's), or mirrors the image.
+// camera: a zero extent, a view matrix that is not rigid, a projection that is orthographic
+// (not supported yet) or otherwise not a perspective, is skewed, adds a constant to clip x or y
+// ([3][0], [3][1]: a shift that depends on depth), has non-square pixels (its aspect is not the
+// extent's), or mirrors the image.
 HostCamera hostCamera(const HostView& view);
 
 }  // namespace psplat

@@ -5,7 +5,8 @@ psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.c
   footprint_modes_test.cpp mixed_sizes_test.cpp edit_in_place_test.cpp LIBS psplat_app
   LABELS "fast;device;lavapipe")
 psplat_test_at_vector_width(test_render 128)
-psplat_add_test(test_host_api SOURCES host_api_test.cpp LIBS psplat_app LABELS "fast;device")
+psplat_add_test(test_host_api SOURCES host_api_test.cpp host_jitter_test.cpp LIBS psplat_app psplat_reference
+  LABELS "fast;device")
 psplat_test_at_vector_width(test_host_api 128)
 psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app LABELS "fast;device")
 psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp compute_counters_test.cpp
@@ -15,3 +16,5 @@ add_dependencies(test_compute psplat)
 psplat_test_at_vector_width(test_compute 128)
 # The device-name parser of the lavapipe vector-width workaround: no device needed.
 psplat_add_test(test_device_workarounds SOURCES device_workarounds_test.cpp LIBS psplat_engine)
+# A host's jittered and asymmetric projections as psplat's camera, on the CPU: no device needed.
+psplat_add_test(test_host_camera SOURCES host_camera_test.cpp LIBS psplat_engine)

@@ -63,7 +63,12 @@ TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
   const glm::dmat4 view = glm::lookAtRH(glm::dvec3(0, 0, 5), glm::dvec3(0, 0, 0), glm::dvec3(0, 1, 0));
   const glm::dmat4 good = hostProjection(60.0, extent, 0.1, 10.0);
   glm::dmat4 ortho = glm::orthoRH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0);
-  glm::dmat4 offCentre = glm::frustumRH_ZO(-0.05, 0.1, -0.05, 0.05, 0.1, 10.0);
+  // Off-centre (an asymmetric frustum, square pixels on 64 x 48, y flipped for Vulkan): accepted,
+  // its principal point 1/3 of the half-width left of the centre and 1/5 of the half-height down.
+  const glm::dmat4 offCentre = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, -1.0, 1.0)) *
+                               glm::frustumRH_ZO(-0.05, 0.1, -0.045, 0.0675, 0.1, 10.0);
+  glm::dmat4 depthShifted = good;  // a constant in clip x: a shift of [3][0] / w
+  depthShifted[3][0] = 0.05;
   glm::dmat4 skewed = good;
   skewed[1][0] = 0.2;
   glm::dmat4 unflipped = good;
@@ -78,8 +83,8 @@ TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
     HostView host;
     const char* message;
   } cases[] = {{{view, good, {0, 48}}, "extent is 0x48"},
-               {{view, ortho, extent}, "is not a perspective"},
-               {{view, offCentre, extent}, "off-centre"},
+               {{view, ortho, extent}, "orthographic projections are not supported yet"},
+               {{view, depthShifted, extent}, "adds a constant to clip x or y"},
                {{view, skewed, extent}, "skewed"},
                {{view, unflipped, extent}, "mirror the image"},
                {{leftView, left, extent}, "mirror the image"},
@@ -91,6 +96,9 @@ TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
   EXPECT_NO_THROW(hostCamera({view, good, extent}));
+  const HostCamera asymmetric = hostCamera({view, offCentre, extent});
+  EXPECT_NEAR(asymmetric.camera.principalOffset.x, -32.0 / 3.0, 1e-9);
+  EXPECT_NEAR(asymmetric.camera.principalOffset.y, 24.0 / 5.0, 1e-9);
 }
 
 // A host's frame (host_frame.h) with its depth target, cleared, psplat's draws recorded inside
@@ -209,10 +217,14 @@ TEST_F(RenderTest, AHostViewDrawsTheHeadlessImageOfItsCamera) {
 
 // The host's opaque geometry stands in as a depth rectangle over the left half at eye depth 3.
 // Splats at depth 5 are hidden there and drawn elsewhere; splats at depth 2 are drawn everywhere.
-void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float clearDepth, bool ownPass = false) {
+// `jitter`: the host's projection offset by that many pixels (temporal anti-aliasing).
+void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float clearDepth, bool ownPass = false,
+                       glm::dvec2 jitter = {0.0, 0.0}) {
   Context& ctx = sharedContext();
   const VkExtent2D extent{64, 48};
-  const HostView host{kView, hostProjection(60.0, extent, nearZ, farZ), extent};
+  const glm::dmat4 offset =
+      glm::translate(glm::dmat4(1.0), glm::dvec3(2.0 * jitter.x / extent.width, 2.0 * jitter.y / extent.height, 0.0));
+  const HostView host{kView, offset * hostProjection(60.0, extent, nearZ, farZ), extent};
   const HostCamera camera = hostCamera(host);
   const float meshDepth = float(camera.depthScale + camera.depthOffset / 3.0);
   RendererOptions options;
@@ -233,16 +245,26 @@ void expectDepthTested(VkCompareOp compare, double nearZ, double farZ, float cle
       scene.splats.push_back(s);
     }
     renderer.prepare(scene, RenderSettings{}, host);
-    frame.submit(renderer, clearDepth, leftHalf, meshDepth, ownPass);
-    const auto bytes = frame.wait();
-    double left = 0.0, right = 0.0;
-    for (std::uint32_t y = 0; y < extent.height; ++y)
-      for (std::uint32_t x = 0; x < extent.width; ++x) (x < extent.width / 2 ? left : right) += frame.alpha(bytes, x, y);
+    // The summed alpha of the left and the right half, with the host's geometry or without.
+    auto halves = [&](std::optional<VkRect2D> geometry) {
+      frame.submit(renderer, clearDepth, geometry, meshDepth, ownPass);
+      const auto bytes = frame.wait();
+      std::pair<double, double> sums{0.0, 0.0};
+      for (std::uint32_t y = 0; y < extent.height; ++y)
+        for (std::uint32_t x = 0; x < extent.width; ++x)
+          (x < extent.width / 2 ? sums.first : sums.second) += frame.alpha(bytes, x, y);
+      return sums;
+    };
+    const auto [left, right] = halves(leftHalf);
     EXPECT_GT(right, 3.0);
     if (depth > 3.0) {
       EXPECT_EQ(left, 0.0) << "splats behind the host's geometry must be hidden";
-    } else {
+    } else if (jitter == glm::dvec2(0.0)) {
       EXPECT_NEAR(left, right, 0.02 * right) << "splats in front of the host's geometry must be drawn whole";
+    } else {
+      // The jitter moves the footprints against the halves' border, so the halves are no longer
+      // mirror images: the left half must be what it is without the host's geometry.
+      EXPECT_EQ(left, halves(std::nullopt).first) << "splats in front of the host's geometry must be drawn whole";
     }
   }
 }
@@ -258,6 +280,13 @@ TEST_F(RenderTest, ARecordedPassOfItsOwnLoadsAndTestsTheHostsDepth) {
 
 TEST_F(RenderTest, ReverseZDepthTestsTheSameWithGreaterOrEqual) {
   expectDepthTested(VK_COMPARE_OP_GREATER_OR_EQUAL, 100.0, 0.1, 0.0f);  // near and far swapped: 1 at the eye
+}
+
+// A jitter moves clip x and y only: the splats' depth is still the host's, in either depth order.
+TEST_F(RenderTest, AJitteredProjectionStillDepthTestsWithReverseZ) {
+  expectDepthTested(VK_COMPARE_OP_GREATER_OR_EQUAL, 100.0, 0.1, 0.0f, false, {0.5, -0.5});
+  expectDepthTested(VK_COMPARE_OP_GREATER_OR_EQUAL, 100.0, 0.1, 0.0f, false, {-0.37, 0.21});
+  expectDepthTested(VK_COMPARE_OP_LESS_OR_EQUAL, 0.1, 100.0, 1.0f, false, {0.37, -0.21});
 }
 
 TEST_F(RenderTest, FramesInFlightGrowAndChangeTablesWithoutTouchingAPendingFrame) {
