@@ -78,7 +78,7 @@ struct GpuShape {
 #define PSPLAT_BINDING_ORDER 3
 #define PSPLAT_ORDER_AT_K 0x80000000u
 
-// Per-draw parameters (push constants, 112 bytes).
+// Per-draw parameters (push constants, 128 bytes: all Vulkan guarantees).
 struct FrameParams {
   vec4 right;     // xyz: eye-space +x in world coordinates
   vec4 down;      // xyz: eye-space +y (image rows grow downward)
@@ -90,12 +90,14 @@ struct FrameParams {
                       // centre at eye depth d is y + z / d (engine/host_view.h; else 0, 0); w: 0
   vec4 eye;       // xyz: the eye minus the scene's origin, float32 (core/primitive.h's eyeOffset);
                   // w: the grey of the splats at k (0 black; 1 white in X-ray mode)
+  vec4 principal;  // xy: the principal point's offset from the image centre, px, x right and y down
+                   // (Camera::principalOffset; 0, 0 for a centred view axis); zw: 0
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuSplat) == 32, "GpuSplat must match std430");
 static_assert(sizeof(GpuShape) == 48, "GpuShape must match std430");
-static_assert(sizeof(FrameParams) == 112, "FrameParams must match the push-constant block");
+static_assert(sizeof(FrameParams) == 128, "FrameParams must match the push-constant block");
 }  // namespace psplat::gpu
 #endif
 

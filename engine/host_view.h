@@ -15,7 +15,11 @@ namespace psplat {
 // HostView (psplat/psplat.h): the host's view and projection matrices and its target extent.
 
 struct HostCamera {
-  Camera camera;     // eye, target, up, vertical field of view, near depth
+  // Eye, target, up, near depth, the vertical field of view and the principal point. The field
+  // of view is the symmetric frustum's of the same focal length, 2 atan((height / 2) / f),
+  // whatever the host's frustum's own top and bottom; principalOffset is where the host's view
+  // axis meets the image, in pixels from its centre: ((W/2) [2][0], (H/2) [2][1]) / [2][3].
+  Camera camera;
   ImageSize image;   // the extent
   double focalPx = 0.0;      // D/p: the projection's focal length in pixels
   // The host's depth-buffer value of a point at eye depth d > 0 (along the view direction):
@@ -24,9 +28,10 @@ struct HostCamera {
 };
 
 // Throws Error, one sentence naming what is wrong, when psplat cannot represent the host's
-// camera: a zero extent, a view matrix that is not rigid, a projection that is not a
-// perspective (orthographic), is skewed or off-centre (an asymmetric frustum), has non-square
-// pixels (its aspect is not the extent's), or mirrors the image.
+// camera: a zero extent, a view matrix that is not rigid, a projection that is orthographic
+// (not supported yet) or otherwise not a perspective, is skewed, adds a constant to clip x or y
+// ([3][0], [3][1]: a shift that depends on depth), has non-square pixels (its aspect is not the
+// extent's), or mirrors the image.
 HostCamera hostCamera(const HostView& view);
 
 }  // namespace psplat

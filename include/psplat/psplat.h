@@ -179,8 +179,12 @@ class Engine {
 // The host's matrices as it draws its own geometry with them:
 //   view        world -> the host's eye space; a rigid transform
 //   projection  eye -> Vulkan clip space (x right, y down the framebuffer, z the depth value): a
-//               perspective with square pixels, off-centre (TAA jitter, VR's asymmetric frusta)
-//               allowed, reverse-Z and infinite far allowed; orthographic is refused
+//               perspective with square pixels (glm::perspectiveRH_ZO or _NO with [1][1]
+//               negated for Vulkan's y), reverse-Z and infinite-far variants, and off-centre
+//               ones: a temporal anti-aliasing jitter (translate(2 jx / W, 2 jy / H, 0) * P, jx
+//               and jy in pixels) or an asymmetric frustum (glm::frustumRH_ZO, left != -right),
+//               whose [2][0] and [2][1] move the principal point. Orthographic projections,
+//               skew, non-square pixels and mirrored views are refused with a sentence
 //   extent      the target's size in pixels, the viewport the host draws with
 struct HostView {
   glm::dmat4 view{1.0};
