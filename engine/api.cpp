@@ -134,6 +134,21 @@ Engine borrowEngine(Context& ctx) {
   return ApiAccess::engine(std::move(impl));
 }
 
+HostDevice Engine::handles() const {
+  const Context& ctx = *impl_->ctx;
+  HostDevice h;
+  h.getInstanceProcAddr = ctx.vk().GetInstanceProcAddr;
+  h.instance = ctx.instance();
+  h.physicalDevice = ctx.physicalDevice();
+  h.device = ctx.device();
+  h.queue = ctx.queue();
+  h.queueFamily = ctx.queueFamily();
+  h.allocator = ctx.allocator();
+  h.allocationCallbacks = ctx.allocationCallbacks();
+  h.memoryBudgetEnabled = ctx.memoryBudget();
+  return h;
+}
+
 std::string Engine::deviceName() const { return impl_->ctx->deviceName(); }
 
 bool Engine::deviceLocalIsHostVisible() const {

@@ -158,6 +158,10 @@ class Engine {
   Engine& operator=(Engine&&) noexcept;
   ~Engine();  // destroys only psplat's own objects; waits for nothing (see Renderer::~Renderer)
 
+  // The Vulkan objects this engine draws on: the host's (create) or psplat's own (createHeadless),
+  // with the vkGetInstanceProcAddr they are called through, for a headless program that records
+  // and submits its own commands. allocator is the VmaAllocator psplat allocates with.
+  HostDevice handles() const;
   std::string deviceName() const;
   bool deviceLocalIsHostVisible() const;  // lavapipe, integrated GPUs, a resizable BAR
   MemoryReport memory() const;
