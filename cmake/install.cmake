@@ -19,10 +19,17 @@ install(TARGETS psplat_engine psplat_core psplat_model
   EXPORT psplatTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR})
-install(TARGETS psplat_loaders
-  EXPORT psplatLoadersTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR})
+# The loaders component where the loaders are built (PSPLAT_BUILD_LOADERS, or what needs them);
+# without it the config refuses the component, saying so.
+if(TARGET psplat_loaders)
+  install(TARGETS psplat_loaders
+    EXPORT psplatLoadersTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/scenes
+    FILES_MATCHING PATTERN "*.h" PATTERN "images" EXCLUDE)
+  install(EXPORT psplatLoadersTargets NAMESPACE psplat:: DESTINATION ${PSPLAT_INSTALL_CMAKEDIR})
+endif()
 
 install(FILES
   ${PROJECT_SOURCE_DIR}/engine/vk_check.h
@@ -42,11 +49,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION ${PSPLAT_INSTALL_INCLU
   FILES_MATCHING PATTERN "*.h" PATTERN "*.glsl")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/model/ DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/model
   FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${PSPLAT_INSTALL_INCLUDEDIR}/scenes
-  FILES_MATCHING PATTERN "*.h" PATTERN "images" EXCLUDE)
 
 install(EXPORT psplatTargets NAMESPACE psplat:: DESTINATION ${PSPLAT_INSTALL_CMAKEDIR})
-install(EXPORT psplatLoadersTargets NAMESPACE psplat:: DESTINATION ${PSPLAT_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/psplatConfig.cmake.in
   ${PROJECT_BINARY_DIR}/psplatConfig.cmake
   INSTALL_DESTINATION ${PSPLAT_INSTALL_CMAKEDIR})
