@@ -5,7 +5,7 @@
 # front of the far one and over the background (tests/install/check_frame.cpp, built in
 # BUILD_DIR as psplat_check_host_frame). Then examples/engine_only, which links
 # psplat::engine alone, configured with ZLIB, TinyGLTF and nlohmann_json disabled, must include
-# none of their headers; and examples/loaders asks for the component `loaders` (and an unknown
+# none of their headers and draw its one splat, checking the frame itself; and examples/loaders asks for the component `loaders` (and an unknown
 # component, which must fail with a sentence naming it).
 #   tests/install/check_host_example.sh [BUILD_DIR [CHECKER]]     (default: build)
 set -euo pipefail
