@@ -10,9 +10,16 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(PSPLAT_BUILD_ENGINE "Build the Vulkan engine and the psplat program (model, core, loaders, reference and hwmodel build without it)" ON)
+# As the top-level project psplat builds everything. Inside a host (add_subdirectory or
+# FetchContent, docs/embedding.md) it builds only what a host embeds, model, core and the engine
+# (psplat::engine), and what the host turns on here.
+option(PSPLAT_BUILD_ENGINE "Build the Vulkan engine (model, core, loaders, reference and hwmodel build without it)" ON)
+option(PSPLAT_BUILD_LOADERS "Build the data loaders (psplat::loaders)" ${PROJECT_IS_TOP_LEVEL})
+option(PSPLAT_BUILD_APP "Build the application: psplat_app, the psplat program and its viewer" ${PROJECT_IS_TOP_LEVEL})
+option(PSPLAT_BUILD_TOOLS "Build the measuring programs in tools/" ${PROJECT_IS_TOP_LEVEL})
+option(PSPLAT_BUILD_BENCH "Build the benchmarks in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(PSPLAT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
-option(PSPLAT_INSTALL "Install the engine library, its headers and the psplat package config" ON)
+option(PSPLAT_INSTALL "Install the engine library, its headers and the psplat package config" ${PROJECT_IS_TOP_LEVEL})
 option(PSPLAT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PSPLAT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
@@ -27,9 +34,24 @@ if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 
+# What the application, tools, benchmarks and tests build on comes with them: the application
+# (where the engine is built), the loaders, the ground truth and the hardware model.
+set(psplat_with_app OFF)
+if(PSPLAT_BUILD_ENGINE AND (PSPLAT_BUILD_APP OR PSPLAT_BUILD_TOOLS OR PSPLAT_BUILD_TESTS))
+  set(psplat_with_app ON)
+endif()
+set(psplat_with_loaders ${PSPLAT_BUILD_LOADERS})
+set(psplat_with_truth OFF)
+if(psplat_with_app OR PSPLAT_BUILD_BENCH OR PSPLAT_BUILD_TESTS)
+  set(psplat_with_loaders ON)
+  set(psplat_with_truth ON)
+endif()
+
 find_package(glm REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+if(psplat_with_loaders)
+  find_package(nlohmann_json 3 REQUIRED)
+endif()
 
 # psplat_exact_float(target): the target's own files compute as the GPU does, operation by
 # operation, with no fused multiply-add (core/splat_math.glsl in C++ must round as the shaders
@@ -49,16 +71,26 @@ endfunction()
 #   tools/      small measuring programs; bench/ side-by-side benchmarks
 add_subdirectory(model)
 add_subdirectory(core)
-add_subdirectory(scenes)
-add_subdirectory(reference)
-add_subdirectory(hwmodel)
+if(psplat_with_loaders)
+  add_subdirectory(scenes)
+endif()
+if(psplat_with_truth)
+  add_subdirectory(reference)
+  add_subdirectory(hwmodel)
+endif()
 if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(shaders)
   add_subdirectory(engine)
+endif()
+if(psplat_with_app)
   add_subdirectory(app)
+endif()
+if(psplat_with_app AND PSPLAT_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
-add_subdirectory(bench)
+if(PSPLAT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(PSPLAT_BUILD_ENGINE AND PSPLAT_INSTALL)
   include(cmake/install.cmake)
@@ -67,13 +99,4 @@ endif()
 if(PSPLAT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  # The installed package, used by a separate project (examples/host) as a host would use it.
-  if(PSPLAT_BUILD_ENGINE AND PSPLAT_INSTALL)
-    add_subdirectory(tests/install)
-    add_test(NAME install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh
-      COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_host_example.sh ${PROJECT_BINARY_DIR}
-              $<TARGET_FILE:psplat_check_host_frame>)
-    set_tests_properties(install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh PROPERTIES
-      LABELS "install;device" ENVIRONMENT "PSPLAT_DEVICE=${PSPLAT_TEST_DEVICE}")
-  endif()
 endif()

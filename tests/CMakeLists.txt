@@ -72,4 +72,6 @@ add_subdirectory(hwmodel)
 if(PSPLAT_BUILD_ENGINE)
   add_subdirectory(engine)
   add_subdirectory(app)
+  # psplat as a host takes it: the installed package, add_subdirectory and FetchContent.
+  add_subdirectory(install)
 endif()

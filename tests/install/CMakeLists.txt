@@ -1,8 +1,18 @@
-# The host example's frame check (tests/install/check_host_example.sh runs it): psplat's PNG reader and
-# GoogleTest.
-find_package(PNG REQUIRED)
-find_package(GTest REQUIRED)
-add_executable(psplat_check_host_frame check_frame.cpp)
-target_link_libraries(psplat_check_host_frame PRIVATE psplat_app GTest::gtest)
-# It reads the frame with the tests' shared reader, included as "tests/common/png_image.h".
-target_include_directories(psplat_check_host_frame PRIVATE ${PROJECT_SOURCE_DIR})
+# psplat taken by a separate host project, each a test labelled `install` that configures,
+# builds and runs the host in a folder of its own.
+
+# The installed package (examples/host, examples/engine_only, examples/loaders), the host
+# example's frame checked by psplat_check_host_frame: psplat's PNG reader and GoogleTest.
+if(PSPLAT_INSTALL)
+  find_package(PNG REQUIRED)
+  find_package(GTest REQUIRED)
+  add_executable(psplat_check_host_frame check_frame.cpp)
+  target_link_libraries(psplat_check_host_frame PRIVATE psplat_app GTest::gtest)
+  # It reads the frame with the tests' shared reader, included as "tests/common/png_image.h".
+  target_include_directories(psplat_check_host_frame PRIVATE ${PROJECT_SOURCE_DIR})
+  add_test(NAME install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_host_example.sh ${PROJECT_BINARY_DIR}
+            $<TARGET_FILE:psplat_check_host_frame>)
+  set_tests_properties(install.HostExampleFindsThePackageAndHidesSplatsBehindItsMesh PROPERTIES
+    LABELS "install;device" ENVIRONMENT "PSPLAT_DEVICE=${PSPLAT_TEST_DEVICE}")
+endif()
