@@ -1,4 +1,5 @@
 #include "app/headless.h"
+#include "app/api_errors.h"
 
 #include <chrono>
 #include <cstring>
@@ -119,6 +120,22 @@ HeadlessTimings HeadlessTarget::draw(ComputeSplatRenderer& renderer) {
                VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+  PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
+  HeadlessTimings t;
+  t.gpuMs = submitAndWait(ctx_, cmd_, fence_.get());
+  return t;
+}
+
+HeadlessTimings HeadlessTarget::draw(Renderer& renderer) {
+  beginOneTimeCommands(ctx_, cmd_);
+  imageBarrier(ctx_, cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+  FrameTarget target;
+  target.image = image_.image.get();
+  target.view = image_.view.get();
+  target.extent = image_.extent;
+  orThrow(renderer.record(cmd_, target));
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
   HeadlessTimings t;
   t.gpuMs = submitAndWait(ctx_, cmd_, fence_.get());

@@ -52,6 +52,8 @@ class HeadlessTarget {
   HeadlessTimings draw(SplatRenderer& renderer);
   // The same for the compute backend: its passes and copy into this target (no clear needed).
   HeadlessTimings draw(ComputeSplatRenderer& renderer);
+  // Either backend through the public API: Renderer::record into this target, cleared.
+  HeadlessTimings draw(Renderer& renderer);
   // Submit a command buffer recorded by `record` inside rendering on this target (baselines).
   template <class F>
   double drawCustom(F&& record);

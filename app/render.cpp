@@ -1,5 +1,7 @@
 #include "app/render.h"
 
+#include "app/api_errors.h"
+#include "engine/api_access.h"
 #include "engine/compute_renderer.h"
 
 namespace psplat {
@@ -24,19 +26,19 @@ RenderResult renderScene(Context& ctx, const Scene& scene, const RenderOptions& 
   RenderResult result;
   result.settings = resolveSettings(scene, options);
   result.device = ctx.deviceName();
+  // Through the public API, as a host draws: one renderer of the chosen backend, one frame.
+  Engine engine = borrowEngine(ctx);
+  RendererOptions rendererOptions;
+  rendererOptions.colorFormat = vkFormat(options.format);
+  rendererOptions.framesInFlight = 1;
+  rendererOptions.backend = result.settings.backend;
+  Renderer renderer = orThrow(Renderer::create(engine, rendererOptions));
+  // Made after the renderer, so gone before it: the target waits for the device as it goes.
   HeadlessTarget target(ctx, options.format, {scene.image.width, scene.image.height});
-  if (result.settings.backend == Backend::Compute) {
-    ComputeSplatRenderer renderer(ctx, vkFormat(options.format));
-    result.stats = renderer.prepare(scene, result.settings);
-    result.timings = target.draw(renderer);
-    renderer.collectFrameStats(result.stats);
-    result.image = target.readback(&result.timings);
-    result.renderMs = result.stats.prepareMs + result.timings.gpuMs;
-    return result;
-  }
-  SplatRenderer renderer(ctx, vkFormat(options.format));
-  result.stats = renderer.prepare(scene, result.settings);
+  orThrow(renderer.setScene(scene));
+  result.stats = orThrow(renderer.prepare(result.settings));
   result.timings = target.draw(renderer);
+  orThrow(renderer.collectFrameStats(result.stats));
   result.image = target.readback(&result.timings);
   result.renderMs = result.stats.prepareMs + result.timings.gpuMs;
   return result;

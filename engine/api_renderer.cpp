@@ -85,6 +85,15 @@ Result<FrameStats> Renderer::prepare(const RenderSettings& settings) {
 Status Renderer::record(VkCommandBuffer cmd, const FrameTarget& target) {
   return onRenderer(impl_.get(), "record", [&](Impl& r) {
     if (cmd == VK_NULL_HANDLE) throw Error("Renderer::record was given a null command buffer");
+    const VkExtent2D prepared = r.raster ? r.raster->preparedExtent() : r.compute->preparedExtent();
+    if (prepared.width == 0)
+      throw Error("Renderer::record was called with no prepared frame; call prepare() (after beginFrame, when "
+                  "frames are in flight) first");
+    if (target.extent.width != prepared.width || target.extent.height != prepared.height)
+      throw Error("Renderer::record was given a " + std::to_string(target.extent.width) + "x" +
+                  std::to_string(target.extent.height) + " target, but the frame was prepared for " +
+                  std::to_string(prepared.width) + "x" + std::to_string(prepared.height) +
+                  " (prepare with the target's size: the scene's image, or the host view's extent)");
     if (r.raster) {
       if (target.view == VK_NULL_HANDLE) throw Error("FrameTarget::view is null; the raster backend renders into it");
       if (r.options.depthFormat != VK_FORMAT_UNDEFINED)

@@ -91,6 +91,9 @@ class ComputeSplatRenderer {
   void collectFrameStats(FrameStats& stats) const;
 
   VkFormat colorFormat() const { return format_; }
+  VkExtent2D preparedExtent() const {
+    return slots_[frame_].prepared ? slots_[frame_].extent : VkExtent2D{0, 0};
+  }
   std::size_t pipelineCount() const { return tilePipelines_.size(); }
   std::uint32_t currentFrame() const { return frame_; }
   std::uint32_t framesInFlight() const { return std::uint32_t(slots_.size()); }
