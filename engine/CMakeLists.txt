@@ -20,7 +20,9 @@ add_library(psplat_engine STATIC
   device_workarounds.cpp
   renderer_parts.cpp
   splat_renderer.cpp
+  splat_scene.cpp
   compute_renderer.cpp
+  compute_scene.cpp
   api.cpp
   api_renderer.cpp
 )

@@ -108,37 +108,6 @@ ComputeSplatRenderer::ComputeSplatRenderer(Context& ctx, const RendererOptions& 
 
 ComputeSplatRenderer::~ComputeSplatRenderer() = default;
 
-// What each binding's memory is for: the tile pass's own scratch and output stay on the device,
-// the counters come back to the host, and the rest the host writes each prepared frame.
-MemoryUse ComputeSplatRenderer::memoryUse(std::uint32_t binding) {
-  switch (binding) {
-    case PSPLAT_CBINDING_PIXELS:
-    case PSPLAT_CBINDING_ACCUMULATION: return MemoryUse::DeviceOnly;
-    case PSPLAT_CBINDING_SKIPPED: return MemoryUse::Readback;
-    default: return MemoryUse::HostWrite;
-  }
-}
-
-void ComputeSplatRenderer::setScene(const Scene& scene) {
-  adoptedHash_.reset();
-  scene_ = &scene;
-  sceneSplats_ = scene.splats.size();
-  sceneShapes_ = scene.shapes.size();
-  ++revision_;
-}
-
-void ComputeSplatRenderer::update(std::size_t first, std::size_t count) {
-  guarded("update", [&] {
-    if (!scene_) throw Error("ComputeSplatRenderer::update was called with no scene; call setScene(scene) first");
-    if (first > sceneSplats_ || count > sceneSplats_ - first)
-      throw Error("the update range [" + std::to_string(first) + ", " + std::to_string(first + count) +
-                  ") lies outside the scene's " + std::to_string(sceneSplats_) + " splats");
-    // The set-up is made from the scene on the CPU each prepared frame: a new revision is all.
-    ++revision_;
-    adoptedHash_.reset();
-  });
-}
-
 void ComputeSplatRenderer::ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes,
                                         const char* purpose) {
   Buffer& buffer = slot.buffers[binding];
@@ -199,34 +168,6 @@ FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings, const H
     const HostCamera host = hostCamera(view);
     const FrameCamera camera{host.camera, host.image};
     return prepareFrame(settings, &camera);
-  });
-}
-
-void ComputeSplatRenderer::adopt(const Scene& scene) {
-  // The older forms see another scene, or an edit in place of this one, by its contents.
-  const std::uint64_t hash = sceneContentHash(scene);
-  if (adoptedHash_ && *adoptedHash_ == hash) {  // the same contents (another copy of them too): the same splats
-    scene_ = &scene;
-    return;
-  }
-  setScene(scene);
-  adoptedHash_ = hash;
-}
-
-FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
-  return guarded("prepare", [&] {
-    adopt(scene);
-    return prepareFrame(settings, nullptr);
-  });
-}
-
-FrameStats ComputeSplatRenderer::prepare(Scene& scene, const RenderSettings& settings, const HostView& view) {
-  return guarded("prepare", [&] {
-    const HostCamera host = hostCamera(view);
-    scene.camera = host.camera;
-    scene.image = host.image;
-    adopt(scene);
-    return prepareFrame(settings, nullptr);
   });
 }
 
