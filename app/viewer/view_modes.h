@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/headless.h"
-#include "engine/splat_renderer.h"
+#include <psplat/settings.h>
 
 namespace psplat {
 

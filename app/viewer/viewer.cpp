@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "app/viewer/viewer_state.h"
+#include "engine/api_access.h"
 #include "engine/commands.h"
 #include "engine/vk_check.h"
 
@@ -19,6 +20,7 @@ void Viewer::State::open() {
   contextOptions.deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   contextOptions.presentSupport = &Window::presentSupport;
   ctx = Context::create(contextOptions);
+  engine.emplace(borrowEngine(*ctx));
   surface.instance = ctx->instance();
   surface.surface = window->createSurface(ctx->instance());
   swapchain = std::make_unique<Swapchain>(*ctx, surface.surface, window->framebufferSize());
@@ -39,9 +41,9 @@ void Viewer::State::open() {
 void Viewer::State::closeAll() {
   if (ctx) vkDeviceWaitIdle(ctx->device());
   shotFence.reset();
+  renderer.reset();  // its frames have finished: the device is idle
+  engine.reset();
   for (FrameSlot& slot : slots) {
-    slot.renderer.reset();
-    slot.computeRenderer.reset();
     { Image old = std::move(slot.target); }
     slot.acquired.reset();
     slot.done.reset();

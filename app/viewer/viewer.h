@@ -1,6 +1,7 @@
-// psplat view: a window on its own Vulkan device that draws every frame as psplat render does
-// (SplatRenderer::prepare, then its draws into an offscreen target of the current format),
-// blits that target into the swapchain image and presents it. Screenshots read the offscreen
+// psplat view: a window on its own Vulkan device that draws every frame as psplat render does,
+// through the public API (psplat/psplat.h's Renderer, two frames in flight: prepare with the
+// frame's camera, then record into an offscreen target of the current format), blits that
+// target into the swapchain image and presents it. Screenshots read the offscreen
 // target itself, so the first frame's is psplat render's image of the same camera.
 #pragma once
 

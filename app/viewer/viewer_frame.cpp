@@ -1,7 +1,8 @@
-// One frame of the viewer: the slot's renderer and offscreen target for the current modes, the
-// frame drawn as psplat render draws it, blitted into the swapchain image, submitted and
-// presented.
+// One frame of the viewer: the renderer and the slot's offscreen target for the current modes,
+// the frame drawn as psplat render draws it (the public API's Renderer: beginFrame, prepare,
+// record), blitted into the swapchain image, submitted and presented.
 #include <optional>
+#include <vector>
 
 #include "app/viewer/viewer_state.h"
 #include "engine/commands.h"
@@ -12,17 +13,30 @@ namespace psplat {
 
 using namespace viewer;
 
+void Viewer::State::waitForSlots() {
+  std::vector<VkFence> fences;
+  for (const FrameSlot& slot : slots) fences.push_back(slot.done.get());
+  PSPLAT_VK_CHECK(vkWaitForFences(ctx->device(), std::uint32_t(fences.size()), fences.data(), VK_TRUE, UINT64_MAX));
+}
+
+void Viewer::State::ensureRenderer() {
+  const Backend backend = modes.settings.backend;
+  if (renderer && rendererBackend == backend && rendererFormat == modes.format) return;
+  // A renderer's destructor waits for nothing: every frame that may still read the old one
+  // (both slots') has finished first.
+  waitForSlots();
+  renderer.reset();
+  RendererOptions rendererOptions;
+  rendererOptions.colorFormat = vkFormat(modes.format);
+  rendererOptions.framesInFlight = kFramesInFlight;
+  rendererOptions.backend = backend;
+  renderer.emplace(take(Renderer::create(*engine, rendererOptions)));
+  rendererBackend = backend;
+  rendererFormat = modes.format;
+  check(renderer->setScene(frameScene));  // uploaded with the next frame
+}
+
 void Viewer::State::ensureSlot(FrameSlot& slot) {
-  const bool compute = modes.settings.backend == Backend::Compute;
-  if ((compute ? !slot.computeRenderer : !slot.renderer) || slot.rendererFormat != modes.format) {
-    slot.renderer.reset();  // its draws have finished: the slot's fence was waited for
-    slot.computeRenderer.reset();
-    if (compute)
-      slot.computeRenderer = std::make_unique<ComputeSplatRenderer>(*ctx, vkFormat(modes.format));
-    else
-      slot.renderer = std::make_unique<SplatRenderer>(*ctx, vkFormat(modes.format));
-    slot.rendererFormat = modes.format;
-  }
   if (!slot.target.image || slot.targetFormat != modes.format || slot.target.extent.width != size.width ||
       slot.target.extent.height != size.height) {
     VkFormatProperties props;
@@ -31,6 +45,8 @@ void Viewer::State::ensureSlot(FrameSlot& slot) {
       throw Error(std::string("the device cannot blit from an ") + toString(modes.format) +
                   " image, so the viewer cannot show that format");
     { Image old = std::move(slot.target); }  // view, image, then memory
+    // COLOR_ATTACHMENT, TRANSFER_SRC (the blit, screenshots) and TRANSFER_DST (the compute
+    // backend's copy).
     slot.target = createColorTarget(*ctx, vkFormat(modes.format), {size.width, size.height});
     slot.targetFormat = modes.format;
   }
@@ -39,27 +55,25 @@ void Viewer::State::ensureSlot(FrameSlot& slot) {
 void Viewer::State::record(FrameSlot& slot, std::uint32_t imageIndex) {
   const VkCommandBuffer cmd = slot.cmd;
   beginOneTimeCommands(*ctx, cmd);
-  // The frame, as HeadlessTarget draws it: cleared to transparent black, then the splats; or the
-  // compute backend's pixels copied in (every pixel written, outside any rendering).
+  // The frame, as psplat render draws it: Renderer::record takes the target in
+  // COLOR_ATTACHMENT_OPTIMAL and leaves it there, cleared to transparent black and the splats
+  // drawn (raster), or every pixel copied in (compute). Its old contents are not needed: the
+  // slot's fence has signalled, so its last blit and screenshot copy have finished.
   const VkImage target = slot.target.image.get();
-  if (slot.computeRenderer) {
-    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
-                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    slot.computeRenderer->record(cmd, target, slot.target.extent);
-    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                 VK_ACCESS_2_TRANSFER_READ_BIT);
-  } else {
-    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
-    slot.renderer->record(cmd, slot.target.view.get(), slot.target.extent, /*clear=*/true);
-    // Read by the blit now and by a screenshot's copy later.
-    imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-  }
+  imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+               VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+               VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+  FrameTarget frameTarget;
+  frameTarget.image = target;
+  frameTarget.view = slot.target.view.get();
+  frameTarget.extent = slot.target.extent;
+  frameTarget.clear = true;
+  check(renderer->record(cmd, frameTarget));
+  // Read by the blit now and by a screenshot's copy later. The raster backend's writes are done
+  // at COLOR_ATTACHMENT_OUTPUT; the compute backend's copy is made available there by record().
+  imageBarrier(*ctx, cmd, target, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+               VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
   // Into the window: the blit converts the target's format to the swapchain's 8-bit UNORM
   // (clamping to [0, 1], as the PNG writer does) and scales if the window's size differs.
   const VkImage shown = swapchain->image(imageIndex);
@@ -84,11 +98,12 @@ void Viewer::State::drawFrame() {
   PSPLAT_VK_CHECK(vkWaitForFences(ctx->device(), 1, &fence, VK_TRUE, UINT64_MAX));
 
   if (pathIndex < options.cameraPath.size()) fly.set(options.cameraPath[pathIndex++]);
+  ensureRenderer();
   ensureSlot(slot);
+  check(renderer->beginFrame(std::uint32_t(next)));  // the slot's fence has signalled
   frameScene.camera = fly.camera();
   frameScene.image = size;
-  slot.stats = slot.computeRenderer ? slot.computeRenderer->prepare(frameScene, modes.settings)
-                                    : slot.renderer->prepare(frameScene, modes.settings);
+  slot.stats = take(renderer->prepare(modes.settings));  // the scene's camera: this frame's
 
   std::optional<std::uint32_t> index;
   for (int attempt = 0; !index; ++attempt) {

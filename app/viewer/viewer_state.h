@@ -10,25 +10,28 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <psplat/psplat.h>
 
 #include "app/headless.h"
 #include "app/viewer/fly_camera.h"
 #include "app/viewer/swapchain.h"
 #include "app/viewer/viewer.h"
 #include "app/viewer/window.h"
-#include "engine/compute_renderer.h"
 #include "engine/resources.h"
-#include "engine/splat_renderer.h"
+#include "model/error.h"
 
 namespace psplat {
 namespace viewer {
 
 using Clock = std::chrono::steady_clock;
 
-// Two frames in flight: the CPU prepares one while the device draws the other. Each has its own
-// renderer, since a renderer's prepared data must outlive the draws recorded from it.
+// Two frames in flight: the CPU prepares one while the device draws the other. One renderer
+// serves both (RendererOptions::framesInFlight; beginFrame(slot) once the slot's fence has
+// signalled); each slot has its own offscreen target, command buffer, fence and semaphore.
 constexpr int kFramesInFlight = 2;
 // A scripted frame's time step: motion under --script does not depend on the machine's speed.
 constexpr double kScriptFrameSeconds = 1.0 / 60.0;
@@ -48,10 +51,6 @@ struct FrameSlot {
   UniqueFence done;  // signalled when the slot's last frame has finished on the device
   UniqueSemaphore acquired;
   VkCommandBuffer cmd = VK_NULL_HANDLE;  // freed with the pool
-  // The slot's renderer for the current backend (the other is null).
-  std::unique_ptr<SplatRenderer> renderer;
-  std::unique_ptr<ComputeSplatRenderer> computeRenderer;
-  TargetFormat rendererFormat = TargetFormat::Rgba8;
   Image target;  // offscreen, as HeadlessTarget's: the image psplat render reads back
   TargetFormat targetFormat = TargetFormat::Rgba8;
   // What the slot's last frame drew.
@@ -60,6 +59,25 @@ struct FrameSlot {
   FrameStats stats;
   long frame = -1;
 };
+
+// The public API's Status as the viewer's usual error: a psplat::Error with its sentence.
+inline void check(const Status& status) {
+  if (status) return;
+  Error::Kind kind = Error::Kind::Invalid;
+  switch (status.code()) {
+    case StatusCode::Unsupported: kind = Error::Kind::Unsupported; break;
+    case StatusCode::OutOfHostMemory: kind = Error::Kind::HostMemory; break;
+    case StatusCode::OutOfDeviceMemory:
+    case StatusCode::VulkanError: kind = Error::Kind::Vulkan; break;
+    default: break;
+  }
+  throw Error(status.message(), kind, int(status.vkResult()));
+}
+template <class T>
+T take(Result<T>&& result) {
+  check(result.status());
+  return std::move(result).value();
+}
 
 inline std::string triple(const glm::dvec3& v) {
   char text[128];
@@ -80,6 +98,12 @@ struct Viewer::State {
   // Destroyed by close() in the reverse order.
   std::unique_ptr<Window> window;
   std::unique_ptr<Context> ctx;
+  std::optional<Engine> engine;  // borrowEngine(*ctx): the public API over the viewer's own device
+  // The one renderer, for rendererBackend and rendererFormat; made again (once every slot's
+  // fence has signalled) when the modes ask for another backend or format.
+  std::optional<Renderer> renderer;
+  Backend rendererBackend = Backend::Raster;
+  TargetFormat rendererFormat = TargetFormat::Rgba8;
   viewer::Surface surface;
   std::unique_ptr<Swapchain> swapchain;
   UniqueCommandPool pool;
@@ -87,7 +111,9 @@ struct Viewer::State {
   VkCommandBuffer shotCmd = VK_NULL_HANDLE;
   UniqueFence shotFence;
 
-  Scene frameScene;  // the scene with this frame's camera and size
+  // The scene the renderer draws (set once a renderer; its splats are never edited): each frame
+  // writes its camera and image size into it before prepare(settings).
+  Scene frameScene;
   FlyCamera fly;
   ViewModes modes;
   ImageSize size;
@@ -113,6 +139,8 @@ struct Viewer::State {
   void press(char key);
   void look(double dx, double dy);
   void moveHeld(double seconds, const std::function<bool(char)>& held);
+  void waitForSlots();
+  void ensureRenderer();
   void ensureSlot(viewer::FrameSlot& slot);
   void record(viewer::FrameSlot& slot, std::uint32_t imageIndex);
   void drawFrame();
