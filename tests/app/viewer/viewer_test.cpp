@@ -1,6 +1,7 @@
 // psplat view as a user meets it, under a virtual X display (xvfb-run) with the validation
 // layer on: scripted screenshots equal psplat render's images at the same cameras and modes,
-// every mode key changes the image, a recorded camera path replays the same frames (and psplat
+// every mode key changes the image, consecutive frames in flight stay render's images across
+// backend and format switches, a recorded camera path replays the same frames (and psplat
 // flythrough reads it), and without a display, or with a bad scene, it says so.
 #include <gtest/gtest.h>
 
@@ -221,6 +222,57 @@ TEST_F(ViewerTest, TheBackendKeyDrawsRendersComputeImageAndChangesNothingBeyondT
     EXPECT_GT(*std::max_element(raster.begin(), raster.end()), 0.1f) << "the sheet must be visible";
     const double tolerance = 1e-4 + (composite == 2 ? 0.0009765625 : 0.0);
     EXPECT_LE(largestDifference(raster, compute), tolerance) << composites[composite];
+  }
+}
+
+// One renderer serves both frames in flight, and is made again when the backend or the format
+// changes: a camera that moves every frame, screenshots of consecutive frames (so of both slots),
+// and the backend and format switched mid-flight, each screenshot still render's image of its
+// camera and modes (within one step in rgba8; the same EXR bytes in rgba16f). The run is also
+// laid out so that misused frames in flight show as validation errors (exit code 3): backing
+// away (s) draws more splats each frame, so a slot's draw order grows while the other slot's
+// frame may still read its own (a slot begun before its fence); and each switch follows a frame
+// no screenshot waited for, so the old renderer is still in flight when it is replaced.
+TEST_F(ViewerTest, ConsecutiveFramesInFlightAreRendersImagesAcrossBackendAndFormatSwitches) {
+  REQUIRE_XVFB();
+  struct Step {
+    std::string keys, look, move, name;  // keys pressed, a mouse look, the held movement key, the screenshot
+  };
+  const std::vector<Step> steps = {{"", "", "s 3", "a0.png"},     {"", "-8 4", "w 1", "a1.png"},
+                                   {"6", "", "s 2", "a2.png"},    {"", "8 -6", "d 1", "a3.png"},
+                                   {"55", "", "s 2", "a4.exr"},   {"", "-4 -3", "w 1", "a5.exr"},
+                                   {"6", "", "s 2", "a6.exr"},    {"", "4 4", "a 1", "a7.exr"}};
+  std::string script;
+  for (const Step& step : steps) {
+    if (!step.keys.empty()) script += "hold w 1\n";
+    for (char key : step.keys) script += std::string("key ") + key + "\n";
+    if (!step.look.empty()) script += "look " + step.look + "\n";
+    script += "hold " + step.move + "\nscreenshot " + path(step.name) + "\n";
+  }
+  const Outcome v = view(scene_ + " --script " + write("s.txt", script));
+  ASSERT_EQ(v.exitCode, 0) << v.output;
+  const std::vector<Shot> shots = shotsIn(v.output);
+  ASSERT_EQ(shots.size(), steps.size()) << v.output;
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    const bool compute = i >= 2 && i < 6, exr = i >= 4;
+    EXPECT_EQ(shots[i].path, path(steps[i].name));
+    EXPECT_NE(shots[i].renderArgs.find(compute ? "--backend compute" : "--backend raster"), std::string::npos)
+        << shots[i].renderArgs;
+    EXPECT_NE(shots[i].renderArgs.find(exr ? "--format rgba16f" : "--format rgba8"), std::string::npos)
+        << shots[i].renderArgs;
+    if (i > 0) EXPECT_NE(shots[i].renderArgs, shots[i - 1].renderArgs) << "the camera moved every frame";
+    const std::string reference = path("r" + std::to_string(i) + (exr ? ".exr" : ".png"));
+    const Outcome r = psplat::test::runPsplat("render " + shots[i].renderArgs + " -o " + reference);
+    ASSERT_EQ(r.exitCode, 0) << shots[i].renderArgs << "\n" << r.output;
+    if (exr) {
+      const std::vector<float> rgba = readExr(shots[i].path);
+      EXPECT_GT(*std::max_element(rgba.begin(), rgba.end()), 0.1f) << "the sheet must be visible";
+      EXPECT_TRUE(bytesOf(shots[i].path) == bytesOf(reference)) << "screenshot " << i << ": " << shots[i].renderArgs;
+    } else {
+      const PngImage image = readPng(shots[i].path);
+      EXPECT_GT(*std::max_element(image.pixels.begin(), image.pixels.end()), 20) << "the sheet must be visible";
+      EXPECT_LE(largestDifference(image, readPng(reference)), 1) << "screenshot " << i << ": " << shots[i].renderArgs;
+    }
   }
 }
 
