@@ -252,7 +252,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   if (key == slot.key) {
     FrameStats stats = slot.stats;
     stats.reusedPrepare = true;
-    stats.skippedEvaluations = 0;
+    stats.skippedEvaluations = stats.bytesUploaded = 0;  // the slot's buffers hold this frame: nothing written
     stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     slot.prepared = true;
     frameBegun_ = false;

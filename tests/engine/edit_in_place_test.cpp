@@ -146,5 +146,27 @@ TEST_F(RenderTest, BothBackendsStillReuseAnUnchangedFrame) {
   EXPECT_TRUE(compute.prepare(copy, settings).reusedPrepare);
 }
 
+// A reused frame writes nothing (FrameStats::bytesUploaded 0), where the first frame wrote its
+// draw order (raster: 4 bytes a drawn splat) or its set-up (compute).
+TEST_F(RenderTest, AReusedFrameUploadsNoBytes) {
+  const Scene scene = editableScene();
+  RenderSettings settings;
+  SplatRenderer raster(sharedContext(), vkFormat(TargetFormat::Rgba32f));
+  raster.setScene(scene);
+  const FrameStats first = raster.prepare(settings);
+  EXPECT_GT(first.splatsDrawn, 0u);
+  EXPECT_EQ(first.bytesUploaded, first.splatsDrawn * sizeof(std::uint32_t));
+  const FrameStats again = raster.prepare(settings);
+  EXPECT_TRUE(again.reusedPrepare);
+  EXPECT_EQ(again.bytesUploaded, 0u);
+  settings.backend = Backend::Compute;
+  ComputeSplatRenderer compute(sharedContext(), vkFormat(TargetFormat::Rgba32f));
+  compute.setScene(scene);
+  EXPECT_GT(compute.prepare(settings).bytesUploaded, 0u);
+  const FrameStats reused = compute.prepare(settings);
+  EXPECT_TRUE(reused.reusedPrepare);
+  EXPECT_EQ(reused.bytesUploaded, 0u) << "a reused compute frame reported the bytes of the frame it reused";
+}
+
 }  // namespace
 }  // namespace psplat::test
