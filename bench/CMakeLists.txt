@@ -24,3 +24,9 @@ if(benchmark_FOUND AND TARGET psplat_app)
   psplat_exact_float(psplat_prepare_bench)
   target_compile_definitions(psplat_prepare_bench PRIVATE PSPLAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+if(TARGET psplat_app)
+  # Upload once: a frame's CPU cost and bytes for a static and a moving view (upload_once_compare.sh).
+  add_executable(psplat_upload_once upload_once.cpp)
+  target_link_libraries(psplat_upload_once PRIVATE psplat_app)
+endif()
