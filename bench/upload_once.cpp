@@ -110,14 +110,20 @@ void placement(Context& ctx, std::size_t splats) {
 #ifdef PSPLAT_BEFORE_SET_SCENE
   (void)splats;  // the older engine has no MemoryUse and no setScene
 #else
-  const std::pair<MemoryUse, const char*> uses[] = {{MemoryUse::DeviceOnly, "DeviceOnly"},
-                                                    {MemoryUse::Upload, "Upload"},
-                                                    {MemoryUse::HostWrite, "HostWrite"},
-                                                    {MemoryUse::Staging, "Staging"},
-                                                    {MemoryUse::Readback, "Readback"}};
-  for (const auto& [use, name] : uses) {
-    const Buffer b = createBuffer(ctx, 1 << 20, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT, use, "placement probe");
+  // Each use with the usage its buffers have (VMA's choice depends on whether the device reads
+  // the buffer in a shader or only copies it).
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  const struct {
+    MemoryUse use;
+    const char* name;
+    VkBufferUsageFlags usage;
+  } uses[] = {{MemoryUse::DeviceOnly, "DeviceOnly", storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
+              {MemoryUse::Upload, "Upload", storage | VK_BUFFER_USAGE_TRANSFER_DST_BIT},
+              {MemoryUse::HostWrite, "HostWrite", storage},
+              {MemoryUse::Staging, "Staging", VK_BUFFER_USAGE_TRANSFER_SRC_BIT},
+              {MemoryUse::Readback, "Readback", VK_BUFFER_USAGE_TRANSFER_DST_BIT}};
+  for (const auto& [use, name, usage] : uses) {
+    const Buffer b = createBuffer(ctx, 1 << 20, usage, use, "placement probe");
     std::printf("memory_use=%s device_local=%d host_visible=%d host_coherent=%d host_cached=%d mapped=%d\n", name,
                 int(b.deviceLocal()), int(bool(b.memoryFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)),
                 int(bool(b.memoryFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)),
