@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(psplat VERSION 0.1.0 LANGUAGES CXX)
+project(psplat VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -49,6 +49,11 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
+if(PSPLAT_BUILD_ENGINE)
+  # The engine needs Vulkan's headers only (it loads the functions itself), as does the loaders'
+  # facade (psplat/loaders.h); the application and the tests link the loader.
+  find_package(Vulkan REQUIRED)
+endif()
 if(psplat_with_loaders)
   find_package(nlohmann_json 3 REQUIRED)
 endif()
@@ -79,9 +84,6 @@ if(psplat_with_truth)
   add_subdirectory(hwmodel)
 endif()
 if(PSPLAT_BUILD_ENGINE)
-  # The engine needs Vulkan's headers only (it loads the functions itself); the application and
-  # the tests link the loader.
-  find_package(Vulkan REQUIRED)
   add_subdirectory(shaders)
   add_subdirectory(engine)
 endif()

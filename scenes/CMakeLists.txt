@@ -23,8 +23,17 @@ add_library(psplat_loaders STATIC
   loaders/gltf.cpp
 )
 target_include_directories(psplat_loaders PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+# nlohmann_json is in the build tree's interface only: psplat's own code includes the internal
+# headers here (scene_loader.h takes a json), an installed host only psplat/loaders.h.
 target_link_libraries(psplat_loaders
-  PUBLIC psplat_model glm::glm nlohmann_json::nlohmann_json
+  PUBLIC psplat_model glm::glm $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
   PRIVATE ZLIB::ZLIB TinyGLTF::TinyGLTF)
+# The public facade, psplat/loaders.h: no exceptions, a psplat::Result (from psplat/psplat.h,
+# whose Status names a VkResult: Vulkan's headers, not its loader). Built where the engine is;
+# the Vulkan-free build (PSPLAT_BUILD_ENGINE=OFF) has the internal headers alone.
+if(PSPLAT_BUILD_ENGINE)
+  target_sources(psplat_loaders PRIVATE loaders_api.cpp)
+  target_link_libraries(psplat_loaders PUBLIC Vulkan::Headers)
+endif()
 set_target_properties(psplat_loaders PROPERTIES EXPORT_NAME loaders)
 add_library(psplat::loaders ALIAS psplat_loaders)
