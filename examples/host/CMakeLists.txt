@@ -1,4 +1,6 @@
-# A host engine in miniature, built against an installed psplat (docs/embedding.md):
+# A host engine in miniature, built against an installed psplat (docs/embedding.md): its own
+# instance and device through libvulkan (Vulkan::Vulkan: the host's link, not psplat's, which
+# needs Vulkan's headers alone), psplat given the host's vkGetInstanceProcAddr.
 #   cmake --install build --prefix P
 #   cmake -S examples/host -B build-host -DCMAKE_PREFIX_PATH=P && cmake --build build-host
 #   build-host/psplat_host_example frame.png
@@ -8,7 +10,7 @@ project(psplat_host_example LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(psplat 0.1 CONFIG REQUIRED)
+find_package(psplat 0.2 CONFIG REQUIRED)
 find_package(PNG REQUIRED)  # the host writes its own image file
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
@@ -22,6 +24,8 @@ foreach(stage vert frag)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mesh.${stage} VERBATIM)
 endforeach()
 
-add_executable(psplat_host_example main.cpp ${generated}/mesh_vert_spv.h ${generated}/mesh_frag_spv.h)
+find_package(Vulkan REQUIRED)
+
+add_executable(psplat_host_example main.cpp vulkan_host.cpp ${generated}/mesh_vert_spv.h ${generated}/mesh_frag_spv.h)
 target_include_directories(psplat_host_example PRIVATE ${generated})
-target_link_libraries(psplat_host_example PRIVATE psplat::engine PNG::PNG)
+target_link_libraries(psplat_host_example PRIVATE psplat::engine Vulkan::Vulkan PNG::PNG)
