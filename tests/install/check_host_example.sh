@@ -14,8 +14,9 @@
 # - examples/engine_only, which links psplat::engine alone, configured with ZLIB, TinyGLTF and
 #   nlohmann_json disabled, must include none of their headers, need no libvulkan.so, and draw
 #   its one splat, checking the frame itself;
-# - examples/loaders asks for the component `loaders` (and an unknown component, which must fail
-#   with a sentence naming it).
+# - examples/loaders asks for the component `loaders`, loads the checkerboard and, given a
+#   missing file, exits 1 with psplat's sentence naming it; an unknown component must fail with
+#   a sentence naming it.
 #   tests/install/check_host_example.sh [BUILD_DIR [CHECKER]]     (default: build)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -83,6 +84,11 @@ cmake -S "$root/examples/loaders" -B "$work/loaders" "${generator[@]}" -DCMAKE_B
 cmake --build "$work/loaders" >>"$work/loaders.log" 2>&1 || { cat "$work/loaders.log"; exit 1; }
 count=$("$work/loaders/psplat_loaders_consumer")
 [ "$count" = "198204 splats" ] || { echo "check_host_example: the loaders component loaded '$count', not the checkerboard's 198204 splats"; exit 1; }
+# A scene that is not there: exit 1 and psplat's sentence naming it, not an exception.
+status=0
+"$work/loaders/psplat_loaders_consumer" "$work/no-such-scene.json" 2>"$work/missing-scene.txt" || status=$?
+[ "$status" -eq 1 ] && grep -qF "$work/no-such-scene.json: no such scene file, and not a built-in scene" "$work/missing-scene.txt" ||
+  { echo "check_host_example: loading a missing scene exited $status with '$(cat "$work/missing-scene.txt")'"; exit 1; }
 if cmake -S "$root/examples/loaders" -B "$work/unknown" "${generator[@]}" -DPSPLAT_COMPONENT=nosuch \
     -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/unknown.log" 2>&1; then
   echo "check_host_example: find_package(psplat COMPONENTS nosuch) succeeded"; exit 1
