@@ -71,22 +71,8 @@ Status checkPhysicalDevice(PFN_vkGetInstanceProcAddr getInstanceProcAddr, VkInst
     vk.loadInstance(instance);
     VkPhysicalDeviceProperties props;
     vk.GetPhysicalDeviceProperties(physicalDevice, &props);
-    DeviceSupport s;
-    s.apiVersion = props.apiVersion;
-    if (props.apiVersion >= VK_API_VERSION_1_3) {
-      VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-      VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
-      vk.GetPhysicalDeviceFeatures2(physicalDevice, &features);
-      s.largePoints = features.features.largePoints;
-      s.dynamicRendering = f13.dynamicRendering;
-      s.synchronization2 = f13.synchronization2;
-    }
-    std::uint32_t count = 0;
-    vk.GetPhysicalDeviceQueueFamilyProperties(physicalDevice, &count, nullptr);
-    std::vector<VkQueueFamilyProperties> families(count);
-    vk.GetPhysicalDeviceQueueFamilyProperties(physicalDevice, &count, families.data());
-    s.graphicsQueue = std::any_of(families.begin(), families.end(),
-                                  [](const VkQueueFamilyProperties& f) { return f.queueFlags & VK_QUEUE_GRAPHICS_BIT; });
+    std::uint32_t family = 0;
+    const DeviceSupport s = deviceSupport(vk, physicalDevice, family);
     const std::string why = refusalReason(s);
     if (!why.empty())
       throw Error(std::string("device \"") + props.deviceName + "\" cannot run psplat: " + why, Error::Kind::Unsupported);

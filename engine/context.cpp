@@ -70,8 +70,9 @@ int typeScore(VkPhysicalDeviceType type) {
   }
 }
 
-// What psplat needs of `device`. Sets `family` to its graphics queue.
-DeviceSupport support(const VulkanFunctions& vk, VkPhysicalDevice device, std::uint32_t& family) {
+}  // namespace
+
+DeviceSupport deviceSupport(const VulkanFunctions& vk, VkPhysicalDevice device, std::uint32_t& family) {
   DeviceSupport s;
   VkPhysicalDeviceProperties props;
   vk.GetPhysicalDeviceProperties(device, &props);
@@ -96,8 +97,10 @@ DeviceSupport support(const VulkanFunctions& vk, VkPhysicalDevice device, std::u
   return s;
 }
 
+namespace {
+
 std::string refusal(const VulkanFunctions& vk, VkPhysicalDevice device, std::uint32_t& family) {
-  return refusalReason(support(vk, device, family));
+  return refusalReason(deviceSupport(vk, device, family));
 }
 
 // What `options` asks of a device beyond psplat's needs: its device extensions, and a graphics

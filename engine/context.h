@@ -49,6 +49,8 @@ struct DeviceSupport {
 // Why a device with `support` cannot run psplat, as one sentence naming everything it lacks
 // ("it lacks the dynamicRendering feature and a graphics queue"); "" when it can.
 std::string refusalReason(const DeviceSupport& support);
+// What psplat needs of `device`, as found on it; `family` becomes its first graphics queue family.
+DeviceSupport deviceSupport(const VulkanFunctions& vk, VkPhysicalDevice device, std::uint32_t& family);
 
 class Context {
  public:
