@@ -1,5 +1,6 @@
 #include "engine/resources.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -116,13 +117,15 @@ void UploadBuffer::wrote(VkDeviceSize offset, VkDeviceSize bytes) {
     device.flush(offset, bytes);
   } else {
     staging.flush(offset, bytes);
+    dirtyBegin = pending ? std::min(dirtyBegin, offset) : offset;
+    dirtyEnd = pending ? std::max(dirtyEnd, offset + bytes) : offset + bytes;
     pending = true;
   }
 }
 
 bool UploadBuffer::recordCopy(const Context& ctx, VkCommandBuffer cmd) {
   if (!pending) return false;
-  const VkBufferCopy region{0, 0, device.size};
+  const VkBufferCopy region{dirtyBegin, dirtyBegin, dirtyEnd - dirtyBegin};
   ctx.vk().CmdCopyBuffer(cmd, staging.buffer.get(), device.buffer.get(), 1, &region);
   pending = false;
   return true;

@@ -85,12 +85,13 @@ struct UploadBuffer {
   Buffer device;
   Buffer staging;  // only where `device` is not mapped
   bool pending = false;  // staged bytes not yet copied
+  VkDeviceSize dirtyBegin = 0, dirtyEnd = 0;  // of those, the range the copy takes
   // Where the host writes: `device.mapped` or `staging.mapped`.
   void* target() const { return device.mapped ? device.mapped : staging.mapped; }
   // The host wrote [offset, offset + bytes) of target(): flush it, and mark a staged copy due.
   void wrote(VkDeviceSize offset, VkDeviceSize bytes);
-  // Record the staged copy, when one is due; returns whether it recorded one (the caller then
-  // records the barrier to its readers).
+  // Record the staged copy of the bytes written since the last one, when one is due; returns
+  // whether it recorded one (the caller then records the barrier to its readers).
   bool recordCopy(const Context& ctx, VkCommandBuffer cmd);
 };
 // `forceStaging`: stage even where the device buffer could be mapped (a test seam).

@@ -148,6 +148,8 @@ class SplatRenderer {
   PipelineKey pipelineKey(const RenderSettings& settings, std::uint32_t path, bool ellipsoids) const;
   VkPipeline ensurePipeline(const RenderSettings& settings, std::uint32_t path, bool ellipsoids);
   void retire(Buffer&& buffer);
+  bool readersPending() const;  // a slot other than the one being prepared may read the scene's buffers
+  void prepareWrite(UploadBuffer& buffer, const char* purpose);  // make a host write safe
   void ensureOrderCapacity(FrameSlot& slot, std::size_t count);
   void ensureFootprintTables(int entries);
   void writeSplats(std::size_t first, std::size_t count);

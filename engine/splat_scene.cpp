@@ -31,6 +31,29 @@ void SplatRenderer::retire(Buffer&& buffer) {
   if (!old.waits.empty()) retired_.push_back(std::move(old));
 }
 
+bool SplatRenderer::readersPending() const {
+  for (std::uint32_t i = 0; i < slots_.size(); ++i)
+    if (slots_[i].pending && !(frameBegun_ && i == frame_)) return true;
+  return false;
+}
+
+void SplatRenderer::prepareWrite(UploadBuffer& buffer, const char* purpose) {
+  if (!readersPending()) return;  // nothing on the device reads it now: written in place
+  if (buffer.device.mapped) {
+    // The device reads the host's writes where they are: a fresh buffer, the old one retired.
+    Buffer fresh = createBuffer(ctx_, buffer.device.size,
+                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                MemoryUse::Upload, purpose);
+    retire(std::exchange(buffer.device, std::move(fresh)));
+    for (FrameSlot& slot : slots_) slot.descriptorsDirty = true;
+  } else if (!buffer.pending) {
+    // A recorded copy may still read the staging buffer: a fresh one (nothing in the old one is
+    // still to copy).
+    Buffer fresh = createBuffer(ctx_, buffer.staging.size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Staging, purpose);
+    retire(std::exchange(buffer.staging, std::move(fresh)));
+  }
+}
+
 void SplatRenderer::setScene(const Scene& scene) {
   guarded("setScene", [&] {
     adoptedHash_.reset();
@@ -50,22 +73,19 @@ void SplatRenderer::setScene(const Scene& scene) {
       splats_ = {};
       splats_ = createUploadBuffer(ctx_, count * sizeof(gpu::GpuSplat), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                    "splat buffer", options_.forceStaging);
-    } else if (splats_.device.mapped) {
-      // Host-written in place: pending slots may read it, so it is replaced.
-      Buffer fresh = createBuffer(ctx_, splats_.device.size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Upload, "splat buffer");
-      retire(std::exchange(splats_.device, std::move(fresh)));
+    } else {
+      prepareWrite(splats_, "splat buffer");
     }
+    bool freshShapes = false;
     if (shapes_.device.size < shapeCount * sizeof(gpu::GpuShape)) {
+      freshShapes = true;
       retire(std::move(shapes_.device));
       retire(std::move(shapes_.staging));
       shapes_ = {};
       shapes_ = createUploadBuffer(ctx_, shapeCount * sizeof(gpu::GpuShape), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                    "shape buffer", options_.forceStaging);
-    } else if (shapes_.device.mapped && shapes) {
-      Buffer fresh = createBuffer(ctx_, shapes_.device.size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::Upload, "shape buffer");
-      retire(std::exchange(shapes_.device, std::move(fresh)));
+    } else if (shapes) {
+      prepareWrite(shapes_, "shape buffer");
     }
     for (FrameSlot& slot : slots_) slot.descriptorsDirty = true;
     origin_ = sceneOrigin(scene);
@@ -73,7 +93,7 @@ void SplatRenderer::setScene(const Scene& scene) {
     sceneSplats_ = scene.splats.size();
     sceneShapes_ = scene.shapes.size();
     writeSplats(0, scene.splats.size());
-    if (!shapes) {
+    if (!shapes && freshShapes) {  // spheres never read it: a new buffer's stand-in record alone
       std::memset(shapes_.target(), 0, sizeof(gpu::GpuShape));
       shapes_.wrote(0, sizeof(gpu::GpuShape));
     }
@@ -92,12 +112,15 @@ void SplatRenderer::update(std::size_t first, std::size_t count) {
       throw Error("the update range [" + std::to_string(first) + ", " + std::to_string(first + count) +
                   ") lies outside the scene's " + std::to_string(sceneSplats_) + " splats");
     if (count == 0) return;
-    if (splats_.device.mapped) {
-      // Written in place by the host, which pending slots may be reading: a fresh copy of the
-      // whole buffer instead (the staged path copies in the command buffer, after their reads).
+    if (splats_.device.mapped && readersPending()) {
+      // The device reads the host's writes where they are, and a pending frame reads this
+      // buffer: the whole scene goes into a fresh one. (Staged, only the range is copied, in the
+      // command buffer, after those frames' reads.)
       setScene(*scene_);
       return;
     }
+    prepareWrite(splats_, "splat buffer");
+    if (!scene_->shapes.empty()) prepareWrite(shapes_, "shape buffer");
     writeSplats(first, count);
     ++revision_;
     adoptedHash_.reset();
@@ -108,11 +131,11 @@ void SplatRenderer::writeSplats(std::size_t first, std::size_t count) {
   const Scene& scene = *scene_;
   auto* out = static_cast<gpu::GpuSplat*>(splats_.target());
   for (std::size_t i = first; i < first + count; ++i) out[i] = storedSplat(scene, i, origin_);
-  splats_.wrote(0, splats_.device.size);  // a staged copy takes the whole buffer
+  splats_.wrote(first * sizeof(gpu::GpuSplat), count * sizeof(gpu::GpuSplat));
   if (!scene.shapes.empty()) {
     auto* shapes = static_cast<gpu::GpuShape*>(shapes_.target());
     for (std::size_t i = first; i < first + count; ++i) shapes[i] = gpuShape(scene, i);
-    shapes_.wrote(0, shapes_.device.size);
+    shapes_.wrote(first * sizeof(gpu::GpuShape), count * sizeof(gpu::GpuShape));
   }
 }
 

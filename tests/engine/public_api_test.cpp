@@ -171,14 +171,19 @@ TEST_F(RenderTest, AStaticViewUploadsNothingAndAMovedViewOnlyItsDrawOrder) {
 }
 
 // An edit in place is drawn once it is told (update), and not before: the device keeps the
-// splats it was given. For both backends, the view unchanged.
+// splats it was given. For both backends, and for the raster backend's staged upload too (which
+// copies only the updated range), the view unchanged.
 TEST_F(RenderTest, AnEditInPlaceIsDrawnAfterUpdateAndNotBefore) {
   Context& ctx = sharedContext();
   Engine engine = borrowEngine(ctx);
-  for (Backend backend : {Backend::Raster, Backend::Compute}) {
-    SCOPED_TRACE(toString(backend));
+  for (int variant = 0; variant < 3; ++variant) {
+    const Backend backend = variant == 2 ? Backend::Compute : Backend::Raster;
+    const bool staged = variant == 1;
+    SCOPED_TRACE(std::string(toString(backend)) + (staged ? ", staged" : ""));
     Scene scene = smallScene(20);
-    Renderer renderer = orThrow(Renderer::create(engine, optionsFor(backend)));
+    RendererOptions options = optionsFor(backend);
+    options.forceStaging = staged;
+    Renderer renderer = orThrow(Renderer::create(engine, options));
     ASSERT_TRUE(renderer.setScene(scene).ok());
     RenderSettings settings;
     settings.backend = backend;
