@@ -23,10 +23,6 @@ ContextOptions contextOptionsFromEnvironment() {
   return options;
 }
 
-const char* Context::requiredFeaturesText() {
-  return "Vulkan 1.3 with dynamicRendering, synchronization2, largePoints, and a graphics queue";
-}
-
 std::string refusalReason(const DeviceSupport& s) {
   if (s.apiVersion < VK_API_VERSION_1_3)
     return "it supports Vulkan " + std::to_string(VK_API_VERSION_MAJOR(s.apiVersion)) + "." +

@@ -65,7 +65,6 @@ class Context {
   // The same through the system loader, for programs that link libvulkan themselves.
   static std::unique_ptr<Context> wrap(VkInstance instance, VkPhysicalDevice physicalDevice,
                                        VkDevice device, VkQueue queue, std::uint32_t queueFamily);
-  static const char* requiredFeaturesText();
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
