@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/primitive.h"
+#include "core/scratch_array.h"
 #include <psplat/scene.h>
 
 namespace psplat {
@@ -32,24 +33,9 @@ struct DrawOrder {
 DrawOrder prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Composite composite, bool showK,
                            double maxPointSize);
 
-// Working storage for the draw order's projection and sort, kept between frames by a caller
-// that prepares every frame: uninitialised, it grows and never shrinks.
-class DrawOrderScratch {
- public:
-  DrawOrderScratch() = default;
-  DrawOrderScratch(const DrawOrderScratch&) = delete;
-  DrawOrderScratch& operator=(const DrawOrderScratch&) = delete;
-  DrawOrderScratch(DrawOrderScratch&& other) noexcept { *this = std::move(other); }
-  DrawOrderScratch& operator=(DrawOrderScratch&& other) noexcept;
-  ~DrawOrderScratch();
-  DrawOrderEntry* reserve(std::size_t count);  // room for `count` entries, contents undefined
-
- private:
-  void release();
-  DrawOrderEntry* storage_ = nullptr;
-  std::size_t capacity_ = 0;
-  std::size_t alignment_ = 0;
-};
+// Working storage for the draw order's sort, kept between frames by a caller that prepares
+// every frame.
+using DrawOrderScratch = ScratchArray<DrawOrderEntry>;
 
 // The same into `order`, reusing its storage and that of `scratch`: a caller that prepares
 // every frame allocates nothing once both are large enough.
@@ -59,11 +45,21 @@ void prepareDrawOrder(const Scene& scene, const PrimitiveSettings& settings, Com
                       const FrameCamera* camera = nullptr);
 
 // Back to front by depth, equal depths in their present order: the `over` order. A stable
-// least-significant-digit radix sort on the float64 depth's bits (docs/performance.md measures
-// it against std::sort); the result equals std::stable_sort by descending depth for any
+// radix sort on the float64 depth's bits on every core (core/radix_sort.h; docs/performance.md
+// measures it against std::sort); the result equals std::stable_sort by descending depth for any
 // NaN-free depths, -0 and +0 counting as equal.
 void sortBackToFront(std::vector<DrawOrderEntry>& entries, DrawOrderScratch& scratch);
 void sortBackToFront(std::vector<DrawOrderEntry>& entries);
+
+// The unsigned integer an ascending sort of which is a back-to-front sort of depths (greater
+// depth, smaller key; -0 and +0 equal): the radix sorts' key.
+std::uint64_t backToFrontKey(double depth);
+
+// Whether splat `index` is drawn (in front of the near plane and overlapping the image), and
+// if so its entry: depth, draw path and --show-k mark. prepareDrawOrder's test, which the
+// compute backend's binner (core/tile_bins.h) makes splat by splat in input order too.
+bool classifySplat(const PrimitiveFrame& frame, const Scene& scene, std::size_t index, double maxPointSize, bool showK,
+                   DrawOrderEntry& entry);
 
 // A point sprite is clipped by its centre, so splats whose centre lies within this margin of
 // the image border or beyond it take the quad path; the margin covers float32 differences

@@ -12,6 +12,7 @@
 
 #include "core/draw_order.h"
 #include "core/draw_order_cache.h"
+#include "core/radix_sort.h"
 #include "tests/common/random_scenes.h"
 #include "model/error.h"
 
@@ -97,6 +98,35 @@ TEST(SortBackToFront, EqualsStableSortWhenAlreadySortedEitherWay) {
   expectRadixEqualsStableSort(depths);
   std::reverse(depths.begin(), depths.end());
   expectRadixEqualsStableSort(depths);
+}
+
+// The sort's result does not depend on the number of threads, nor on how the keys fill its
+// first pass's buckets: spread evenly, all but a few in one bucket (which then does not fit the
+// cache), and keys that differ only in their lowest bits.
+TEST(RadixSortByKey, EqualsStableSortOnEveryThreadCountAndKeyDistribution) {
+  struct Item {
+    std::uint64_t key;
+    std::uint32_t index;
+  };
+  std::mt19937_64 random(17);
+  for (int distribution = 0; distribution < 3; ++distribution) {
+    std::vector<Item> input(400000);
+    for (std::size_t i = 0; i < input.size(); ++i) {
+      const std::uint64_t r = random();
+      const std::uint64_t key = distribution == 0   ? r
+                                : distribution == 1 ? (i % 100 == 0 ? r : (std::uint64_t(7) << 40) | (r & 0xffff))
+                                                    : (std::uint64_t(1) << 63) | (r & 0x3f);
+      input[i] = {key, std::uint32_t(i)};
+    }
+    std::vector<Item> want = input;
+    std::stable_sort(want.begin(), want.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
+    for (const int threads : {1, 2, 5}) {
+      std::vector<Item> got = input, scratch(input.size());
+      radixSortByKey(got.data(), scratch.data(), got.size(), [](const Item& e) { return e.key; }, threads);
+      for (std::size_t i = 0; i < got.size(); ++i)
+        ASSERT_EQ(got[i].index, want[i].index) << "distribution " << distribution << ", " << threads << " threads, at " << i;
+    }
+  }
 }
 
 // Random splats (tests/common/random_scenes.h) at depths -5 to 60 in steps of 1/8, some behind
