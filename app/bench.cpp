@@ -58,7 +58,10 @@ SplatThroughput measureWith(Context& ctx, const Scene& scene, const RenderSettin
   HeadlessTarget target(ctx, format, {scene.image.width, scene.image.height});
   Renderer renderer(ctx, vkFormat(format));
   SplatThroughput out;
-  FrameStats stats = renderer.prepare(scene, settings);
+  // The scene is set once, as a host sets it (the raster backend uploads its splats then); each
+  // timed frame prepares it again for a moving camera.
+  renderer.setScene(scene);
+  FrameStats stats = renderer.prepare(settings);
   target.draw(renderer);  // warm-up: the driver compiles pipelines on first use
   // One frame per submission, as a renderer submits (frames recorded back to back in one
   // submission overlap in llvmpipe and would report a rate no single frame reaches). Each
@@ -69,7 +72,7 @@ SplatThroughput measureWith(Context& ctx, const Scene& scene, const RenderSettin
   for (int i = 0; i < repeat; ++i) {
     forgetPrepared(renderer);
     const auto start = std::chrono::steady_clock::now();
-    stats = renderer.prepare(scene, settings);
+    stats = renderer.prepare(settings);
     draw.push_back(target.draw(renderer).gpuMs);
     frame.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     prepare.push_back(stats.prepareMs);

@@ -4,10 +4,12 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "core/parallel.h"
 #include "core/primitive.h"
+#include "core/radix_sort.h"
 #include "core/raster_rules.h"
 #include "model/error.h"
 
@@ -38,13 +40,73 @@ PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::Splat
   return box;
 }
 
+namespace {
+
+// Flags of a BinEntry's slot, above the record's slot (at most PSPLAT_LIST_SLOT_BITS bits).
+constexpr std::uint32_t kBinEntryQuad = 1u << 31, kBinEntryAtK = 1u << 30;
+constexpr std::uint32_t kBinEntrySlot = PSPLAT_LIST_SLOT_MASK;
+
+struct EntryKey {
+  std::uint64_t operator()(const BinEntry& e) const { return (std::uint64_t(e.keyHigh) << 32) | e.keyLow; }
+};
+
+// One splat as splat.vert sets it up.
+struct SetUp {
+  gpu::TileSplat record;
+  f32::SplatSetup setup;
+};
+
+void setUp(const TileInputs& in, const f32::SplatFrame& frame, std::size_t i, bool atK, SetUp& out) {
+  const Scene& scene = *in.scene;
+  gpu::GpuSplat s = gpuSplat(scene, i, in.frame->view);
+  if (atK) s.colorAlpha = glm::vec4(in.kColour, 1.0f);
+  const glm::vec3 rel(s.relPosition);
+  f32::SplatSetup& setup = out.setup;
+  if (in.ellipsoids) {
+    const gpu::GpuShape g = gpuShape(scene, i);
+    setup = f32::setupEllipsoid(rel, glm::vec3(g.axis[0]), glm::vec3(g.axis[1]), glm::vec3(g.axis[2]),
+                                glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame, in.aa, in.mapping);
+  } else {
+    setup = f32::setupSphere(rel, s.relPosition.w, frame, in.aa, in.mapping);
+  }
+  const float alpha = s.colorAlpha.a * setup.alphaScale;  // splat.vert's outColor.a
+  const glm::vec2 shape = in.ellipsoids ? setup.t0 : glm::vec2(setup.radius, 0.0f);
+  out.record = {setup.center.x, setup.center.y, shape.x, shape.y, glm::vec4(glm::vec3(s.colorAlpha), alpha)};
+}
+
+// compute_shared.h's shape texels of an ellipsoid.
+void writeShape(const f32::SplatSetup& setup, std::uint32_t mapping, glm::vec4* e) {
+  if (mapping == std::uint32_t(FootprintMode::Plane)) {
+    e[0] = glm::vec4(setup.t1, setup.t2);
+  } else {
+    e[0] = glm::vec4(setup.depthOverFocal, setup.lambdaC, 0.0f, 0.0f);
+    e[1] = glm::vec4(setup.awc, 0.0f);
+    e[2] = glm::vec4(setup.ar, 0.0f);
+    e[3] = glm::vec4(setup.ad, 0.0f);
+  }
+}
+
+// Stable partition from `in` into `out`: the entries for which `first` holds, then the others.
+template <class Predicate>
+void stablePartition(const BinEntry* in, BinEntry* out, std::size_t count, Predicate first) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < count; ++i)
+    if (first(in[i])) out[n++] = in[i];
+  for (std::size_t i = 0; i < count; ++i)
+    if (!first(in[i])) out[n++] = in[i];
+}
+
+}  // namespace
+
 void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
                      unsigned threads) {
   const auto start = Clock::now();
-  const std::size_t n = in.entries->size();
-  const Scene& scene = *in.scene;
-  const std::vector<DrawOrderEntry>& entries = *in.entries;
+  const std::size_t n = in.scene->splats.size();
   const f32::SplatFrame frame = splatFrame32(in.params);
+  if (layout.width > 0xffffu || layout.height > 0xffffu)
+    throw Error("the compute backend draws images of at most 65535 pixels a side, not " +
+                std::to_string(layout.width) + "x" + std::to_string(layout.height) +
+                "; draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
   const std::uint32_t binW = layout.binWidth, binH = layout.binHeight;
   const std::uint32_t binsX = layout.binsX(), binsY = layout.binsY();
   const std::uint32_t tilesX = (layout.width + layout.tileWidth - 1) / layout.tileWidth;
@@ -59,94 +121,143 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   for (std::uint32_t y = 0; y < layout.height; ++y) tileOfRow_[y] = y / layout.tileHeight * tilesX;
   const std::uint32_t* tileOfColumn = tileOfColumn_.data();
   const std::uint32_t* tileOfRow = tileOfRow_.data();
-
-  threads = partsFor(n, 20000, int(threads));
-  covered_.resize(n);
-  records_.resize(n);
   const std::size_t shapeTexels = !in.ellipsoids                                      ? 0
                                   : in.mapping == std::uint32_t(FootprintMode::Plane) ? PSPLAT_SHAPE_TEXELS_PLANE
                                                                                       : PSPLAT_SHAPE_TEXELS_WHITENED;
-  shapes_.resize(n * shapeTexels);
-  tileCounts_.assign(tileCount * threads, 0);
-  binCounts_.assign(binCount * threads, 0);
 
-  // 1. Each chunk: set up its splats as splat.vert does, find their pixels, count per tile and bin.
-  parallelFor(threads, [&](unsigned t) {
-    const auto [begin, end] = partOf(n, t, threads);
+  // 1. In input order, one chunk per thread: classify, set up, cover, count per tile; each
+  // splat with pixels gets its sort entry, holding its index for now.
+  if (n >= kBinEntryAtK)
+    throw Error("the compute backend draws scenes of fewer than 2^30 splats, and this one has " + std::to_string(n) +
+                "; split it, or draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
+  unsigned parts = partsFor(n, 20000, int(threads));
+  tileCounts_.assign(tileCount * parts, 0);
+  chunkEntries_.assign(parts, 0);
+  std::vector<std::size_t> drawn(parts, 0), points(parts, 0);
+  BinEntry* entries = entries_.reserve(n);
+  // An ellipsoid's set-up costs far more arithmetic than a sphere's: ellipsoids keep theirs
+  // from step 1 (32 bytes and their shape texels a splat), spheres compute it again in step 2.
+  gpu::TileSplat* keptRecords = shapeTexels ? keptRecords_.reserve(n) : nullptr;
+  glm::vec4* keptShapes = shapeTexels ? keptShapes_.reserve(n * shapeTexels) : nullptr;
+  parallelFor(parts, [&](unsigned t) {
+    const auto [begin, end] = partOf(n, t, parts);
     std::uint32_t* tiles = &tileCounts_[tileCount * t];
-    std::uint32_t* binCounts = &binCounts_[binCount * t];
-    // The draw order visits the scene at random, and the gather waits for memory: fetch ahead,
-    // both cache lines a splat can straddle.
-    constexpr std::size_t kAhead = 24;
+    BinEntry* out = entries + begin;
+    DrawOrderEntry entry;
+    SetUp s;
+    std::size_t kept = begin;  // ellipsoids: where the chunk keeps its set-up for step 2
     for (std::size_t i = begin; i < end; ++i) {
-      if (i + kAhead < end) {
-        const std::uint32_t ahead = entries[i + kAhead].index;
-        const char* splat = reinterpret_cast<const char*>(&scene.splats[ahead]);
-        __builtin_prefetch(splat);
-        __builtin_prefetch(splat + sizeof(Splat) - 1);
-        if (in.ellipsoids) {
-          const char* shape = reinterpret_cast<const char*>(&scene.shapes[ahead]);
-          __builtin_prefetch(shape);
-          __builtin_prefetch(shape + sizeof(SplatShape) - 1);
-        }
-      }
-      const DrawOrderEntry& entry = entries[i];
-      gpu::GpuSplat s = gpuSplat(scene, entry.index, in.view);
-      if (entry.atK) s.colorAlpha = glm::vec4(in.kColour, 1.0f);
-      const glm::vec3 rel(s.relPosition);
-      f32::SplatSetup setup;
-      if (in.ellipsoids) {
-        const gpu::GpuShape g = gpuShape(scene, entry.index);
-        setup = f32::setupEllipsoid(rel, glm::vec3(g.axis[0]), glm::vec3(g.axis[1]), glm::vec3(g.axis[2]),
-                                    glm::vec3(g.axis[0].w, g.axis[1].w, g.axis[2].w), frame, in.aa, in.mapping);
-        glm::vec4* e = &shapes_[i * shapeTexels];  // compute_shared.h's shape texels
-        if (in.mapping == std::uint32_t(FootprintMode::Plane)) {
-          e[0] = glm::vec4(setup.t1, setup.t2);
-        } else {
-          e[0] = glm::vec4(setup.depthOverFocal, setup.lambdaC, 0.0f, 0.0f);
-          e[1] = glm::vec4(setup.awc, 0.0f);
-          e[2] = glm::vec4(setup.ar, 0.0f);
-          e[3] = glm::vec4(setup.ad, 0.0f);
-        }
-      } else {
-        setup = f32::setupSphere(rel, s.relPosition.w, frame, in.aa, in.mapping);
-      }
-      const float alpha = s.colorAlpha.a * setup.alphaScale;  // splat.vert's outColor.a
-      const PixelBox box =
-          coveredPixels(setup, entry.path == DrawPath::Quad, frame, in.subpixelBits, in.maxPointSize);
-      covered_[i] = box;
-      const glm::vec2 shape = in.ellipsoids ? setup.t0 : glm::vec2(setup.radius, 0.0f);
-      records_[i] = {setup.center.x, setup.center.y, shape.x, shape.y, glm::vec4(glm::vec3(s.colorAlpha), alpha)};
+      if (!classifySplat(*in.frame, *in.scene, i, double(in.maxPointSize), in.showK, entry)) continue;
+      ++drawn[t];
+      points[t] += entry.path == DrawPath::Point;
+      setUp(in, frame, i, entry.atK, s);
+      const PixelBox box = coveredPixels(s.setup, entry.path == DrawPath::Quad, frame, in.subpixelBits, in.maxPointSize);
       if (box.empty()) continue;
       ++tiles[tileOfRow[box.y0] + tileOfColumn[box.x0]];
-      const std::uint32_t bx0 = std::uint32_t(box.x0) >> columnBits, bx1 = std::uint32_t(box.x1) >> columnBits;
-      const std::uint32_t by1 = std::uint32_t(box.y1) >> rowBits;
-      for (std::uint32_t by = std::uint32_t(box.y0) >> rowBits; by <= by1; ++by) {
+      if (shapeTexels) {
+        keptRecords[kept] = s.record;
+        writeShape(s.setup, in.mapping, &keptShapes[kept * shapeTexels]);
+        ++kept;
+      }
+      const std::uint64_t key = backToFrontKey(entry.depth);
+      *out++ = {std::uint32_t(key), std::uint32_t(key >> 32),
+                std::uint32_t(i) | (entry.path == DrawPath::Quad ? kBinEntryQuad : 0u) | (entry.atK ? kBinEntryAtK : 0u),
+                std::uint16_t(box.x0), std::uint16_t(box.y0), std::uint16_t(box.x1), std::uint16_t(box.y1)};
+    }
+    chunkEntries_[t] = std::uint32_t(out - (entries + begin));
+  });
+  bins.drawn = bins.pointPath = 0;
+  std::size_t m = 0;
+  for (unsigned t = 0; t < parts; ++t) {
+    bins.drawn += drawn[t];
+    bins.pointPath += points[t];
+    const BinEntry* part = entries + partOf(n, t, parts).begin;
+    if (part != entries + m) std::memmove(static_cast<void*>(entries + m), part, chunkEntries_[t] * sizeof(BinEntry));
+    m += chunkEntries_[t];
+  }
+  bins.quadPath = bins.drawn - bins.pointPath;
+
+  // 2. Where each chunk's records go, by tile; then each chunk sets its splats up once more
+  // (cheaper than storing 32 bytes a splat) and writes each record straight to its place.
+  std::uint64_t records = 0;
+  for (std::size_t tile = 0; tile < tileCount; ++tile)
+    for (unsigned t = 0; t < parts; ++t)
+      records += std::exchange(tileCounts_[tileCount * t + tile], std::uint32_t(std::min<std::uint64_t>(records, ~0u)));
+  if (records > PSPLAT_LIST_SLOT_MASK + 1u)
+    throw Error("the compute backend draws at most " + std::to_string(PSPLAT_LIST_SLOT_MASK + 1u) +
+                " splats that cover pixels in one frame, and this frame has " + std::to_string(records) +
+                "; draw fewer splats, or draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
+  bins.layout = layout;
+  bins.records = std::uint32_t(m);
+  gpu::TileSplat* outRecords = storage.records(m);
+  glm::vec4* outShapes = shapeTexels ? storage.shapes(m * shapeTexels) : nullptr;
+  parallelFor(parts, [&](unsigned t) {
+    std::uint32_t* next = &tileCounts_[tileCount * t];
+    std::size_t begin = 0;
+    for (unsigned u = 0; u < t; ++u) begin += chunkEntries_[u];
+    const std::size_t end = begin + chunkEntries_[t];
+    const std::size_t kept = partOf(n, t, parts).begin - begin;
+    SetUp s;
+    for (std::size_t e = begin; e < end; ++e) {
+      BinEntry& entry = entries[e];
+      const std::uint32_t slot = next[tileOfRow[entry.y0] + tileOfColumn[entry.x0]]++;
+      if (shapeTexels) {
+        outRecords[slot] = keptRecords[kept + e];
+        std::memcpy(&outShapes[slot * shapeTexels], &keptShapes[(kept + e) * shapeTexels], shapeTexels * sizeof(glm::vec4));
+      } else {
+        setUp(in, frame, entry.slot & ~(kBinEntryQuad | kBinEntryAtK), entry.slot & kBinEntryAtK, s);
+        outRecords[slot] = s.record;
+      }
+      entry.slot = slot | (entry.slot & (kBinEntryQuad | kBinEntryAtK));
+    }
+  });
+  bins.setupMs = msSince(start);
+  const auto orderStart = Clock::now();
+
+  // 3. The draw order: back to front (under walks it backwards), or the points first (xray);
+  // the splats at k last.
+  BinEntry* work = scratch_.reserve(n);
+  if (in.composite == Composite::Over || in.composite == Composite::Under) {
+    radixSortByKey(entries, work, m, EntryKey{}, int(threads));
+  } else {
+    stablePartition(entries, work, m, [](const BinEntry& e) { return !(e.slot & kBinEntryQuad); });
+    std::swap(entries_, scratch_);
+    std::swap(entries, work);
+  }
+  if (in.showK) {
+    stablePartition(entries, work, m, [](const BinEntry& e) { return !(e.slot & kBinEntryAtK); });
+    std::swap(entries_, scratch_);
+    std::swap(entries, work);
+  }
+  const bool backwards = in.composite == Composite::Under;
+  bins.orderMs = msSince(orderStart);
+  const auto binStart = Clock::now();
+
+  // 4. Per chunk of the draw order, its count per bin; prefix sums over (bin, chunk); each chunk
+  // writes its list entries where they put them.
+  parts = partsFor(m, 20000, int(threads));
+  binCounts_.assign(binCount * parts, 0);
+  auto inDrawOrder = [&](std::size_t i) -> const BinEntry& { return backwards ? entries[m - 1 - i] : entries[i]; };
+  parallelFor(parts, [&](unsigned t) {
+    const auto [begin, end] = partOf(m, t, parts);
+    std::uint32_t* binCounts = &binCounts_[binCount * t];
+    for (std::size_t i = begin; i < end; ++i) {
+      const BinEntry& e = inDrawOrder(i);
+      const std::uint32_t bx0 = std::uint32_t(e.x0) >> columnBits, bx1 = std::uint32_t(e.x1) >> columnBits;
+      const std::uint32_t by1 = std::uint32_t(e.y1) >> rowBits;
+      for (std::uint32_t by = std::uint32_t(e.y0) >> rowBits; by <= by1; ++by) {
         std::uint32_t* row = binCounts + std::size_t(by) * binsX;
         for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
       }
     }
   });
-  bins.setupMs = msSince(start);
-  const auto binStart = Clock::now();
-
-  // 2. Prefix sums over tiles and bins, chunk by chunk: where each chunk writes.
-  std::uint32_t records = 0;
-  for (std::size_t tile = 0; tile < tileCount; ++tile)
-    for (unsigned t = 0; t < threads; ++t) records += std::exchange(tileCounts_[tileCount * t + tile], records);
-  if (records > PSPLAT_LIST_SLOT_MASK + 1u)
-    throw Error("the compute backend draws at most " + std::to_string(PSPLAT_LIST_SLOT_MASK + 1u) +
-                " splats that cover pixels in one frame, and this frame has " + std::to_string(records) +
-                "; draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
-  bins.layout = layout;
-  bins.records = records;
   bins.ranges.resize(2 * binCount);
   bins.pixelEvaluations = 0;
   bins.longestList = 0;
   std::uint64_t total = 0;
   for (std::size_t b = 0; b < binCount; ++b) {
     const std::uint64_t first = total;
-    for (unsigned t = 0; t < threads; ++t) total += std::exchange(binCounts_[binCount * t + b], std::uint32_t(total));
+    for (unsigned t = 0; t < parts; ++t) total += std::exchange(binCounts_[binCount * t + b], std::uint32_t(total));
     const std::uint32_t count = std::uint32_t(total - first);
     bins.ranges[2 * b] = std::uint32_t(first);
     bins.ranges[2 * b + 1] = count;
@@ -158,26 +269,17 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   }
   if (total > 0xffffffffu)
     throw Error("the compute backend's bin lists would hold " + std::to_string(total) +
-                " entries in one frame, more than 2^32; draw it with the raster backend "
-                "(RenderSettings::backend = Backend::Raster)");
+                " entries in one frame, more than 2^32; draw fewer or smaller splats, or draw it with the raster "
+                "backend (RenderSettings::backend = Backend::Raster)");
   bins.entries = total;
-  gpu::TileSplat* outRecords = storage.records(records);
-  glm::vec4* outShapes = shapeTexels ? storage.shapes(records * shapeTexels) : nullptr;
   std::uint32_t* list = storage.list(total);
-
-  // 3. Each chunk writes its records and list entries where the prefix sums put them.
-  parallelFor(threads, [&](unsigned t) {
-    const auto [begin, end] = partOf(n, t, threads);
-    std::uint32_t* tiles = &tileCounts_[tileCount * t];
+  parallelFor(parts, [&](unsigned t) {
+    const auto [begin, end] = partOf(m, t, parts);
     std::uint32_t* next = &binCounts_[binCount * t];
     for (std::size_t i = begin; i < end; ++i) {
-      const PixelBox b = covered_[i];
-      if (b.empty()) continue;
-      const std::uint32_t slot = tiles[tileOfRow[b.y0] + tileOfColumn[b.x0]]++;
-      outRecords[slot] = records_[i];
-      for (std::size_t k = 0; k < shapeTexels; ++k) outShapes[slot * shapeTexels + k] = shapes_[i * shapeTexels + k];
-      const std::uint32_t x0 = std::uint32_t(b.x0), x1 = std::uint32_t(b.x1);
-      const std::uint32_t y0 = std::uint32_t(b.y0), y1 = std::uint32_t(b.y1);
+      const BinEntry& e = inDrawOrder(i);
+      const std::uint32_t slot = e.slot & kBinEntrySlot;
+      const std::uint32_t x0 = e.x0, x1 = e.x1, y0 = e.y0, y1 = e.y1;
       const std::uint32_t bx0 = x0 >> columnBits, bx1 = x1 >> columnBits, by0 = y0 >> rowBits, by1 = y1 >> rowBits;
       for (std::uint32_t by = by0; by <= by1; ++by) {
         // The rows of this bin the splat covers, then per bin its columns.

@@ -1,15 +1,23 @@
-// The compute backend's CPU side (no Vulkan): each drawn splat's float32 set-up, exactly as the
-// raster backend's vertex stage computes it (core/splat_math.glsl), the pixels the raster
-// backend's point sprite or quad covers (lavapipe's rules, core/raster_rules.h, which the
-// hardware model's vertex stage calls too), and the bins: per bin of PSPLAT_BIN_PIXELS pixels (a rectangle, one
-// SIMD vector of the tile pass), the splats that cover any of them, in draw order.
+// The compute backend's CPU side (no Vulkan): the draw order, each drawn splat's float32 set-up,
+// exactly as the raster backend's vertex stage computes it (core/splat_math.glsl), the pixels
+// the raster backend's point sprite or quad covers (lavapipe's rules, core/raster_rules.h,
+// which the hardware model's vertex stage calls too), and the bins: per bin of
+// PSPLAT_BIN_PIXELS pixels (a rectangle, one SIMD vector of the tile pass), the splats that
+// cover any of them, in draw order.
 //
-// One call does it all on every core: each thread sets up a contiguous chunk of the draw
-// order and counts, per screen tile and per bin, what its chunk adds; prefix sums over the
-// chunks give every thread its own place in each tile's records and each bin's list; each
-// thread then writes its chunk's records and list entries there. Every list keeps the draw
-// order (the chunks are in draw order and each writes in order) without sorting again, and the
-// result does not depend on the number of threads.
+// Every pass streams through memory in order, on every core; none gathers the scene in depth
+// order (a random walk over all of it, which grew 57x from 1 M to 16 M splats here):
+//  1. In input order, in one chunk per thread: classify each splat as prepareDrawOrder does,
+//     set it up, find its pixels and count it in the screen tile of its first pixel.
+//     Each splat with pixels gets a 20-byte sort entry (depth key, index, covered pixels).
+//  2. Prefix sums over (tile, chunk) give each chunk its records' places; again in input order,
+//     each chunk writes each record straight to its place, by tile: spheres set up once more
+//     (arithmetic is cheaper than storing 32 bytes a splat), ellipsoids copy what step 1 kept.
+//  3. The entries are radix sorted back to front (core/radix_sort.h); `under` walks them
+//     backwards, --show-k moves the splats at k last, xray puts the points first.
+//  4. In draw order, in chunks: count per bin; prefix sums give each chunk its place in each
+//     bin's list; each chunk writes its list entries there.
+// Every list keeps the draw order, and the result does not depend on the number of threads.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +26,8 @@
 
 #include "core/compute_shared.h"
 #include "core/draw_order.h"
+#include "core/primitive.h"
+#include "core/scratch_array.h"
 #include "core/splat_math.h"
 #include "core/splat_shared.h"
 #include <psplat/scene.h>
@@ -37,12 +47,13 @@ struct PixelBox {
 PixelBox coveredPixels(const f32::SplatSetup& setup, bool quad, const f32::SplatFrame& frame, int subpixelBits,
                        float maxPointSize);
 
-// The splats of one frame, in draw order, as the raster backend uploads them.
+// The splats of one frame and how they are drawn (core/draw_order.h's inputs).
 struct TileInputs {
   const Scene* scene = nullptr;
-  const std::vector<DrawOrderEntry>* entries = nullptr;  // the draw order
-  View view{};                                            // the frame's (gpuSplat's positions are relative to its eye)
-  glm::vec3 kColour{0.0f};                                // --show-k: the colour of the splats at k (opaque)
+  const PrimitiveFrame* frame = nullptr;  // makePrimitiveFrame's: the view, k, the footprint settings
+  Composite composite = Composite::Over;
+  bool showK = false;
+  glm::vec3 kColour{0.0f};                // --show-k: the colour of the splats at k (opaque)
   gpu::FrameParams params{};
   bool ellipsoids = false;
   std::uint32_t aa = 0, mapping = 0;
@@ -78,22 +89,36 @@ struct TileBins {
   std::uint32_t records = 0;
   std::uint64_t pixelEvaluations = 0;  // sum over bins of list length x the bin's pixels in the image
   std::uint32_t longestList = 0;
-  double setupMs = 0.0, binMs = 0.0;   // wall time of the set-up and of counting, placing and writing
+  std::size_t drawn = 0, pointPath = 0, quadPath = 0;  // visible splats, by draw path
+  // Wall time of the set-up (steps 1 and 2), the sort (3) and the bins (4).
+  double setupMs = 0.0, orderMs = 0.0, binMs = 0.0;
+};
+
+// One drawn splat as the sort carries it: 20 bytes.
+struct BinEntry {
+  std::uint32_t keyLow, keyHigh;  // backToFrontKey of its depth
+  std::uint32_t slot;             // its record, and above PSPLAT_LIST_SLOT_BITS kBinEntry* flags
+  std::uint16_t x0, y0, x1, y1;   // the pixels it covers (PixelBox)
 };
 
 // Working storage kept between frames: it grows and never shrinks.
 class TileBinner {
  public:
-  // Set up, bin and write every splat of `in` on `threads` threads (0: all cores). Throws
-  // Error when a frame has more records than a list entry can name (PSPLAT_LIST_SLOT_BITS).
+  // Order, set up, bin and write every splat of `in` on `threads` threads (0: all cores).
+  // Throws Error when a frame has more records than a list entry can name
+  // (PSPLAT_LIST_SLOT_BITS) or an image side over 65,535 pixels, before asking `storage` for
+  // anything.
   void run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
            unsigned threads = 0);
+  // Bytes of working storage per drawn splat kept between frames (the sort's two arrays).
+  static constexpr std::size_t kBytesPerSplat = 2 * sizeof(BinEntry);
 
  private:
-  std::vector<PixelBox> covered_;
-  std::vector<gpu::TileSplat> records_;  // in draw order
-  std::vector<glm::vec4> shapes_;  // in draw order, each splat's shape texels
+  ScratchArray<BinEntry> entries_, scratch_;  // input order, then draw order; the sort's other half
+  ScratchArray<gpu::TileSplat> keptRecords_;   // ellipsoids: step 1's set-up, for step 2
+  ScratchArray<glm::vec4> keptShapes_;
   std::vector<std::uint32_t> tileCounts_, binCounts_;  // per chunk, then each chunk's next place
+  std::vector<std::uint32_t> chunkEntries_;  // per chunk of step 1: its splats with pixels
   std::vector<std::uint32_t> tileOfColumn_, tileOfRow_;
 };
 

@@ -201,27 +201,21 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   }
   slot.key = FrameKey{};
   slot.settings = settings;
-  const auto orderStart = std::chrono::steady_clock::now();
-  prepareDrawOrder(scene, primitiveSettings(settings), settings.composite, settings.showK, ctx_.maxPointSize(), order_,
-                   orderScratch_, camera);
-  const DrawOrder& order = order_;
-  const View& view = order.frame.view;
-  slot.ellipsoids = order.frame.ellipsoids;
-  const std::size_t n = order.entries.size();
-  slot.params = frameParams(order.frame, settings.lutEntries);
+  const PrimitiveFrame frame = makePrimitiveFrame(scene, primitiveSettings(settings), camera);
+  const View& view = frame.view;
+  slot.ellipsoids = frame.ellipsoids;
+  slot.params = frameParams(frame, settings.lutEntries);
   slot.extent = {image.width, image.height};
-
   FrameStats stats;
-  for (const DrawOrderEntry& entry : order.entries) (entry.path == DrawPath::Quad ? stats.quadPath : stats.pointPath)++;
-  stats.orderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - orderStart).count();
 
-  // Set-up and coverage (what splat.vert and the rasterizer compute), then the bins, written
-  // straight into the upload buffers.
+  // The draw order, set-up and coverage (what splat.vert and the rasterizer compute), then the
+  // bins, written straight into the upload buffers (core/tile_bins.h).
   ensureFootprintTables(slot, settings.lutEntries);
   TileInputs in;
   in.scene = &scene;
-  in.entries = &order.entries;
-  in.view = view;
+  in.frame = &frame;
+  in.composite = settings.composite;
+  in.showK = settings.showK;
   // The paper's black line at depth k; white in X-ray mode, where black would add nothing.
   in.kColour = glm::vec3(settings.composite != Composite::Xray ? 0.0f : 1.0f);
   in.params = slot.params;
@@ -252,8 +246,11 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   };
   binner_.run(in, layout, storage, bins_);
   if (!slot.ellipsoids) ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, sizeof(glm::vec4), "ellipsoid set-up buffer");
+  stats.orderMs = bins_.orderMs;
   stats.setupMs = bins_.setupMs;
   stats.binMs = bins_.binMs;
+  stats.pointPath = bins_.pointPath;
+  stats.quadPath = bins_.quadPath;
   ensureBuffer(slot, PSPLAT_CBINDING_TILES, bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
   std::memcpy(slot.buffers[PSPLAT_CBINDING_TILES].mapped, bins_.ranges.data(), bins_.ranges.size() * sizeof(std::uint32_t));
 
@@ -273,9 +270,9 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   stats.bytesUploaded = uploaded + bins_.ranges.size() * sizeof(std::uint32_t) + sizeof(params);
 
   stats.splatsInput = scene.splats.size();
-  stats.splatsDrawn = n;
+  stats.splatsDrawn = bins_.drawn;
   stats.ellipsoids = slot.ellipsoids;
-  stats.k = order.frame.k;
+  stats.k = frame.k;
   stats.focalPx = view.focalPx;
   stats.tiles = std::size_t((slot.extent.width + slot.tileWidth - 1) / slot.tileWidth) *
                 ((slot.extent.height + slot.tileHeight - 1) / slot.tileHeight);

@@ -154,8 +154,6 @@ class ComputeSplatRenderer {
   bool explicitFrames_ = false;  // the host calls beginFrame
 
   // CPU scratch of prepare(), kept between frames: the draw order, set-up and bins.
-  DrawOrder order_;
-  DrawOrderScratch orderScratch_;
   TileBinner binner_;
   TileBins bins_;
 };

@@ -1,7 +1,8 @@
 // The compute backend's CPU side gives the same records, shapes and bin lists whatever the
 // number of threads it runs on (core/tile_bins.h), so that an image does not depend on the
-// runner's core count (docs/rendering.md#determinism): each thread takes a chunk of the draw
-// order and the prefix sums place every chunk's output where one thread would have put it.
+// runner's core count (docs/rendering.md#determinism): each thread takes a chunk of the splats
+// (of the input, then of the draw order) and the prefix sums place every chunk's output where
+// one thread would have put it; the radix sort's result is the stable sort's.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -24,13 +25,15 @@ struct Binned {
   TileBins bins;
 };
 
-Binned bin(const Scene& scene, const DrawOrder& order, FootprintMode mapping, unsigned threads) {
+Binned bin(const Scene& scene, const PrimitiveFrame& frame, FootprintMode mapping, Composite composite, bool showK,
+           unsigned threads) {
   TileInputs in;
   in.scene = &scene;
-  in.entries = &order.entries;
-  in.view = order.frame.view;
-  in.params = frameParams(order.frame, kDefaultLutEntries);
-  in.ellipsoids = order.frame.ellipsoids;
+  in.frame = &frame;
+  in.composite = composite;
+  in.showK = showK;
+  in.params = frameParams(frame, kDefaultLutEntries);
+  in.ellipsoids = frame.ellipsoids;
   in.aa = std::uint32_t(AAMode::Swan);
   in.mapping = std::uint32_t(mapping);
   BinLayout layout;
@@ -58,20 +61,25 @@ TEST(TileBinnerThreads, WritesTheSameBytesOnOneThreeAndEightThreads) {
     scene.image = {256, 192};
     // Spheres in the plane mapping, ellipsoids in the exact one (four shape texels each).
     const FootprintMode mapping = ellipsoids ? FootprintMode::Exact : FootprintMode::Plane;
-    const DrawOrder order =
-        prepareDrawOrder(scene, {AAMode::Swan, mapping, KernelType::Gaussian, 1.0, false}, Composite::Over, false, 255.0);
-    const Binned one = bin(scene, order, mapping, 1);
-    ASSERT_GT(one.records.size(), 80000u);
-    ASSERT_GT(one.list.size(), one.records.size());
-    for (const unsigned threads : {3u, 8u}) {
-      const Binned many = bin(scene, order, mapping, threads);
-      const std::string what = std::string(ellipsoids ? "ellipsoids" : "spheres") + ", " + std::to_string(threads) + " threads";
-      EXPECT_TRUE(sameBytes(one.records, many.records)) << what;
-      EXPECT_TRUE(sameBytes(one.shapes, many.shapes)) << what;
-      EXPECT_TRUE(sameBytes(one.list, many.list)) << what;
-      EXPECT_EQ(one.bins.ranges, many.bins.ranges) << what;
-      EXPECT_EQ(one.bins.records, many.bins.records) << what;
-      EXPECT_EQ(one.bins.longestList, many.bins.longestList) << what;
+    const PrimitiveFrame frame =
+        makePrimitiveFrame(scene, {AAMode::Swan, mapping, KernelType::Gaussian, 1.0, false}, nullptr);
+    // Every draw order: sorted back to front (under walks it backwards), additive, the line at k.
+    for (const auto& [composite, showK] : {std::pair{Composite::Over, false}, std::pair{Composite::Under, true},
+                                           std::pair{Composite::Xray, true}}) {
+      const Binned one = bin(scene, frame, mapping, composite, showK, 1);
+      ASSERT_GT(one.records.size(), 80000u);
+      ASSERT_GT(one.list.size(), one.records.size());
+      for (const unsigned threads : {3u, 8u}) {
+        const Binned many = bin(scene, frame, mapping, composite, showK, threads);
+        const std::string what = std::string(ellipsoids ? "ellipsoids" : "spheres") + ", composite " +
+                                 std::to_string(int(composite)) + ", " + std::to_string(threads) + " threads";
+        EXPECT_TRUE(sameBytes(one.records, many.records)) << what;
+        EXPECT_TRUE(sameBytes(one.shapes, many.shapes)) << what;
+        EXPECT_TRUE(sameBytes(one.list, many.list)) << what;
+        EXPECT_EQ(one.bins.ranges, many.bins.ranges) << what;
+        EXPECT_EQ(one.bins.records, many.bins.records) << what;
+        EXPECT_EQ(one.bins.longestList, many.bins.longestList) << what;
+      }
     }
   }
 }
