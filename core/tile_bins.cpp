@@ -255,18 +255,26 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   bins.pixelEvaluations = 0;
   bins.longestList = 0;
   std::uint64_t total = 0;
-  for (std::size_t b = 0; b < binCount; ++b) {
-    const std::uint64_t first = total;
-    for (unsigned t = 0; t < parts; ++t) total += std::exchange(binCounts_[binCount * t + b], std::uint32_t(total));
-    const std::uint32_t count = std::uint32_t(total - first);
-    bins.ranges[2 * b] = std::uint32_t(first);
-    bins.ranges[2 * b + 1] = count;
-    const std::uint32_t bx = std::uint32_t(b % binsX), by = std::uint32_t(b / binsX);  // once per bin
-    const std::uint64_t pixels = std::uint64_t(std::min(binW, layout.width - bx * binW)) *
-                                 std::min(binH, layout.height - by * binH);
-    bins.pixelEvaluations += pixels * count;
-    bins.longestList = std::max(bins.longestList, count);
-  }
+  // The lists lie tile by tile, each tile's bins together (rows, then columns), so that a
+  // splat's entries, mostly in one or a few tiles, are stored close together, and so are the
+  // lists one workgroup reads.
+  const std::uint32_t tileBinsX = layout.tileWidth / binW, tileBinsY = layout.tileHeight / binH;
+  for (std::uint32_t ty = 0; ty < tilesY; ++ty)
+    for (std::uint32_t tx = 0; tx < tilesX; ++tx)
+      for (std::uint32_t by = ty * tileBinsY; by < std::min(binsY, (ty + 1) * tileBinsY); ++by)
+        for (std::uint32_t bx = tx * tileBinsX; bx < std::min(binsX, (tx + 1) * tileBinsX); ++bx) {
+          const std::size_t b = std::size_t(by) * binsX + bx;
+          const std::uint64_t first = total;
+          for (unsigned t = 0; t < parts; ++t)
+            total += std::exchange(binCounts_[binCount * t + b], std::uint32_t(total));
+          const std::uint32_t count = std::uint32_t(total - first);
+          bins.ranges[2 * b] = std::uint32_t(first);
+          bins.ranges[2 * b + 1] = count;
+          const std::uint64_t pixels = std::uint64_t(std::min(binW, layout.width - bx * binW)) *
+                                       std::min(binH, layout.height - by * binH);
+          bins.pixelEvaluations += pixels * count;
+          bins.longestList = std::max(bins.longestList, count);
+        }
   if (total > 0xffffffffu)
     throw Error("the compute backend's bin lists would hold " + std::to_string(total) +
                 " entries in one frame, more than 2^32; draw fewer or smaller splats, or draw it with the raster "
