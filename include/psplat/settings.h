@@ -37,7 +37,8 @@ struct FrameStats {
   double k = 0.0;               // Eq. 3, world units
   double focalPx = 0.0;         // D/p
   double prepareMs = 0.0;       // CPU: cull, sort, upload
-  // The compute backend's prepare by stage (CPU, ms; zero for the raster backend).
+  // The compute backend's prepare by stage (CPU, ms; zero for the raster backend): the sort
+  // into draw order, the classification and set-up of every splat, and the bin lists.
   double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
   std::size_t tiles = 0;                 // compute: screen tiles, one workgroup each
   std::size_t tileEntries = 0;           // compute: entries of all tiles' splat lists
