@@ -16,6 +16,7 @@ side (its window, timing and scenes) is bench/vtk_side.py.
 
 import argparse
 import array
+import collections
 import json
 import math
 import os
@@ -32,6 +33,10 @@ REPO = Path(__file__).resolve().parent.parent
 PACKAGES = ("python3-vtk9", "xvfb")
 SYSTEM_PYTHON = "/usr/bin/python3"
 UNDER_XVFB = "PSPLAT_VTK_COMPARE_UNDER_XVFB"
+# A run under xvfb-run writes the case it is in to this file, so that the run before it can name
+# the case an aborted run lost.
+PROGRESS = "PSPLAT_VTK_COMPARE_PROGRESS"
+ATTEMPTS = 5
 NOT_BUILT = "n/a (not built)"
 
 
@@ -57,25 +62,65 @@ def ensure_packages():
                    env={**os.environ, "DEBIAN_FRONTEND": "noninteractive"})
 
 
+def note_case(name):
+    """Say which case this run is drawing (under xvfb-run: into PROGRESS's file), so that an
+    abort can be put down to the case it lost."""
+    path = os.environ.get(PROGRESS)
+    if path:
+        Path(path).write_text(name)
+
+
+def lost_runs_message(lost):
+    """The sentence for runs that each aborted in the case `lost` names (one name a run)."""
+    counts = collections.Counter(lost)
+    if len(counts) == 1:
+        return "vtk_compare: %s: the X server went away %d times" % (lost[0], len(lost))
+    return "vtk_compare: the X server went away %d times, in %s" % (
+        len(lost), "; ".join("%s (%d)" % (case, n) for case, n in counts.items()))
+
+
+def run_with_retries(run_once, attempts=ATTEMPTS):
+    """Call run_once(attempt, progress_file) -> (exit code, the X server's last lines) until a run
+    ends other than by SIGABRT (VTK's abort when its X server goes away), at most `attempts`
+    times; return that run's exit code. When every run aborted, exit non-zero with one sentence
+    naming the case each lost (note_case's last word in progress_file)."""
+    lost = []
+    for attempt in range(attempts):
+        with tempfile.NamedTemporaryFile(prefix="vtk_compare_case", suffix=".txt") as progress:
+            code, server = run_once(attempt, progress.name)
+            if code not in (-6, 134):  # not SIGABRT: done, or a failure of another kind
+                return code
+            case = Path(progress.name).read_text(errors="replace").strip() or "the start, before the first case"
+        lost.append(case)
+        log("run %d of %d aborted in %s (its X server went away?)%s" %
+            (attempt + 1, attempts, case, "; the X server last wrote: " + " | ".join(server) if server else ""))
+    sys.exit(lost_runs_message(lost))
+
+
 def run_under_xvfb():
     """VTK's offscreen window needs an X display: run this script again under xvfb-run. On this
     machine the X server has vanished in the middle of runs (VTK then aborts: "bad X server
     connection"), once three runs in a row within two minutes, then not again; the run starts
-    again on a fresh server, up to five times, and says what the X server last wrote."""
-    env = {**os.environ, UNDER_XVFB: "1"}
-    attempts = 5
-    for attempt in range(attempts):
+    again on a fresh server, up to five times, and says what the X server last wrote, and, when
+    all five abort, which case each lost."""
+    def run_once(attempt, progress):
+        env = {**os.environ, UNDER_XVFB: "1", PROGRESS: progress}
         with tempfile.NamedTemporaryFile(prefix="vtk_compare_xvfb", suffix=".log") as xlog:
             # -a finds a free display from -n on: start away from :99, which other xvfb-runs take first.
             command = ["xvfb-run", "-a", "-n", str(100 + (os.getpid() + 37 * attempt) % 800), "-e", xlog.name, "-s",
                        "-screen 0 1280x1024x24", SYSTEM_PYTHON, str(Path(__file__).resolve()), *sys.argv[1:]]
             result = subprocess.run(command, env=env)
-            if result.returncode not in (-6, 134):  # not SIGABRT: done, or a failure of another kind
-                sys.exit(result.returncode)
-            server = Path(xlog.name).read_text(errors="replace").strip().splitlines()[-3:]
-        log("run %d of %d aborted (its X server went away?)%s" %
-            (attempt + 1, attempts, "; the X server last wrote: " + " | ".join(server) if server else ""))
-    sys.exit("vtk_compare: %d runs aborted" % attempts)
+            return result.returncode, Path(xlog.name).read_text(errors="replace").strip().splitlines()[-3:]
+    sys.exit(run_with_retries(run_once))
+
+
+def make_images_folder(folder):
+    """--images: the folder, made with its parents where missing (VTK's PNG writer says "ran out
+    of disk space" for a folder that does not exist); a sentence and exit 1 where it cannot be."""
+    try:
+        Path(folder).mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        sys.exit("vtk_compare: --images %s: the folder cannot be created (%s)" % (folder, e.strerror or e))
 
 
 # --- the bench scene, as psplat bench makes it ----------------------------------------------
@@ -176,6 +221,8 @@ def main():
     parser.add_argument("--skip-volume", action="store_true")
     parser.add_argument("--images", help="also write the head CT's images (VTK's and psplat's) to this folder")
     args = parser.parse_args()
+    if args.images:
+        make_images_folder(args.images)
 
     ensure_packages()
     if os.environ.get(UNDER_XVFB) != "1":
@@ -195,6 +242,7 @@ def main():
     lines = []
     gl_device = vk_device = None
 
+    note_case("VTK's footprint check (one splat of radius 32 px)")
     measured, expected, peak = vtk_footprint_check(size)
     checks = ["VTK's footprint, checked: one splat of radius 32 px has a full width at half maximum of "
               "%d px on its centre row (a Gaussian with sigma = radius / 3: %.1f px)." % (measured, expected)]
@@ -209,6 +257,7 @@ def main():
         vtk_rows, psplat_rows = {}, {}
         for r in radii:
             log("VTK, radius %g px: unsorted" % r)
+            note_case("VTK unsorted, %d splats, radius %g px" % (args.splats, r))
             first, gl_device, _ = vtk_splats(xyz, rgb, r, depth, focal, size, False, 2, args.frames, args.peels)
             for name, flag in kinds.items():
                 doc = psplat_bench(psplat, ["--splats", str(args.splats), "--diameters", "%g" % (2 * r),
@@ -217,8 +266,10 @@ def main():
                     vk_device = doc["device"]
                     psplat_rows.setdefault(name, {})[r] = doc["cases"][0]
             log("VTK, radius %g px: unsorted, again" % r)
+            note_case("VTK unsorted, %d splats, radius %g px (second half)" % (args.splats, r))
             second, _, _ = vtk_splats(xyz, rgb, r, depth, focal, size, False, 2, args.frames, args.peels)
             log("VTK, radius %g px: depth peeling" % r)
+            note_case("VTK depth peeling, %d splats, radius %g px" % (args.splats, r))
             peeled, _, used = vtk_splats(xyz, rgb, r, depth, focal, size, True, 1, args.peel_frames, args.peels)
             vtk_rows[r] = (statistics.median(first + second), statistics.median(peeled), used)
         lines += ["### %s random splats at %dx%d" % (format(args.splats, ","), size, size), "",
@@ -248,6 +299,7 @@ def main():
 
         def vtk_row(kind):
             log("VTK head CT: " + kind)
+            note_case("VTK head CT, " + kind)
             try:
                 vtk_volume[kind] = vtk_head_ct(args.ct, scene, size, kind, 2, args.frames, args.images)
             except Exception as e:  # the GPU mode is an extra row; a failure there is reported
