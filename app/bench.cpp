@@ -3,7 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <random>
+#include <string>
+
+#include <fcntl.h>
+#include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "engine/resources.h"
 #include "engine/compute_renderer.h"
@@ -129,6 +138,28 @@ FillThroughput measureFill(Context& ctx, TargetFormat format, VkExtent2D extent,
     out.fragmentsPerSecond = double(extent.width) * extent.height / (out.drawMs * 1e-3);
   }
   return out;
+}
+
+bool PeakResidentMemory::reset() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+  reset_ = false;
+  const int fd = ::open("/proc/self/clear_refs", O_WRONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  reset_ = ::write(fd, "5", 1) == 1;
+  ::close(fd);
+  return reset_;
+}
+
+std::optional<std::uint64_t> PeakResidentMemory::bytes() const {
+  if (!reset_) return std::nullopt;
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    unsigned long long kB = 0;
+    if (std::sscanf(line.c_str(), "VmHWM: %llu kB", &kB) == 1) return std::uint64_t(kB) * 1024;
+  }
+  return std::nullopt;
 }
 
 }  // namespace psplat

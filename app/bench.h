@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "engine/context.h"
 #include "app/headless.h"
@@ -33,5 +34,21 @@ struct FillThroughput {
   double fragmentsPerSecond = 0.0;
 };
 FillThroughput measureFill(Context& ctx, TargetFormat format, VkExtent2D extent, int layers);
+
+// The process's peak resident memory over one bench case (Linux). reset() first hands the heap
+// memory freed so far back to the system (glibc's malloc_trim), so that what the previous case
+// freed is not counted, then resets the kernel's high-water mark to the present resident size
+// (writes "5" to /proc/self/clear_refs: Linux 4.0 and later). bytes() is VmHWM from
+// /proc/self/status: the most the process has held resident since the reset; nullopt where
+// either file is unavailable (another system, an older kernel) or the reset failed, since the
+// mark would then be the whole run's.
+class PeakResidentMemory {
+ public:
+  bool reset();
+  std::optional<std::uint64_t> bytes() const;
+
+ private:
+  bool reset_ = false;
+};
 
 }  // namespace psplat

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -32,7 +33,8 @@ int runBench(int argc, char** argv) {
                   "(fragments shaded: each point sprite's covered square), next to the device's blended-fill\n"
                   "rate on the same target (full-target triangles, constant colour, the same 'over' blend).\n"
                   "Each frame is prepared (cull, sort, upload) and submitted on its own; the table gives the\n"
-                  "median over --repeat frames after one warm-up frame.");
+                  "median over --repeat frames after one warm-up frame. 'peak MB' is the process's peak resident\n"
+                  "memory during the case, its scene included (Linux; n/a elsewhere).");
   CLI::App& app = command.app();
   startGroup(app, "Bench options");
   addValueOption(app, "--splats", "N,N,...", "splat counts (default: 100000,400000,1000000)",
@@ -115,16 +117,15 @@ int runBench(int argc, char** argv) {
     std::printf("device: %s, target %ux%u %s, composite %s, kernel %s, %d timed frames per case%s%s\n\n",
                 ctx->deviceName().c_str(), size.width, size.height, toString(format), toString(composite),
                 toString(kernel), repeat, timedScene ? ", scene " : "", timedScene ? timedScene->name.c_str() : "");
-    std::printf("| backend | aa | footprint | splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate |\n");
-    std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::printf("| backend | aa | footprint | splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate | peak MB |\n");
+    std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     const std::size_t cases = schemes.size() * mappings.size() * counts.size() * diameters.size() * backends.size();
     std::size_t done = 0;
     for (AAMode aa : schemes)
       for (FootprintMode mapping : mappings)
         for (double count : counts)
           for (double diameter : diameters) {
-            // The backends side by side on one scene, in one run.
-            const Scene scene = sceneFor(count, diameter);
+            // The backends side by side on the same splats, in one run.
             for (Backend backend : backends) {
               ++done;
               if (timedScene)
@@ -136,21 +137,33 @@ int runBench(int argc, char** argv) {
               settings.aa = aa;
               settings.footprint = mapping;
               settings.backend = backend;
-              const SplatThroughput t = measureSplats(*ctx, scene, settings, format, repeat);
+              // The case's peak resident memory: the previous case's scene and renderer are gone,
+              // and this case's scene is made after the reset, so the peak holds it.
+              PeakResidentMemory peak;
+              peak.reset();
+              SplatThroughput t;
+              {
+                const Scene scene = sceneFor(count, diameter);
+                t = measureSplats(*ctx, scene, settings, format, repeat);
+              }
+              const std::optional<std::uint64_t> peakBytes = peak.bytes();
+              const std::string peakMB = peakBytes ? std::to_string(std::llround(*peakBytes * 1e-6)) : "n/a";
               nlohmann::json row = {{"backend", toString(backend)}, {"aa", toString(aa)}, {"footprint", toString(mapping)},
                                     {"splats", count}, {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs},
                                     {"frame_ms", t.frameMs}, {"splats_per_s", t.splatsPerSecond}};
+              row["peak_rss_bytes"] = peakBytes ? nlohmann::json(*peakBytes) : nlohmann::json(nullptr);
               if (backend == Backend::Compute)
                 row["prepare_stages_ms"] = {{"order", t.orderMs}, {"setup", t.setupMs}, {"bin", t.binMs}};
               if (timedScene) {
                 // A scene's footprints have no one diameter: no fragment count.
-                std::printf("| %s | %s | %s | %.0f | scene | %.1f | %.1f | %.2f | | |\n", toString(backend), toString(aa),
-                            toString(mapping), count, t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6);
+                std::printf("| %s | %s | %s | %.0f | scene | %.1f | %.1f | %.2f | | | %s |\n", toString(backend),
+                            toString(aa), toString(mapping), count, t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6,
+                            peakMB.c_str());
               } else {
-                std::printf("| %s | %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", toString(backend),
+                std::printf("| %s | %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% | %s |\n", toString(backend),
                             toString(aa), toString(mapping), count, diameter, t.prepareMs, t.drawMs,
                             t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
-                            100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
+                            100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond, peakMB.c_str());
                 row["diameter_px"] = diameter;
                 row["fragments_per_s"] = t.fragmentsPerSecond;
               }
@@ -158,7 +171,7 @@ int runBench(int argc, char** argv) {
               results.push_back(row);
             }
           }
-    std::printf("| raster | | blended fill (baseline) | | full target | | %.2f | | %.1f | 100%% |\n", fill.drawMs,
+    std::printf("| raster | | blended fill (baseline) | | full target | | %.2f | | %.1f | 100%% | |\n", fill.drawMs,
                 fill.fragmentsPerSecond * 1e-6);
     if (reportValidation(*ctx, "bench")) return 3;
     if (!jsonPath.empty()) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <psplat/scene.h>
 
 #include "tests/common/png_image.h"
 #include "tests/common/run_psplat.h"
@@ -127,6 +128,34 @@ TEST_F(CliTest, BenchSplitsTheComputePrepareIntoItsStages) {
     }
     EXPECT_LE(sum, c["prepare_ms"].get<double>()) << c.dump();
   }
+}
+
+// bench's peak memory per case (docs/performance.md, "Memory"): each case's own peak resident
+// memory, its scene included, in the table and the JSON. The larger case comes first: the second,
+// 900,000 splats fewer, reads at least those splats' bytes lower, which it can only where the
+// peak was reset between the cases and the first case's scene and renderer were freed.
+TEST_F(CliTest, BenchReportsEachCasesOwnPeakMemoryWithItsScene) {
+  const Outcome r = run("bench --backend compute --splats 1000000,100000 --diameters 2 --size 16x16 --repeat 1 --json " +
+                        path("peak.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("| of fill rate | peak MB |"), std::string::npos) << r.output;
+  const auto doc = nlohmann::json::parse(std::ifstream(path("peak.json")));
+  ASSERT_EQ(doc["cases"].size(), 2u);
+  for (const auto& c : doc["cases"]) ASSERT_TRUE(c.contains("peak_rss_bytes")) << c.dump();
+  if (doc["cases"][0]["peak_rss_bytes"].is_null())
+    GTEST_SKIP() << "this system cannot reset the peak resident memory (/proc/self/clear_refs): bench says n/a";
+  EXPECT_EQ(r.output.find("n/a"), std::string::npos) << "n/a only where unavailable: " << r.output;
+  std::vector<double> peak;
+  for (const auto& c : doc["cases"]) {
+    const double sceneBytes = c["splats"].get<double>() * sizeof(psplat::Splat);
+    peak.push_back(c["peak_rss_bytes"].get<double>());
+    EXPECT_GT(peak.back(), sceneBytes) << c.dump();
+    EXPECT_LT(peak.back(), 16e9) << c.dump();  // bytes, not kilobytes
+    // The table's column says the same in MB.
+    const std::string row = "| " + std::to_string(std::llround(peak.back() * 1e-6)) + " |\n";
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << r.output;
+  }
+  EXPECT_GT(peak[0] - peak[1], 900000.0 * sizeof(psplat::Splat)) << peak[0] << " then " << peak[1];
 }
 
 // bench --scene: the measurement a side-by-side comparison needs (bench/vtk_compare.py): the
