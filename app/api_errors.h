@@ -11,18 +11,20 @@
 
 namespace psplat {
 
-inline Error::Kind errorKind(StatusCode code) {
-  switch (code) {
+inline Error::Kind errorKind(const Status& status) {
+  switch (status.code()) {
     case StatusCode::Unsupported: return Error::Kind::Unsupported;
     case StatusCode::OutOfHostMemory: return Error::Kind::HostMemory;
+    // A failed allocation (its VkResult), or psplat's refusal before any.
     case StatusCode::OutOfDeviceMemory:
+      return status.vkResult() == VK_SUCCESS ? Error::Kind::DeviceMemory : Error::Kind::Vulkan;
     case StatusCode::VulkanError: return Error::Kind::Vulkan;
     default: return Error::Kind::Invalid;
   }
 }
 
 inline void orThrow(const Status& status) {
-  if (!status) throw Error(status.message(), errorKind(status.code()), int(status.vkResult()));
+  if (!status) throw Error(status.message(), errorKind(status), int(status.vkResult()));
 }
 
 template <class T>

@@ -19,6 +19,7 @@ Status currentStatus() {
     switch (e.kind()) {
       case Error::Kind::Unsupported: return {StatusCode::Unsupported, e.what()};
       case Error::Kind::HostMemory: return {StatusCode::OutOfHostMemory, e.what()};
+      case Error::Kind::DeviceMemory: return {StatusCode::OutOfDeviceMemory, e.what()};
       case Error::Kind::Vulkan: {
         const auto result = VkResult(e.vkResult());
         if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY) return {StatusCode::OutOfDeviceMemory, e.what(), result};

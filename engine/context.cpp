@@ -20,6 +20,15 @@ ContextOptions contextOptionsFromEnvironment() {
     options.deviceName = device;
     options.deviceNameSource = "the environment variable PSPLAT_DEVICE";
   }
+  if (const char* limit = std::getenv("PSPLAT_DEVICE_MEMORY_LIMIT_MB"); limit && *limit) {
+    char* end = nullptr;
+    const unsigned long long mb = std::strtoull(limit, &end, 10);
+    if (*end || mb == 0 || mb > 1000000000ull || *limit == '-')
+      throw Error(std::string("the environment variable PSPLAT_DEVICE_MEMORY_LIMIT_MB is \"") + limit +
+                  "\"; it must be a whole number of megabytes (10^6 bytes), 1 to 10^9");
+    options.deviceMemoryLimit = mb * 1000000ull;
+    options.deviceMemoryLimitSource = "the environment variable PSPLAT_DEVICE_MEMORY_LIMIT_MB";
+  }
   return options;
 }
 
@@ -144,6 +153,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
 std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   std::unique_ptr<Context> ctx(new Context);
   ctx->owned_ = true;
+  ctx->setDeviceMemoryLimit(options.deviceMemoryLimit, options.deviceMemoryLimitSource);
   VulkanFunctions& vk = ctx->vk_;
   vk.loadLoader(systemGetInstanceProcAddr(), "the system loader libvulkan.so.1");
 

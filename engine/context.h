@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -34,11 +35,19 @@ struct ContextOptions {
   // What set deviceName, as the refusal of a name no device has says it: this field by
   // default; contextOptionsFromEnvironment names PSPLAT_DEVICE, the psplat program --device.
   std::string deviceNameSource = "ContextOptions::deviceName";
+  // At most this many bytes of device memory, whatever the device has (0: what it has): the
+  // renderers refuse a scene or frame that needs more (engine/device_memory.h). A test seam, and
+  // a way to see whether a scene fits a smaller device; deviceMemoryLimitSource names what set
+  // it in those refusals (contextOptionsFromEnvironment: PSPLAT_DEVICE_MEMORY_LIMIT_MB).
+  std::uint64_t deviceMemoryLimit = 0;
+  std::string deviceMemoryLimitSource = "ContextOptions::deviceMemoryLimit";
 };
 
 // The ContextOptions a command-line program starts from, read from the environment:
 // PSPLAT_VALIDATION=1 turns validation on, and PSPLAT_DEVICE=NAME sets deviceName (the test
-// suite sets both: PSPLAT_DEVICE=llvmpipe unless configured with another PSPLAT_TEST_DEVICE).
+// suite sets both: PSPLAT_DEVICE=llvmpipe unless configured with another PSPLAT_TEST_DEVICE);
+// PSPLAT_DEVICE_MEMORY_LIMIT_MB=N sets deviceMemoryLimit to N * 10^6 bytes (a whole number
+// above 0; anything else throws Error naming it).
 ContextOptions contextOptionsFromEnvironment();
 
 // What psplat needs of a device, as found on one.
@@ -89,6 +98,15 @@ class Context {
   // Validation-layer messages (warnings and errors) recorded so far; a message is a bug.
   std::vector<std::string> validationMessages() const;
 
+  // ContextOptions::deviceMemoryLimit (0: none) and what set it; settable on any context (a
+  // wrapped host's too: tests).
+  std::uint64_t deviceMemoryLimit() const { return deviceMemoryLimit_; }
+  const std::string& deviceMemoryLimitSource() const { return deviceMemoryLimitSource_; }
+  void setDeviceMemoryLimit(std::uint64_t bytes, std::string source = "ContextOptions::deviceMemoryLimit") {
+    deviceMemoryLimit_ = bytes;
+    deviceMemoryLimitSource_ = std::move(source);
+  }
+
  private:
   Context() = default;
   void loadDevice(VmaAllocator hostAllocator);  // the device functions, properties, allocator
@@ -108,6 +126,8 @@ class Context {
   std::uint32_t queueFamily_ = 0;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memoryProperties_{};
+  std::uint64_t deviceMemoryLimit_ = 0;
+  std::string deviceMemoryLimitSource_;
   mutable std::mutex messagesMutex_;
   std::vector<std::string> messages_;
 };

@@ -11,7 +11,9 @@ namespace psplat {
 
 class Error : public std::runtime_error {
  public:
-  enum class Kind { Invalid, Unsupported, HostMemory, Vulkan };
+  // DeviceMemory: psplat refused, before allocating, what needs more device memory than the
+  // device has (no Vulkan call failed).
+  enum class Kind { Invalid, Unsupported, HostMemory, DeviceMemory, Vulkan };
   explicit Error(const std::string& what, Kind kind = Kind::Invalid, int vkResult = 0)
       : std::runtime_error(what), kind_(kind), vkResult_(vkResult) {}
   Kind kind() const { return kind_; }

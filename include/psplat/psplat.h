@@ -45,7 +45,8 @@ enum class StatusCode : std::uint32_t {
   InvalidArgument,   // a bad value from the caller: the message names the field and the value
   Unsupported,       // the device, the format or the call order cannot do what was asked
   OutOfHostMemory,
-  OutOfDeviceMemory,
+  OutOfDeviceMemory, // an allocation failed (vkResult() says so), or a scene or frame was refused
+                     // before any allocation: it needs more device memory than the device has
   VulkanError,       // a Vulkan call failed: vkResult() says which result, the message which call
 };
 
