@@ -14,6 +14,7 @@ add_library(psplat_engine STATIC
   vma_impl.cpp
   context.cpp
   resources.cpp
+  device_memory.cpp
   commands.cpp
   readback.cpp
   host_view.cpp

@@ -64,11 +64,8 @@ void Image::reset() {
   allocation = nullptr;
 }
 
-Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, const char* purpose) {
-  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  info.size = size;
-  info.usage = usage;
-  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+namespace {
+VmaAllocationCreateInfo allocationInfo(MemoryUse use) {
   VmaAllocationCreateInfo alloc{};
   switch (use) {
     case MemoryUse::DeviceOnly: alloc.usage = VMA_MEMORY_USAGE_AUTO_PREFER_DEVICE; break;
@@ -90,6 +87,21 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
       alloc.flags = VMA_ALLOCATION_CREATE_HOST_ACCESS_RANDOM_BIT | VMA_ALLOCATION_CREATE_MAPPED_BIT;
       break;
   }
+  return alloc;
+}
+
+VkBufferCreateInfo bufferInfo(VkDeviceSize size, VkBufferUsageFlags usage) {
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  return info;
+}
+}  // namespace
+
+Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, const char* purpose) {
+  const VkBufferCreateInfo info = bufferInfo(size, usage);
+  const VmaAllocationCreateInfo alloc = allocationInfo(use);
   Buffer b;
   VkBuffer buffer = VK_NULL_HANDLE;
   VmaAllocation allocation = nullptr;
@@ -129,6 +141,15 @@ bool UploadBuffer::recordCopy(const Context& ctx, VkCommandBuffer cmd) {
   ctx.vk().CmdCopyBuffer(cmd, staging.buffer.get(), device.buffer.get(), 1, &region);
   pending = false;
   return true;
+}
+
+bool uploadIsStaged(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool forceStaging) {
+  if (forceStaging) return true;
+  const VkBufferCreateInfo info = bufferInfo(std::max<VkDeviceSize>(size, 1), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  const VmaAllocationCreateInfo alloc = allocationInfo(MemoryUse::Upload);
+  std::uint32_t type = 0;
+  if (vmaFindMemoryTypeIndexForBufferInfo(ctx.allocator(), &info, &alloc, &type) != VK_SUCCESS) return true;
+  return !(ctx.memoryProperties().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT);
 }
 
 UploadBuffer createUploadBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose,

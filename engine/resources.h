@@ -94,6 +94,10 @@ struct UploadBuffer {
   // whether it recorded one (the caller then records the barrier to its readers).
   bool recordCopy(const Context& ctx, VkCommandBuffer cmd);
 };
+// Whether createUploadBuffer(ctx, size, usage, ..., forceStaging) would add a staging buffer:
+// forceStaging, or the memory type VMA picks for it is not host-visible (asked of VMA without
+// allocating anything).
+bool uploadIsStaged(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool forceStaging);
 // `forceStaging`: stage even where the device buffer could be mapped (a test seam).
 UploadBuffer createUploadBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const char* purpose,
                                 bool forceStaging = false);

@@ -153,6 +153,9 @@ class SplatRenderer {
   void ensureOrderCapacity(FrameSlot& slot, std::size_t count);
   void ensureFootprintTables(int entries);
   void writeSplats(std::size_t first, std::size_t count);
+  // Throws Error (engine/device_memory.h) when a scene of `count` splats (and `shapeCount`
+  // shape records) needs more device memory than the device has.
+  void requireSceneMemory(std::size_t count, std::size_t shapeCount) const;
   void adopt(const Scene& scene);
   void writeDescriptors(FrameSlot& slot);
   FrameStats prepareFrame(const RenderSettings& settings, const HostCamera* host);

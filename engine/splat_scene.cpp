@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "core/primitive.h"
+#include "engine/device_memory.h"
 #include "model/error.h"
 
 namespace psplat {
@@ -54,19 +55,53 @@ void SplatRenderer::prepareWrite(UploadBuffer& buffer, const char* purpose) {
   }
 }
 
+void SplatRenderer::requireSceneMemory(std::size_t count, std::size_t shapeCount) const {
+  // What the renderer will hold for the scene: its buffers (reused where large enough) with their
+  // staging copies where the device's memory is not host-written, each frame slot's draw order
+  // (made at prepare), and, while pending frames read them, the buffers these replace.
+  std::vector<BufferNeed> needs;
+  std::uint64_t replaced = 0;
+  auto upload = [&](const UploadBuffer& held, std::size_t bytes, const char* purpose, const char* staging) {
+    const bool grows = held.device.size < bytes;
+    const std::uint64_t size = grows ? bytes : held.device.size;
+    needs.push_back({purpose, size, MemoryUse::Upload});
+    if (grows ? uploadIsStaged(ctx_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, options_.forceStaging)
+              : !held.device.mapped)
+      needs.push_back({staging, size, MemoryUse::Staging});
+    if (readersPending()) replaced += held.device.size + held.staging.size;
+  };
+  upload(splats_, count * sizeof(gpu::GpuSplat), "splat buffer", "its staging copy");
+  upload(shapes_, shapeCount * sizeof(gpu::GpuShape), "shape buffer", "the shapes' staging copy");
+  if (replaced) needs.push_back({"the buffers pending frames still read", replaced, MemoryUse::Upload});
+  std::uint64_t order = 0;
+  for (const FrameSlot& slot : slots_) order += std::max(slot.orderCapacity, count) * sizeof(std::uint32_t);
+  needs.push_back({"draw order", order, MemoryUse::HostWrite});  // 4 bytes a splat per frame slot
+  MemoryRefusal refusal;
+  refusal.what = "the raster backend's scene";
+  refusal.splats = count;
+  refusal.advice = shapeCount > 1 ? "draw fewer splats, spheres instead of ellipsoids (a scene without shapes: " +
+                                        std::to_string(sizeof(gpu::GpuShape)) + " bytes a splat less), or on a device "
+                                        "with more memory"
+                                  : "draw fewer splats, or on a device with more memory";
+  requireDeviceMemory(ctx_, needs, refusal);
+}
+
 void SplatRenderer::setScene(const Scene& scene) {
   guarded("setScene", [&] {
-    adoptedHash_.reset();
-    // A failure half-way leaves no scene rather than half of one.
-    scene_ = nullptr;
-    sceneSplats_ = sceneShapes_ = 0;
     const std::size_t count = std::max<std::size_t>(scene.splats.size(), 1);
     const bool shapes = !scene.shapes.empty();
     if (shapes && scene.shapes.size() != scene.splats.size())
       throw Error("the scene has " + std::to_string(scene.shapes.size()) + " shapes for " +
                   std::to_string(scene.splats.size()) + " splats; it needs one per splat, or none");
-    // The old buffers may be read by pending slots: retired, never overwritten in place.
     const std::size_t shapeCount = shapes ? count : 1;  // spheres: one record stands in (every binding is written)
+    // A scene the device cannot hold is refused before anything is allocated or written: the
+    // renderer keeps its scene and its frames.
+    requireSceneMemory(count, shapeCount);
+    adoptedHash_.reset();
+    // A failure half-way leaves no scene rather than half of one.
+    scene_ = nullptr;
+    sceneSplats_ = sceneShapes_ = 0;
+    // The old buffers may be read by pending slots: retired, never overwritten in place.
     if (splats_.device.size < count * sizeof(gpu::GpuSplat)) {
       retire(std::move(splats_.device));
       retire(std::move(splats_.staging));
