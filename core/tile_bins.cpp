@@ -134,10 +134,6 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   std::uint32_t records = 0;
   for (std::size_t tile = 0; tile < tileCount; ++tile)
     for (unsigned t = 0; t < threads; ++t) records += std::exchange(tileCounts_[tileCount * t + tile], records);
-  if (records > PSPLAT_LIST_SLOT_MASK + 1u)
-    throw Error("the compute backend draws at most " + std::to_string(PSPLAT_LIST_SLOT_MASK + 1u) +
-                " splats that cover pixels in one frame, and this frame has " + std::to_string(records) +
-                "; draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
   bins.layout = layout;
   bins.records = records;
   bins.ranges.resize(2 * binCount);
@@ -156,10 +152,6 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
     bins.pixelEvaluations += pixels * count;
     bins.longestList = std::max(bins.longestList, count);
   }
-  if (total > 0xffffffffu)
-    throw Error("the compute backend's bin lists would hold " + std::to_string(total) +
-                " entries in one frame, more than 2^32; draw it with the raster backend "
-                "(RenderSettings::backend = Backend::Raster)");
   bins.entries = total;
   gpu::TileSplat* outRecords = storage.records(records);
   glm::vec4* outShapes = shapeTexels ? storage.shapes(records * shapeTexels) : nullptr;

@@ -60,7 +60,11 @@ struct BinLayout {
   std::uint32_t binsY() const { return (height + binHeight - 1) / binHeight; }
 };
 
-// Where the results go (the upload buffers, say), each asked for once its size is known.
+// Where the results go (the upload buffers, say), each asked for once its size is known: after
+// counting, with the TileBins' records, entries, ranges and longestList filled in, and records
+// first, so that a caller can refuse a frame too large there (the list slots of
+// PSPLAT_LIST_SLOT_BITS, 2^32 entries, its memory) before anything is allocated or written; it
+// refuses by throwing, and run() writes nothing more.
 struct TileStorage {
   std::function<gpu::TileSplat*(std::size_t records)> records;
   std::function<glm::vec4*(std::size_t texels)> shapes;  // ellipsoids' shape texels (compute_shared.h); asked for ellipsoids only
@@ -84,8 +88,8 @@ struct TileBins {
 // Working storage kept between frames: it grows and never shrinks.
 class TileBinner {
  public:
-  // Set up, bin and write every splat of `in` on `threads` threads (0: all cores). Throws
-  // Error when a frame has more records than a list entry can name (PSPLAT_LIST_SLOT_BITS).
+  // Set up, bin and write every splat of `in` on `threads` threads (0: all cores). What the
+  // lists can name is the storage's to check (TileStorage): ComputeSplatRenderer refuses there.
   void run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
            unsigned threads = 0);
 

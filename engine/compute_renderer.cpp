@@ -28,10 +28,6 @@ std::uint32_t outputFor(VkFormat format) {
               std::to_string(int(format)));
 }
 
-std::size_t outputBytesPerPixel(std::uint32_t output) {
-  return output == PSPLAT_OUTPUT_RGBA8 ? 4 : output == PSPLAT_OUTPUT_RGBA32F ? 16 : 8;
-}
-
 // The texel format of a binding read through a texel buffer, or UNDEFINED for a storage buffer.
 VkFormat texelFormat(std::uint32_t binding) {
   switch (binding) {
@@ -111,14 +107,13 @@ ComputeSplatRenderer::~ComputeSplatRenderer() = default;
 void ComputeSplatRenderer::ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes,
                                         const char* purpose) {
   Buffer& buffer = slot.buffers[binding];
-  bytes = std::max<std::size_t>(bytes, 16);  // every binding is written, so none is empty
-  if (bytes <= buffer.size) return;
+  const std::size_t capacity = grownCapacity(buffer.size, bytes);
+  if (capacity == buffer.size) return;
   // Only this slot's submissions read its buffers, and the last of them has completed
   // (beginFrame, or the headless caller's wait): the old buffer goes at once, with no wait on
   // the device, and its view with it.
   slot.descriptorsDirty = true;
   slot.key = FrameKey{};
-  const std::size_t capacity = std::max(bytes, std::size_t(buffer.size) * 3 / 2);
   slot.views[binding] = UniqueBufferView{};
   buffer = Buffer{};  // the old one goes first (memory); a failed creation leaves an empty one
   buffer = createBuffer(ctx_, capacity,
@@ -217,7 +212,6 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
 
   // Set-up and coverage (what splat.vert and the rasterizer compute), then the bins, written
   // straight into the upload buffers.
-  ensureFootprintTables(slot, settings.lutEntries);
   TileInputs in;
   in.scene = &scene;
   in.entries = &order.entries;
@@ -236,6 +230,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   TileStorage storage;
   std::uint64_t uploaded = 0;
   storage.records = [&](std::size_t records) {
+    requireFrameMemory(slot, settings, records, n);  // counted, and nothing allocated yet
     uploaded += records * sizeof(gpu::TileSplat);
     ensureBuffer(slot, PSPLAT_CBINDING_SPLATS, records * sizeof(gpu::TileSplat), "splat set-up buffer");
     return static_cast<gpu::TileSplat*>(slot.buffers[PSPLAT_CBINDING_SPLATS].mapped);
@@ -251,6 +246,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
     return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
   };
   binner_.run(in, layout, storage, bins_);
+  ensureFootprintTables(slot, settings.lutEntries);
   if (!slot.ellipsoids) ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, sizeof(glm::vec4), "ellipsoid set-up buffer");
   stats.setupMs = bins_.setupMs;
   stats.binMs = bins_.binMs;
@@ -259,7 +255,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
 
   slot.passes = std::max<std::uint32_t>(1, (bins_.longestList + PSPLAT_LIST_WINDOW - 1) / PSPLAT_LIST_WINDOW);
   const std::size_t pixels = std::size_t(slot.extent.width) * slot.extent.height;
-  ensureBuffer(slot, PSPLAT_CBINDING_PIXELS, pixels * outputBytesPerPixel(output_), "compute pixels");
+  ensureBuffer(slot, PSPLAT_CBINDING_PIXELS, pixels * pixelBytes(output_), "compute pixels");
   ensureBuffer(slot, PSPLAT_CBINDING_SKIPPED,
                (settings.composite == Composite::Under ? pixels : 1) * sizeof(std::uint32_t), "skipped evaluations");
   ensureBuffer(slot, PSPLAT_CBINDING_ACCUMULATION, (slot.passes > 1 ? pixels : 1) * sizeof(glm::vec4),

@@ -8,6 +8,7 @@
 // format once. docs/rendering.md ("The compute backend") says why and what it measured.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <optional>
@@ -62,7 +63,10 @@ class ComputeSplatRenderer {
   // buffer complete before the next prepare(); once told, it must be told before every prepare().
   void beginFrame(std::uint32_t frameIndex);
 
-  // CPU work for one frame: cull, sort, bin, upload. Call outside any command buffer. When the
+  // CPU work for one frame: cull, sort, bin, upload. Call outside any command buffer. A frame
+  // the bins cannot name (checkBinLimits) or the device cannot hold (engine/device_memory.h) is
+  // refused once counted, before any buffer grows: the slot then holds no prepared frame, and
+  // the next prepare() may draw another. When the
   // slot last prepared the same frame (core/draw_order_cache.h's FrameKey: the camera, image,
   // spacing, kernel, every splat and shape, and the settings), nothing is redone and
   // stats.reusedPrepare is set; an edit in place of any of them prepares again. invalidate()
@@ -98,6 +102,11 @@ class ComputeSplatRenderer {
   std::uint32_t currentFrame() const { return frame_; }
   std::uint32_t framesInFlight() const { return std::uint32_t(slots_.size()); }
 
+  // The bins' limits: a list entry names one of 2^PSPLAT_LIST_SLOT_BITS records (the splats
+  // that cover a pixel), and one frame's lists hold at most 2^32 - 1 entries. Throws Error
+  // (Unsupported) naming the counts, `drawn` splats, and what to change.
+  static void checkBinLimits(std::uint64_t records, std::uint64_t entries, std::size_t drawn);
+
  private:
   // One frame slot's buffers, views and descriptor set, and what it last prepared; only the
   // slot's own submissions read them, so replacing one never waits on the device.
@@ -127,6 +136,17 @@ class ComputeSplatRenderer {
   using PipelineKey = std::array<std::uint32_t, 9>;
   static BinLayout binLayout(const RenderSettings& settings, VkExtent2D extent);
   static MemoryUse memoryUse(std::uint32_t binding);
+  // What ensureBuffer leaves a binding holding that holds `held` bytes and is asked for `bytes`.
+  static std::size_t grownCapacity(std::size_t held, std::size_t bytes) {
+    bytes = std::max<std::size_t>(bytes, 16);  // every binding is written, so none is empty
+    return bytes <= held ? held : std::max(bytes, held * 3 / 2);
+  }
+  static std::size_t pixelBytes(std::uint32_t output);  // a packed pixel of PSPLAT_OUTPUT_*
+  // Called when the binner asks for the records' storage, the first of its buffers, with bins_'s
+  // counts complete: checkBinLimits, then what the slot's buffers will hold against the device's
+  // memory, with the other slots' buffers. Throws Error before anything is allocated.
+  void requireFrameMemory(const FrameSlot& slot, const RenderSettings& settings, std::size_t records,
+                          std::size_t drawn) const;
   PipelineKey pipelineKey(const RenderSettings& settings, bool ellipsoids) const;
   VkPipeline ensurePipeline(const RenderSettings& settings, bool ellipsoids);
   void ensureBuffer(FrameSlot& slot, std::uint32_t binding, std::size_t bytes, const char* purpose);

@@ -1,9 +1,10 @@
 // ComputeSplatRenderer's scene and memory (compute_renderer.h): the scene it keeps by reference
-// and the revision its updates count, the older prepare forms that take a scene, and where each
-// binding's memory lives.
+// and the revision its updates count, the older prepare forms that take a scene, where each
+// binding's memory lives, and the refusal of a frame too large for the bins or the device.
 #include "engine/compute_renderer.h"
 #include "engine/renderer_parts.h"
 
+#include "engine/device_memory.h"
 #include "model/error.h"
 
 namespace psplat {
@@ -25,6 +26,75 @@ MemoryUse ComputeSplatRenderer::memoryUse(std::uint32_t binding) {
     case PSPLAT_CBINDING_SKIPPED: return MemoryUse::Readback;
     default: return MemoryUse::HostWrite;
   }
+}
+
+std::size_t ComputeSplatRenderer::pixelBytes(std::uint32_t output) {
+  return output == PSPLAT_OUTPUT_RGBA8 ? 4 : output == PSPLAT_OUTPUT_RGBA32F ? 16 : 8;
+}
+
+namespace {
+const char* const kFewer = "draw fewer or smaller splats, a smaller image, or with the raster backend "
+                           "(RenderSettings::backend = Backend::Raster), ";
+}  // namespace
+
+void ComputeSplatRenderer::checkBinLimits(std::uint64_t records, std::uint64_t entries, std::size_t drawn) {
+  const std::uint64_t slots = std::uint64_t(PSPLAT_LIST_SLOT_MASK) + 1;
+  if (records > slots)
+    throw Error("the compute backend's bin lists name at most " + withThousands(slots) + " splats that cover pixels " +
+                    "in one frame (2^" + std::to_string(PSPLAT_LIST_SLOT_BITS) + ", PSPLAT_LIST_SLOT_BITS), and this " +
+                    "frame has " + withThousands(records) + " of its " + withThousands(drawn) + " splats drawn; " +
+                    kFewer + "which has no such limit",
+                Error::Kind::Unsupported);
+  if (entries > 0xffffffffull)
+    throw Error("the compute backend's bin lists would hold " + withThousands(entries) + " entries in one frame (" +
+                    std::to_string(entries / std::max<std::uint64_t>(records, 1)) + " bins a splat for " +
+                    withThousands(records) + " splats that cover pixels), more than 2^32 - 1; " + kFewer +
+                    "which has no such limit",
+                Error::Kind::Unsupported);
+}
+
+void ComputeSplatRenderer::requireFrameMemory(const FrameSlot& slot, const RenderSettings& settings,
+                                              std::size_t records, std::size_t drawn) const {
+  checkBinLimits(records, bins_.entries, drawn);
+  // What prepareFrame asks each binding for (the same sizes, grown as ensureBuffer grows them).
+  const std::size_t pixels = std::size_t(slot.extent.width) * slot.extent.height;
+  const std::size_t texels = !slot.ellipsoids                          ? 0
+                             : settings.footprint == FootprintMode::Plane ? PSPLAT_SHAPE_TEXELS_PLANE
+                                                                          : PSPLAT_SHAPE_TEXELS_WHITENED;
+  const std::uint32_t passes = std::max<std::uint32_t>(1, (bins_.longestList + PSPLAT_LIST_WINDOW - 1) / PSPLAT_LIST_WINDOW);
+  std::array<std::size_t, PSPLAT_CBINDING_COUNT> bytes{};
+  std::array<const char*, PSPLAT_CBINDING_COUNT> purpose{};
+  auto ask = [&](std::uint32_t binding, std::size_t size, const char* name) {
+    bytes[binding] = size;
+    purpose[binding] = name;
+  };
+  ask(PSPLAT_CBINDING_FOOTPRINT, 2 * sizeof(float) * settings.lutEntries * PSPLAT_KERNEL_COUNT, "footprint tables");
+  ask(PSPLAT_CBINDING_SPLATS, records * sizeof(gpu::TileSplat), "splat set-up buffer");
+  ask(PSPLAT_CBINDING_SHAPES, (texels ? records * texels : 1) * sizeof(glm::vec4), "ellipsoid set-up buffer");
+  ask(PSPLAT_CBINDING_LIST, bins_.entries * sizeof(std::uint32_t), "bin lists");
+  ask(PSPLAT_CBINDING_TILES, bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
+  ask(PSPLAT_CBINDING_PIXELS, pixels * pixelBytes(output_), "compute pixels");
+  ask(PSPLAT_CBINDING_SKIPPED, (settings.composite == Composite::Under ? pixels : 1) * sizeof(std::uint32_t),
+      "skipped evaluations");
+  ask(PSPLAT_CBINDING_ACCUMULATION, (passes > 1 ? pixels : 1) * sizeof(glm::vec4), "accumulation between tile passes");
+  ask(PSPLAT_CBINDING_PARAMS, sizeof(gpu::ComputeParams), "compute parameters");
+  std::vector<BufferNeed> needs;
+  for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b)
+    needs.push_back({purpose[b] ? purpose[b] : "compute buffer", grownCapacity(slot.buffers[b].size, bytes[b]),
+                     memoryUse(b)});
+  std::uint64_t others = 0;  // the other frame slots keep theirs
+  for (const FrameSlot& other : slots_)
+    if (&other != &slot)
+      for (const Buffer& buffer : other.buffers) others += buffer.size;
+  if (others) needs.push_back({"the other frame slots' buffers", others, MemoryUse::HostWrite});
+  MemoryRefusal refusal;
+  refusal.what = "the compute backend's frame";
+  refusal.splats = drawn;
+  refusal.splatsWord = "splats drawn";
+  refusal.advice = std::string(kFewer) + "which keeps " + std::to_string(sizeof(gpu::GpuSplat)) +
+                   " bytes a splat on the device (" + std::to_string(sizeof(gpu::GpuSplat) + sizeof(gpu::GpuShape)) +
+                   " with ellipsoids) and 4 a splat for each frame in flight";
+  requireDeviceMemory(ctx_, needs, refusal);
 }
 
 void ComputeSplatRenderer::setScene(const Scene& scene) {

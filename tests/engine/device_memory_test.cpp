@@ -16,6 +16,7 @@
 #include "app/bench.h"
 #include "app/headless.h"
 #include "engine/api_access.h"
+#include "engine/compute_renderer.h"
 #include "engine/vma.h"
 #include "engine_fixture.h"
 #include "model/error.h"
@@ -116,6 +117,101 @@ TEST_F(RenderTest, TheRasterBackendRefusesASceneTheDeviceCannotHoldAndKeepsTheOn
     const Scene other = makeBenchScene(300, 6.0, {48, 32}, 5);
     ASSERT_TRUE(renderer.setScene(other).ok());
     EXPECT_EQ(drawFrame(ctx, renderer, other, settings).rgba, freshFrame(ctx, engine, other, settings).rgba);
+  }
+}
+
+// The compute backend's buffers are per frame: its prepare counts the frame's records and list
+// entries and refuses one the device cannot hold before any buffer grows. Two frames too large:
+// many small splats (their set-up records), and a few that cover the whole image (their bin
+// lists, which the binner has counted before it asks for the records' storage). Afterwards the
+// slot holds no frame (record refuses: nothing half-drawn), and a smaller scene draws as a fresh
+// renderer draws it.
+TEST_F(RenderTest, TheComputeBackendRefusesAFrameTheDeviceCannotHoldBeforeAnyBufferGrows) {
+  Context& ctx = sharedContext();
+  Engine engine = borrowEngine(ctx);
+  RenderSettings settings;
+  settings.backend = Backend::Compute;
+  struct Case {
+    Scene scene;
+    const char* needs;  // the start of the sentence
+  };
+  // The parts: the footprint tables (4096 entries x 2 kernels x 8 bytes), 32 bytes a record, 4
+  // an entry (about 1.8 a 2-px splat; 8192, every bin, a splat that covers the image), the
+  // ranges (8 bytes a bin) and the float32 pixels (16 bytes each).
+  const Case cases[] = {
+      {makeBenchScene(100000, 2.0, {64, 64}, 6),
+       "the compute backend's frame needs 4.1 MB of device memory, 40.7 bytes a splat for its 100,000 splats drawn "
+       "(footprint tables 0.1 MB, splat set-up buffer 3.2 MB, bin lists 0.7 MB, compute pixels 0.1 MB)"},
+      {makeBenchScene(50, 600.0, {256, 256}, 7),
+       "the compute backend's frame needs 2.8 MB of device memory, 56490.2 bytes a splat for its 50 splats drawn "
+       "(footprint tables 0.1 MB, bin ranges 0.1 MB, bin lists 1.6 MB, compute pixels 1.0 MB)"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.scene.splats.size());
+    const Scene small = makeBenchScene(200, 4.0, {c.scene.image.width, c.scene.image.height}, 8);
+    Renderer renderer = orThrow(Renderer::create(engine, optionsFor(Backend::Compute)));
+    ASSERT_TRUE(renderer.setScene(small).ok());
+    ASSERT_GT(channelSum(drawFrame(ctx, renderer, small, settings), 3), 1.0);
+
+    ASSERT_TRUE(renderer.setScene(c.scene).ok()) << "the compute backend allocates nothing at setScene";
+    Result<FrameStats> refused = Status{};
+    {
+      DeviceMemoryLimit limit(ctx, 2000000);
+      const Allocations held = allocations(ctx);
+      refused = renderer.prepare(settings);
+      EXPECT_EQ(allocations(ctx), held) << "nothing allocated";
+    }
+    ASSERT_FALSE(refused.ok());
+    const Status& s = refused.status();
+    EXPECT_EQ(s.code(), StatusCode::OutOfDeviceMemory) << s.message();
+    EXPECT_EQ(s.vkResult(), VK_SUCCESS);
+    expectContains(s.message(), c.needs);
+    expectContains(s.message(), "has 2.0 MB for them");
+    expectContains(s.message(), "; draw fewer or smaller splats, a smaller image, or with the raster backend "
+                                "(RenderSettings::backend = Backend::Raster), which keeps 32 bytes a splat on the device");
+
+    // A refused frame is never recorded.
+    try {
+      HeadlessTarget target(ctx, TargetFormat::Rgba32f, {c.scene.image.width, c.scene.image.height});
+      target.draw(renderer);
+      ADD_FAILURE() << "the refused frame was recorded";
+    } catch (const Error& e) {
+      expectContains(e.what(), "Renderer::record was called with no prepared frame");
+    }
+
+    const Scene other = makeBenchScene(300, 6.0, {c.scene.image.width, c.scene.image.height}, 9);
+    ASSERT_TRUE(renderer.setScene(other).ok());
+    EXPECT_EQ(drawFrame(ctx, renderer, other, settings).rgba, freshFrame(ctx, engine, other, settings).rgba);
+  }
+}
+
+// What the bins can name, at the limits and one beyond: 2^26 records a frame
+// (PSPLAT_LIST_SLOT_BITS) and 2^32 - 1 list entries; beyond either, Unsupported with the counts
+// and what to change. (A frame of 67 million covering splats is not drawn to show it.)
+TEST(ComputeBinLimits, AFrameBeyondWhatTheBinsCanNameIsUnsupportedWithItsCounts) {
+  const std::uint64_t slots = std::uint64_t(1) << PSPLAT_LIST_SLOT_BITS;
+  EXPECT_NO_THROW(ComputeSplatRenderer::checkBinLimits(slots, 0xffffffffull, 70000000));
+  try {
+    ComputeSplatRenderer::checkBinLimits(slots + 1, 1000, 70000000);
+    ADD_FAILURE() << "no refusal";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::Unsupported);
+    EXPECT_EQ(std::string(e.what()),
+              "the compute backend's bin lists name at most 67,108,864 splats that cover pixels in one frame (2^26, "
+              "PSPLAT_LIST_SLOT_BITS), and this frame has 67,108,865 of its 70,000,000 splats drawn; draw fewer or "
+              "smaller splats, a smaller image, or with the raster backend (RenderSettings::backend = "
+              "Backend::Raster), which has no such limit");
+  }
+  try {
+    ComputeSplatRenderer::checkBinLimits(1000000, 0x100000000ull, 1000000);
+    ADD_FAILURE() << "no refusal";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::Unsupported);
+    EXPECT_EQ(std::string(e.what()),
+              "the compute backend's bin lists would hold 4,294,967,296 entries in one frame (4294 bins a splat for "
+              "1,000,000 splats that cover pixels), more than 2^32 - 1; draw fewer or smaller splats, a smaller "
+              "image, or with the raster backend (RenderSettings::backend = Backend::Raster), which has no such "
+              "limit");
   }
 }
 
