@@ -24,7 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using psplat::test::Outcome;
-Outcome run(const std::string& args) { return psplat::test::runPsplat(args); }
+Outcome run(const std::string& args, const std::string& environment = "") {
+  return psplat::test::runPsplat(args, environment);
+}
 
 using CliTest = psplat::test::TempFolderTest;
 
@@ -156,6 +158,49 @@ TEST_F(CliTest, BenchReportsEachCasesOwnPeakMemoryWithItsScene) {
     EXPECT_NE(r.output.find(row), std::string::npos) << row << r.output;
   }
   EXPECT_GT(peak[0] - peak[1], 900000.0 * sizeof(psplat::Splat)) << peak[0] << " then " << peak[1];
+}
+
+// A scene too large for the device, refused before anything is drawn: the engine's sentence
+// (how much it needs, in all and a splat; how much the device has; what to change), worded
+// with the program's flags, exit code 1, no output file. PSPLAT_DEVICE_MEMORY_LIMIT_MB makes the
+// device small enough for the checkerboard; a bad value of it is one sentence too.
+TEST_F(CliTest, AScenePastTheDevicesMemoryIsRefusedSayingWhatItNeedsAndWhatToChange) {
+  auto expectIn = [](const Outcome& r, const std::string& part) {
+    EXPECT_NE(r.output.find(part), std::string::npos) << "expected \"" << part << "\" in: " << r.output;
+  };
+  const std::string capped = "capped at 1.0 MB by the environment variable PSPLAT_DEVICE_MEMORY_LIMIT_MB; ";
+  Outcome r = run("render checkerboard --size 64x64 -o " + path("raster.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=1");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat render: the raster backend's scene needs ");
+  expectIn(r, " MB of device memory, 36.0 bytes a splat for its ");
+  expectIn(r, " splats (splat buffer ");
+  expectIn(r, "has 1.0 MB for them: the budget of its memory heap");
+  expectIn(r, capped + "draw fewer splats, or on a device with more memory\n");
+  EXPECT_FALSE(fs::exists(path("raster.png")));
+
+  r = run("render checkerboard --size 64x64 --backend compute -o " + path("compute.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=1");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat render: the compute backend's frame needs ");
+  expectIn(r, " splats drawn (");
+  expectIn(r, capped + "draw fewer or smaller splats, a smaller image, or with the raster backend (--backend raster)");
+  EXPECT_FALSE(fs::exists(path("compute.png")));
+
+  r = run("bench --splats 100000 --diameters 2 --size 64x64 --backend compute --repeat 1 --json " + path("b.json"),
+          "PSPLAT_DEVICE_MEMORY_LIMIT_MB=1");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat bench: the compute backend's frame needs ");
+  expectIn(r, " bytes a splat for its 100,000 splats drawn (");
+  EXPECT_FALSE(fs::exists(path("b.json")));
+
+  r = run("render checkerboard --size 64x64 -o " + path("bad.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=lots");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat render: the environment variable PSPLAT_DEVICE_MEMORY_LIMIT_MB is \"lots\"; it must be a whole "
+              "number of megabytes (10^6 bytes), 1 to 10^9\n");
+  EXPECT_FALSE(fs::exists(path("bad.png")));
+
+  r = run("render checkerboard --size 64x64 -o " + path("fits.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=64");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("fits.png")));
 }
 
 // bench --scene: the measurement a side-by-side comparison needs (bench/vtk_compare.py): the
