@@ -107,6 +107,9 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
     throw Error("the compute backend draws images of at most 65535 pixels a side, not " +
                 std::to_string(layout.width) + "x" + std::to_string(layout.height) +
                 "; draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
+  if (n >= kBinEntryAtK)
+    throw Error("the compute backend draws scenes of fewer than 2^30 splats, and this one has " + std::to_string(n) +
+                "; split it, or draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
   const std::uint32_t binW = layout.binWidth, binH = layout.binHeight;
   const std::uint32_t binsX = layout.binsX(), binsY = layout.binsY();
   const std::uint32_t tilesX = (layout.width + layout.tileWidth - 1) / layout.tileWidth;
@@ -125,13 +128,11 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
                                   : in.mapping == std::uint32_t(FootprintMode::Plane) ? PSPLAT_SHAPE_TEXELS_PLANE
                                                                                       : PSPLAT_SHAPE_TEXELS_WHITENED;
 
-  // 1. In input order, one chunk per thread: classify, set up, cover, count per tile; each
-  // splat with pixels gets its sort entry, holding its index for now.
-  if (n >= kBinEntryAtK)
-    throw Error("the compute backend draws scenes of fewer than 2^30 splats, and this one has " + std::to_string(n) +
-                "; split it, or draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
-  unsigned parts = partsFor(n, 20000, int(threads));
+  // 1. In input order, one chunk per thread: classify, set up, cover, count per tile and per
+  // bin; each splat with pixels gets its sort entry, holding its index for now.
+  const unsigned parts = partsFor(n, 20000, int(threads));
   tileCounts_.assign(tileCount * parts, 0);
+  binCounts_.assign(binCount * parts, 0);
   chunkEntries_.assign(parts, 0);
   std::vector<std::size_t> drawn(parts, 0), points(parts, 0);
   BinEntry* entries = entries_.reserve(n);
@@ -142,6 +143,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   parallelFor(parts, [&](unsigned t) {
     const auto [begin, end] = partOf(n, t, parts);
     std::uint32_t* tiles = &tileCounts_[tileCount * t];
+    std::uint32_t* binCounts = &binCounts_[binCount * t];
     BinEntry* out = entries + begin;
     DrawOrderEntry entry;
     SetUp s;
@@ -154,6 +156,12 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
       const PixelBox box = coveredPixels(s.setup, entry.path == DrawPath::Quad, frame, in.subpixelBits, in.maxPointSize);
       if (box.empty()) continue;
       ++tiles[tileOfRow[box.y0] + tileOfColumn[box.x0]];
+      const std::uint32_t bx0 = std::uint32_t(box.x0) >> columnBits, bx1 = std::uint32_t(box.x1) >> columnBits;
+      const std::uint32_t by1 = std::uint32_t(box.y1) >> rowBits;
+      for (std::uint32_t by = std::uint32_t(box.y0) >> rowBits; by <= by1; ++by) {
+        std::uint32_t* row = binCounts + std::size_t(by) * binsX;
+        for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
+      }
       if (shapeTexels) {
         keptRecords[kept] = s.record;
         writeShape(s.setup, in.mapping, &keptShapes[kept * shapeTexels]);
@@ -177,20 +185,43 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   }
   bins.quadPath = bins.drawn - bins.pointPath;
 
-  // 2. Where each chunk's records go, by tile; then each chunk sets its splats up once more
-  // (cheaper than storing 32 bytes a splat) and writes each record straight to its place.
+  // Where everything goes: each chunk's records by tile (prefix sums over (tile, chunk)), and
+  // each bin's list. The lists lie tile by tile, each tile's bins together (rows, then
+  // columns), so that a splat's entries, mostly in one or a few tiles, are stored close
+  // together, and so are the lists one workgroup reads.
   std::uint64_t records = 0;
   for (std::size_t tile = 0; tile < tileCount; ++tile)
     for (unsigned t = 0; t < parts; ++t)
       records += std::exchange(tileCounts_[tileCount * t + tile], std::uint32_t(std::min<std::uint64_t>(records, ~0u)));
-  if (records > PSPLAT_LIST_SLOT_MASK + 1u)
-    throw Error("the compute backend draws at most " + std::to_string(PSPLAT_LIST_SLOT_MASK + 1u) +
-                " splats that cover pixels in one frame, and this frame has " + std::to_string(records) +
-                "; draw fewer splats, or draw it with the raster backend (RenderSettings::backend = Backend::Raster)");
   bins.layout = layout;
-  bins.records = std::uint32_t(m);
+  bins.records = std::uint32_t(std::min<std::uint64_t>(records, ~0u));
+  bins.ranges.resize(2 * binCount);
+  bins.pixelEvaluations = 0;
+  bins.longestList = 0;
+  std::uint64_t total = 0;
+  const std::uint32_t tileBinsX = layout.tileWidth / binW, tileBinsY = layout.tileHeight / binH;
+  for (std::uint32_t ty = 0; ty < tilesY; ++ty)
+    for (std::uint32_t tx = 0; tx < tilesX; ++tx)
+      for (std::uint32_t by = ty * tileBinsY; by < std::min(binsY, (ty + 1) * tileBinsY); ++by)
+        for (std::uint32_t bx = tx * tileBinsX; bx < std::min(binsX, (tx + 1) * tileBinsX); ++bx) {
+          const std::size_t b = std::size_t(by) * binsX + bx;
+          std::uint64_t count = 0;
+          for (unsigned t = 0; t < parts; ++t) count += binCounts_[binCount * t + b];
+          bins.ranges[2 * b] = std::uint32_t(total);
+          bins.ranges[2 * b + 1] = std::uint32_t(count);
+          const std::uint64_t pixels = std::uint64_t(std::min(binW, layout.width - bx * binW)) *
+                                       std::min(binH, layout.height - by * binH);
+          bins.pixelEvaluations += pixels * count;
+          bins.longestList = std::uint32_t(std::max<std::uint64_t>(bins.longestList, count));
+          total += count;
+        }
+  bins.entries = total;
+  // The storage may refuse the frame here (TileStorage), before anything is written.
   gpu::TileSplat* outRecords = storage.records(m);
   glm::vec4* outShapes = shapeTexels ? storage.shapes(m * shapeTexels) : nullptr;
+  std::uint32_t* list = storage.list(total * layout.listWords());
+
+  // 2. Each chunk writes each record straight to its place, by tile.
   parallelFor(parts, [&](unsigned t) {
     std::uint32_t* next = &tileCounts_[tileCount * t];
     std::size_t begin = 0;
@@ -233,70 +264,49 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   bins.orderMs = msSince(orderStart);
   const auto binStart = Clock::now();
 
-  // 4. Per chunk of the draw order, its count per bin; prefix sums over (bin, chunk); each chunk
-  // writes its list entries where they put them.
-  parts = partsFor(m, 20000, int(threads));
-  binCounts_.assign(binCount * parts, 0);
-  auto inDrawOrder = [&](std::size_t i) -> const BinEntry& { return backwards ? entries[m - 1 - i] : entries[i]; };
-  parallelFor(parts, [&](unsigned t) {
-    const auto [begin, end] = partOf(m, t, parts);
-    std::uint32_t* binCounts = &binCounts_[binCount * t];
-    for (std::size_t i = begin; i < end; ++i) {
-      const BinEntry& e = inDrawOrder(i);
-      const std::uint32_t bx0 = std::uint32_t(e.x0) >> columnBits, bx1 = std::uint32_t(e.x1) >> columnBits;
-      const std::uint32_t by1 = std::uint32_t(e.y1) >> rowBits;
-      for (std::uint32_t by = std::uint32_t(e.y0) >> rowBits; by <= by1; ++by) {
-        std::uint32_t* row = binCounts + std::size_t(by) * binsX;
-        for (std::uint32_t bx = bx0; bx <= bx1; ++bx) ++row[bx];
-      }
+  // 4. The lists, in draw order: each thread walks every entry and writes those in its own
+  // band of bin rows (bands of about equal entries), from the start of each bin's range, so
+  // that no counting per chunk of the draw order is needed and every list keeps the draw order.
+  const unsigned bands = std::min<unsigned>(partsFor(total, 100000, int(threads)), binsY);
+  std::vector<std::uint32_t> bandRow(bands + 1, binsY);
+  {
+    std::vector<std::uint64_t> rowEntries(binsY, 0);
+    for (std::uint32_t by = 0; by < binsY; ++by)
+      for (std::uint32_t bx = 0; bx < binsX; ++bx) rowEntries[by] += bins.ranges[2 * (std::size_t(by) * binsX + bx) + 1];
+    std::uint64_t sum = 0;
+    unsigned band = 1;
+    bandRow[0] = 0;
+    for (std::uint32_t by = 0; by < binsY && band < bands; ++by) {
+      sum += rowEntries[by];
+      while (band < bands && sum * bands >= total * band) bandRow[band++] = by + 1;
     }
-  });
-  bins.ranges.resize(2 * binCount);
-  bins.pixelEvaluations = 0;
-  bins.longestList = 0;
-  std::uint64_t total = 0;
-  // The lists lie tile by tile, each tile's bins together (rows, then columns), so that a
-  // splat's entries, mostly in one or a few tiles, are stored close together, and so are the
-  // lists one workgroup reads.
-  const std::uint32_t tileBinsX = layout.tileWidth / binW, tileBinsY = layout.tileHeight / binH;
-  for (std::uint32_t ty = 0; ty < tilesY; ++ty)
-    for (std::uint32_t tx = 0; tx < tilesX; ++tx)
-      for (std::uint32_t by = ty * tileBinsY; by < std::min(binsY, (ty + 1) * tileBinsY); ++by)
-        for (std::uint32_t bx = tx * tileBinsX; bx < std::min(binsX, (tx + 1) * tileBinsX); ++bx) {
-          const std::size_t b = std::size_t(by) * binsX + bx;
-          const std::uint64_t first = total;
-          for (unsigned t = 0; t < parts; ++t)
-            total += std::exchange(binCounts_[binCount * t + b], std::uint32_t(total));
-          const std::uint32_t count = std::uint32_t(total - first);
-          bins.ranges[2 * b] = std::uint32_t(first);
-          bins.ranges[2 * b + 1] = count;
-          const std::uint64_t pixels = std::uint64_t(std::min(binW, layout.width - bx * binW)) *
-                                       std::min(binH, layout.height - by * binH);
-          bins.pixelEvaluations += pixels * count;
-          bins.longestList = std::max(bins.longestList, count);
-        }
-  if (total > 0xffffffffu)
-    throw Error("the compute backend's bin lists would hold " + std::to_string(total) +
-                " entries in one frame, more than 2^32; draw fewer or smaller splats, or draw it with the raster "
-                "backend (RenderSettings::backend = Backend::Raster)");
-  bins.entries = total;
-  std::uint32_t* list = storage.list(total);
-  parallelFor(parts, [&](unsigned t) {
-    const auto [begin, end] = partOf(m, t, parts);
-    std::uint32_t* next = &binCounts_[binCount * t];
-    for (std::size_t i = begin; i < end; ++i) {
-      const BinEntry& e = inDrawOrder(i);
+  }
+  const std::uint32_t words = layout.listWords();
+  parallelFor(bands, [&](unsigned band) {
+    const std::uint32_t rowLo = bandRow[band], rowHi = bandRow[band + 1];
+    if (rowLo >= rowHi) return;
+    std::uint32_t* next = &binCounts_[std::size_t(rowLo) * binsX];  // this band's bins: their next entry
+    for (std::uint32_t by = rowLo; by < rowHi; ++by)
+      for (std::uint32_t bx = 0; bx < binsX; ++bx) {
+        const std::size_t b = std::size_t(by) * binsX + bx;
+        binCounts_[b] = bins.ranges[2 * b];
+      }
+    for (std::size_t i = 0; i < m; ++i) {
+      const BinEntry& e = backwards ? entries[m - 1 - i] : entries[i];
+      const std::uint32_t y0 = e.y0, y1 = e.y1;
+      const std::uint32_t by0 = y0 >> rowBits, by1 = y1 >> rowBits;
+      if (by1 < rowLo || by0 >= rowHi) continue;
       const std::uint32_t slot = e.slot & kBinEntrySlot;
-      const std::uint32_t x0 = e.x0, x1 = e.x1, y0 = e.y0, y1 = e.y1;
-      const std::uint32_t bx0 = x0 >> columnBits, bx1 = x1 >> columnBits, by0 = y0 >> rowBits, by1 = y1 >> rowBits;
-      for (std::uint32_t by = by0; by <= by1; ++by) {
+      const std::uint32_t x0 = e.x0, x1 = e.x1;
+      const std::uint32_t bx0 = x0 >> columnBits, bx1 = x1 >> columnBits;
+      for (std::uint32_t by = std::max(by0, rowLo); by <= std::min(by1, rowHi - 1); ++by) {
         // The rows of this bin the splat covers, then per bin its columns.
         const std::uint32_t r0 = by == by0 ? y0 & (binH - 1) : 0, r1 = by == by1 ? y1 & (binH - 1) : binH - 1;
         const std::uint32_t rows = (r0 | (r1 << rowBits)) << (2 * columnBits);
-        std::uint32_t* row = next + std::size_t(by) * binsX;
+        std::uint32_t* row = next + std::size_t(by - rowLo) * binsX;
         for (std::uint32_t bx = bx0; bx <= bx1; ++bx) {
           const std::uint32_t c0 = bx == bx0 ? x0 & (binW - 1) : 0, c1 = bx == bx1 ? x1 & (binW - 1) : binW - 1;
-          list[row[bx]++] = slot | ((rows | c0 | (c1 << columnBits)) << PSPLAT_LIST_SLOT_BITS);
+          writeListEntry(list, row[bx]++, slot, rows | c0 | (c1 << columnBits), words);
         }
       }
     }

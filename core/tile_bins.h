@@ -8,15 +8,16 @@
 // Every pass streams through memory in order, on every core; none gathers the scene in depth
 // order (a random walk over all of it, which grew 57x from 1 M to 16 M splats here):
 //  1. In input order, in one chunk per thread: classify each splat as prepareDrawOrder does,
-//     set it up, find its pixels and count it in the screen tile of its first pixel.
+//     set it up, find its pixels and count it in the screen tile of its first pixel and in
+//     every bin it covers.
 //     Each splat with pixels gets a 20-byte sort entry (depth key, index, covered pixels).
 //  2. Prefix sums over (tile, chunk) give each chunk its records' places; again in input order,
 //     each chunk writes each record straight to its place, by tile: spheres set up once more
 //     (arithmetic is cheaper than storing 32 bytes a splat), ellipsoids copy what step 1 kept.
 //  3. The entries are radix sorted back to front (core/radix_sort.h); `under` walks them
 //     backwards, --show-k moves the splats at k last, xray puts the points first.
-//  4. In draw order, in chunks: count per bin; prefix sums give each chunk its place in each
-//     bin's list; each chunk writes its list entries there.
+//  4. In draw order: each thread writes the list entries of its own band of bin rows, from the
+//     start of each bin's range (step 1 counted every bin).
 // Every list keeps the draw order, and the result does not depend on the number of threads.
 #pragma once
 
@@ -71,7 +72,11 @@ struct BinLayout {
   std::uint32_t binsY() const { return (height + binHeight - 1) / binHeight; }
 };
 
-// Where the results go (the upload buffers, say), each asked for once its size is known.
+// Where the results go (the upload buffers, say), each asked for once its size is known: after
+// counting, with the TileBins' records, entries, ranges, longestList and drawn filled in, and
+// records first, so that a caller can refuse a frame too large there (the list slots of
+// PSPLAT_LIST_SLOT_BITS, 2^32 entries, its memory) before anything is allocated or written; it
+// refuses by throwing, and run() writes nothing more.
 struct TileStorage {
   std::function<gpu::TileSplat*(std::size_t records)> records;
   std::function<glm::vec4*(std::size_t texels)> shapes;  // ellipsoids' shape texels (compute_shared.h); asked for ellipsoids only
@@ -104,10 +109,10 @@ struct BinEntry {
 // Working storage kept between frames: it grows and never shrinks.
 class TileBinner {
  public:
-  // Order, set up, bin and write every splat of `in` on `threads` threads (0: all cores).
-  // Throws Error when a frame has more records than a list entry can name
-  // (PSPLAT_LIST_SLOT_BITS) or an image side over 65,535 pixels, before asking `storage` for
-  // anything.
+  // Order, set up, bin and write every splat of `in` on `threads` threads (0: all cores). What
+  // the lists can name is the storage's to check (TileStorage): ComputeSplatRenderer refuses
+  // there. Throws Error for an image side over 65,535 pixels or a scene of 2^30 splats or more,
+  // before asking `storage` for anything.
   void run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
            unsigned threads = 0);
   // Bytes of working storage per drawn splat kept between frames (the sort's two arrays).

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <psplat/scene.h>
 
 #include "tests/common/png_image.h"
 #include "tests/common/run_psplat.h"
@@ -23,7 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using psplat::test::Outcome;
-Outcome run(const std::string& args) { return psplat::test::runPsplat(args); }
+Outcome run(const std::string& args, const std::string& environment = "") {
+  return psplat::test::runPsplat(args, environment);
+}
 
 using CliTest = psplat::test::TempFolderTest;
 
@@ -127,6 +130,77 @@ TEST_F(CliTest, BenchSplitsTheComputePrepareIntoItsStages) {
     }
     EXPECT_LE(sum, c["prepare_ms"].get<double>()) << c.dump();
   }
+}
+
+// bench's peak memory per case (docs/performance.md, "Memory"): each case's own peak resident
+// memory, its scene included, in the table and the JSON. The larger case comes first: the second,
+// 900,000 splats fewer, reads at least those splats' bytes lower, which it can only where the
+// peak was reset between the cases and the first case's scene and renderer were freed.
+TEST_F(CliTest, BenchReportsEachCasesOwnPeakMemoryWithItsScene) {
+  const Outcome r = run("bench --backend compute --splats 1000000,100000 --diameters 2 --size 16x16 --repeat 1 --json " +
+                        path("peak.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("| of fill rate | peak MB |"), std::string::npos) << r.output;
+  const auto doc = nlohmann::json::parse(std::ifstream(path("peak.json")));
+  ASSERT_EQ(doc["cases"].size(), 2u);
+  for (const auto& c : doc["cases"]) ASSERT_TRUE(c.contains("peak_rss_bytes")) << c.dump();
+  if (doc["cases"][0]["peak_rss_bytes"].is_null())
+    GTEST_SKIP() << "this system cannot reset the peak resident memory (/proc/self/clear_refs): bench says n/a";
+  EXPECT_EQ(r.output.find("n/a"), std::string::npos) << "n/a only where unavailable: " << r.output;
+  std::vector<double> peak;
+  for (const auto& c : doc["cases"]) {
+    const double sceneBytes = c["splats"].get<double>() * sizeof(psplat::Splat);
+    peak.push_back(c["peak_rss_bytes"].get<double>());
+    EXPECT_GT(peak.back(), sceneBytes) << c.dump();
+    EXPECT_LT(peak.back(), 16e9) << c.dump();  // bytes, not kilobytes
+    // The table's column says the same in MB.
+    const std::string row = "| " + std::to_string(std::llround(peak.back() * 1e-6)) + " |\n";
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << r.output;
+  }
+  EXPECT_GT(peak[0] - peak[1], 900000.0 * sizeof(psplat::Splat)) << peak[0] << " then " << peak[1];
+}
+
+// A scene too large for the device, refused before anything is drawn: the engine's sentence
+// (how much it needs, in all and a splat; how much the device has; what to change), worded
+// with the program's flags, exit code 1, no output file. PSPLAT_DEVICE_MEMORY_LIMIT_MB makes the
+// device small enough for the checkerboard; a bad value of it is one sentence too.
+TEST_F(CliTest, AScenePastTheDevicesMemoryIsRefusedSayingWhatItNeedsAndWhatToChange) {
+  auto expectIn = [](const Outcome& r, const std::string& part) {
+    EXPECT_NE(r.output.find(part), std::string::npos) << "expected \"" << part << "\" in: " << r.output;
+  };
+  const std::string capped = "capped at 1.0 MB by the environment variable PSPLAT_DEVICE_MEMORY_LIMIT_MB; ";
+  Outcome r = run("render checkerboard --size 64x64 -o " + path("raster.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=1");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat render: the raster backend's scene needs ");
+  expectIn(r, " MB of device memory, 36.0 bytes a splat for its ");
+  expectIn(r, " splats (splat buffer ");
+  expectIn(r, "has 1.0 MB for them: the budget of its memory heap");
+  expectIn(r, capped + "draw fewer splats, or on a device with more memory\n");
+  EXPECT_FALSE(fs::exists(path("raster.png")));
+
+  r = run("render checkerboard --size 64x64 --backend compute -o " + path("compute.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=1");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat render: the compute backend's frame needs ");
+  expectIn(r, " splats drawn (");
+  expectIn(r, capped + "draw fewer or smaller splats, a smaller image, or with the raster backend (--backend raster)");
+  EXPECT_FALSE(fs::exists(path("compute.png")));
+
+  r = run("bench --splats 100000 --diameters 2 --size 64x64 --backend compute --repeat 1 --json " + path("b.json"),
+          "PSPLAT_DEVICE_MEMORY_LIMIT_MB=1");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat bench: the compute backend's frame needs ");
+  expectIn(r, " bytes a splat for its 100,000 splats drawn (");
+  EXPECT_FALSE(fs::exists(path("b.json")));
+
+  r = run("render checkerboard --size 64x64 -o " + path("bad.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=lots");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  expectIn(r, "psplat render: the environment variable PSPLAT_DEVICE_MEMORY_LIMIT_MB is \"lots\"; it must be a whole "
+              "number of megabytes (10^6 bytes), 1 to 10^9\n");
+  EXPECT_FALSE(fs::exists(path("bad.png")));
+
+  r = run("render checkerboard --size 64x64 -o " + path("fits.png"), "PSPLAT_DEVICE_MEMORY_LIMIT_MB=64");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(path("fits.png")));
 }
 
 // bench --scene: the measurement a side-by-side comparison needs (bench/vtk_compare.py): the
