@@ -18,7 +18,8 @@ namespace psplat::gpu {
 #define PSPLAT_SPEC_OUTPUT 6     // PSPLAT_OUTPUT_*: how the tile pass packs its pixels
 #define PSPLAT_SPEC_TILE_X 7     // tile width = workgroup width, pixels
 #define PSPLAT_SPEC_TILE_Y 8     // tile height
-#define PSPLAT_SPEC_BIN_WIDTH 9  // bin width (its height is PSPLAT_BIN_PIXELS / width)
+#define PSPLAT_SPEC_BIN_WIDTH 9  // bin width (its height is the bin's pixels / width)
+#define PSPLAT_SPEC_BIN_PIXELS 10  // pixels per bin: 8, 16, 32 or 64
 
 #define PSPLAT_COMPOSITE_OVER 0
 #define PSPLAT_COMPOSITE_XRAY 1
@@ -36,24 +37,30 @@ namespace psplat::gpu {
 #define PSPLAT_CBINDING_SPLATS 2        // texel buffer RGBA32UI: TileSplat[], by tile
 #define PSPLAT_CBINDING_SHAPES 3        // texel buffer RGBA32UI: ellipsoids' shape texels (one stand-in for spheres)
 #define PSPLAT_CBINDING_TILES 4         // per bin: first list entry, count
-#define PSPLAT_CBINDING_LIST 5          // texel buffer R32UI: per bin, its list entries in draw order
+#define PSPLAT_CBINDING_LIST 5          // texel buffer R32UI (8-pixel bins) or RG32UI: per bin, its entries in draw order
 #define PSPLAT_CBINDING_PIXELS 6        // the packed output image, rows tightly packed, row 0 at the top
 #define PSPLAT_CBINDING_SKIPPED 7       // under: per pixel, the list entries early termination skipped
 #define PSPLAT_CBINDING_ACCUMULATION 8  // per pixel float32 RGBA between passes (one record with one pass)
 #define PSPLAT_CBINDING_COUNT 9
 
-// Splats are binned per bin of PSPLAT_BIN_PIXELS pixels, a rectangle of binWidth x binHeight:
-// the width of llvmpipe's SIMD (8 lanes of 32 bits in 256 bits), whose lanes run 8 consecutive
-// invocations of a workgroup together and execute every entry of the list that any lane takes;
-// the tile pass maps each 8 consecutive invocations to one bin. A bin is exact: each of its
-// splats covers at least one of its pixels. docs/rendering.md measures the shapes.
-#define PSPLAT_BIN_PIXELS 8u
-#define PSPLAT_BIN_WIDTH 4u   // the default shape
+// Splats are binned per bin of 8, 16, 32 or 64 pixels (PSPLAT_SPEC_BIN_PIXELS), a rectangle of
+// binWidth x binHeight, both powers of two: by default the device's subgroup size clamped to
+// [8, 64] (engine/compute_renderer.h's binShapeForSubgroup), since a subgroup's lanes run
+// consecutive invocations of a workgroup together and execute every entry of the list that any
+// lane takes; the tile pass maps each bin's pixels to that many consecutive invocations. On
+// llvmpipe a subgroup is one SIMD vector, 8 lanes of 32 bits in 256 bits. A bin is exact: each
+// of its splats covers at least one of its pixels. docs/rendering.md measures the shapes.
+#define PSPLAT_BIN_PIXELS 8u  // the default: 4x2 (8x1 and 2x4 selectable); 16 is 4x4, 32 8x4, 64 8x8
+#define PSPLAT_BIN_WIDTH 4u   // the default shape of 8 pixels
 #define PSPLAT_BIN_HEIGHT 2u
+#define PSPLAT_BIN_PIXELS_MAX 64u
 
-// A list entry: the record's slot in its low PSPLAT_LIST_SLOT_BITS bits, and in the six above
-// them the rectangle of the bin's pixels the splat covers: its first and last column
-// (log2 binWidth bits each), then its first and last row (log2 binHeight bits each).
+// A list entry names the record's slot and the rectangle of the bin's pixels the splat covers:
+// its first and last column (log2 binWidth bits each), then its first and last row (log2
+// binHeight bits each), 2 log2(bin pixels) bits in all. Bins of PSPLAT_BIN_PIXELS: one 32-bit
+// word, the slot in its low PSPLAT_LIST_SLOT_BITS bits and the rectangle in the six above them
+// (an R32UI texel). Larger bins: two words, the slot, then the rectangle (an RG32UI texel).
+// core/tile_bins.h's writeListEntry writes both.
 #define PSPLAT_LIST_SLOT_BITS 26u
 #define PSPLAT_LIST_SLOT_MASK 0x3ffffffu
 

@@ -1,8 +1,8 @@
 // The compute backend's CPU side (no Vulkan): each drawn splat's float32 set-up, exactly as the
 // raster backend's vertex stage computes it (core/splat_math.glsl), the pixels the raster
 // backend's point sprite or quad covers (lavapipe's rules, core/raster_rules.h, which the
-// hardware model's vertex stage calls too), and the bins: per bin of PSPLAT_BIN_PIXELS pixels (a rectangle, one
-// SIMD vector of the tile pass), the splats that cover any of them, in draw order.
+// hardware model's vertex stage calls too), and the bins: per bin of 8 to 64 pixels (a rectangle, one
+// subgroup of the tile pass), the splats that cover any of them, in draw order.
 //
 // One call does it all on every core: each thread sets up a contiguous chunk of the draw
 // order and counts, per screen tile and per bin, what its chunk adds; prefix sums over the
@@ -50,21 +50,37 @@ struct TileInputs {
   float maxPointSize = 255.0f;
 };
 
-// The image, its bins and the tile pass's workgroups. binWidth x binHeight is
-// PSPLAT_BIN_PIXELS; tiles are whole numbers of bins.
+// The image, its bins and the tile pass's workgroups. binWidth x binHeight, powers of two, is the
+// bin's 8, 16, 32 or 64 pixels; tiles are whole numbers of bins.
 struct BinLayout {
   std::uint32_t width = 0, height = 0;
   std::uint32_t binWidth = PSPLAT_BIN_WIDTH, binHeight = PSPLAT_BIN_HEIGHT;
   std::uint32_t tileWidth = 8, tileHeight = 8;
   std::uint32_t binsX() const { return (width + binWidth - 1) / binWidth; }
   std::uint32_t binsY() const { return (height + binHeight - 1) / binHeight; }
+  std::uint32_t binPixels() const { return binWidth * binHeight; }
+  // 32-bit words per list entry (compute_shared.h): one in bins of PSPLAT_BIN_PIXELS, two in larger ones.
+  std::uint32_t listWords() const { return binPixels() > PSPLAT_BIN_PIXELS ? 2u : 1u; }
 };
+
+// Writes entry `at` of the bin lists (compute_shared.h's encoding, `words` = BinLayout::listWords()):
+// the record's `slot` and `rect`, the bin's pixels the splat covers: first column | last column
+// << log2 binWidth | first row << 2 log2 binWidth | last row << (2 log2 binWidth + log2 binHeight).
+inline void writeListEntry(std::uint32_t* list, std::size_t at, std::uint32_t slot, std::uint32_t rect,
+                           std::uint32_t words) {
+  if (words == 1) {
+    list[at] = slot | (rect << PSPLAT_LIST_SLOT_BITS);
+  } else {
+    list[2 * at] = slot;
+    list[2 * at + 1] = rect;
+  }
+}
 
 // Where the results go (the upload buffers, say), each asked for once its size is known.
 struct TileStorage {
   std::function<gpu::TileSplat*(std::size_t records)> records;
   std::function<glm::vec4*(std::size_t texels)> shapes;  // ellipsoids' shape texels (compute_shared.h); asked for ellipsoids only
-  std::function<std::uint32_t*(std::size_t entries)> list;
+  std::function<std::uint32_t*(std::size_t words)> list;  // entries x BinLayout::listWords() words
 };
 
 struct TileBins {
