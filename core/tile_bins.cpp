@@ -163,13 +163,14 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   bins.entries = total;
   gpu::TileSplat* outRecords = storage.records(records);
   glm::vec4* outShapes = shapeTexels ? storage.shapes(records * shapeTexels) : nullptr;
-  std::uint32_t* list = storage.list(total);
+  std::uint32_t* list = storage.list(total * layout.listWords());
 
   // 3. Each chunk writes its records and list entries where the prefix sums put them.
   parallelFor(threads, [&](unsigned t) {
     const auto [begin, end] = partOf(n, t, threads);
     std::uint32_t* tiles = &tileCounts_[tileCount * t];
     std::uint32_t* next = &binCounts_[binCount * t];
+    const std::uint32_t words = layout.listWords();
     for (std::size_t i = begin; i < end; ++i) {
       const PixelBox b = covered_[i];
       if (b.empty()) continue;
@@ -186,7 +187,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
         std::uint32_t* row = next + std::size_t(by) * binsX;
         for (std::uint32_t bx = bx0; bx <= bx1; ++bx) {
           const std::uint32_t c0 = bx == bx0 ? x0 & (binW - 1) : 0, c1 = bx == bx1 ? x1 & (binW - 1) : binW - 1;
-          list[row[bx]++] = slot | ((rows | c0 | (c1 << columnBits)) << PSPLAT_LIST_SLOT_BITS);
+          writeListEntry(list, row[bx]++, slot, rows | c0 | (c1 << columnBits), words);
         }
       }
     }
