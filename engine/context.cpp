@@ -260,7 +260,11 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
 void Context::loadDevice(VmaAllocator hostAllocator) {
   vk_.loadDevice(device_);
   vk_.GetDeviceQueue(device_, queueFamily_, 0, &queue_);
-  vk_.GetPhysicalDeviceProperties(physicalDevice_, &properties_);
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+  vk_.GetPhysicalDeviceProperties2(physicalDevice_, &properties);
+  properties_ = properties.properties;
+  subgroupSize_ = subgroup.subgroupSize;
   vk_.GetPhysicalDeviceMemoryProperties(physicalDevice_, &memoryProperties_);
   if (hostAllocator) {
     allocator_ = hostAllocator;

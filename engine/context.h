@@ -85,6 +85,9 @@ class Context {
   const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memoryProperties_; }
   std::string deviceName() const { return properties_.deviceName; }
   float maxPointSize() const { return properties_.limits.pointSizeRange[1]; }
+  // VkPhysicalDeviceSubgroupProperties::subgroupSize (Vulkan 1.1): how many invocations run
+  // together; the compute backend's bins follow it (compute_renderer.h's binShapeForSubgroup).
+  std::uint32_t subgroupSize() const { return subgroupSize_; }
 
   // Validation-layer messages (warnings and errors) recorded so far; a message is a bug.
   std::vector<std::string> validationMessages() const;
@@ -107,6 +110,7 @@ class Context {
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queueFamily_ = 0;
   VkPhysicalDeviceProperties properties_{};
+  std::uint32_t subgroupSize_ = 0;
   VkPhysicalDeviceMemoryProperties memoryProperties_{};
   mutable std::mutex messagesMutex_;
   std::vector<std::string> messages_;

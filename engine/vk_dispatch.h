@@ -18,6 +18,7 @@
   X(DestroyInstance)                          \
   X(EnumeratePhysicalDevices)                 \
   X(GetPhysicalDeviceProperties)              \
+  X(GetPhysicalDeviceProperties2)             \
   X(GetPhysicalDeviceFeatures2)               \
   X(GetPhysicalDeviceFormatProperties)        \
   X(GetPhysicalDeviceMemoryProperties)        \
