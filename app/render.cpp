@@ -18,6 +18,7 @@ RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options)
   s.spheres = options.spheres;
   s.backend = options.backend.value_or(scene.backend);
   s.tileSize = options.tileSize;
+  s.binPixels = options.binPixels;
   s.binWidth = options.binWidth;
   return s;
 }

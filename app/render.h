@@ -25,6 +25,7 @@ struct RenderOptions {
   double filterScale = 1.0;  // see PrimitiveSettings::filterScale
   bool spheres = false;      // see PrimitiveSettings::spheres
   int tileSize = 0;          // see RenderSettings::tileSize
+  int binPixels = 0;         // see RenderSettings::binPixels
   int binWidth = 0;          // see RenderSettings::binWidth
 };
 

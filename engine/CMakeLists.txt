@@ -21,6 +21,7 @@ add_library(psplat_engine STATIC
   renderer_parts.cpp
   splat_renderer.cpp
   splat_scene.cpp
+  compute_bins.cpp
   compute_renderer.cpp
   compute_scene.cpp
   api.cpp

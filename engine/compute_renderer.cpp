@@ -32,19 +32,22 @@ std::size_t outputBytesPerPixel(std::uint32_t output) {
   return output == PSPLAT_OUTPUT_RGBA8 ? 4 : output == PSPLAT_OUTPUT_RGBA32F ? 16 : 8;
 }
 
-// The texel format of a binding read through a texel buffer, or UNDEFINED for a storage buffer.
-VkFormat texelFormat(std::uint32_t binding) {
+// The texel format of a binding read through a texel buffer, or UNDEFINED for a storage buffer;
+// the list's entries are `listWords` 32-bit words (BinLayout::listWords).
+VkFormat texelFormat(std::uint32_t binding, std::uint32_t listWords = 1) {
   switch (binding) {
     case PSPLAT_CBINDING_FOOTPRINT: return VK_FORMAT_R32G32_SFLOAT;
     case PSPLAT_CBINDING_SPLATS: return VK_FORMAT_R32G32B32A32_UINT;
     case PSPLAT_CBINDING_SHAPES: return VK_FORMAT_R32G32B32A32_UINT;
-    case PSPLAT_CBINDING_LIST: return VK_FORMAT_R32_UINT;
+    case PSPLAT_CBINDING_LIST: return listWords == 1 ? VK_FORMAT_R32_UINT : VK_FORMAT_R32G32_UINT;
     default: return VK_FORMAT_UNDEFINED;
   }
 }
 
 std::size_t texelBytes(VkFormat format) {
-  return format == VK_FORMAT_R32G32B32A32_UINT ? 16 : format == VK_FORMAT_R32G32_SFLOAT ? 8 : 4;
+  return format == VK_FORMAT_R32G32B32A32_UINT                                   ? 16
+         : format == VK_FORMAT_R32G32_SFLOAT || format == VK_FORMAT_R32G32_UINT ? 8
+                                                                                : 4;
 }
 
 VkDescriptorType descriptorType(std::uint32_t binding) {
@@ -184,7 +187,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   FrameSlot& slot = slots_[frame_];
   slot.prepared = false;
   if (settings.lutEntries < 2) throw Error("the footprint table needs at least 2 entries");
-  binLayout(settings, {1, 1});  // its refusals of a bad tile size or bin width
+  binLayout(settings, {1, 1});  // its refusals of a bad tile size or bin
   if (image.width == 0 || image.height == 0)
     throw Error("the image size is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                 "; both sides must be at least one pixel");
@@ -233,6 +236,8 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   const BinLayout layout = binLayout(settings, slot.extent);
   slot.tileWidth = layout.tileWidth;
   slot.tileHeight = layout.tileHeight;
+  if (layout.listWords() != slot.listWords) slot.descriptorsDirty = true;  // the list's texel format
+  slot.listWords = layout.listWords();
   TileStorage storage;
   std::uint64_t uploaded = 0;
   storage.records = [&](std::size_t records) {
@@ -245,9 +250,9 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
     ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, texels * sizeof(glm::vec4), "ellipsoid set-up buffer");
     return static_cast<glm::vec4*>(slot.buffers[PSPLAT_CBINDING_SHAPES].mapped);
   };
-  storage.list = [&](std::size_t entries) {
-    uploaded += entries * sizeof(std::uint32_t);
-    ensureBuffer(slot, PSPLAT_CBINDING_LIST, entries * sizeof(std::uint32_t), "bin lists");
+  storage.list = [&](std::size_t words) {
+    uploaded += words * sizeof(std::uint32_t);
+    ensureBuffer(slot, PSPLAT_CBINDING_LIST, words * sizeof(std::uint32_t), "bin lists");
     return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
   };
   binner_.run(in, layout, storage, bins_);
@@ -281,6 +286,8 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
                 ((slot.extent.height + slot.tileHeight - 1) / slot.tileHeight);
   stats.tileEntries = bins_.entries;
   stats.pixelEvaluations = bins_.pixelEvaluations;
+  stats.binWidth = layout.binWidth;
+  stats.binHeight = layout.binHeight;
   stats.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   slot.stats = stats;
   writeDescriptors(slot);
@@ -292,42 +299,24 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   return stats;
 }
 
-BinLayout ComputeSplatRenderer::binLayout(const RenderSettings& settings, VkExtent2D extent) {
-  if (settings.tileSize < 0 || settings.tileSize > 32)
-    throw Error("the compute backend's tile size is " + std::to_string(settings.tileSize) +
-                " pixels; it must be 1 to 32 (or 0 for the default)");
-  if (settings.binWidth != 0 && settings.binWidth != 2 && settings.binWidth != 4 && settings.binWidth != 8)
-    throw Error("the compute backend's bin width is " + std::to_string(settings.binWidth) +
-                " pixels; it must be 8, 4 or 2 (or 0 for the default, " + std::to_string(PSPLAT_BIN_WIDTH) + ")");
-  BinLayout layout;
-  layout.width = extent.width;
-  layout.height = extent.height;
-  layout.binWidth = settings.binWidth ? std::uint32_t(settings.binWidth) : PSPLAT_BIN_WIDTH;
-  layout.binHeight = PSPLAT_BIN_PIXELS / layout.binWidth;
-  // The tile is the requested side rounded up to whole bins.
-  const std::uint32_t side = std::uint32_t(settings.tileSize ? settings.tileSize : kDefaultTileSize);
-  layout.tileWidth = (side + layout.binWidth - 1) / layout.binWidth * layout.binWidth;
-  layout.tileHeight = (side + layout.binHeight - 1) / layout.binHeight * layout.binHeight;
-  return layout;
-}
-
 ComputeSplatRenderer::PipelineKey ComputeSplatRenderer::pipelineKey(const RenderSettings& settings,
                                                                     bool ellipsoids) const {
   const BinLayout layout = binLayout(settings, {1, 1});
   const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   return {std::uint32_t(settings.kernel), std::uint32_t(settings.aa), std::uint32_t(settings.footprint), shape,
-          std::uint32_t(settings.composite), output_, layout.tileWidth, layout.tileHeight, layout.binWidth};
+          std::uint32_t(settings.composite), output_, layout.tileWidth, layout.tileHeight, layout.binWidth,
+          layout.binPixels()};
 }
 
 VkPipeline ComputeSplatRenderer::ensurePipeline(const RenderSettings& settings, bool ellipsoids) {
   const PipelineKey key = pipelineKey(settings, ellipsoids);
   if (auto it = tilePipelines_.find(key); it != tilePipelines_.end()) return it->second.get();
-  const VkSpecializationMapEntry entries[9] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
-                                               {PSPLAT_SPEC_FOOTPRINT, 8, 4},  {PSPLAT_SPEC_SHAPE, 12, 4},
-                                               {PSPLAT_SPEC_COMPOSITE, 16, 4}, {PSPLAT_SPEC_OUTPUT, 20, 4},
-                                               {PSPLAT_SPEC_TILE_X, 24, 4},    {PSPLAT_SPEC_TILE_Y, 28, 4},
-                                               {PSPLAT_SPEC_BIN_WIDTH, 32, 4}};
-  const VkSpecializationInfo spec{9, entries, sizeof(key), key.data()};
+  const VkSpecializationMapEntry entries[10] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
+                                                {PSPLAT_SPEC_FOOTPRINT, 8, 4},  {PSPLAT_SPEC_SHAPE, 12, 4},
+                                                {PSPLAT_SPEC_COMPOSITE, 16, 4}, {PSPLAT_SPEC_OUTPUT, 20, 4},
+                                                {PSPLAT_SPEC_TILE_X, 24, 4},    {PSPLAT_SPEC_TILE_Y, 28, 4},
+                                                {PSPLAT_SPEC_BIN_WIDTH, 32, 4}, {PSPLAT_SPEC_BIN_PIXELS, 36, 4}};
+  const VkSpecializationInfo spec{10, entries, sizeof(key), key.data()};
   return tilePipelines_.emplace(key, createComputePipeline(ctx_, layout_.get(), tileShader_.get(), spec))
       .first->second.get();
 }
@@ -353,7 +342,7 @@ void ComputeSplatRenderer::writeDescriptors(FrameSlot& slot) {
     writes[b].dstBinding = b;
     writes[b].descriptorCount = 1;
     writes[b].descriptorType = descriptorType(b);
-    const VkFormat format = texelFormat(b);
+    const VkFormat format = texelFormat(b, slot.listWords);
     if (format == VK_FORMAT_UNDEFINED) {
       infos[b] = {slot.buffers[b].buffer.get(), 0, VK_WHOLE_SIZE};
       writes[b].pBufferInfo = &infos[b];

@@ -2,7 +2,8 @@
 // and footprint coordinate, the same kernels, AA schemes, footprint mappings and draw order),
 // drawn by a compute pass instead of the rasterizer. The CPU culls and sorts (core/draw_order.h),
 // computes each splat's float32 set-up and the pixels the raster backend would cover, and bins
-// the splats per bin of 8 pixels (4x2) in draw order (core/tile_bins.h); the tile pass, one
+// the splats per bin of the device's subgroup size (8 to 64 pixels; 4x2 on lavapipe) in draw
+// order (core/tile_bins.h); the tile pass, one
 // workgroup per screen tile and one invocation per pixel, walks its bin's list, accumulates in
 // float32 registers (core/composite.glsl) and writes each pixel once, rounded to the target's
 // format once. docs/rendering.md ("The compute backend") says why and what it measured.
@@ -25,6 +26,21 @@
 #include <psplat/scene.h>
 
 namespace psplat {
+
+// A bin's shape in pixels (core/tile_bins.h's BinLayout::binWidth x binHeight).
+struct BinShape {
+  std::uint32_t width = PSPLAT_BIN_WIDTH, height = PSPLAT_BIN_HEIGHT;
+  std::uint32_t pixels() const { return width * height; }
+  bool operator==(const BinShape&) const = default;
+};
+// The default bin of a device whose subgroups run `subgroupSize` invocations together
+// (Context::subgroupSize): that many pixels, clamped to [8, 64] and rounded down to a power of
+// two, in the shape 4x2 (8), 4x4 (16), 8x4 (32) or 8x8 (64).
+BinShape binShapeForSubgroup(std::uint32_t subgroupSize);
+// The bins `settings` asks for (RenderSettings::binPixels and binWidth; 0: the device's default
+// of `subgroupSize`, the bin size's default shape). Throws Error with one sentence naming a
+// value the compute backend cannot draw.
+BinShape binShapeFor(const RenderSettings& settings, std::uint32_t subgroupSize);
 
 class ComputeSplatRenderer {
  public:
@@ -118,14 +134,16 @@ class ComputeSplatRenderer {
     gpu::FrameParams params{};
     VkExtent2D extent{0, 0};
     std::uint32_t tileWidth = 8, tileHeight = 8, passes = 1;
+    std::uint32_t listWords = 1;  // of a list entry (BinLayout::listWords): the list view's format
     VkPipeline pipeline = VK_NULL_HANDLE;
     FrameStats stats;
     // The key of the slot's last prepared frame (empty: none), to recognise one that needs no
     // new work.
     FrameKey key;
   };
-  using PipelineKey = std::array<std::uint32_t, 9>;
-  static BinLayout binLayout(const RenderSettings& settings, VkExtent2D extent);
+  using PipelineKey = std::array<std::uint32_t, 10>;
+  // The bins and tiles (compute_bins.cpp); throws Error for a tile size or bin it cannot draw.
+  BinLayout binLayout(const RenderSettings& settings, VkExtent2D extent) const;
   static MemoryUse memoryUse(std::uint32_t binding);
   PipelineKey pipelineKey(const RenderSettings& settings, bool ellipsoids) const;
   VkPipeline ensurePipeline(const RenderSettings& settings, bool ellipsoids);

@@ -8,7 +8,7 @@
 namespace psplat {
 
 // A new field changes what a frame draws: add it to settingsWords or primitiveSettings.
-static_assert(sizeof(RenderSettings) == 48, "RenderSettings changed: key frames on the new field");
+static_assert(sizeof(RenderSettings) == 56, "RenderSettings changed: key frames on the new field");
 
 PrimitiveSettings primitiveSettings(const RenderSettings& s) {
   return {s.aa, s.footprint, s.kernel, s.filterScale, s.spheres};
@@ -16,7 +16,7 @@ PrimitiveSettings primitiveSettings(const RenderSettings& s) {
 
 std::array<std::uint64_t, 4> settingsWords(const RenderSettings& s) {
   return {std::uint64_t(std::uint32_t(s.lutEntries)), std::uint64_t(s.backend), std::uint64_t(std::uint32_t(s.tileSize)),
-          std::uint64_t(std::uint32_t(s.binWidth))};
+          std::uint64_t(std::uint32_t(s.binWidth)) | std::uint64_t(std::uint32_t(s.binPixels)) << 32};
 }
 
 FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx, std::uint64_t revision,

@@ -1,11 +1,11 @@
 #version 450
 // The compute backend's tile pass: one workgroup per screen tile, one invocation per pixel. Each
-// pixel walks its bin's list (the splats that cover some pixel of its bin of PSPLAT_BIN_PIXELS)
-// in draw order, shades the pixels the raster backend's sprite or quad covers with splat.frag's
-// arithmetic (core/splat_math.glsl's footprint coordinate, the footprint table, premultiplied
-// colour), accumulates in float32 registers (core/composite.glsl), and is written once,
-// rounded to the target's format once. The CPU computed each splat's set-up as splat.vert does
-// (core/tile_bins.h).
+// pixel walks its bin's list (the splats that cover some pixel of its bin of kBinPixels, the
+// device's subgroup size by default) in draw order, shades the pixels the raster backend's
+// sprite or quad covers with splat.frag's arithmetic (core/splat_math.glsl's footprint
+// coordinate, the footprint table, premultiplied colour), accumulates in float32 registers
+// (core/composite.glsl), and is written once, rounded to the target's format once. The CPU
+// computed each splat's set-up as splat.vert does (core/tile_bins.h).
 #extension GL_GOOGLE_include_directive : require
 #include "splat_common.glsl"
 #include "core/compute_shared.h"
@@ -13,8 +13,10 @@
 layout(constant_id = PSPLAT_SPEC_COMPOSITE) const uint kComposite = PSPLAT_COMPOSITE_OVER;
 layout(constant_id = PSPLAT_SPEC_OUTPUT) const uint kOutput = PSPLAT_OUTPUT_RGBA8;
 layout(constant_id = PSPLAT_SPEC_BIN_WIDTH) const uint kBinWidth = PSPLAT_BIN_WIDTH;
+layout(constant_id = PSPLAT_SPEC_BIN_PIXELS) const uint kBinPixels = PSPLAT_BIN_PIXELS;
 layout(local_size_x_id = PSPLAT_SPEC_TILE_X, local_size_y_id = PSPLAT_SPEC_TILE_Y) in;
-const uint kBinHeight = PSPLAT_BIN_PIXELS / kBinWidth;
+const uint kBinHeight = kBinPixels / kBinWidth;
+const bool kTwoWordEntries = kBinPixels > PSPLAT_BIN_PIXELS;  // compute_shared.h's list entries
 
 layout(set = 0, binding = PSPLAT_CBINDING_FOOTPRINT) uniform samplerBuffer table;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_PARAMS) readonly buffer Params { ComputeParams params; };
@@ -40,10 +42,10 @@ float sampleFootprint(float u) {
 }
 
 void main() {
-  // Each PSPLAT_BIN_PIXELS consecutive invocations (one SIMD vector on llvmpipe) are one bin's
-  // pixels, row by row; the tile's bins are row by row too.
+  // Each kBinPixels consecutive invocations (one subgroup by default: on llvmpipe one SIMD
+  // vector) are one bin's pixels, row by row; the tile's bins are row by row too.
   const uint local = gl_LocalInvocationIndex;
-  const uint lane = local % PSPLAT_BIN_PIXELS, binInTile = local / PSPLAT_BIN_PIXELS;
+  const uint lane = local % kBinPixels, binInTile = local / kBinPixels;
   const uint binsPerTileRow = gl_WorkGroupSize.x / kBinWidth;
   const uint column = lane % kBinWidth, row = lane / kBinWidth;
   const uint binX = gl_WorkGroupID.x * binsPerTileRow + binInTile % binsPerTileRow;
@@ -74,14 +76,15 @@ void main() {
   uint i = 0u;
   for (; i < count; ++i) {
     if (kComposite == PSPLAT_COMPOSITE_UNDER && terminated(acc)) break;
-    const uint entry = texelFetch(list, int(first + i)).x;
-    const uint rect = entry >> PSPLAT_LIST_SLOT_BITS;
+    // One word (slot and rectangle) or, in bins over 8 pixels, two (slot, rectangle).
+    const uvec2 entry = texelFetch(list, int(first + i)).xy;
+    const uint rect = kTwoWordEntries ? entry.y : entry.x >> PSPLAT_LIST_SLOT_BITS;
     if (column < (rect & columnMask) || column > ((rect >> columnBits) & columnMask)) continue;
     if (kBinHeight > 1u) {
       const uint rows = rect >> (2u * columnBits);
       if (row < (rows & rowMask) || row > ((rows >> rowBits) & rowMask)) continue;
     }
-    const int n = int(entry & PSPLAT_LIST_SLOT_MASK);
+    const int n = int(kTwoWordEntries ? entry.x : entry.x & PSPLAT_LIST_SLOT_MASK);
     const vec4 head = uintBitsToFloat(texelFetch(splats, 2 * n));
     SplatSetup setup = emptySetup();
     setup.center = head.xy;

@@ -25,7 +25,11 @@ struct RenderSettings {
   bool showK = false;        // draw the splats at depth k black (the paper's line at k)
   Backend backend = Backend::Raster;  // the headless and one-call paths choose the renderer by it
   int tileSize = 0;          // compute backend: tile side in pixels; 0: its default (8)
-  int binWidth = 0;          // compute backend: bin width 8, 4 or 2 pixels; 0: the default (4)
+  // Compute backend: pixels per bin, 8, 16, 32 or 64; 0: the device's subgroup size clamped to
+  // [8, 64] (8 on lavapipe). Its default shape is 4x2, 4x4, 8x4 or 8x8; binWidth 8, 4 or 2 makes
+  // it that wide (binPixels / binWidth high), 0 keeps the default shape.
+  int binPixels = 0;
+  int binWidth = 0;
 };
 
 struct FrameStats {
@@ -42,6 +46,7 @@ struct FrameStats {
   std::size_t tiles = 0;                 // compute: screen tiles, one workgroup each
   std::size_t tileEntries = 0;           // compute: entries of all tiles' splat lists
   std::uint64_t pixelEvaluations = 0;    // compute: list entries times the tile's pixels
+  std::uint32_t binWidth = 0, binHeight = 0;  // compute: the bins' shape, pixels
   std::uint64_t skippedEvaluations = 0;  // compute, Composite::Under: skipped by early termination
   bool reusedPrepare = false;            // the camera, settings and scene revision were the last frame's
   std::uint64_t bytesUploaded = 0;       // host-written bytes this frame (splats, shapes, order, tiles)
