@@ -21,6 +21,7 @@ struct SplatThroughput {
   double frameMs = 0.0;           // one frame, prepare to fence, on its own clock; median over the frames
   // The compute backend's prepare by stage (FrameStats::orderMs, setupMs, binMs), medians.
   double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
+  std::uint32_t binWidth = 0, binHeight = 0;  // the compute backend's bins (FrameStats::binWidth, binHeight)
   double splatsPerSecond = 0.0;
   double fragmentsPerSecond = 0.0;  // fragments shaded: the covered square of each point sprite
 };

@@ -23,6 +23,7 @@ int runBench(int argc, char** argv) {
   std::vector<FootprintMode> mappings;
   std::vector<Backend> backends;  // empty: not given (raster, or --scene's own)
   int tileSize = 0, binWidth = 0;
+  std::vector<int> binSizes;  // empty: not given (the device's)
   std::optional<KernelType> kernelFlag;
   int repeat = 5;
   std::string jsonPath, scenePath;
@@ -58,12 +59,14 @@ int runBench(int argc, char** argv) {
   addValueOption(app, "--tile", "N", "compute backend: tile side in pixels (default: 8)",
                  [&](const std::string& v) { tileSize = int(parseInteger(v, "--tile", 1, 32)); });
   addValueOption(app, "--bin-width", "W",
-                 "compute backend: bin width in pixels, 8, 4 or 2; its height is 8 / W (default: 4)",
+                 "compute backend: bin width in pixels, 8, 4 or 2; its height is the bin's pixels / W (default: "
+                 "4 in bins of 8 or 16 pixels, 8 in bins of 32 or 64)",
                  [&](const std::string& v) {
                    binWidth = int(parseInteger(v, "--bin-width", 2, 8));
                    if (binWidth != 2 && binWidth != 4 && binWidth != 8)
                      throw UsageError("--bin-width is " + v + "; it must be 8, 4 or 2");
                  });
+  addBinPixelsFlag(app, binSizes);
   addEngineFlags(app, format, contextOptions);
   if (const auto done = command.parse(argc, argv)) return *done;
 
@@ -88,6 +91,12 @@ int runBench(int argc, char** argv) {
     if (schemes.empty()) schemes = {AAMode::None};
     if (mappings.empty()) mappings = {FootprintMode::Plane};
     if (backends.empty()) backends = {Backend::Raster};
+    if (binSizes.empty()) binSizes = {0};
+    // The cases of one scene side by side: each backend, the compute backend at each bin size.
+    std::vector<std::pair<Backend, int>> runs;
+    for (Backend backend : backends)
+      if (backend == Backend::Raster) runs.push_back({backend, 0});
+      else for (int pixels : binSizes) runs.push_back({backend, pixels});
     const ImageSize size = sizeFlag.value_or(ImageSize{512, 512});
     const Composite composite = compositeFlag.value_or(Composite::Over);
     const KernelType kernel = kernelFlag.value_or(KernelType::Gaussian);
@@ -107,17 +116,19 @@ int runBench(int argc, char** argv) {
     settings.footprint = mappings.front();
     settings.tileSize = tileSize;
     settings.binWidth = binWidth;
-    for (Backend backend : backends) {  // each backend's pipelines compile outside the timing
+    for (const auto& [backend, pixels] : runs) {  // each case's pipelines compile outside the timing
       settings.backend = backend;
+      settings.binPixels = pixels;
       measureSplats(*ctx, sceneFor(counts.front(), diameters.front()), settings, format, 1);
     }
     const FillThroughput fill = measureFill(*ctx, format, {size.width, size.height}, 20 * repeat);
-    std::printf("device: %s, target %ux%u %s, composite %s, kernel %s, %d timed frames per case%s%s\n\n",
-                ctx->deviceName().c_str(), size.width, size.height, toString(format), toString(composite),
-                toString(kernel), repeat, timedScene ? ", scene " : "", timedScene ? timedScene->name.c_str() : "");
+    std::printf("device: %s (subgroup size %u), target %ux%u %s, composite %s, kernel %s, %d timed frames per "
+                "case%s%s\n\n",
+                ctx->deviceName().c_str(), ctx->subgroupSize(), size.width, size.height, toString(format),
+                toString(composite), toString(kernel), repeat, timedScene ? ", scene " : "", timedScene ? timedScene->name.c_str() : "");
     std::printf("| backend | aa | footprint | splats | diameter px | prepare ms | draw ms | Msplats/s | Mfragments/s | of fill rate |\n");
     std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
-    const std::size_t cases = schemes.size() * mappings.size() * counts.size() * diameters.size() * backends.size();
+    const std::size_t cases = schemes.size() * mappings.size() * counts.size() * diameters.size() * runs.size();
     std::size_t done = 0;
     for (AAMode aa : schemes)
       for (FootprintMode mapping : mappings)
@@ -125,7 +136,7 @@ int runBench(int argc, char** argv) {
           for (double diameter : diameters) {
             // The backends side by side on one scene, in one run.
             const Scene scene = sceneFor(count, diameter);
-            for (Backend backend : backends) {
+            for (const auto& [backend, pixels] : runs) {
               ++done;
               if (timedScene)
                 std::fprintf(stderr, "psplat bench: case %zu of %zu: %s %s %s, %s...\n", done, cases, toString(backend),
@@ -136,18 +147,24 @@ int runBench(int argc, char** argv) {
               settings.aa = aa;
               settings.footprint = mapping;
               settings.backend = backend;
+              settings.binPixels = pixels;
               const SplatThroughput t = measureSplats(*ctx, scene, settings, format, repeat);
+              // The compute backend's row names its bins: "compute 4x2".
+              const std::string bins = std::to_string(t.binWidth) + "x" + std::to_string(t.binHeight);
+              const std::string name = backend == Backend::Compute ? "compute " + bins : toString(backend);
               nlohmann::json row = {{"backend", toString(backend)}, {"aa", toString(aa)}, {"footprint", toString(mapping)},
                                     {"splats", count}, {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs},
                                     {"frame_ms", t.frameMs}, {"splats_per_s", t.splatsPerSecond}};
-              if (backend == Backend::Compute)
+              if (backend == Backend::Compute) {
                 row["prepare_stages_ms"] = {{"order", t.orderMs}, {"setup", t.setupMs}, {"bin", t.binMs}};
+                row["bin"] = bins;
+              }
               if (timedScene) {
                 // A scene's footprints have no one diameter: no fragment count.
-                std::printf("| %s | %s | %s | %.0f | scene | %.1f | %.1f | %.2f | | |\n", toString(backend), toString(aa),
+                std::printf("| %s | %s | %s | %.0f | scene | %.1f | %.1f | %.2f | | |\n", name.c_str(), toString(aa),
                             toString(mapping), count, t.prepareMs, t.drawMs, t.splatsPerSecond * 1e-6);
               } else {
-                std::printf("| %s | %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", toString(backend),
+                std::printf("| %s | %s | %s | %.0f | %g | %.1f | %.1f | %.2f | %.1f | %.1f%% |\n", name.c_str(),
                             toString(aa), toString(mapping), count, diameter, t.prepareMs, t.drawMs,
                             t.splatsPerSecond * 1e-6, t.fragmentsPerSecond * 1e-6,
                             100.0 * t.fragmentsPerSecond / fill.fragmentsPerSecond);
@@ -162,7 +179,8 @@ int runBench(int argc, char** argv) {
                 fill.fragmentsPerSecond * 1e-6);
     if (reportValidation(*ctx, "bench")) return 3;
     if (!jsonPath.empty()) {
-      nlohmann::json doc = {{"device", ctx->deviceName()}, {"width", size.width}, {"height", size.height},
+      nlohmann::json doc = {{"device", ctx->deviceName()}, {"subgroup_size", ctx->subgroupSize()},
+                            {"width", size.width}, {"height", size.height},
                             {"format", toString(format)}, {"composite", toString(composite)}, {"kernel", toString(kernel)},
                             {"repeat", repeat},
                             {"fill_fragments_per_s", fill.fragmentsPerSecond}, {"cases", results}};

@@ -37,6 +37,34 @@ void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& pu
                  });
 }
 
+namespace {
+
+int parseBinPixels(const std::string& text) {
+  const long pixels = parseInteger(text, "--bin-pixels", 0, 1L << 20);
+  if (pixels != 8 && pixels != 16 && pixels != 32 && pixels != 64)
+    throw UsageError("--bin-pixels is " + text + "; it must be 8, 16, 32 or 64");
+  return int(pixels);
+}
+
+const char* const kBinPixelsHelp =
+    "compute backend: pixels per bin, 8 (4x2), 16 (4x4), 32 (8x4) or 64 (8x8); --bin-width W makes it W wide "
+    "(default: the device's subgroup size clamped to [8, 64], 8 on lavapipe)";
+
+}  // namespace
+
+void addBinPixelsFlag(CLI::App& app, int& binPixels) {
+  addValueOption(app, "--bin-pixels", "N", kBinPixelsHelp,
+                 [&binPixels](const std::string& v) { binPixels = parseBinPixels(v); });
+}
+
+void addBinPixelsFlag(CLI::App& app, std::vector<int>& list) {
+  addValueOption(app, "--bin-pixels", "N,N,...", std::string("a comma list, each timed: ") + kBinPixelsHelp,
+                 [&list](const std::string& text) {
+                   list.clear();
+                   for (const std::string& v : splitList(text, "--bin-pixels")) list.push_back(parseBinPixels(v));
+                 });
+}
+
 void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context) {
   startGroup(app, "Engine options");
   addFormatFlag(app, format);

@@ -20,6 +20,10 @@ void addFormatFlag(CLI::App& app, TargetFormat& format);
 // --device NAME: sets context.deviceName. `purpose`, when given, opens the help's description
 // ("the Vulkan device for --compare-gpu").
 void addDeviceFlag(CLI::App& app, ContextOptions& context, const std::string& purpose = "");
+// --bin-pixels N (bench: N,N,...): the compute backend's pixels per bin, 8, 16, 32 or 64
+// (RenderSettings::binPixels); not given, the device's subgroup size clamped to [8, 64].
+void addBinPixelsFlag(CLI::App& app, int& binPixels);
+void addBinPixelsFlag(CLI::App& app, std::vector<int>& list);  // a comma list, each timed
 // Both, under the help heading "Engine options" (render and flythrough).
 void addEngineFlags(CLI::App& app, TargetFormat& format, ContextOptions& context);
 

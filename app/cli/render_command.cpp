@@ -15,11 +15,13 @@ int runRender(int argc, char** argv) {
   SceneFlags flags;
   TargetFormat format = TargetFormat::Rgba8;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
+  int binPixels = 0;
   Command command("render", "usage: psplat render SCENE [options] -o OUT.png|OUT.exr",
                   "Renders SCENE with the paper's splat primitive and writes an 8-bit PNG (RGB over black) or a\n"
                   "float OpenEXR (linear, premultiplied RGBA). Options override the scene file.");
   addSceneFlags(command.app(), flags, {"FILE", "image to write, OUT.png or OUT.exr"});
   addEngineFlags(command.app(), format, contextOptions);
+  addBinPixelsFlag(command.app(), binPixels);
   if (const auto done = command.parse(argc, argv, [&] {
         if (flags.scene.empty()) throw UsageError("no scene given");
         if (flags.output.empty()) throw UsageError("no output file given (-o OUT.png or -o OUT.exr)");
@@ -32,7 +34,8 @@ int runRender(int argc, char** argv) {
         (flags.stats.size() < 5 || flags.stats.compare(flags.stats.size() - 5, 5, ".json") != 0))
       throw Error(flags.stats + ": the stats file is JSON; give it a .json name");
     const Scene scene = loadSceneWithFlags(flags);
-    const RenderOptions options = renderOptionsFrom(flags, format);
+    RenderOptions options = renderOptionsFrom(flags, format);
+    options.binPixels = binPixels;
 
     auto ctx = Context::create(contextOptions);
     const RenderResult result = renderScene(*ctx, scene, options);
@@ -70,6 +73,8 @@ int runRender(int argc, char** argv) {
           {"readback_ms", result.timings.readbackMs},
           {"workarounds", result.stats.workarounds},
       };
+      if (result.settings.backend == Backend::Compute)
+        stats["bin"] = std::to_string(result.stats.binWidth) + "x" + std::to_string(result.stats.binHeight);
       writeTextFile(flags.stats, stats.dump(2) + "\n");
     }
     return 0;
