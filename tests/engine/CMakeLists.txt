@@ -10,7 +10,7 @@ psplat_add_test(test_host_api SOURCES host_api_test.cpp host_jitter_test.cpp LIB
 psplat_test_at_vector_width(test_host_api 128)
 psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app LABELS "fast;device")
 psplat_add_test(test_public_api SOURCES public_api_test.cpp LIBS psplat_app LABELS "fast;device;lavapipe")
-psplat_add_test(test_compute SOURCES compute_backend_test.cpp host_compute_test.cpp compute_counters_test.cpp
+psplat_add_test(test_compute SOURCES compute_backend_test.cpp compute_bins_test.cpp host_compute_test.cpp compute_counters_test.cpp
   LIBS psplat_app psplat_hwmodel
   LABELS "fast;device;lavapipe")
 add_dependencies(test_compute psplat)

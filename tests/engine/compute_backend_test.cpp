@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <optional>
 #include <string>
 
 #include "app/headless.h"
@@ -156,54 +155,6 @@ TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
     options.tileSize = tile;
     expectSameImage(scene, "tile " + std::to_string(tile), options);
   }
-}
-
-// The bins' shape (8x1, 4x2, 2x4 pixels) changes which lanes run together, never a pixel's
-// arithmetic: the three draw the same bits, and the raster backend's image within 1e-4, with
-// spheres and ellipsoids, in every composite, across tile and image borders.
-TEST_F(ComputeBackend, EveryBinShapeDrawsTheSameImage) {
-  PSPLAT_SKIP_UNLESS_LAVAPIPE();
-  for (const bool ellipsoids : {false, true}) {
-    Scene scene = ellipsoids ? randomEllipsoids(3, 600) : randomScene(3);
-    scene.image = {45, 37};  // a multiple of no bin or tile side
-    for (Composite composite : {Composite::Over, Composite::Under, Composite::Xray}) {
-      scene.composite = composite;
-      std::optional<ImageData> first;
-      for (int binWidth : {8, 4, 2})
-        for (int tile : {0, 5}) {
-          RenderOptions options;
-          options.binWidth = binWidth;
-          options.tileSize = tile;
-          const std::string what = std::string(ellipsoids ? "ellipsoids" : "spheres") + " " + toString(composite) +
-                                   " bins " + std::to_string(binWidth) + "x" + std::to_string(8 / binWidth) +
-                                   " tile " + std::to_string(tile);
-          const Pair p = renderBoth(scene, options);
-          EXPECT_LE(maxAbsDifference(p.raster.image, p.compute.image), 1e-4) << what;
-          if (!first) first = p.compute.image;
-          EXPECT_EQ(maxAbsDifference(*first, p.compute.image), 0.0) << what;
-        }
-    }
-  }
-}
-
-TEST_F(ComputeBackend, RefusesABinWidthItCannotDrawWithOneSentence) {
-  const Scene scene = randomScene(1);
-  for (int width : {1, 3, 16, -4}) {
-    RenderOptions options;
-    options.backend = Backend::Compute;
-    options.binWidth = width;
-    try {
-      render(scene, options);
-      ADD_FAILURE() << "bin width " << width << " was accepted";
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find("bin width is " + std::to_string(width) + " pixels; it must be 8, 4 or 2"),
-                std::string::npos)
-          << e.what();
-    }
-  }
-  const Outcome out = runPsplat("bench --splats 10 --backend compute --bin-width 3");
-  EXPECT_EQ(out.exitCode, 2) << out.output;
-  EXPECT_NE(out.output.find("--bin-width is 3; it must be 8, 4 or 2"), std::string::npos) << out.output;
 }
 
 TEST_F(ComputeBackend, HundredThousandSplatsOnOnePixel) {

@@ -49,6 +49,7 @@ TEST_F(RenderTest, ComputeSkippedEvaluationsAreTheHardwareModelsCount) {
     RenderOptions options;
     options.format = TargetFormat::Rgba32f;
     options.backend = Backend::Compute;
+    options.binPixels = 8;  // the model's bins: 8 pixels, binWidth wide
     options.binWidth = int(binWidth);
     const RenderResult drawn = render(scene, options);
     EXPECT_GT(counters.skippedEvaluations, drawn.stats.pixelEvaluations / 10) << "bins " << binWidth << " wide";
