@@ -85,6 +85,8 @@ SplatThroughput measureWith(Context& ctx, const Scene& scene, const RenderSettin
   out.binMs = median(bin);
   out.binWidth = stats.binWidth;
   out.binHeight = stats.binHeight;
+  out.listEntries = stats.tileEntries;
+  out.pixelEvaluations = stats.pixelEvaluations;
   const double diameter = 2.0 * scene.kernel.radius * (0.5 * scene.image.height) / scene.splats.front().position.z;
   const double side = std::max(1.0, diameter);
   out.splatsPerSecond = stats.splatsDrawn / (out.drawMs * 1e-3);

@@ -22,6 +22,8 @@ struct SplatThroughput {
   // The compute backend's prepare by stage (FrameStats::orderMs, setupMs, binMs), medians.
   double orderMs = 0.0, setupMs = 0.0, binMs = 0.0;
   std::uint32_t binWidth = 0, binHeight = 0;  // the compute backend's bins (FrameStats::binWidth, binHeight)
+  std::size_t listEntries = 0;                // and its lists' entries (FrameStats::tileEntries)
+  std::uint64_t pixelEvaluations = 0;         // FrameStats::pixelEvaluations
   double splatsPerSecond = 0.0;
   double fragmentsPerSecond = 0.0;  // fragments shaded: the covered square of each point sprite
 };

@@ -158,6 +158,8 @@ int runBench(int argc, char** argv) {
               if (backend == Backend::Compute) {
                 row["prepare_stages_ms"] = {{"order", t.orderMs}, {"setup", t.setupMs}, {"bin", t.binMs}};
                 row["bin"] = bins;
+                row["list_entries"] = t.listEntries;
+                row["pixel_evaluations"] = t.pixelEvaluations;
               }
               if (timedScene) {
                 // A scene's footprints have no one diameter: no fragment count.
