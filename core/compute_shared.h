@@ -50,7 +50,7 @@ namespace psplat::gpu {
 // lane takes; the tile pass maps each bin's pixels to that many consecutive invocations. On
 // llvmpipe a subgroup is one SIMD vector, 8 lanes of 32 bits in 256 bits. A bin is exact: each
 // of its splats covers at least one of its pixels. docs/rendering.md measures the shapes.
-#define PSPLAT_BIN_PIXELS 8u  // the default: 4x2 (8x1 and 2x4 selectable); 16 is 4x4, 32 8x4, 64 8x8
+#define PSPLAT_BIN_PIXELS 8u  // the smallest, lavapipe's: 4x2 (8x1, 2x4 selectable); 16 is 4x4, 32 8x4, 64 8x8
 #define PSPLAT_BIN_WIDTH 4u   // the default shape of 8 pixels
 #define PSPLAT_BIN_HEIGHT 2u
 #define PSPLAT_BIN_PIXELS_MAX 64u

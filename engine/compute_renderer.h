@@ -3,10 +3,9 @@
 // drawn by a compute pass instead of the rasterizer. The CPU culls and sorts (core/draw_order.h),
 // computes each splat's float32 set-up and the pixels the raster backend would cover, and bins
 // the splats per bin of the device's subgroup size (8 to 64 pixels; 4x2 on lavapipe) in draw
-// order (core/tile_bins.h); the tile pass, one
-// workgroup per screen tile and one invocation per pixel, walks its bin's list, accumulates in
-// float32 registers (core/composite.glsl) and writes each pixel once, rounded to the target's
-// format once. docs/rendering.md ("The compute backend") says why and what it measured.
+// order (core/tile_bins.h); the tile pass, one workgroup per screen tile and one invocation per
+// pixel, walks its bin's list, accumulates in float32 registers (core/composite.glsl) and writes
+// each pixel once, rounded to the target's format once. docs/rendering.md ("The compute backend") says why and what it measured.
 #pragma once
 
 #include <array>
