@@ -71,7 +71,7 @@ void ComputeSplatRenderer::requireFrameMemory(const FrameSlot& slot, const Rende
   ask(PSPLAT_CBINDING_FOOTPRINT, 2 * sizeof(float) * settings.lutEntries * PSPLAT_KERNEL_COUNT, "footprint tables");
   ask(PSPLAT_CBINDING_SPLATS, records * sizeof(gpu::TileSplat), "splat set-up buffer");
   ask(PSPLAT_CBINDING_SHAPES, (texels ? records * texels : 1) * sizeof(glm::vec4), "ellipsoid set-up buffer");
-  ask(PSPLAT_CBINDING_LIST, bins_.entries * sizeof(std::uint32_t), "bin lists");
+  ask(PSPLAT_CBINDING_LIST, bins_.entries * bins_.layout.listWords() * sizeof(std::uint32_t), "bin lists");
   ask(PSPLAT_CBINDING_TILES, bins_.ranges.size() * sizeof(std::uint32_t), "bin ranges");
   ask(PSPLAT_CBINDING_PIXELS, pixels * pixelBytes(output_), "compute pixels");
   ask(PSPLAT_CBINDING_SKIPPED, (settings.composite == Composite::Under ? pixels : 1) * sizeof(std::uint32_t),
