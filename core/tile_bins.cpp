@@ -148,10 +148,11 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
     DrawOrderEntry entry;
     SetUp s;
     std::size_t kept = begin;  // ellipsoids: where the chunk keeps its set-up for step 2
+    std::size_t chunkDrawn = 0, chunkPoints = 0;  // counted here: the threads' counters share a cache line
     for (std::size_t i = begin; i < end; ++i) {
       if (!classifySplat(*in.frame, *in.scene, i, double(in.maxPointSize), in.showK, entry)) continue;
-      ++drawn[t];
-      points[t] += entry.path == DrawPath::Point;
+      ++chunkDrawn;
+      chunkPoints += entry.path == DrawPath::Point;
       setUp(in, frame, i, entry.atK, s);
       const PixelBox box = coveredPixels(s.setup, entry.path == DrawPath::Quad, frame, in.subpixelBits, in.maxPointSize);
       if (box.empty()) continue;
@@ -173,6 +174,8 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
                 std::uint16_t(box.x0), std::uint16_t(box.y0), std::uint16_t(box.x1), std::uint16_t(box.y1)};
     }
     chunkEntries_[t] = std::uint32_t(out - (entries + begin));
+    drawn[t] = chunkDrawn;
+    points[t] = chunkPoints;
   });
   bins.drawn = bins.pointPath = 0;
   std::size_t m = 0;
