@@ -48,16 +48,6 @@ struct BackToFrontKey {
   std::uint64_t operator()(const DrawOrderEntry& e) const { return backToFrontKey(e.depth); }
 };
 
-// Stable partition from `in` into `out`: the entries for which `first` holds, then the others.
-template <class Predicate>
-void stablePartition(const DrawOrderEntry* in, DrawOrderEntry* out, std::size_t count, Predicate first) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < count; ++i)
-    if (first(in[i])) out[n++] = in[i];
-  for (std::size_t i = 0; i < count; ++i)
-    if (!first(in[i])) out[n++] = in[i];
-}
-
 }  // namespace
 
 std::uint64_t backToFrontKey(double depth) {

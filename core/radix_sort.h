@@ -150,4 +150,15 @@ void radixSortByKey(Entry* data, Entry* scratch, std::size_t count, const KeyOf&
   });
 }
 
+// Stable partition of `count` entries from `in` into `out`: those for which `first` holds, then
+// the others, each in their order (the draw orders' xray and --show-k rules).
+template <class Entry, class Predicate>
+void stablePartition(const Entry* in, Entry* out, std::size_t count, const Predicate& first) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < count; ++i)
+    if (first(in[i])) out[n++] = in[i];
+  for (std::size_t i = 0; i < count; ++i)
+    if (!first(in[i])) out[n++] = in[i];
+}
+
 }  // namespace psplat

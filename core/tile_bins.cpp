@@ -86,16 +86,6 @@ void writeShape(const f32::SplatSetup& setup, std::uint32_t mapping, glm::vec4* 
   }
 }
 
-// Stable partition from `in` into `out`: the entries for which `first` holds, then the others.
-template <class Predicate>
-void stablePartition(const BinEntry* in, BinEntry* out, std::size_t count, Predicate first) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < count; ++i)
-    if (first(in[i])) out[n++] = in[i];
-  for (std::size_t i = 0; i < count; ++i)
-    if (!first(in[i])) out[n++] = in[i];
-}
-
 }  // namespace
 
 void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
@@ -189,9 +179,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   bins.quadPath = bins.drawn - bins.pointPath;
 
   // Where everything goes: each chunk's records by tile (prefix sums over (tile, chunk)), and
-  // each bin's list. The lists lie tile by tile, each tile's bins together (rows, then
-  // columns), so that a splat's entries, mostly in one or a few tiles, are stored close
-  // together, and so are the lists one workgroup reads.
+  // each bin's list, bin after bin.
   std::uint64_t records = 0;
   for (std::size_t tile = 0; tile < tileCount; ++tile)
     for (unsigned t = 0; t < parts; ++t)
@@ -202,22 +190,18 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   bins.pixelEvaluations = 0;
   bins.longestList = 0;
   std::uint64_t total = 0;
-  const std::uint32_t tileBinsX = layout.tileWidth / binW, tileBinsY = layout.tileHeight / binH;
-  for (std::uint32_t ty = 0; ty < tilesY; ++ty)
-    for (std::uint32_t tx = 0; tx < tilesX; ++tx)
-      for (std::uint32_t by = ty * tileBinsY; by < std::min(binsY, (ty + 1) * tileBinsY); ++by)
-        for (std::uint32_t bx = tx * tileBinsX; bx < std::min(binsX, (tx + 1) * tileBinsX); ++bx) {
-          const std::size_t b = std::size_t(by) * binsX + bx;
-          std::uint64_t count = 0;
-          for (unsigned t = 0; t < parts; ++t) count += binCounts_[binCount * t + b];
-          bins.ranges[2 * b] = std::uint32_t(total);
-          bins.ranges[2 * b + 1] = std::uint32_t(count);
-          const std::uint64_t pixels = std::uint64_t(std::min(binW, layout.width - bx * binW)) *
-                                       std::min(binH, layout.height - by * binH);
-          bins.pixelEvaluations += pixels * count;
-          bins.longestList = std::uint32_t(std::max<std::uint64_t>(bins.longestList, count));
-          total += count;
-        }
+  for (std::size_t b = 0; b < binCount; ++b) {
+    std::uint64_t count = 0;
+    for (unsigned t = 0; t < parts; ++t) count += binCounts_[binCount * t + b];
+    bins.ranges[2 * b] = std::uint32_t(total);
+    bins.ranges[2 * b + 1] = std::uint32_t(count);
+    const std::uint32_t bx = std::uint32_t(b % binsX), by = std::uint32_t(b / binsX);  // once per bin
+    const std::uint64_t pixels = std::uint64_t(std::min(binW, layout.width - bx * binW)) *
+                                 std::min(binH, layout.height - by * binH);
+    bins.pixelEvaluations += pixels * count;
+    bins.longestList = std::uint32_t(std::max<std::uint64_t>(bins.longestList, count));
+    total += count;
+  }
   bins.entries = total;
   // The storage may refuse the frame here (TileStorage), before anything is written.
   gpu::TileSplat* outRecords = storage.records(m);
@@ -273,15 +257,12 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   const unsigned bands = std::min<unsigned>(partsFor(total, 100000, int(threads)), binsY);
   std::vector<std::uint32_t> bandRow(bands + 1, binsY);
   {
-    std::vector<std::uint64_t> rowEntries(binsY, 0);
-    for (std::uint32_t by = 0; by < binsY; ++by)
-      for (std::uint32_t bx = 0; bx < binsX; ++bx) rowEntries[by] += bins.ranges[2 * (std::size_t(by) * binsX + bx) + 1];
-    std::uint64_t sum = 0;
+    // Bins lie row after row: the entries before row y start at row y's first bin's range.
     unsigned band = 1;
     bandRow[0] = 0;
     for (std::uint32_t by = 0; by < binsY && band < bands; ++by) {
-      sum += rowEntries[by];
-      while (band < bands && sum * bands >= total * band) bandRow[band++] = by + 1;
+      const std::uint64_t upTo = by + 1 < binsY ? bins.ranges[2 * std::size_t(by + 1) * binsX] : total;
+      while (band < bands && upTo * bands >= total * band) bandRow[band++] = by + 1;
     }
   }
   const std::uint32_t words = layout.listWords();

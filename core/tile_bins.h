@@ -130,8 +130,6 @@ class TileBinner {
   // before asking `storage` for anything.
   void run(const TileInputs& in, const BinLayout& layout, const TileStorage& storage, TileBins& bins,
            unsigned threads = 0);
-  // Bytes of working storage per drawn splat kept between frames (the sort's two arrays).
-  static constexpr std::size_t kBytesPerSplat = 2 * sizeof(BinEntry);
 
  private:
   ScratchArray<BinEntry> entries_, scratch_;  // input order, then draw order; the sort's other half
