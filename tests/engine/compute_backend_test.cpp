@@ -37,14 +37,6 @@ Scene randomScene(unsigned seed, int count = 1500) {
 
 Scene randomEllipsoids(unsigned seed, int count) { return withRandomShapes(randomScene(seed, count), seed + 100); }
 
-double maxAbsDifference(const ImageData& a, const ImageData& b) {
-  EXPECT_EQ(a.rgba.size(), b.rgba.size());
-  double worst = 0.0;
-  for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
-    worst = std::max(worst, std::abs(double(a.rgba[i]) - double(b.rgba[i])));
-  return worst;
-}
-
 
 class ComputeBackend : public RenderTest {
  protected:
@@ -159,17 +151,7 @@ TEST_F(ComputeBackend, SplatsLargerThanATileAndAcrossTileAndImageBorders) {
 
 TEST_F(ComputeBackend, HundredThousandSplatsOnOnePixel) {
   PSPLAT_SKIP_UNLESS_LAVAPIPE();
-  Scene scene = axisScene(16, 16);
-  scene.aa = AAMode::None;
-  scene.kernel.radius = 0.02;  // well under a pixel: each draws one fragment
-  for (int i = 0; i < 100000; ++i) {
-    Splat s;
-    const double z = 10.0 + 1e-4 * i;
-    s.position = {0.5 * z / 8.0, 0.5 * z / 8.0, z};  // on pixel (8, 8)'s centre (focal 8 px)
-    s.radius = 0.02f;
-    s.alpha = 1e-4f;
-    scene.splats.push_back(s);
-  }
+  Scene scene = hundredThousandOnOnePixel();
   for (Composite composite : {Composite::Over, Composite::Xray}) {
     scene.composite = composite;
     const Pair p = renderBoth(scene);

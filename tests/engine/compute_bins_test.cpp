@@ -76,14 +76,6 @@ TEST_F(ComputeBinShapes, AFrameDrawsWithTheDevicesBinsAndSaysWhich) {
   EXPECT_EQ(shapeName({forced.binWidth, forced.binHeight}), "8x4");
 }
 
-double maxAbsDifference(const ImageData& a, const ImageData& b) {
-  EXPECT_EQ(a.rgba.size(), b.rgba.size());
-  double worst = 0.0;
-  for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
-    worst = std::max(worst, std::abs(double(a.rgba[i]) - double(b.rgba[i])));
-  return worst;
-}
-
 // Bin sizes and widths (0: the size's default shape): every default shape, the 8-pixel ones
 // --bin-width selects, and two more shapes of larger bins.
 struct BinCase {
@@ -172,17 +164,7 @@ TEST_F(ComputeBinShapes, ARendererSwitchesBinSizesBetweenFrames) {
 // shape, and the raster backend's pixel.
 TEST_F(ComputeBinShapes, EveryBinShapeDrawsListsOfSeveralPassesTheSame) {
   PSPLAT_SKIP_UNLESS_LAVAPIPE();
-  Scene scene = axisScene(16, 16);
-  scene.aa = AAMode::None;
-  scene.kernel.radius = 0.02;  // well under a pixel: each draws one fragment
-  for (int i = 0; i < 100000; ++i) {
-    Splat s;
-    const double z = 10.0 + 1e-4 * i;
-    s.position = {0.5 * z / 8.0, 0.5 * z / 8.0, z};  // on pixel (8, 8)'s centre (focal 8 px)
-    s.radius = 0.02f;
-    s.alpha = 1e-4f;
-    scene.splats.push_back(s);
-  }
+  Scene scene = hundredThousandOnOnePixel();
   RenderOptions options;
   options.format = TargetFormat::Rgba32f;
   options.composite = Composite::Over;

@@ -80,13 +80,6 @@ void apply(Edit edit, Scene& scene) {
   }
 }
 
-double maxAbsDifference(const ImageData& a, const ImageData& b) {
-  double worst = a.rgba.size() == b.rgba.size() ? 0.0 : INFINITY;
-  for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
-    worst = std::max(worst, std::abs(double(a.rgba[i]) - double(b.rgba[i])));
-  return worst;
-}
-
 template <class Renderer>
 ImageData draw(Renderer& renderer, const Scene& scene, const RenderSettings& settings, FrameStats* stats = nullptr) {
   HeadlessTarget target(sharedContext(), TargetFormat::Rgba32f, {scene.image.width, scene.image.height});

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "engine/context.h"
@@ -100,6 +102,32 @@ inline Scene axisScene(std::uint32_t width, std::uint32_t height) {
   scene.image = {width, height};
   scene.spacing = 1.0;
   return scene;
+}
+
+// 100,000 splats well under a pixel, one behind the other on pixel (8, 8)'s centre of a 16x16
+// axisScene, alpha 1e-4 each: one list longer than PSPLAT_LIST_WINDOW, so several tile passes.
+inline Scene hundredThousandOnOnePixel() {
+  Scene scene = axisScene(16, 16);
+  scene.aa = AAMode::None;
+  scene.kernel.radius = 0.02;  // well under a pixel: each draws one fragment
+  for (int i = 0; i < 100000; ++i) {
+    Splat s;
+    const double z = 10.0 + 1e-4 * i;
+    s.position = {0.5 * z / 8.0, 0.5 * z / 8.0, z};  // on pixel (8, 8)'s centre (focal 8 px)
+    s.radius = 0.02f;
+    s.alpha = 1e-4f;
+    scene.splats.push_back(s);
+  }
+  return scene;
+}
+
+// The largest difference between two images' channels (their sizes must agree).
+inline double maxAbsDifference(const ImageData& a, const ImageData& b) {
+  EXPECT_EQ(a.rgba.size(), b.rgba.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < std::min(a.rgba.size(), b.rgba.size()); ++i)
+    worst = std::max(worst, std::abs(double(a.rgba[i]) - double(b.rgba[i])));
+  return worst;
 }
 
 // Sum of one channel over the image.
