@@ -1,9 +1,10 @@
 // The compute backend: the same splat primitive as SplatRenderer (core/splat_math.glsl's set-up
 // and footprint coordinate, the same kernels, AA schemes, footprint mappings and draw order),
-// drawn by a compute pass instead of the rasterizer. The CPU culls and sorts (core/draw_order.h),
-// computes each splat's float32 set-up and the pixels the raster backend would cover, and bins
-// the splats per bin of the device's subgroup size (8 to 64 pixels; 4x2 on lavapipe) in draw
-// order (core/tile_bins.h); the tile pass, one workgroup per screen tile and one invocation per
+// drawn by a compute pass instead of the rasterizer. The CPU (core/tile_bins.h, in passes that
+// stream through memory on every core) culls and classifies each splat as the raster backend's
+// draw order does (core/draw_order.h), computes its float32 set-up and the pixels the raster
+// backend would cover, sorts into the same draw order, and bins the splats per bin of the
+// device's subgroup size (8 to 64 pixels; 4x2 on lavapipe) in draw order; the tile pass, one workgroup per screen tile and one invocation per
 // pixel, walks its bin's list, accumulates in float32 registers (core/composite.glsl) and writes
 // each pixel once, rounded to the target's format once. docs/rendering.md ("The compute backend") says why and what it measured.
 #pragma once
