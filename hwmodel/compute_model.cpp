@@ -7,6 +7,7 @@
 
 #include "core/composite.h"
 #include "core/footprint.h"
+#include "hwmodel/stage_model.h"
 #include "model/error.h"
 
 namespace psplat::hw {
@@ -49,15 +50,22 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
   SimulationResult result = simulate(list, kernel, blendOperatorFor(list.composite), referenceOnly);
 
   const std::uint32_t width = std::uint32_t(list.frame.view.width), height = std::uint32_t(list.frame.view.height);
-  const FrameConstants frame = frameConstants(list, config.lutEntries);
-  const std::vector<float> table = modelTable(footprintTable(kernel, config.lutEntries), config);
+  if (config.knobs.resorts() && config.knobs.sortScope == SortScope::Tile)
+    throw Error("the compute policy draws one global order; --sort-scope tile is modelled by the raster policies");
+  FrameConstants frame;
+  std::vector<float> table;
+  modelAlphaStage(list, kernel, config, frame, table);
+  std::vector<std::uint32_t> order(list.items.size());
+  for (std::uint32_t n = 0; n < order.size(); ++n) order[n] = n;
+  order = depthKeyOrder(list, order, config.knobs.sortKeyBits);
 
   // Splat-major in draw order gives every pixel its splats in the tile pass's order.
   const std::uint32_t composite = compositeId(list.composite);
   std::vector<glm::vec4> acc(std::size_t(width) * height, glm::vec4(0.0f));
   std::size_t fragments = 0;
   std::uint64_t skipped = 0;
-  for (const DrawItem& item : list.items) {
+  for (std::uint32_t n : order) {
+    const DrawItem& item = list.items[n];
     const VertexOutput v = shadeVertex(item, frame, config);
     std::int64_t x0, x1, y0, y1;
     coveredRange(v.loX, v.hiX, config.subpixelBits, x0, x1);

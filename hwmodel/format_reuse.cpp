@@ -79,7 +79,7 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
   auto draw = [&](const auto& kernel) {
     return pool.run([&](std::uint32_t tile) {
       const sim::TileFragments& t = s.fragments[tile];
-      const std::vector<std::uint32_t>& splats = s.p.tiles[tile];
+      const std::vector<std::uint32_t>& splats = s.p.modelSplats(tile);
       std::vector<std::uint64_t>& changed = now.changed[tile];
       changed.assign((t.fragments.size() + 63) / 64, 0);
       const std::uint64_t* earlierChanged = before ? before->changed[tile].data() : nullptr;

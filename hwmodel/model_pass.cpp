@@ -76,7 +76,7 @@ std::size_t drawModelTile(const Preparation& p, std::uint32_t tile, const Shader
   const TileRect t = tileRect(p, tile);
   std::vector<float> row(std::size_t(p.ts));
   std::size_t fragments = 0;
-  for (std::uint32_t n : p.tiles[tile]) {
+  for (std::uint32_t n : p.modelSplats(tile)) {
     const glm::vec4 colorAlpha = p.draws[n].colorAlpha;
     bool modelChanged = false;
     shadeSplat(p, t, n, shade, row.data(), [&](std::size_t pixel, float alpha) {
@@ -139,8 +139,8 @@ std::vector<TileFragments> shadeFragments(const Preparation& p, TilePool& pool) 
       const TileRect t = tileRect(p, tile);
       std::vector<float> row(std::size_t(p.ts));
       TileFragments& out = cache[tile];
-      out.ends.reserve(p.tiles[tile].size());
-      for (std::uint32_t n : p.tiles[tile]) {
+      out.ends.reserve(p.modelSplats(tile).size());
+      for (std::uint32_t n : p.modelSplats(tile)) {
         shadeSplat(p, t, n, shade, row.data(),
                    [&](std::size_t pixel, float alpha) { out.fragments.push_back({std::uint32_t(pixel), alpha}); });
         out.ends.push_back(std::uint32_t(out.fragments.size()));
@@ -159,7 +159,7 @@ std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragment
   return withBlender(unit, plan, config, [&](const auto& blend) {
     return pool.run([&](std::uint32_t tile) {
       const TileFragments& t = cache[tile];
-      const std::vector<std::uint32_t>& splats = p.tiles[tile];
+      const std::vector<std::uint32_t>& splats = p.modelSplats(tile);
       std::uint32_t begin = 0;
       for (std::size_t j = 0; j < splats.size(); ++j) {
         const std::uint32_t n = splats[j], end = t.ends[j];

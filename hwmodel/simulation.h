@@ -44,6 +44,12 @@ struct Preparation {
   std::vector<VertexOutput> vertices;  // model only, for shadeFragment (not with inlineShading)
   std::vector<std::vector<std::uint32_t>> tiles;
   std::vector<std::uint32_t> work;  // the touched tiles
+  // The model's order of each tile's splats where the sort knobs change it (stage_model.h);
+  // empty: tiles' (the reference always draws tiles').
+  std::vector<std::vector<std::uint32_t>> modelTiles;
+  const std::vector<std::uint32_t>& modelSplats(std::uint32_t tile) const {
+    return modelTiles.empty() ? tiles[tile] : modelTiles[tile];
+  }
 };
 
 Preparation prepare(const DrawList& list, KernelType kernel, const SplatUnitConfig& config);

@@ -6,6 +6,7 @@
 
 #include "core/footprint.h"
 #include "hwmodel/simulation.h"
+#include "hwmodel/stage_model.h"
 
 namespace psplat::hw::sim {
 namespace {
@@ -24,12 +25,15 @@ Preparation prepare(const DrawList& list, KernelType kernel, const SplatUnitConf
 
   // Only the scene kernel's table, in double for the reference and rounded for the model.
   p.tableD = footprintTable(kernel, config.lutEntries);
-  p.tableF = modelTable(p.tableD, config);
-
   // Vertex stage and binning into tiles.
-  p.frame = frameConstants(list, config.lutEntries);
+  if (config.knobs.alphaEval == AlphaEval{}) {
+    p.tableF = modelTable(p.tableD, config);
+    p.frame = frameConstants(list, config.lutEntries);
+  } else {
+    modelAlphaStage(list, kernel, config, p.frame, p.tableF);
+  }
   p.inlineShading = config.specialised && !p.frame.ellipsoids && p.frame.mapping == PSPLAT_FOOTPRINT_PLANE &&
-                    p.tableF.size() >= 2;
+                    p.frame.alphaEval.mode == AlphaEvalMode::Table && p.tableF.size() >= 2;
   if (config.model) {
     p.draws.resize(list.items.size());
     if (!p.inlineShading) p.vertices.resize(list.items.size());
@@ -67,6 +71,7 @@ Preparation prepare(const DrawList& list, KernelType kernel, const SplatUnitConf
   }
   for (std::uint32_t t = 0; t < p.tiles.size(); ++t)
     if (!p.tiles[t].empty()) p.work.push_back(t);
+  if (config.model) p.modelTiles = modelTileOrders(list, config.knobs, p.tiles);
   return p;
 }
 
@@ -123,7 +128,7 @@ std::size_t fragmentBound(const Preparation& p) {
   std::size_t bound = 0;
   for (std::uint32_t tile : p.work) {
     const TileRect t = tileRect(p, tile);
-    for (std::uint32_t n : p.tiles[tile]) {
+    for (std::uint32_t n : p.modelSplats(tile)) {
       const SplatDraw& b = p.draws[n];
       const std::int64_t w = std::min<std::int64_t>(b.x1, t.x1) - std::max<std::int64_t>(b.x0, t.x0) + 1;
       const std::int64_t h = std::min<std::int64_t>(b.y1, t.y1) - std::max<std::int64_t>(b.y0, t.y0) + 1;

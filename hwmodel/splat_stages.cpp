@@ -4,6 +4,8 @@
 // simulation, tile by tile with the blend unit, is splat_unit.cpp and its parts (simulation.h).
 #include "hwmodel/splat_unit.h"
 
+#include "hwmodel/stage_model.h"
+
 #include <cmath>
 #include <cstdint>
 
@@ -34,8 +36,9 @@ VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, cons
   } else {
     v.setup = f32::setupSphere(rel, item.splatF.relPosition.w, frame.math, frame.aa, frame.mapping);
   }
-  float attenuation = v.setup.alphaScale;
   static const NumberFormat kBinary32 = binary32Format();
+  if (!(config.knobs.setupFormat == kBinary32)) storeSetup(v.setup, config.knobs.setupFormat);
+  float attenuation = v.setup.alphaScale;
   if (!(config.attenuationFormat == kBinary32))
     attenuation = float(config.attenuationFormat.decode(config.attenuationFormat.encode(attenuation, config.rounding)));
   v.colorAlpha = glm::vec4(glm::vec3(item.splatF.colorAlpha), item.splatF.colorAlpha.a * attenuation);
@@ -59,8 +62,13 @@ float shadeFragment(const VertexOutput& v, float pixelX, float pixelY, const Fra
                                                      v.setup, {pixelX, pixelY});
   const float u = coordinate.x;
   if (!(u < 1.0f)) return -1.0f;
-  const f32::TablePosition at = f32::tablePosition(u, std::uint32_t(table.size()));
-  float value = f32::interpolateTable(table[at.index], table[at.index + 1], at.fraction);
+  float value;
+  if (frame.alphaEval.mode != AlphaEvalMode::Table) {
+    value = evaluateFootprint(frame, table, u);
+  } else {
+    const f32::TablePosition at = f32::tablePosition(u, std::uint32_t(table.size()));
+    value = f32::interpolateTable(table[at.index], table[at.index + 1], at.fraction);
+  }
   if (frame.ellipsoids) value = value * coordinate.y;  // the exact mapping's lambda_c / lambda_p
   return v.colorAlpha.a * value;
 }

@@ -23,6 +23,7 @@
 #include "core/raster_rules.h"
 #include "hwmodel/draw_list.h"
 #include "hwmodel/number_format.h"
+#include "hwmodel/stage_knobs.h"
 #include "model/error.h"
 
 namespace psplat::hw {
@@ -36,6 +37,7 @@ struct SplatUnitConfig {
   NumberFormat tableFormat = binary32Format();        // precision of each footprint table entry
   NumberFormat attenuationFormat = binary32Format();  // precision of the (k/d)^2 factor
   int subpixelBits = 8;                               // lavapipe: 8
+  StageKnobs knobs;  // set-up format, sort key and scope, alpha evaluation (hwmodel/stage_knobs.h)
   double maxPointSize = 255.0;                        // lavapipe: 255
   int tileSize = 32;
   int threads = 0;  // 0: one per hardware thread
@@ -57,6 +59,8 @@ struct FrameConstants {
   f32::SplatFrame math;
   std::uint32_t aa = 0, mapping = 0;
   bool ellipsoids = false;
+  AlphaEval alphaEval;                    // the fragment stage's evaluation (stage knob)
+  KernelType kernel = KernelType::Gaussian;  // for AlphaEvalMode::Exact
 };
 FrameConstants frameConstants(const DrawList& list, int lutEntries);
 

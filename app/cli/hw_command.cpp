@@ -14,6 +14,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/engine_flags.h"
+#include "app/cli/hw_stages.h"
 #include "app/cli/scene_flags.h"
 #include "app/image_io.h"
 #include "app/render.h"
@@ -35,6 +36,7 @@ struct HwFlags {
   bool policyGiven = false;
   std::optional<hw::BlendOperator> op;
   std::optional<int> subpixelBits;  // --subpixel-bits; with --compare-gpu the device's
+  StageFlags stages;                // the stage knobs, --subpixel-bits among them (hw_stages.h)
   int threads = 0;
   bool compareGpu = false;
   double tolerance = 1.0;
@@ -69,11 +71,6 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                  [&](const std::string& v) { f.tableFormat = v; });
   addValueOption(app, "--attenuation-format", "FORMAT", "precision of the (k/d)^2 factor of Eq. 12 (default: fp32)",
                  [&](const std::string& v) { f.attenuationFormat = v; });
-  addValueOption(app, "--subpixel-bits", "N",
-                 "rasterizer sub-pixel precision (default: the device's with --compare-gpu, else 8, lavapipe's)",
-                 [&](const std::string& v) {
-                   f.subpixelBits = int(parseInteger(v, "--subpixel-bits", 0, kMaxSubpixelBits));
-                 });
   addValueOption(app, "--threads", "N", "worker threads (default: all)",
                  [&](const std::string& v) { f.threads = int(parseInteger(v, "--threads", 1, 256)); });
   addSwitch(app, "--compare-gpu", "also render on the Vulkan device and compare its read-back bit for bit (not advise)",
@@ -85,6 +82,7 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                    if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + v + "; it must be positive");
                  });
   addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
+  addStageFlags(app, f.stages);
 }
 
 // hw models one backend at a time, and its policy says which: --backend compute is the compute
@@ -161,6 +159,10 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
   }
   const hw::DrawList list = hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize);
   hw::SimulationResult result;
+  const auto simulateWith = [&](const hw::SplatUnitConfig& c) {
+    return f.computePolicy ? hw::simulateCompute(list, scene.kernel.type, c.formats[3], c)
+                           : hw::simulate(list, scene.kernel.type, op, c);
+  };
   {
     Progress progress("psplat hw");
     config.progress = [&](std::size_t done, std::size_t total) { progress.tiles(done, total); };
@@ -170,10 +172,8 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
                     " differs from --accum " + config.formats[3].name());
       if (f.op && op != hw::blendOperatorFor(scene.composite))
         throw Error(std::string("--policy compute composites as --composite says; drop --operator ") + toString(op));
-      result = hw::simulateCompute(list, scene.kernel.type, config.formats[3], config);
-    } else {
-      result = hw::simulate(list, scene.kernel.type, op, config);
     }
+    result = simulateWith(config);
   }
   const hw::ErrorMetrics error = hw::measureError(result);
   double nearestVanished = 0.0;
@@ -253,6 +253,8 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
     std::printf("\ngpu_max_lsb_diff %llu\n", static_cast<unsigned long long>(cmp.maxLsbDiff));
   }
   if (!f.scene.output.empty()) hw::writeErrorExr(f.scene.output, result);
+  config.progress = nullptr;
+  if (!f.scene.stats.empty()) addStageStats(config, result, simulateWith, stats);
   if (!f.scene.stats.empty()) writeTextFile(f.scene.stats, stats.dump(2) + "\n");
   return 0;
 }
@@ -347,7 +349,10 @@ int runHw(int argc, char** argv) {
     config.policy = f.policy;
     config.rounding = f.rounding.value_or(hw::Rounding{});
     config.roundingGiven = f.rounding.has_value();
+    applyStageFlags(f.stages, config);
+    if (f.stages.subpixelGiven()) f.subpixelBits = config.subpixelBits;
     config.subpixelBits = f.subpixelBits.value_or(8);
+    checkStageFlags(config, f.compareGpu, f.scene.showK);
     config.threads = f.threads;
     if (f.scene.lutEntries) config.lutEntries = f.scene.lutEntries;
     const Scene scene = loadSceneWithFlags(f.scene);
