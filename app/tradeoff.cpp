@@ -27,6 +27,7 @@ const char* toString(Key key) {
     case Key::Lut: return "lut";
     case Key::Format: return "format";
     case Key::Accum: return "accum";
+    case Key::Stage: return "stage";
   }
   return "?";
 }
@@ -45,13 +46,18 @@ std::vector<std::string> splitCommas(const std::string& text) {
 Key parseKey(const std::string& name, const std::string& item) {
   for (Key k : {Key::Aa, Key::Footprint, Key::Kernel, Key::Lut, Key::Format, Key::Accum})
     if (name == toString(k)) return k;
-  throw Error("--sweep " + item + ": \"" + name + "\" is not a sweep key; the keys are aa, footprint, kernel, lut, format and accum");
+  if (hw::isStageKnob(name)) return Key::Stage;
+  throw Error("--sweep " + item + ": \"" + name + "\" is not a sweep key; the keys are aa, footprint, kernel, lut, format "
+              "and accum, and the hardware model's stage knobs setup_format, subpixel_bits, sort_key_bits, sort_scope and "
+              "alpha_eval");
 }
 
 // Check one value of a key (throws Error naming the item).
-void checkValue(Key key, const std::string& value, const std::string& item) {
+void checkValue(Key key, const std::string& stage, const std::string& value, const std::string& item) {
   const std::string what = "--sweep " + item + ":";
+  hw::SplatUnitConfig unit;
   switch (key) {
+    case Key::Stage: hw::setStageKnob(unit, stage, value, what + " " + stage); return;
     case Key::Aa: parseAAMode(value, what + " aa"); return;
     case Key::Footprint: parseFootprintMode(value, what + " footprint"); return;
     case Key::Kernel: parseKernelType(value, what + " kernel"); return;
@@ -77,23 +83,28 @@ double median(std::vector<double> v) {
 
 std::vector<Axis> parseSweep(const std::vector<std::string>& items) {
   std::vector<Axis> axes;
-  std::set<Key> seen;
+  std::set<std::string> seen;
   for (const std::string& item : items) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
       throw Error("--sweep " + item + ": expected KEY=V1,V2,... such as aa=none,swan");
-    const Key key = parseKey(item.substr(0, eq), item);
-    if (!seen.insert(key).second) throw Error("--sweep names " + std::string(toString(key)) + " more than once");
-    Axis axis{key, splitCommas(item.substr(eq + 1))};
+    const std::string name = item.substr(0, eq);
+    const Key key = parseKey(name, item);
+    if (!seen.insert(name).second) throw Error("--sweep names " + name + " more than once");
+    Axis axis{key, splitCommas(item.substr(eq + 1)), key == Key::Stage ? name : std::string()};
     if (axis.values.empty()) throw Error("--sweep " + item + ": the list of values is empty");
     for (const std::string& v : axis.values) {
       if (v.empty()) throw Error("--sweep " + item + ": the list has an empty value");
-      checkValue(key, v, item);
+      checkValue(key, axis.stage, v, item);
     }
     axes.push_back(std::move(axis));
   }
-  if (seen.count(Key::Format) && seen.count(Key::Accum))
+  if (seen.count("format") && seen.count("accum"))
     throw Error("--sweep names both format and accum, which both choose the target's precision; sweep one of them");
+  for (const Axis& axis : axes)
+    if (axis.key == Key::Stage && !seen.count("accum"))
+      throw Error("--sweep " + axis.stage + "=...: stage knobs are the hardware model's; sweep accum as well (accum=fp32 "
+                  "shows the knob alone)");
   return axes;
 }
 
@@ -101,6 +112,9 @@ std::string Config::key() const {
   std::string k = std::string("aa=") + psplat::toString(aa) + " footprint=" + psplat::toString(footprint) +
                   " kernel=" + psplat::toString(kernel) + " lut=" + std::to_string(lutEntries);
   k += accum.empty() ? std::string(" format=") + psplat::toString(format) : " accum=" + accum;
+  for (const std::string& knob : hw::stageKnobKeys())  // in the registry's order, whatever the sweep's
+    for (const auto& [name, value] : stages)
+      if (name == knob) k += " " + name + "=" + value;
   return k;
 }
 
@@ -118,6 +132,7 @@ std::vector<Config> expand(const std::vector<Axis>& axes, const Config& base) {
           case Key::Lut: d.lutEntries = int(std::strtol(v.c_str(), nullptr, 10)); break;
           case Key::Format: d.format = parseTargetFormat(v, "format"); break;
           case Key::Accum: d.accum = hw::parseNumberFormat(v, "accum").name(); break;
+          case Key::Stage: d.stages.emplace_back(axis.stage, v); break;
         }
         next.push_back(d);
       }
@@ -197,6 +212,7 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
     unit.formats = {format, format, format, format};
     unit.lutEntries = config.lutEntries;
     unit.reference = false;  // measured against the ground truth instead
+    for (const auto& [name, value] : config.stages) hw::setStageKnob(unit, name, value, name);
     const auto start = std::chrono::steady_clock::now();
     const hw::DrawList list = hw::prepareDrawList(scene, false, ctx.maxPointSize());
     const hw::SimulationResult result = hw::simulate(list, config.kernel, hw::blendOperatorFor(scene.composite), unit);
@@ -257,7 +273,7 @@ std::string markdownTable(const std::vector<Row>& rows) {
 }
 
 std::string csvTable(const std::vector<Row>& rows) {
-  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto\n";
+  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto,stages\n";
   char line[512];
   for (const Row& r : rows) {
     std::snprintf(line, sizeof line, "%s,%s,%s,%d,%s,%s,%s,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n",
@@ -266,9 +282,21 @@ std::string csvTable(const std::vector<Row>& rows) {
                   r.hardware ? "model" : "device", r.prepareMs, r.drawMs, r.frameMs(), r.bitsPerPixel, r.bytesPerFrame,
                   r.error.rmse, r.error.maxAbs, r.error.psnrDb, r.error.energyError, r.pareto ? 1 : 0);
     out += line;
+    out.pop_back();  // the stages column: "sort_key_bits=12 alpha_eval=pwl:8"
+    std::string stages;
+    for (const auto& [name, value] : r.config.stages) stages += (stages.empty() ? "" : " ") + name + "=" + value;
+    out += "," + stages + "\n";
   }
   return out;
 }
+
+namespace {
+nlohmann::json stagesJson(const Config& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : c.stages) j[name] = value;
+  return j;
+}
+}  // namespace
 
 nlohmann::json toJson(const Row& r) {
   const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
@@ -289,7 +317,8 @@ nlohmann::json toJson(const Row& r) {
           {"max_abs", number(r.error.maxAbs)},
           {"psnr_db", number(r.error.psnrDb)},
           {"energy_error", number(r.error.energyError)},
-          {"pareto", r.pareto}};
+          {"pareto", r.pareto},
+          {"stages", stagesJson(r.config)}};
 }
 
 Row rowFromJson(const nlohmann::json& j) {
@@ -301,6 +330,8 @@ Row rowFromJson(const nlohmann::json& j) {
     r.config.lutEntries = j.at("lut").get<int>();
     r.config.accum = j.at("accum").get<std::string>();
     r.hardware = !r.config.accum.empty();
+    for (const auto& [name, value] : j.value("stages", nlohmann::json::object()).items())
+      r.config.stages.emplace_back(name, value.get<std::string>());
     if (!r.hardware) r.config.format = parseTargetFormat(j.at("format").get<std::string>(), "format");
     r.prepareMs = j.at("prepare_ms").get<double>();
     r.drawMs = j.at("draw_ms").get<double>();
@@ -330,6 +361,10 @@ void writePlot(const std::string& path, const std::vector<Row>& rows, Cost cost,
         case Key::Lut: v = "lut " + std::to_string(c.lutEntries); break;
         case Key::Format: v = psplat::toString(c.format); break;
         case Key::Accum: v = c.accum; break;
+        case Key::Stage:
+          for (const auto& [name, value] : c.stages)
+            if (name == axis.stage) v = name + " " + value;
+          break;
       }
       text += (text.empty() ? "" : " ") + v;
     }

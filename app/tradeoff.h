@@ -21,16 +21,20 @@
 namespace psplat::tradeoff {
 
 // The sweep's keys, in the order of a row's key string.
-enum class Key { Aa, Footprint, Kernel, Lut, Format, Accum };
+// Stage: one of the hardware model's stage knobs (hwmodel/stage_knobs.h: setup_format,
+// subpixel_bits, sort_key_bits, sort_scope, alpha_eval), which Axis::stage names.
+enum class Key { Aa, Footprint, Kernel, Lut, Format, Accum, Stage };
 const char* toString(Key key);
 
 struct Axis {
   Key key;
   std::vector<std::string> values;  // as given, validated
+  std::string stage;                 // Key::Stage: the knob's name
 };
 
 // "aa=none,swan" ... : every key known, every value valid, no key twice, no empty list, and not
-// both format and accum (both choose the target's precision). Throws Error with one sentence.
+// both format and accum (both choose the target's precision); a stage knob only with accum (it
+// is the hardware model's). Throws Error with one sentence.
 std::vector<Axis> parseSweep(const std::vector<std::string>& items);
 
 // One configuration: the scene's own choice where the sweep does not name a key.
@@ -41,6 +45,7 @@ struct Config {
   int lutEntries = 4096;
   TargetFormat format = TargetFormat::Rgba8;
   std::string accum;  // empty: drawn on the device; else through the hardware model in this format
+  std::vector<std::pair<std::string, std::string>> stages;  // stage knobs swept, in sweep order (model rows)
   std::string key() const;  // "aa=swan footprint=plane kernel=gaussian lut=4096 format=rgba8"
 };
 

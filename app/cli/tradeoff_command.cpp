@@ -63,6 +63,8 @@ int runTradeoff(int argc, char** argv) {
                   "error marked; --csv, --json and --plot write it too. Keys: aa (none, swan, ewa, mip), footprint\n"
                   "(plane, ray, exact), kernel (gaussian, cubic), lut (table entries), format (rgba8, rgba16,\n"
                   "rgba16f, rgba32f) and accum (an accumulation format, e.g. unorm8, unorm12, fp16; not with format).\n"
+                  "With accum, the hardware model's stage knobs too: setup_format, subpixel_bits, sort_key_bits,\n"
+                  "sort_scope, alpha_eval (values as psplat hw's --setup-format etc., docs/hwmodel.md).\n"
                   "Keys not swept take the scene's value (or the option's). Name the scene before --sweep.");
   startGroup(command.app(), "Sweep");
   addListOption(command.app(), "--sweep", "KEY=V1,V2", "the choices to sweep, one KEY=LIST per key (required)",

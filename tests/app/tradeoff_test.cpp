@@ -66,6 +66,36 @@ TEST_F(Tradeoff, EveryRowHasATimeAndErrorsAndAFinerTableIsMoreAccurate) {
   EXPECT_NE(o.output.find("| configuration |"), std::string::npos);
 }
 
+// Stage knobs are sweep keys of the model rows. A red splat at depth 11 in front of a blue one
+// at 12, and a green one at 10 beside them: a 1-bit depth key over [10, 12] puts red and blue in
+// one bucket, drawn in input order (red first, so blue covers it), which the float64 key does not;
+// the rows name the knob and the JSON and CSV keep it.
+TEST_F(Tradeoff, StageKnobsAreSweepKeysOfTheModelRows) {
+  const std::string scene = path("pair.json");
+  std::ofstream(scene) << R"({"camera": {"eye": [0,0,-10], "target": [0,0,0], "up": [0,1,0], "fov_y_deg": 60},
+    "image": {"width": 48, "height": 40}, "spacing": 1.0, "kernel": {"type": "gaussian", "radius": 2.0},
+    "splats": [{"position": [0,0,1], "color": [1,0,0], "alpha": 0.9}, {"position": [0.3,0,2], "color": [0,0,1], "alpha": 0.9},
+               {"position": [-4,0,0], "color": [0,1,0], "alpha": 0.9}]})";
+  const Outcome o = run(scene + " --frames 1 --ref-samples 4 --sweep accum=fp32 sort_key_bits=1,64 --json " +
+                        path("s.json") + " --csv " + path("s.csv"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("s.json");
+  ASSERT_EQ(doc["rows"].size(), 2u);
+  std::map<std::string, double> rmse;
+  for (const auto& row : doc["rows"]) {
+    EXPECT_EQ(row["path"], "model");
+    rmse[row["stages"]["sort_key_bits"].get<std::string>()] = row["rmse"].get<double>();
+  }
+  EXPECT_GT(rmse["1"], 2.0 * rmse["64"]);
+  EXPECT_NE(o.output.find("accum=fp32 sort_key_bits=1 |"), std::string::npos) << o.output;
+  std::ifstream csv(path("s.csv"));
+  std::string header, first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  EXPECT_NE(header.find(",stages"), std::string::npos);
+  EXPECT_NE(first.find(",sort_key_bits=1"), std::string::npos) << first;
+}
+
 // The cost is bits per pixel (--cost bits), which no timing moves: accumulation buffers of
 // unorm4, unorm8 and fp32 hold 16, 32 and 128 bits, and unorm4 is far the least accurate, so
 // a tolerance between the best and the worst error has a cheapest row within it and a cheaper
@@ -144,6 +174,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadSweep{"FormatAndAccum", "--sweep format=rgba8 accum=unorm8", "both choose the target's precision"},
         BadSweep{"BadLut", "--sweep lut=1", "lut is \"1\"; it must be a whole number of table entries"},
         BadSweep{"BadAccum", "--sweep accum=unorm99", "accum"},
+        BadSweep{"StageWithoutAccum", "--sweep sort_key_bits=8,12", "stage knobs are the hardware model's; sweep accum"},
+        BadSweep{"BadStageValue", "--sweep accum=fp32 alpha_eval=pwl:0",
+                 "alpha_eval is \"pwl:0\"; pwl:N takes 1 to 1048576 segments"},
         BadSweep{"ToleranceNotANumber", "--sweep aa=none --tolerance small", "--tolerance expects a finite number, got \"small\""},
         BadSweep{"NoSweep", "--frames 2", "no --sweep given"},
         BadSweep{"BadMetric", "--sweep aa=none --metric snr", "--metric is \"snr\"; it must be rmse, max, psnr or energy"}),
