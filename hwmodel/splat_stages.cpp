@@ -37,7 +37,7 @@ VertexOutput shadeVertex(const DrawItem& item, const FrameConstants& frame, cons
     v.setup = f32::setupSphere(rel, item.splatF.relPosition.w, frame.math, frame.aa, frame.mapping);
   }
   static const NumberFormat kBinary32 = binary32Format();
-  if (!(config.knobs.setupFormat == kBinary32)) storeSetup(v.setup, config.knobs.setupFormat);
+  if (!(config.knobs.setupFormat == kBinary32)) storeSetup(v.setup, config.knobs.setupFormat, frame.ellipsoids);
   float attenuation = v.setup.alphaScale;
   if (!(config.attenuationFormat == kBinary32))
     attenuation = float(config.attenuationFormat.decode(config.attenuationFormat.encode(attenuation, config.rounding)));

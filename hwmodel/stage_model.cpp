@@ -17,8 +17,10 @@ float stored(float v, const NumberFormat& format) {
 
 }  // namespace
 
-void storeSetup(f32::SplatSetup& s, const NumberFormat& f) {
-  for (float* v : {&s.depth, &s.center.x, &s.center.y, &s.k, &s.radius, &s.cover, &s.t0.x, &s.t0.y, &s.t1.x, &s.t1.y,
+void storeSetup(f32::SplatSetup& s, const NumberFormat& f, bool ellipsoid) {
+  for (float* v : {&s.depth, &s.center.x, &s.center.y, &s.k, &s.radius, &s.cover}) *v = stored(*v, f);
+  if (!ellipsoid) return;
+  for (float* v : {&s.t0.x, &s.t0.y, &s.t1.x, &s.t1.y,
                    &s.t2.x, &s.t2.y, &s.invDet, &s.awc.x, &s.awc.y, &s.awc.z, &s.ar.x, &s.ar.y, &s.ar.z, &s.ad.x,
                    &s.ad.y, &s.ad.z, &s.depthOverFocal, &s.lambdaC})
     *v = stored(*v, f);

@@ -11,8 +11,9 @@
 namespace psplat::hw {
 
 // Every set-up value the rasterizer and the fragment stage read (not alphaScale, whose format
-// is --attenuation-format's), rounded to nearest even in `format`, sign apart.
-void storeSetup(f32::SplatSetup& setup, const NumberFormat& format);
+// is --attenuation-format's), rounded to nearest even in `format`, sign apart: a sphere's depth,
+// centre, k, radius and sprite half-size, and with `ellipsoid` the conic and whitened axes too.
+void storeSetup(f32::SplatSetup& setup, const NumberFormat& format, bool ellipsoid = true);
 
 // The fragment stage's frame and table for config.knobs.alphaEval: the table's entries (the
 // default: config.lutEntries), the u^2 table of a piecewise-linear evaluation, or none for the
