@@ -7,6 +7,7 @@
 
 #include "core/composite.h"
 #include "core/footprint.h"
+#include "hwmodel/et_state.h"
 #include "model/error.h"
 
 namespace psplat::hw {
@@ -42,6 +43,10 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
   const std::uint32_t binW = counters ? counters->binWidth : PSPLAT_BIN_WIDTH, binH = PSPLAT_BIN_PIXELS / binW;
   if (binW != 8 && binW != 4 && binW != 2)
     throw Error("ComputeCounters::binWidth is " + std::to_string(binW) + "; the compute backend's bins are 8, 4 or 2 wide");
+  if (config.merge.enabled())
+    throw Error("merging (SplatUnitConfig::merge, --merge) models the blend unit's batches; the compute policy "
+                "accumulates each pixel in float32 registers: drop it or choose another policy");
+  checkEarlyTermination(config.earlyTermination, blendOperatorFor(list.composite), true, config.tileSize);
   // The float64 reference and the bookkeeping from the raster model, without its blend.
   SplatUnitConfig referenceOnly = config;
   referenceOnly.model = false;
@@ -55,6 +60,10 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
   // Splat-major in draw order gives every pixel its splats in the tile pass's order.
   const std::uint32_t composite = compositeId(list.composite);
   std::vector<glm::vec4> acc(std::size_t(width) * height, glm::vec4(0.0f));
+  // Early termination (et_state.h), front to back only: by default a pixel stops once its
+  // float32 transmittance is below PSPLAT_UNDER_TERMINATION, as core/composite.glsl's terminated().
+  EtState et(width, height, composite == PSPLAT_COMPOSITE_UNDER ? config.earlyTermination.thresholdFor(true) : 0.0,
+             config.earlyTermination, binW);
   std::size_t fragments = 0;
   std::uint64_t skipped = 0;
   for (const DrawItem& item : list.items) {
@@ -71,16 +80,23 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
       const std::int64_t bx1 = std::min<std::int64_t>(x1 / binW * binW + binW, width) - 1;
       const std::int64_t by1 = std::min<std::int64_t>(y1 / binH * binH + binH, height) - 1;
       for (std::int64_t y = by0; y <= by1; ++y)
-        for (std::int64_t x = bx0; x <= bx1; ++x) skipped += f32::terminated(acc[std::size_t(y) * width + x]);
+        for (std::int64_t x = bx0; x <= bx1; ++x)
+          skipped += et.check(std::size_t(y) * width + x) == EtState::Decision::Kill;
     }
     for (std::int64_t y = y0; y <= y1; ++y)
       for (std::int64_t x = x0; x <= x1; ++x) {
-        glm::vec4& a = acc[std::size_t(y) * width + x];
-        if (composite == PSPLAT_COMPOSITE_UNDER && f32::terminated(a)) continue;
+        const std::size_t pixel = std::size_t(y) * width + x;
+        glm::vec4& a = acc[pixel];
+        const EtState::Decision decision = et.check(pixel);
         const float alpha = shadeFragment(v, float(x) + 0.5f, float(y) + 0.5f, frame, table);
         if (alpha < 0.0f) continue;  // discarded
+        if (decision == EtState::Decision::Kill) {
+          et.killed(pixel);
+          continue;
+        }
         const glm::vec3 premultiplied = glm::vec3(v.colorAlpha) * alpha;
         a = f32::compositeStep(a, glm::vec4(premultiplied, alpha), composite);
+        et.blended(pixel, double(a.w), decision);
         ++fragments;
       }
   }
@@ -95,6 +111,7 @@ SimulationResult simulateCompute(const DrawList& list, KernelType kernel, const 
   result.width = width;
   result.height = height;
   result.modelFragments = fragments;
+  result.et = et.counts();
   if (counters) counters->skippedEvaluations = skipped;
   result.channelsComputed = 4;
   return result;

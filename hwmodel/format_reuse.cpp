@@ -50,7 +50,7 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
   sim::TilePool pool(s.p, config, 1);
   const bool anyMinifloat = std::any_of(formats.begin(), formats.end(),
                                         [](const NumberFormat& f) { return f.family == FormatFamily::Minifloat; });
-  const bool tracked = anyMinifloat && config.model && !s.fragments.empty() && config.policy == ArithmeticPolicy::Exact &&
+  const bool tracked = anyMinifloat && !config.merge.enabled() && config.model && !s.fragments.empty() && config.policy == ArithmeticPolicy::Exact &&
                        config.rounding.mode == RoundingMode::NearestEven &&
                        (s.op == BlendOperator::OverPremultiplied || s.op == BlendOperator::Additive ||
                         s.op == BlendOperator::OverStraight);

@@ -119,15 +119,25 @@ std::size_t withBlender(const BlendUnit& unit, const kernels::ChannelPlan& plan,
   return f(kernels::GeneralBlender(unit, plan));
 }
 
+// Call `f(blender)` with `inner`, behind early termination's test and the merge when `et` is
+// given (et_state.h).
+template <class Blender, class F>
+std::size_t withGate(const Blender& inner, EtState* et, MergeState* merge, const BlendUnit& unit, F&& f) {
+  if (!et) return f(inner);
+  return f(EtGate<Blender>(inner, *et, merge, unit.formats()[3]));
+}
+
 }  // namespace
 
 // The model's pass: every fragment of every touched tile, shaded and blended.
 std::size_t drawModel(const Preparation& p, const BlendUnit& unit, const kernels::ChannelPlan& plan,
                       const SplatUnitConfig& config, TilePool& pool, std::uint32_t* codes,
-                      std::atomic<std::uint8_t>* changed) {
-  return withBlender(unit, plan, config, [&](const auto& blend) {
+                      std::atomic<std::uint8_t>* changed, EtState* et, MergeState* merge) {
+  return withBlender(unit, plan, config, [&](const auto& kernel) {
+    return withGate(kernel, et, merge, unit, [&](const auto& blend) {
     return withShader(p, [&](const auto& shade) {
       return pool.run([&](std::uint32_t tile) { return drawModelTile(p, tile, shade, blend, codes, changed); });
+    });
     });
   });
 }
@@ -155,8 +165,10 @@ std::vector<TileFragments> shadeFragments(const Preparation& p, TilePool& pool) 
 // The model's pass over shaded fragments.
 std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragments>& cache, const BlendUnit& unit,
                             const kernels::ChannelPlan& plan, const SplatUnitConfig& config, TilePool& pool,
-                            std::uint32_t* codes, std::atomic<std::uint8_t>* changed) {
-  return withBlender(unit, plan, config, [&](const auto& blend) {
+                            std::uint32_t* codes, std::atomic<std::uint8_t>* changed, EtState* et,
+                            MergeState* merge) {
+  return withBlender(unit, plan, config, [&](const auto& kernel) {
+    return withGate(kernel, et, merge, unit, [&](const auto& blend) {
     return pool.run([&](std::uint32_t tile) {
       const TileFragments& t = cache[tile];
       const std::vector<std::uint32_t>& splats = p.tiles[tile];
@@ -174,6 +186,7 @@ std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragment
         if (modelChanged && !changed[n].load(std::memory_order_relaxed)) changed[n].store(1, std::memory_order_relaxed);
       }
       return t.fragments.size();
+    });
     });
   });
 }

@@ -15,6 +15,7 @@
 
 #include "core/parallel.h"
 #include "hwmodel/blend_plan.h"
+#include "hwmodel/et_state.h"
 #include "hwmodel/splat_unit.h"
 
 namespace psplat::hw::sim {
@@ -118,14 +119,16 @@ std::vector<TileFragments> shadeFragments(const Preparation& p, TilePool& pool);
 using Flags = std::vector<std::atomic<std::uint8_t>>;
 
 // The model's pass: every fragment of every touched tile, shaded and blended into `codes`;
-// changed[n] is set when splat n changed a code. Returns the fragments blended.
+// changed[n] is set when splat n changed a code. Returns the fragments blended. With `et`, every
+// fragment passes early termination's test and `merge` (when given) first (et_state.h).
 std::size_t drawModel(const Preparation& p, const BlendUnit& unit, const kernels::ChannelPlan& plan,
                       const SplatUnitConfig& config, TilePool& pool, std::uint32_t* codes,
-                      std::atomic<std::uint8_t>* changed);
+                      std::atomic<std::uint8_t>* changed, EtState* et = nullptr, MergeState* merge = nullptr);
 // The same over fragments shadeFragments shaded.
 std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragments>& cache, const BlendUnit& unit,
                             const kernels::ChannelPlan& plan, const SplatUnitConfig& config, TilePool& pool,
-                            std::uint32_t* codes, std::atomic<std::uint8_t>* changed);
+                            std::uint32_t* codes, std::atomic<std::uint8_t>* changed, EtState* et = nullptr,
+                            MergeState* merge = nullptr);
 
 // The float64 reference's pass.
 std::size_t drawReference(const Preparation& p, const DrawList& list, BlendOperator op, TilePool& pool, double* image,

@@ -2,6 +2,9 @@
 // frame set up once, the float64 reference's pass, then the model's pass for the formats.
 #include "hwmodel/splat_unit.h"
 
+#include <optional>
+
+#include "core/compute_shared.h"
 #include "hwmodel/simulation.h"
 
 namespace psplat::hw {
@@ -15,12 +18,28 @@ void runModel(const Preparation& p, const DrawList& list, const ColorFacts& fact
   result.channelsComputed = plan.count;
   result.codes.assign(std::size_t(p.width) * p.height * 4, 0);
   Flags modelChanged(list.items.size());
+  // Early termination and merging (et_state.h) put their gate in front of the blend kernel.
+  const double threshold = config.earlyTermination.thresholdFor(false);
+  std::optional<EtState> et;
+  std::optional<MergeState> merge;
+  if (threshold > 0.0 || config.merge.enabled()) et.emplace(p.width, p.height, threshold, config.earlyTermination, PSPLAT_BIN_WIDTH);
+  if (config.merge.enabled()) merge.emplace(p.width, p.height, config.merge, unit.op(), config.formats, config.rounding);
+  EtState* gate = et ? &*et : nullptr;
+  MergeState* merging = merge ? &*merge : nullptr;
   if (config.model && cache)
-    result.modelFragments = drawModelCached(p, *cache, unit, plan, config, pool, result.codes.data(), modelChanged.data());
+    result.modelFragments =
+        drawModelCached(p, *cache, unit, plan, config, pool, result.codes.data(), modelChanged.data(), gate, merging);
   else if (config.model)
-    result.modelFragments = drawModel(p, unit, plan, config, pool, result.codes.data(), modelChanged.data());
-  result.model.resize(result.codes.size());
-  for (std::size_t i = 0; i < result.codes.size(); ++i) result.model[i] = config.formats[i % 4].decode(result.codes[i]);
+    result.modelFragments = drawModel(p, unit, plan, config, pool, result.codes.data(), modelChanged.data(), gate, merging);
+  result.et.fragmentsBlended = result.modelFragments;
+  if (et) result.et = et->counts(), result.modelFragments = result.et.fragmentsBlended;
+  if (merge && config.model) {
+    result.model = merge->finish(result.codes.data());  // the codes and values are the totals'
+    result.et.merges = merge->merges();
+  } else {
+    result.model.resize(result.codes.size());
+    for (std::size_t i = 0; i < result.codes.size(); ++i) result.model[i] = config.formats[i % 4].decode(result.codes[i]);
+  }
   if (config.model && referenceChanged)
     for (std::size_t n = 0; n < list.items.size(); ++n)
       if ((*referenceChanged)[n].load() && !modelChanged[n].load()) {
@@ -32,6 +51,7 @@ void runModel(const Preparation& p, const DrawList& list, const ColorFacts& fact
 }  // namespace sim
 
 SimulationResult simulate(const DrawList& list, KernelType kernel, BlendOperator op, const SplatUnitConfig& config) {
+  checkEarlyTermination(config.earlyTermination, op, false, config.tileSize);
   const BlendUnit blend(op, config.policy, config.formats, config.rounding, config.roundingGiven);
   const sim::Preparation p = sim::prepare(list, kernel, config);
   SimulationResult result = sim::emptyResult(list, p);
@@ -51,6 +71,7 @@ PreparedSimulation::PreparedSimulation(const DrawList& list, KernelType kernel, 
     : state_(new State{list, op, base, sim::prepare(list, kernel, base), {}, sim::Flags(list.items.size()), 0, {}, {},
                        {}}) {
   State& s = *state_;
+  checkEarlyTermination(base.earlyTermination, op, false, base.tileSize);
   s.facts = sim::colorFacts(list, s.p);
   SplatUnitConfig quiet = base;
   quiet.progress = nullptr;

@@ -22,6 +22,7 @@
 #include "hwmodel/blend_unit.h"
 #include "core/raster_rules.h"
 #include "hwmodel/draw_list.h"
+#include "hwmodel/early_termination.h"
 #include "hwmodel/number_format.h"
 #include "model/error.h"
 
@@ -38,6 +39,10 @@ struct SplatUnitConfig {
   int subpixelBits = 8;                               // lavapipe: 8
   double maxPointSize = 255.0;                        // lavapipe: 255
   int tileSize = 32;
+  // Early termination and split-and-merge (hwmodel/early_termination.h); the defaults are the
+  // policies' own: none for the blend unit, 2^-10 per pixel for the compute policy.
+  EarlyTermination earlyTermination;
+  Merge merge;
   int threads = 0;  // 0: one per hardware thread
   bool model = true, reference = true;  // which renderers run
   // Blend with the kernel specialised for the policy and operator (hwmodel/blend_kernels.h) and
@@ -95,6 +100,7 @@ struct SimulationResult {
   std::size_t splatsDrawn = 0;
   std::size_t modelFragments = 0, referenceFragments = 0;  // blended fragments
   std::size_t tilesTouched = 0, tilesTotal = 0;
+  EtCounts et;  // early termination's and merging's counts (hwmodel/early_termination.h)
   int channelsComputed = 4;
   // Splats whose reference contribution changed the image (by more than 2^-40 of a value: more
   // than double rounding noise) but whose every model contribution rounded to nothing, as
