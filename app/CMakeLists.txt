@@ -38,6 +38,7 @@ add_executable(psplat
   cli/render_command.cpp
   cli/bench_command.cpp
   cli/hw_command.cpp
+  cli/et_flags.cpp
   cli/flythrough_command.cpp
   cli/tradeoff_command.cpp
   cli/compare_command.cpp

@@ -54,7 +54,7 @@ Merge parseMerge(const std::string& text, const std::string& what) {
                 "format, e.g. 4:fp16");
   Merge m;
   m.batch = std::atoi(k.c_str());
-  m.format = parseNumberFormat(text.substr(colon + 1), what + " " + k + ":");
+  m.format = parseNumberFormat(text.substr(colon + 1), what + "'s FORMAT");
   return m;
 }
 
@@ -78,6 +78,9 @@ void checkEarlyTermination(const EarlyTermination& et, BlendOperator op, bool co
                                                : ", which composites back to front, where no fragment knows what "
                                                  "will lie in front of it") +
                 "; drop the early-termination settings or composite under");
+  if (!computePolicy && !et.threshold)
+    throw Error("the blend unit terminates early only when given a threshold (EarlyTermination::threshold); its "
+                "format, granularity and latency alone do nothing");
   if (et.thresholdFor(computePolicy) > 0.0 && tileSize % kEtTilePixels != 0)
     throw Error("early termination counts its latency in 16x16 tiles, which SplatUnitConfig::tileSize " +
                 std::to_string(tileSize) + " does not divide; give a multiple of 16");

@@ -14,6 +14,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/engine_flags.h"
+#include "app/cli/et_flags.h"
 #include "app/cli/scene_flags.h"
 #include "app/image_io.h"
 #include "app/render.h"
@@ -38,6 +39,7 @@ struct HwFlags {
   int threads = 0;
   bool compareGpu = false;
   double tolerance = 1.0;
+  EtFlags et;  // early termination and merging (app/cli/et_flags.h)
   ContextOptions context = contextOptionsFromEnvironment();
 };
 
@@ -84,6 +86,7 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                    f.tolerance = parseNumber(v, "--tolerance");
                    if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + v + "; it must be positive");
                  });
+  addEtFlags(app, f.et);
   addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
 }
 
@@ -147,6 +150,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       throw Error(std::string("--compare-gpu: the engine blends ") + toString(hw::blendOperatorFor(scene.composite)) +
                   " for --composite " + toString(scene.composite) + ", not --operator " + toString(op));
   }
+  checkEtFlags(f.et, op, f.computePolicy, f.compareGpu);
   // The device decides which splats are too wide for a point sprite and the grid it snaps to.
   std::unique_ptr<Context> ctx;
   RasterLimits device;
@@ -224,6 +228,8 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
   std::printf("vanished_splats  %zu", error.vanishedSplats);
   if (nearestVanished > 0.0) std::printf(" (nearest at d/k = %.3g)", nearestVanished);
   std::printf("\n");
+  printEt(result, config, f.computePolicy);
+  stats.update(etStats(result, config, f.computePolicy));
 
   if (target) {
     RenderOptions options;
@@ -344,6 +350,7 @@ int runHw(int argc, char** argv) {
     if (!f.tableFormat.empty()) config.tableFormat = hw::parseNumberFormat(f.tableFormat, "--table-format");
     if (!f.attenuationFormat.empty())
       config.attenuationFormat = hw::parseNumberFormat(f.attenuationFormat, "--attenuation-format");
+    applyEtFlags(f.et, config);
     config.policy = f.policy;
     config.rounding = f.rounding.value_or(hw::Rounding{});
     config.roundingGiven = f.rounding.has_value();

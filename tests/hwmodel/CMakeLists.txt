@@ -20,6 +20,9 @@ if(TARGET psplat_engine)
     LABELS "fast;lavapipe")
   add_dependencies(test_hw_cli psplat)
   psplat_test_at_vector_width(test_hw_cli 128)
+  psplat_add_test(test_et_cli SOURCES et_cli_test.cpp LIBS psplat_engine nlohmann_json::nlohmann_json
+    LABELS "fast;lavapipe")
+  add_dependencies(test_et_cli psplat)
 endif()
 
 # Exact conversion checks against GMP rationals: small formats in the fast suite, every format

@@ -228,7 +228,7 @@ TEST(EtKnobs, ParseTheirValuesOrSayWhatIsWrongInOneSentence) {
       {[] { parseEtLatency("-1", "--et-latency"); }, "--et-latency \"-1\" is not a latency"},
       {[] { parseMerge("4", "--merge"); }, "--merge \"4\" is not K:FORMAT"},
       {[] { parseMerge("0:fp16", "--merge"); }, "--merge \"0:fp16\" is not K:FORMAT"},
-      {[] { parseMerge("4:fp99", "--merge"); }, "--merge 4: \"fp99\" is not a number format"},
+      {[] { parseMerge("4:fp99", "--merge"); }, "--merge's FORMAT \"fp99\" is not a number format"},
   };
   for (const auto& [call, message] : cases) {
     try {
