@@ -102,10 +102,16 @@ EtState::EtState(std::uint32_t width, std::uint32_t height, double threshold, co
   const std::uint32_t regionsY = (height + regionH_ - 1) / regionH_;
   streamsX_ = (width + kEtTilePixels - 1) / kEtTilePixels;
   const std::size_t streams = std::size_t(streamsX_) * ((height + kEtTilePixels - 1) / kEtTilePixels);
+  streamOf_.resize(std::size_t(width) * height);
+  for (std::size_t p = 0; p < streamOf_.size(); ++p)
+    streamOf_[p] = std::uint32_t((p / width / kEtTilePixels) * streamsX_ + p % width / kEtTilePixels);
   blendedIn_.assign(streams, 0);
   killed_.assign(streams, 0);
   inFlight_.assign(streams, 0);
   if (!terminates()) return;
+  regionOf_.resize(streamOf_.size());
+  for (std::size_t p = 0; p < regionOf_.size(); ++p)
+    regionOf_[p] = std::uint32_t((p / width / regionH_) * regionsX_ + p % width / regionW_);
   done_.assign(std::size_t(width) * height, 0);
   doneIn_.assign(std::size_t(regionsX_) * regionsY, 0);
   stopAt_.assign(doneIn_.size(), kNever);

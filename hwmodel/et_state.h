@@ -46,14 +46,9 @@ class EtState {
 
  private:
   static constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
-  std::size_t region(std::size_t pixel) const {
-    const std::size_t x = pixel % width_, y = pixel / width_;
-    return (y / regionH_) * regionsX_ + x / regionW_;
-  }
-  std::size_t stream(std::size_t pixel) const {
-    const std::size_t x = pixel % width_, y = pixel / width_;
-    return (y / kEtTilePixels) * streamsX_ + x / kEtTilePixels;
-  }
+  // Looked up, not divided: the test runs once per fragment.
+  std::size_t region(std::size_t pixel) const { return regionOf_[pixel]; }
+  std::size_t stream(std::size_t pixel) const { return streamOf_[pixel]; }
   bool below(double alpha) const;
 
   std::uint32_t width_, height_;
@@ -62,6 +57,7 @@ class EtState {
   bool binary32_;
   std::uint64_t latency_;
   std::uint32_t regionW_ = 1, regionH_ = 1, regionsX_ = 0, streamsX_ = 0;
+  std::vector<std::uint32_t> regionOf_, streamOf_;  // per pixel
   std::vector<std::uint8_t> done_;           // per pixel: its transmittance fell below the threshold
   std::vector<std::uint16_t> doneIn_, size_;  // per region: pixels done, pixels in the image
   std::vector<std::uint64_t> stopAt_;         // per region: the tile's blend count at the stop
