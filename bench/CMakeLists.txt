@@ -15,6 +15,10 @@ if(benchmark_FOUND)
   add_executable(psplat_hw_bench hw_bench.cpp)
   target_link_libraries(psplat_hw_bench PRIVATE psplat_hwmodel psplat_loaders benchmark::benchmark)
   psplat_exact_float(psplat_hw_bench)
+  # What early termination and merging cost the model.
+  add_executable(psplat_et_bench et_bench.cpp)
+  target_link_libraries(psplat_et_bench PRIVATE psplat_hwmodel psplat_loaders benchmark::benchmark)
+  psplat_exact_float(psplat_et_bench)
 endif()
 
 if(benchmark_FOUND AND TARGET psplat_app)

@@ -197,8 +197,8 @@ TEST(Merge, OneBatchPerPixelInTheAccumulatorsFormatIsThePlainImage) {
   }
 }
 
-// Batches of 4 in unorm8 merged in fp32: each batch rounds only its own few blends, and the
-// totals keep what an 8-bit buffer would round away, so the image comes nearer the reference.
+// Batches of 4 in unorm8 merged in fp32: each batch rounds only its own few blends, and on this
+// scene the image comes nearer the reference (not on every scene: docs/hwmodel.md's table).
 TEST(Merge, Fp32MergesOfUnorm8BatchesComeNearerTheReferenceAndCountTheMerges) {
   Scene scene = test::smallCheckerboard();
   SplatUnitConfig config;
