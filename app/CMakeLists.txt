@@ -39,6 +39,7 @@ add_executable(psplat
   cli/bench_command.cpp
   cli/hw_command.cpp
   cli/hw_stages.cpp
+  cli/et_flags.cpp
   cli/flythrough_command.cpp
   cli/tradeoff_command.cpp
   cli/compare_command.cpp

@@ -8,6 +8,7 @@ find_library(PSPLAT_GMPXX_LIBRARY gmpxx REQUIRED)
 psplat_add_test(test_hwmodel
   SOURCES number_format_test.cpp blend_unit_test.cpp blend_kernels_test.cpp splat_unit_test.cpp stability_test.cpp
           advisor_test.cpp subpixel_bits_test.cpp library_messages_test.cpp stage_knobs_test.cpp
+          early_termination_test.cpp
   LIBS psplat_hwmodel psplat_loaders Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY} nlohmann_json::nlohmann_json)
 
 # Against the Vulkan device: needs the engine. Bit for bit against lavapipe's rules, so labelled
@@ -20,6 +21,9 @@ if(TARGET psplat_engine)
     LABELS "fast;lavapipe")
   add_dependencies(test_hw_cli psplat)
   psplat_test_at_vector_width(test_hw_cli 128)
+  psplat_add_test(test_et_cli SOURCES et_cli_test.cpp LIBS psplat_engine nlohmann_json::nlohmann_json
+    LABELS "fast;lavapipe")
+  add_dependencies(test_et_cli psplat)
 endif()
 
 # Exact conversion checks against GMP rationals: small formats in the fast suite, every format
