@@ -25,7 +25,7 @@ psplat_exact_float(psplat_app)
 # truth side by side, and its plot, drawn with cairo (text needs a font fontconfig finds).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(psplat_tradeoff STATIC tradeoff.cpp plot.cpp)
+add_library(psplat_tradeoff STATIC tradeoff.cpp plot.cpp counters_output.cpp)
 target_include_directories(psplat_tradeoff PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_tradeoff PUBLIC psplat_app psplat_hwmodel psplat_reference PRIVATE PkgConfig::CAIRO)
 psplat_exact_float(psplat_tradeoff)
@@ -38,6 +38,7 @@ add_executable(psplat
   cli/render_command.cpp
   cli/bench_command.cpp
   cli/hw_command.cpp
+  cli/hw_counters.cpp
   cli/flythrough_command.cpp
   cli/tradeoff_command.cpp
   cli/compare_command.cpp

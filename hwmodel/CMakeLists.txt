@@ -15,6 +15,7 @@ add_library(psplat_hwmodel STATIC
   error_metrics.cpp
   advisor.cpp
   compute_model.cpp
+  work_counters.cpp
 )
 target_include_directories(psplat_hwmodel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_hwmodel PUBLIC psplat_core Threads::Threads PRIVATE OpenEXR::OpenEXR)

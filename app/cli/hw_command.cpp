@@ -14,6 +14,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/engine_flags.h"
+#include "app/cli/hw_counters.h"
 #include "app/cli/scene_flags.h"
 #include "app/image_io.h"
 #include "app/render.h"
@@ -38,6 +39,7 @@ struct HwFlags {
   int threads = 0;
   bool compareGpu = false;
   double tolerance = 1.0;
+  CounterFlags counters;  // --counters, --tile-heatmap, --trace, --cost-table
   ContextOptions context = contextOptionsFromEnvironment();
 };
 
@@ -84,6 +86,7 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                    f.tolerance = parseNumber(v, "--tolerance");
                    if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + v + "; it must be positive");
                  });
+  addCounterFlags(app, f.counters);
   addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
 }
 
@@ -161,6 +164,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
   }
   const hw::DrawList list = hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize);
   hw::SimulationResult result;
+  hw::ComputeCounters computeCounters;  // what the compute backend counts: early termination's skips
   {
     Progress progress("psplat hw");
     config.progress = [&](std::size_t done, std::size_t total) { progress.tiles(done, total); };
@@ -170,7 +174,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
                     " differs from --accum " + config.formats[3].name());
       if (f.op && op != hw::blendOperatorFor(scene.composite))
         throw Error(std::string("--policy compute composites as --composite says; drop --operator ") + toString(op));
-      result = hw::simulateCompute(list, scene.kernel.type, config.formats[3], config);
+      result = hw::simulateCompute(list, scene.kernel.type, config.formats[3], config, &computeCounters);
     } else {
       result = hw::simulate(list, scene.kernel.type, op, config);
     }
@@ -252,6 +256,10 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       std::printf(" (first at x = %zu, y = %zu)", cmp.firstMismatch % scene.image.width, cmp.firstMismatch / scene.image.width);
     std::printf("\ngpu_max_lsb_diff %llu\n", static_cast<unsigned long long>(cmp.maxLsbDiff));
   }
+  if (f.counters.any())
+    writeCounterOutputs(f.counters, {&list, scene.kernel.type, &config, &result, f.computePolicy,
+                                     computeCounters.skippedEvaluations, scene.name, stats["policy"]},
+                        stats);
   if (!f.scene.output.empty()) hw::writeErrorExr(f.scene.output, result);
   if (!f.scene.stats.empty()) writeTextFile(f.scene.stats, stats.dump(2) + "\n");
   return 0;
@@ -317,6 +325,9 @@ int runHw(int argc, char** argv) {
         if (f.scene.scene.empty()) throw UsageError("no scene given");
         if (!f.advise && f.accum.empty()) throw UsageError("no --accum FORMAT given (e.g. --accum unorm8)");
         if (f.advise && f.compareGpu) throw UsageError("--compare-gpu applies to psplat hw, not to advise");
+        if (f.advise && f.counters.any())
+          throw UsageError("the work counters (--counters, --tile-heatmap, --trace, --cost-table) apply to psplat hw, "
+                           "not to advise");
         checkBackendFlag(f);
         if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
           throw UsageError("--policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
@@ -332,6 +343,7 @@ int runHw(int argc, char** argv) {
     if (!f.scene.stats.empty() &&
         (f.scene.stats.size() < 5 || f.scene.stats.compare(f.scene.stats.size() - 5, 5, ".json") != 0))
       throw Error(f.scene.stats + ": the stats file is JSON; give it a .json name");
+    checkCounterFiles(f.counters);
     hw::SplatUnitConfig config;
     if (!f.accum.empty()) {
       const hw::NumberFormat accum = hw::parseNumberFormat(f.accum, "--accum");
