@@ -242,6 +242,14 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   f13.synchronization2 = VK_TRUE;
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
   features.features.largePoints = VK_TRUE;
+  if (options.pipelineStatistics) {
+    VkPhysicalDeviceFeatures2 has{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    vk.GetPhysicalDeviceFeatures2(ctx->physicalDevice_, &has);
+    ctx->pipelineStatistics_ = has.features.pipelineStatisticsQuery == VK_TRUE;
+    features.features.pipelineStatisticsQuery = has.features.pipelineStatisticsQuery;
+    features.features.occlusionQueryPrecise = has.features.occlusionQueryPrecise;
+    ctx->pipelineStatistics_ = ctx->pipelineStatistics_ && has.features.occlusionQueryPrecise == VK_TRUE;
+  }
   VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   deviceInfo.pNext = &features;
   deviceInfo.queueCreateInfoCount = 1;

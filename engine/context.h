@@ -41,6 +41,10 @@ struct ContextOptions {
   // it in those refusals (contextOptionsFromEnvironment: PSPLAT_DEVICE_MEMORY_LIMIT_MB).
   std::uint64_t deviceMemoryLimit = 0;
   std::string deviceMemoryLimitSource = "ContextOptions::deviceMemoryLimit";
+  // Enable the pipelineStatisticsQuery and occlusionQueryPrecise features where the device has
+  // both (Context::pipelineStatistics() says whether it did): a test seam, for counting what the
+  // GPU rasterised and blended.
+  bool pipelineStatistics = false;
 };
 
 // The ContextOptions a command-line program starts from, read from the environment:
@@ -82,6 +86,8 @@ class Context {
   const VkAllocationCallbacks* allocationCallbacks() const { return allocationCallbacks_; }
   VmaAllocator allocator() const { return allocator_; }
   bool memoryBudget() const { return memoryBudget_; }
+  // ContextOptions::pipelineStatistics was asked for and the device has both features.
+  bool pipelineStatistics() const { return pipelineStatistics_; }
   // What psplat's owned objects are destroyed through (vk_object.h).
   operator DeviceRef() const { return {device_, &vk_, allocationCallbacks_}; }
 
@@ -120,7 +126,7 @@ class Context {
   VulkanFunctions vk_;
   const VkAllocationCallbacks* allocationCallbacks_ = nullptr;
   VmaAllocator allocator_ = nullptr;
-  bool ownsAllocator_ = false, memoryBudget_ = false;
+  bool ownsAllocator_ = false, memoryBudget_ = false, pipelineStatistics_ = false;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;

@@ -11,6 +11,7 @@ psplat_test_at_vector_width(test_host_api 128)
 psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app LABELS "fast;device")
 psplat_add_test(test_public_api SOURCES public_api_test.cpp device_memory_test.cpp LIBS psplat_app LABELS "fast;device;lavapipe")
 psplat_add_test(test_compute SOURCES compute_backend_test.cpp compute_bins_test.cpp host_compute_test.cpp compute_counters_test.cpp
+  work_counters_device_test.cpp
   LIBS psplat_app psplat_hwmodel
   LABELS "fast;device;lavapipe")
 add_dependencies(test_compute psplat)
