@@ -37,6 +37,7 @@ void checkCounterFiles(const CounterFlags& f) {
     throw Error(f.counters + ": the counters file is JSON; give it a .json name");
   if (!f.heatmap.empty() && !endsWith(f.heatmap, ".png"))
     throw Error(f.heatmap + ": the tile heat map is a PNG image; give it a .png name");
+  if (!f.costTable.empty()) readCostTable(f.costTable);  // a bad table is refused before any work
 }
 
 void writeCounterOutputs(const CounterFlags& f, const CountedRun& run, nlohmann::json& stats) {

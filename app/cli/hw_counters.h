@@ -20,7 +20,8 @@ struct CounterFlags {
 
 void addCounterFlags(CLI::App& app, CounterFlags& f);
 
-// Refuses an output file whose name does not say its format (before any work is done).
+// Refuses, before any work is done, an output file whose name does not say its format and a
+// cost table that is not one.
 void checkCounterFiles(const CounterFlags& f);
 
 // What the policy's simulation measured, beside its result.

@@ -7,7 +7,7 @@ find_library(PSPLAT_GMPXX_LIBRARY gmpxx REQUIRED)
 # against the reference and against its general path, advise's sweep, stability.
 psplat_add_test(test_hwmodel
   SOURCES number_format_test.cpp blend_unit_test.cpp blend_kernels_test.cpp splat_unit_test.cpp stability_test.cpp
-          advisor_test.cpp subpixel_bits_test.cpp library_messages_test.cpp
+          advisor_test.cpp subpixel_bits_test.cpp library_messages_test.cpp work_counters_test.cpp
   LIBS psplat_hwmodel psplat_loaders Imath::Imath ${PSPLAT_GMPXX_LIBRARY} ${PSPLAT_GMP_LIBRARY} nlohmann_json::nlohmann_json)
 
 # Against the Vulkan device: needs the engine. Bit for bit against lavapipe's rules, so labelled

@@ -240,3 +240,72 @@ TEST_F(HwCli, WordsTheModelsRefusalsAsTheFlagsThatSetThem) {
 }
 
 }  // namespace
+
+namespace {
+
+// --counters, --tile-heatmap, --trace and --cost-table as a user runs them (docs/hwmodel.md
+// "Work counters"); the compute policy's counters against render --stats of the compute backend.
+TEST_F(HwCli, CountersFileHoldsEveryStageAndMatchesTheComputeBackendsStats) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
+  const auto counters = scratch("c.json"), stats = scratch("r.json"), heatmap = scratch("tiles.png"),
+             trace = scratch("trace.txt"), image = scratch("r.png");
+  const Outcome model = runPsplat("hw checkerboard --size 64x48 --composite under --accum fp32 --policy compute --counters " +
+                                  counters.string() + " --tile-heatmap " + heatmap.string() + " --trace " + trace.string());
+  ASSERT_EQ(model.exitCode, 0) << model.output;
+  const Outcome device = runPsplat("render checkerboard --size 64x48 --composite under --backend compute -o " +
+                                   image.string() + " --stats " + stats.string());
+  ASSERT_EQ(device.exitCode, 0) << device.output;
+  const nlohmann::json c = readJson(counters), r = readJson(stats);
+  for (const char* key : {"splats_set_up", "tile_pairs", "fragments_generated", "fragments_shaded", "fragments_blended",
+                          "fragments_killed_et", "bytes_fetched", "sort_key_bits", "per_tile", "cost"})
+    EXPECT_TRUE(c.contains(key)) << key;
+  for (const char* key : {"mean", "max", "histogram"}) EXPECT_TRUE(c["per_tile"].contains(key)) << key;
+  EXPECT_EQ(c["fragments_generated"], r["pixel_evaluations"]);
+  EXPECT_EQ(c["fragments_killed_et"], r["skipped_evaluations"]);
+  EXPECT_GT(c["fragments_killed_et"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(c["bin_entries"], r["tile_entries"]);
+  // The heat map is a PNG; the trace's fragments are the rasteriser's coverage, which the
+  // raster policy's counters count.
+  std::ifstream png(heatmap, std::ios::binary);
+  char signature[8] = {};
+  png.read(signature, 8);
+  EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+  const Outcome raster = runPsplat("hw checkerboard --size 64x48 --composite under --accum unorm8 --counters " + counters.string());
+  ASSERT_EQ(raster.exitCode, 0) << raster.output;
+  std::ifstream in(trace);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("# psplat trace 1: scene checkerboard, 64x48, tile 16, policy compute", 0), 0u) << line;
+  std::uint64_t fragments = 0, listed = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("tile ", 0) == 0) fragments += std::stoull(line.substr(line.rfind(' ') + 1));
+    else if (line[0] != '#') ++listed;
+  }
+  EXPECT_EQ(fragments, listed);
+  EXPECT_EQ(fragments, readJson(counters)["fragments_generated"].get<std::uint64_t>());
+}
+
+TEST_F(HwCli, RefusesBadCounterOptionsWithOneSentence) {
+  const auto table = scratch("cost.json");
+  std::ofstream(table) << R"({"blend": {"ns": -1}})";
+  const auto unknown = scratch("unknown.json");
+  std::ofstream(unknown) << R"({"multiply": {"ns": 1}})";
+  const std::tuple<std::string, std::string, int> cases[] = {
+      {"--cost-table " + table.string(), table.string() + ": \"blend.ns\" is -1; it must be a number at least 0", 1},
+      {"--cost-table " + unknown.string(), "\"multiply\" is not an operation; the table's are setup, sort_key", 1},
+      {"--tile-heatmap tiles.jpg", "tiles.jpg: the tile heat map is a PNG image; give it a .png name", 1},
+      {"--counters c.txt", "c.txt: the counters file is JSON; give it a .json name", 1},
+      {"--counter-tile 0", "--counter-tile", 2},
+  };
+  for (const auto& [args, message, code] : cases) {
+    const Outcome r = runPsplat("hw " + farScene() + " --accum unorm8 " + args);
+    EXPECT_EQ(r.exitCode, code) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  const Outcome advise = runPsplat("hw advise " + farScene() + " --counters c.json");
+  EXPECT_EQ(advise.exitCode, 2) << advise.output;
+  EXPECT_NE(advise.output.find("apply to psplat hw, not to advise"), std::string::npos) << advise.output;
+}
+
+}  // namespace
