@@ -16,6 +16,7 @@
 #include "app/cli/engine_flags.h"
 #include "app/cli/hw_stages.h"
 #include "app/cli/et_flags.h"
+#include "app/cli/hw_counters.h"
 #include "app/cli/scene_flags.h"
 #include "app/image_io.h"
 #include "app/render.h"
@@ -42,6 +43,7 @@ struct HwFlags {
   bool compareGpu = false;
   double tolerance = 1.0;
   EtFlags et;  // early termination and merging (app/cli/et_flags.h)
+  CounterFlags counters;  // --counters, --tile-heatmap, --trace, --cost-table
   ContextOptions context = contextOptionsFromEnvironment();
 };
 
@@ -84,6 +86,7 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                    if (!(f.tolerance > 0.0)) throw UsageError("--tolerance is " + v + "; it must be positive");
                  });
   addEtFlags(app, f.et);
+  addCounterFlags(app, f.counters);
   addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
   addStageFlags(app, f.stages);
 }
@@ -163,8 +166,9 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
   }
   const hw::DrawList list = hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize);
   hw::SimulationResult result;
-  const auto simulateWith = [&](const hw::SplatUnitConfig& c) {
-    return f.computePolicy ? hw::simulateCompute(list, scene.kernel.type, c.formats[3], c)
+  hw::ComputeCounters computeCounters;  // what the compute backend counts: early termination's skips
+  const auto simulateWith = [&](const hw::SplatUnitConfig& c, hw::ComputeCounters* counters = nullptr) {
+    return f.computePolicy ? hw::simulateCompute(list, scene.kernel.type, c.formats[3], c, counters)
                            : hw::simulate(list, scene.kernel.type, op, c);
   };
   {
@@ -177,7 +181,7 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       if (f.op && op != hw::blendOperatorFor(scene.composite))
         throw Error(std::string("--policy compute composites as --composite says; drop --operator ") + toString(op));
     }
-    result = simulateWith(config);
+    result = simulateWith(config, &computeCounters);
   }
   const hw::ErrorMetrics error = hw::measureError(result);
   double nearestVanished = 0.0;
@@ -258,6 +262,12 @@ int runModel(const HwFlags& f, const Scene& scene, hw::SplatUnitConfig config) {
       std::printf(" (first at x = %zu, y = %zu)", cmp.firstMismatch % scene.image.width, cmp.firstMismatch / scene.image.width);
     std::printf("\ngpu_max_lsb_diff %llu\n", static_cast<unsigned long long>(cmp.maxLsbDiff));
   }
+  if (f.counters.any())
+    writeCounterOutputs(f.counters, {&list, scene.kernel.type, &config, &result, f.computePolicy,
+                                     // the blend unit's early termination (--et-threshold) counts its own kills
+                                     f.computePolicy ? computeCounters.skippedEvaluations : result.et.fragmentsKilledEt,
+                                     scene.name, stats["policy"]},
+                        stats);
   if (!f.scene.output.empty()) hw::writeErrorExr(f.scene.output, result);
   config.progress = nullptr;
   if (!f.scene.stats.empty()) addStageStats(config, result, simulateWith, stats);
@@ -325,6 +335,9 @@ int runHw(int argc, char** argv) {
         if (f.scene.scene.empty()) throw UsageError("no scene given");
         if (!f.advise && f.accum.empty()) throw UsageError("no --accum FORMAT given (e.g. --accum unorm8)");
         if (f.advise && f.compareGpu) throw UsageError("--compare-gpu applies to psplat hw, not to advise");
+        if (f.advise && f.counters.any())
+          throw UsageError("the work counters (--counters, --tile-heatmap, --trace, --cost-table) apply to psplat hw, "
+                           "not to advise");
         checkBackendFlag(f);
         if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
           throw UsageError("--policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
@@ -340,6 +353,7 @@ int runHw(int argc, char** argv) {
     if (!f.scene.stats.empty() &&
         (f.scene.stats.size() < 5 || f.scene.stats.compare(f.scene.stats.size() - 5, 5, ".json") != 0))
       throw Error(f.scene.stats + ": the stats file is JSON; give it a .json name");
+    checkCounterFiles(f.counters);
     hw::SplatUnitConfig config;
     if (!f.accum.empty()) {
       const hw::NumberFormat accum = hw::parseNumberFormat(f.accum, "--accum");
