@@ -21,6 +21,8 @@ add_library(psplat_loaders STATIC
   loaders/ply.cpp
   loaders/mesh_sampling.cpp
   loaders/gltf.cpp
+  loaders/gltf_accessor.cpp
+  loaders/gltf_files.cpp
 )
 target_include_directories(psplat_loaders PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # nlohmann_json is in the build tree's interface only: psplat's own code includes the internal

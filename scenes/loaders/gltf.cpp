@@ -9,10 +9,11 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "model/ellipsoid.h"
+#include "scenes/loaders/gltf_accessor.h"
+#include "scenes/loaders/gltf_files.h"
 #include "scenes/loaders/mesh_sampling.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/raw_data.h"
@@ -23,73 +24,6 @@ namespace psplat {
 namespace {
 
 constexpr const char* kGaussianPrefix = "KHR_gaussian_splatting:";
-
-// One accessor's elements as floats (`components` per element), every byte range checked
-// against its buffer view and buffer. Integer data are normalised when the accessor says so.
-struct AccessorData {
-  std::size_t count = 0;
-  int components = 0;
-  std::vector<double> values;  // double: exact for every 32-bit index
-  float at(std::size_t element, int component) const { return float(index(element, component)); }
-  double index(std::size_t element, int component) const {
-    return values[element * std::size_t(components) + std::size_t(component)];
-  }
-};
-
-AccessorData readAccessor(const tinygltf::Model& model, int index, const std::string& origin, const std::string& what) {
-  const std::string at = origin + ": " + what;
-  if (index < 0 || std::size_t(index) >= model.accessors.size())
-    throw Error(at + " names accessor " + std::to_string(index) + ", which does not exist");
-  const tinygltf::Accessor& a = model.accessors[std::size_t(index)];
-  if (a.sparse.isSparse) throw Error(at + " uses a sparse accessor, which psplat does not read");
-  const int componentSize = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
-  const int components = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
-  if (componentSize <= 0 || components <= 0 || components > 4)
-    throw Error(at + " has an accessor of unsupported type or component type");
-  AccessorData out;
-  out.count = a.count;
-  out.components = components;
-  const std::size_t elementBytes = std::size_t(componentSize) * std::size_t(components);
-  requireMemory(checkedProduct(checkedProduct(a.count, std::size_t(components), origin, what), sizeof(double), origin, what),
-                origin, what);
-  if (a.bufferView < 0 || std::size_t(a.bufferView) >= model.bufferViews.size())
-    throw Error(at + " has an accessor without a valid buffer view");
-  const tinygltf::BufferView& view = model.bufferViews[std::size_t(a.bufferView)];
-  if (view.buffer < 0 || std::size_t(view.buffer) >= model.buffers.size())
-    throw Error(at + " has a buffer view naming buffer " + std::to_string(view.buffer) + ", which does not exist");
-  const std::vector<unsigned char>& buffer = model.buffers[std::size_t(view.buffer)].data;
-  const std::size_t stride = view.byteStride ? view.byteStride : elementBytes;
-  if (stride < elementBytes) throw Error(at + " has a byte stride smaller than its elements");
-  if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
-    throw Error(at + " has a buffer view reaching past the end of its buffer (" + std::to_string(buffer.size()) +
-                " bytes)");
-  if (a.count > 0) {
-    const std::size_t span = checkedProduct(a.count - 1, stride, origin, what);
-    if (a.byteOffset > view.byteLength || span > view.byteLength - a.byteOffset ||
-        elementBytes > view.byteLength - a.byteOffset - span)
-      throw Error(at + " has an accessor of " + std::to_string(a.count) + " elements reaching past the end of its " +
-                  std::to_string(view.byteLength) + "-byte buffer view");
-  }
-  out.values.resize(a.count * std::size_t(components));
-  const unsigned char* base = buffer.data() + view.byteOffset + a.byteOffset;
-  for (std::size_t e = 0; e < a.count; ++e)
-    for (int c = 0; c < components; ++c) {
-      const unsigned char* p = base + e * stride + std::size_t(c * componentSize);
-      double v = 0.0;
-      switch (a.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t x; std::memcpy(&x, p, 1); v = a.normalized ? std::max(x / 127.0f, -1.0f) : x; break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { std::uint8_t x; std::memcpy(&x, p, 1); v = a.normalized ? x / 255.0f : x; break; }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t x; std::memcpy(&x, p, 2); v = a.normalized ? std::max(x / 32767.0f, -1.0f) : x; break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t x; std::memcpy(&x, p, 2); v = a.normalized ? x / 65535.0f : x; break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t x; std::memcpy(&x, p, 4); v = x; break; }
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float x; std::memcpy(&x, p, 4); v = x; break; }
-        default: throw Error(at + " has an accessor of component type " + std::to_string(a.componentType) + ", which psplat does not read");
-      }
-      if (!std::isfinite(v)) throw Error(at + " element " + std::to_string(e) + " is not finite");
-      out.values[e * std::size_t(components) + std::size_t(c)] = v;
-    }
-  return out;
-}
 
 glm::dmat4 localMatrix(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
@@ -105,6 +39,7 @@ struct Loader {
   const tinygltf::Model& model;
   const std::string& origin;
   const GltfParams& params;
+  const GltfPrepared& prepared;
   Scene& scene;
   std::vector<SurfaceMesh> surfaces;
   bool gaussian = false;
@@ -193,6 +128,31 @@ struct Loader {
                                std::to_string(pos.count) + " Gaussian records were skipped; the first, " + firstSkipped);
   }
 
+  // The texture's image: its source, or where it has none the image of an extension that gives
+  // one (EXT_texture_webp, KHR_texture_basisu). One psplat cannot use is a warning naming it and
+  // why, and the material's base colour stands alone.
+  void baseColorTexture(int t, const std::string& what, SurfaceMesh& mesh) {
+    if (std::size_t(t) >= model.textures.size()) return;
+    const tinygltf::Texture& texture = model.textures[std::size_t(t)];
+    int source = texture.source;
+    for (const auto& [name, extension] : texture.extensions)
+      if (source < 0 && extension.Has("source")) source = extension.Get("source").GetNumberAsInt();
+    if (source < 0 || std::size_t(source) >= model.images.size()) return;
+    const tinygltf::Image& image = model.images[std::size_t(source)];
+    if (image.bits == 8 && image.width > 0 && image.height > 0 && image.component >= 1 && image.component <= 4 &&
+        image.image.size() >= std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.component)) {
+      mesh.texture = {image.width, image.height, image.component, &image.image};
+      return;
+    }
+    const auto problem = prepared.imageProblems.find(source);
+    const std::string why = problem != prepared.imageProblems.end() ? problem->second
+                            : image.image.empty()                   ? "could not be read"
+                                                                    : "is not an 8-bit image";
+    const std::string file = image.uri.empty() || isSetAside(image.uri) ? "" : " (\"" + image.uri + "\")";
+    scene.warnings.push_back(origin + ": " + what + ": image " + std::to_string(source) + file +
+                             " of its base colour texture " + why + "; the material's base colour is used");
+  }
+
   void addTriangles(const tinygltf::Primitive& p, const glm::dmat4& m, const std::string& what) {
     AccessorData pos, nor, uv, col, idx;
     if (!attribute(p, "POSITION", pos, what) || pos.components != 3)
@@ -210,8 +170,11 @@ struct Loader {
       for (std::size_t e = 0; e < col.count; ++e)
         mesh.colors.push_back({col.at(e, 0), col.at(e, 1), col.at(e, 2), col.components == 4 ? col.at(e, 3) : 1.0f});
     std::vector<std::uint32_t> order;
-    if (p.indices >= 0) {
-      idx = readAccessor(model, p.indices, origin, what + " indices");
+    int indices = p.indices;
+    if (const auto aside = p.extensions.find(kIndicesAside); aside != p.extensions.end())
+      indices = aside->second.Get("accessor").GetNumberAsInt();
+    if (indices >= 0) {
+      idx = readAccessor(model, indices, origin, what + " indices");
       for (std::size_t e = 0; e < idx.count; ++e) {
         const double i = idx.index(e, 0);
         if (!(i >= 0.0 && i < double(pos.count)) || i != std::floor(i))
@@ -236,18 +199,8 @@ struct Loader {
       const tinygltf::PbrMetallicRoughness& pbr = model.materials[std::size_t(p.material)].pbrMetallicRoughness;
       if (pbr.baseColorFactor.size() == 4)
         mesh.baseColor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
-      const int t = pbr.baseColorTexture.index;
-      if (t >= 0 && std::size_t(t) < model.textures.size() && pbr.baseColorTexture.texCoord == 0) {
-        const int source = model.textures[std::size_t(t)].source;
-        if (source >= 0 && std::size_t(source) < model.images.size()) {
-          const tinygltf::Image& image = model.images[std::size_t(source)];
-          if (image.bits == 8 && image.width > 0 && image.height > 0 && image.component >= 1 && image.component <= 4 &&
-              image.image.size() >= std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.component))
-            mesh.texture = {image.width, image.height, image.component, &image.image};
-          else
-            scene.warnings.push_back(origin + ": " + what + " base colour texture is not an 8-bit image; it is ignored");
-        }
-      }
+      if (pbr.baseColorTexture.index >= 0 && pbr.baseColorTexture.texCoord == 0)
+        baseColorTexture(pbr.baseColorTexture.index, what, mesh);
     }
     surfaces.push_back(std::move(mesh));
   }
@@ -280,94 +233,25 @@ struct Loader {
   }
 };
 
-// The JSON of a .gltf or a .glb (its first chunk); empty when there is none to find. Sets
-// `glbVersion` to the .glb header's version (0 for a .gltf).
-std::string gltfJsonText(const std::uint8_t* data, std::size_t size, std::uint32_t& glbVersion) {
-  glbVersion = 0;
-  if (size < 4 || std::memcmp(data, "glTF", 4) != 0) return std::string(reinterpret_cast<const char*>(data), size);
-  if (size < 20) return "";
-  std::uint32_t length = 0;
-  std::memcpy(&glbVersion, data + 4, 4);
-  std::memcpy(&length, data + 12, 4);
-  if (glbVersion == 1) return "";  // KHR_binary_glTF: glTF 1.0, told by the version alone
-  if (std::memcmp(data + 16, "JSON", 4) != 0 || length > size - 20) return "";
-  return std::string(reinterpret_cast<const char*>(data + 20), length);
-}
-
-// What tinygltf would refuse with a message that does not say why, or load as an empty scene:
-// glTF 1.0 files and compressed geometry psplat does not decode.
-void refuseUnreadable(const std::uint8_t* data, std::size_t size, const std::string& origin) {
-  std::uint32_t glbVersion = 0;
-  const std::string text = gltfJsonText(data, size, glbVersion);
-  const std::string version1 = origin + ": is glTF 1.0; psplat reads glTF 2.0";
-  if (glbVersion == 1) throw Error(version1 + " (its .glb header has version 1)");
-  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
-  if (!doc.is_object()) return;  // tinygltf names the JSON error
-  // glTF 1.0: asset.version "1.0" (or "1.0.x"); without an asset, its dictionaries keyed by id
-  // where 2.0 has arrays, or a scene named by a string.
-  const auto asset = doc.find("asset");
-  if (asset != doc.end() && asset->is_object() && asset->contains("version") && (*asset)["version"].is_string()) {
-    const std::string version = (*asset)["version"].get<std::string>();
-    if (version == "1" || version.rfind("1.", 0) == 0) throw Error(version1 + " (asset.version is \"" + version + "\")");
-  } else {
-    for (const char* key : {"accessors", "buffers", "bufferViews", "meshes", "nodes", "scenes", "materials"})
-      if (doc.contains(key) && doc[key].is_object())
-        throw Error(version1 + " (it has no asset.version, and its \"" + key + "\" is an object keyed by name)");
-    if (doc.contains("scene") && doc["scene"].is_string())
-      throw Error(version1 + " (it has no asset.version, and its \"scene\" is a name)");
-  }
-  // Compressed geometry: refused by name where the file needs it (extensionsRequired, or a
-  // compressed primitive with an accessor that has no uncompressed bufferView to fall back on).
-  const char* compressions[] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
-  const auto names = [&](const char* key, const char* name) {
-    if (!doc.contains(key) || !doc[key].is_array()) return false;
-    for (const auto& v : doc[key])
-      if (v.is_string() && v.get<std::string>() == name) return true;
-    return false;
-  };
-  const std::string notDecoded = ", which psplat does not decode; export the file without it";
-  for (const char* name : compressions)
-    if (names("extensionsRequired", name)) throw Error(origin + ": uses " + name + notDecoded);
-  if (!doc.contains("meshes") || !doc["meshes"].is_array()) return;
-  const nlohmann::json* accessors = doc.contains("accessors") && doc["accessors"].is_array() ? &doc["accessors"] : nullptr;
-  const auto lacksData = [&](const nlohmann::json& index) {
-    if (!index.is_number_integer() || !accessors) return false;
-    const long long i = index.get<long long>();
-    return i >= 0 && std::size_t(i) < accessors->size() && (*accessors)[std::size_t(i)].is_object() &&
-           !(*accessors)[std::size_t(i)].contains("bufferView");
-  };
-  for (const auto& mesh : doc["meshes"]) {
-    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
-    for (const auto& p : mesh["primitives"]) {
-      if (!p.is_object() || !p.contains("extensions") || !p["extensions"].is_object() ||
-          !p["extensions"].contains("KHR_draco_mesh_compression"))
-        continue;
-      bool missing = p.contains("indices") && lacksData(p["indices"]);
-      if (p.contains("attributes") && p["attributes"].is_object())
-        for (const auto& a : p["attributes"].items()) missing = missing || lacksData(a.value());
-      if (missing) throw Error(origin + ": uses KHR_draco_mesh_compression" + notDecoded);
-    }
-  }
-}
-
 }  // namespace
 
 void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& origin, const std::string& baseDir,
                const GltfParams& params, Scene& scene) {
   if (size > 0xffffffffu) throw Error(origin + ": is larger than the 4 GiB a glTF file may be");
-  refuseUnreadable(data, size, origin);
+  GltfPrepared prepared = prepareGltf(data, size, origin, baseDir);
+  if (!prepared.rewritten.empty()) data = prepared.rewritten.data(), size = prepared.rewritten.size();
   tinygltf::TinyGLTF gltf;
+  useLenientImages(gltf, prepared);
   tinygltf::Model model;
   std::string err, warn;
   const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
   const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), baseDir)
                          : gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
                                                     unsigned(size), baseDir);
-  if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    throw Error(origin + ": is not a glTF file psplat can read: " + (err.empty() ? warn : err));
-  }
-  Loader loader{model, origin, params, scene, {}, false, scene.splats.size(), {}};
+  if (!ok) throw Error(origin + ": is not a glTF file psplat can read: " + oneSentence(err.empty() ? warn : err));
+  for (const std::string& e : prepared.unknownRequired)
+    scene.warnings.push_back(origin + ": requires the extension " + e + ", which psplat does not implement; it is drawn without it");
+  Loader loader{model, origin, params, prepared, scene, {}, false, scene.splats.size(), {}};
   const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
   if (std::size_t(sceneIndex) < model.scenes.size()) {
     for (int n : model.scenes[std::size_t(sceneIndex)].nodes) loader.visit(n, glm::dmat4(1.0), 0);

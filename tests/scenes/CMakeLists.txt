@@ -3,7 +3,7 @@
 # under AddressSanitizer: ctest -L loaders.
 find_package(ZLIB REQUIRED)
 psplat_add_test(psplat_loaders_test
-  SOURCES nrrd_test.cpp nifti_test.cpp inv3_test.cpp npz_test.cpp ply_test.cpp gltf_test.cpp classification_test.cpp
+  SOURCES nrrd_test.cpp nifti_test.cpp inv3_test.cpp npz_test.cpp ply_test.cpp gltf_test.cpp gltf_conformance_test.cpp classification_test.cpp
     sources_test.cpp scene_file_test.cpp robust_extent_test.cpp
   LIBS psplat_loaders ZLIB::ZLIB
   LABELS loaders)

@@ -6,6 +6,7 @@
 #include "model/ellipsoid.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/sources.h"
+#include "tests/common/gltf_documents.h"
 #include "tests/common/test_files.h"
 
 using namespace psplat;
@@ -13,42 +14,6 @@ using namespace psplat::test;
 using nlohmann::json;
 
 namespace {
-
-std::string base64(const std::string& in) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < in.size(); i += 3) {
-    std::uint32_t n = std::uint32_t(std::uint8_t(in[i])) << 16;
-    if (i + 1 < in.size()) n |= std::uint32_t(std::uint8_t(in[i + 1])) << 8;
-    if (i + 2 < in.size()) n |= std::uint8_t(in[i + 2]);
-    out += table[(n >> 18) & 63];
-    out += table[(n >> 12) & 63];
-    out += i + 1 < in.size() ? table[(n >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? table[n & 63] : '=';
-  }
-  return out;
-}
-
-std::string dataUri(const std::string& bytes) { return "data:application/octet-stream;base64," + base64(bytes); }
-
-// A glTF document with one buffer holding `bytes`, and one accessor per (offset, count, type,
-// componentType, normalized) entry, all in one buffer view.
-json document(const std::string& bytes, const std::vector<json>& accessors, const json& primitive) {
-  json doc = {{"asset", {{"version", "2.0"}}},
-              {"buffers", {{{"byteLength", bytes.size()}, {"uri", dataUri(bytes)}}}},
-              {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", bytes.size()}}}},
-              {"accessors", accessors},
-              {"meshes", {{{"primitives", {primitive}}}}},
-              {"nodes", {{{"mesh", 0}, {"translation", {10.0, 0.0, 0.0}}}}},
-              {"scenes", {{{"nodes", {0}}}}},
-              {"scene", 0}};
-  return doc;
-}
-
-json accessor(std::size_t offset, std::size_t count, const char* type, int componentType, bool normalized = false) {
-  return {{"bufferView", 0}, {"byteOffset", offset}, {"count", count}, {"type", type},
-          {"componentType", componentType}, {"normalized", normalized}};
-}
 
 Scene load(const json& doc, const std::string& name, GltfParams params = {}) {
   Scene scene;
