@@ -153,6 +153,24 @@ struct Loader {
                              " of its base colour texture " + why + "; the material's base colour is used");
   }
 
+  // KHR_texture_transform (gltfpack dequantises texture coordinates with it): uv' = offset +
+  // R(rotation) * (scale * uv), R as the extension's matrix [cos sin; -sin cos].
+  static void transformUvs(const tinygltf::ExtensionMap& extensions, std::vector<glm::vec2>& uvs) {
+    const auto it = extensions.find("KHR_texture_transform");
+    if (it == extensions.end() || !it->second.IsObject()) return;
+    const tinygltf::Value& t = it->second;
+    const auto pair = [&](const char* key, glm::dvec2 fallback) {
+      if (!t.Has(key) || !t.Get(key).IsArray() || t.Get(key).ArrayLen() != 2) return fallback;
+      return glm::dvec2(t.Get(key).Get(0).GetNumberAsDouble(), t.Get(key).Get(1).GetNumberAsDouble());
+    };
+    const glm::dvec2 offset = pair("offset", {0.0, 0.0}), scale = pair("scale", {1.0, 1.0});
+    const double r = t.Has("rotation") && t.Get("rotation").IsNumber() ? t.Get("rotation").GetNumberAsDouble() : 0.0;
+    for (glm::vec2& uv : uvs) {
+      const glm::dvec2 s = scale * glm::dvec2(uv);
+      uv = glm::vec2(offset + glm::dvec2(std::cos(r) * s.x + std::sin(r) * s.y, -std::sin(r) * s.x + std::cos(r) * s.y));
+    }
+  }
+
   void addTriangles(const tinygltf::Primitive& p, const glm::dmat4& m, const std::string& what) {
     AccessorData pos, nor, uv, col, idx;
     if (!attribute(p, "POSITION", pos, what) || pos.components != 3)
@@ -199,8 +217,10 @@ struct Loader {
       const tinygltf::PbrMetallicRoughness& pbr = model.materials[std::size_t(p.material)].pbrMetallicRoughness;
       if (pbr.baseColorFactor.size() == 4)
         mesh.baseColor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
-      if (pbr.baseColorTexture.index >= 0 && pbr.baseColorTexture.texCoord == 0)
+      if (pbr.baseColorTexture.index >= 0 && pbr.baseColorTexture.texCoord == 0) {
         baseColorTexture(pbr.baseColorTexture.index, what, mesh);
+        transformUvs(pbr.baseColorTexture.extensions, mesh.uvs);
+      }
     }
     surfaces.push_back(std::move(mesh));
   }

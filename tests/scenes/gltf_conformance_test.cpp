@@ -216,6 +216,31 @@ const std::string kBaseUsed = "; the material's base colour is used";
 
 }  // namespace
 
+TEST(GltfConformance, KhrTextureTransformPlacesQuantizedTextureCoordinates) {
+  // As gltfpack writes texture coordinates: UNSIGNED_SHORT normalised, with the base colour
+  // texture's KHR_texture_transform mapping them back. Every vertex has uv 0.5 (32768 / 65535),
+  // which the transform (offset 0.5, 0; scale 0.5, 1) takes to 0.75: the centre of the right
+  // texel of a 2x1 texture, red | green. Without the transform, 0.5 blends the two.
+  json doc = texturedTriangle({{"uri", "data:image/bmp;base64,"}});
+  const std::vector<float> positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::vector<std::uint16_t> uvs = {32768, 32768, 32768, 32768, 32768, 32768};
+  const std::string bytes = bytesOf(positions) + bytesOf(uvs);
+  doc["buffers"][0] = {{"byteLength", bytes.size()}, {"uri", dataUri(bytes)}};
+  doc["bufferViews"][0]["byteLength"] = bytes.size();
+  doc["accessors"][1] = accessor(36, 3, "VEC2", 5123, true);
+  doc["materials"][0]["pbrMetallicRoughness"] = {
+      {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.0}}, {"scale", {0.5, 1.0}}}}}}}}};
+  std::string twoTexels = bmp(255, 0, 0);  // widened below to 2x1: BGR red, BGR green, 2 pad bytes
+  twoTexels = twoTexels.substr(0, 54) + std::string("\x00\x00\xff\x00\xff\x00\x00\x00", 8);
+  twoTexels[2] = 62, twoTexels[18] = 2, twoTexels[34] = 8;  // file size, width, image size
+  doc["images"][0]["uri"] = "data:image/bmp;base64," + base64(twoTexels);
+  doc["extensionsUsed"] = doc["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_texture_transform"};
+  const Scene scene = shaded(writeFile("transform.gltf", doc.dump()));
+  ASSERT_EQ(scene.splats.size(), 200u);
+  for (const Splat& s : scene.splats) EXPECT_LT(glm::length(s.color - glm::vec3(0, 1, 0)), 1e-3f);
+  EXPECT_TRUE(scene.warnings.empty());
+}
+
 TEST(GltfConformance, AWebpImageIsAWarningAndTheBaseColourIsUsed) {
   // As a data: URI (which tinygltf itself refuses), as a file beside the glTF, and in a .glb's
   // buffer view.
