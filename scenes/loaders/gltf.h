@@ -4,7 +4,9 @@
 // linear, colour from SH_DEGREE_0_COEF_0 or COLOR_0): the support node-matrix * R * diag(3 SCALE);
 // a record whose support is singular (a zero quaternion or scale) is skipped, and one warning per
 // primitive counts them (all skipped: an Error); triangle primitives become surface splats
-// (scenes/loaders/mesh_sampling.h). Node transforms apply.
+// (scenes/loaders/mesh_sampling.h). Node transforms apply. Accessors are read as the
+// specification defines them (scenes/loaders/gltf_accessor.h); buffers and images are settled
+// before tinygltf reads the file (scenes/loaders/gltf_files.h): docs/loaders.md lists each case.
 #pragma once
 
 #include <cstddef>
@@ -22,8 +24,8 @@ struct GltfParams {
   Shading shading;                      // for surface splats
 };
 
-// `baseDir` resolves external buffers and images. A buffer or image that cannot be found is an
-// Error naming the file.
+// `baseDir` resolves external buffers and images. A buffer that cannot be read is an Error naming
+// its URI; an image that cannot be read or decoded is a warning, and the base colour is used.
 void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& origin, const std::string& baseDir,
                const GltfParams& params, Scene& scene);
 
