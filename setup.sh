@@ -21,7 +21,7 @@ done
 packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev nlohmann-json3-dev libpng-dev zlib1g-dev libopenexr-dev libimath-dev
+  libglm-dev nlohmann-json3-dev libpng-dev zlib1g-dev libzstd-dev libopenexr-dev libimath-dev
   libgtest-dev libbenchmark-dev libgmp-dev libtinygltf-dev libcairo2-dev fonts-dejavu-core libcli11-dev
   libglfw3-dev xvfb xauth
 )

@@ -2,6 +2,8 @@
 # component: find_package(psplat COMPONENTS loaders)). No Vulkan.
 find_package(ZLIB REQUIRED)
 find_package(TinyGLTF REQUIRED)
+# SPZ version 4 streams are zstd (Debian: libzstd-dev, which ships a CMake package).
+find_package(zstd REQUIRED)
 add_library(psplat_loaders STATIC
   json_fields.cpp
   scene_loader.cpp
@@ -19,6 +21,9 @@ add_library(psplat_loaders STATIC
   loaders/classification.cpp
   loaders/terrain.cpp
   loaders/ply.cpp
+  loaders/gaussian_records.cpp
+  loaders/spz.cpp
+  loaders/splat_file.cpp
   loaders/mesh_sampling.cpp
   loaders/gltf.cpp
 )
@@ -27,7 +32,7 @@ target_include_directories(psplat_loaders PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
 # headers here (scene_loader.h takes a json), an installed host only psplat/loaders.h.
 target_link_libraries(psplat_loaders
   PUBLIC psplat_model glm::glm $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-  PRIVATE ZLIB::ZLIB TinyGLTF::TinyGLTF)
+  PRIVATE ZLIB::ZLIB TinyGLTF::TinyGLTF zstd::libzstd_shared)
 # The public facade, psplat/loaders.h: no exceptions, a psplat::Result (from psplat/psplat.h,
 # whose Status names a VkResult: Vulkan's headers, not its loader). Built where the engine is;
 # the Vulkan-free build (PSPLAT_BUILD_ENGINE=OFF) has the internal headers alone.

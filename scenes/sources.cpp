@@ -11,6 +11,8 @@
 #include "scenes/loaders/npz.h"
 #include "scenes/loaders/nrrd.h"
 #include "scenes/loaders/ply.h"
+#include "scenes/loaders/splat_file.h"
+#include "scenes/loaders/spz.h"
 #include "scenes/loaders/terrain.h"
 #include "scenes/scene_loader.h"
 #include "model/error.h"
@@ -20,9 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum class Format { None, Nrrd, Nifti, Inv3, Npz, Ply, Gltf };
+enum class Format { None, Nrrd, Nifti, Inv3, Npz, Ply, Spz, Splat, Gltf };
 
-const char* const kReadable = "(.nrrd, .nhdr, .nii, .nii.gz, .inv3, .npz, .ply, .gltf, .glb)";
+const char* const kReadable = "(.nrrd, .nhdr, .nii, .nii.gz, .inv3, .npz, .ply, .spz, .splat, .gltf, .glb)";
 
 // The Debian package whose files `path` lies among, for the scenes that read package data: a
 // missing file then says what installs it.
@@ -44,6 +46,8 @@ Format formatOf(const std::string& path) {
   if (endsWith(name, ".inv3")) return Format::Inv3;
   if (endsWith(name, ".npz")) return Format::Npz;
   if (endsWith(name, ".ply")) return Format::Ply;
+  if (endsWith(name, ".spz")) return Format::Spz;
+  if (endsWith(name, ".splat")) return Format::Splat;
   if (endsWith(name, ".gltf") || endsWith(name, ".glb")) return Format::Gltf;
   return Format::None;
 }
@@ -133,6 +137,14 @@ void load(const std::string& path, Format format, const JsonFields* source, cons
         only(key, "volumes, height fields and glTF meshes");
       loadPly(path, scene);
       frameSplats(scene);  // parsePly warns of the splats this leaves out
+      return;
+    case Format::Spz:
+    case Format::Splat:
+      for (const char* key : {"transfer_function", "terrain", "shading", "samples", "seed"})
+        only(key, "volumes, height fields and glTF meshes");
+      if (format == Format::Spz) loadSpz(path, scene);
+      else loadSplatFile(path, scene);
+      frameSplats(scene);  // the Gaussian sink warns of the splats this leaves out
       return;
     case Format::Gltf: {
       only("transfer_function", "volumes");

@@ -6,7 +6,7 @@
 //
 // What the psplat program takes as a scene becomes a psplat::Scene: a built-in scene's name
 // ("checkerboard"), a JSON scene file (docs/scene-format.md), or a data file one of psplat's
-// loaders reads (NRRD, NIfTI, InVesalius, NPZ terrain, PLY and 3DGS, glTF: docs/loaders.md).
+// loaders reads (NRRD, NIfTI, InVesalius, NPZ terrain, PLY and 3DGS, SPZ, .splat, glTF: docs/loaders.md).
 // No exceptions: every call returns a Result whose Status carries one sentence naming the file,
 // the field and the value (InvalidArgument for bad input, OutOfHostMemory). A loaded scene's
 // warnings (Scene::warnings) are sentences for the user about a scene that loaded but may not

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/gaussian_files.h"
 #include "tests/common/test_files.h"
 
 using namespace psplat;
@@ -57,39 +58,13 @@ TEST(Ply, ReadsBinaryBigEndian) {
 
 namespace {
 
-// One 3D Gaussian splatting record: position, normal, f_dc, opacity logit, log scales, rot_0..3 (w x y z).
-struct GaussianRecord {
-  glm::vec3 position{0.0f};
-  glm::vec3 dc{0.0f};
-  float opacity = 0.0f;
-  glm::vec3 logScale{0.0f};
-  glm::vec4 rotation{1, 0, 0, 0};  // rot_0..rot_3 in that order: the quaternion's w, x, y, z
-};
-
-// A binary little-endian 3DGS file of `records`; without rot_* properties when `rotations` is false.
-std::string gaussianPly(const std::vector<GaussianRecord>& records, bool rotations = true) {
-  std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(records.size()) + "\n";
-  for (const char* name : {"x", "y", "z", "nx", "ny", "nz", "f_dc_0", "f_dc_1", "f_dc_2", "opacity", "scale_0", "scale_1",
-                           "scale_2"})
-    header += std::string("property float ") + name + "\n";
-  if (rotations) header += "property float rot_0\nproperty float rot_1\nproperty float rot_2\nproperty float rot_3\n";
-  header += "end_header\n";
-  std::vector<float> body;
-  for (const GaussianRecord& r : records) {
-    body.insert(body.end(), {r.position.x, r.position.y, r.position.z, 0, 0, 0, r.dc.x, r.dc.y, r.dc.z, r.opacity,
-                             r.logScale.x, r.logScale.y, r.logScale.z});
-    if (rotations) body.insert(body.end(), {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w});
-  }
-  return header + bytesOf(body);
-}
-
 glm::vec3 logOf(const glm::dvec3& sigma) { return glm::vec3(glm::log(sigma)); }
 
 }  // namespace
 
 TEST(Ply, MapsGaussianSplattingColourOpacityAndKernel) {
   // f_dc = (1, 0, 0), opacity logit 0 (alpha 0.5), scales 0.1, 0.2, 0.4, no rotation.
-  GaussianRecord r;
+  GaussianPoint r;
   r.dc = {1, 0, 0};
   r.logScale = logOf({0.1, 0.2, 0.4});
   Scene scene;
@@ -112,7 +87,7 @@ TEST(Ply, RotatedAnisotropicGaussianBecomesItsEllipsoid) {
   // twice unit length (3DGS files hold them unnormalised).
   const glm::dvec3 sigma(0.1, 0.2, 0.4), axis = glm::dvec3(1, 2, 2) / 3.0;
   const double angle = 50.0 * M_PI / 180.0;
-  GaussianRecord record;
+  GaussianPoint record;
   record.position = {1, 2, 3};
   record.logScale = logOf(sigma);
   const glm::dvec3 xyz = 2.0 * std::sin(0.5 * angle) * axis;
@@ -136,7 +111,7 @@ TEST(Ply, RotatedAnisotropicGaussianBecomesItsEllipsoid) {
 
 TEST(Ply, IsotropicGaussiansKeepTheirRadiusAndSpacing) {
   // sigma 0.2, 0.3 and 0.5: the radius was 3 cbrt(sx sy sz) = 3 sigma, and the spacing half the median.
-  std::vector<GaussianRecord> records(3);
+  std::vector<GaussianPoint> records(3);
   const double sigmas[3] = {0.2, 0.3, 0.5};
   for (int i = 0; i < 3; ++i) {
     records[std::size_t(i)].position = {float(i), 0, 0};
@@ -156,7 +131,7 @@ TEST(Ply, IsotropicGaussiansKeepTheirRadiusAndSpacing) {
 }
 
 TEST(Ply, ScalesWithoutRotationsAreAxisAligned) {
-  GaussianRecord r;
+  GaussianPoint r;
   r.logScale = logOf({0.4, 0.1, 0.2});
   Scene scene;
   loadPly(writeFile("aligned.ply", gaussianPly({r}, false)), scene);
@@ -170,8 +145,8 @@ TEST(Ply, ScalesWithoutRotationsAreAxisAligned) {
   EXPECT_NEAR(shape.radii.z, 0.6, 1e-6);
 }
 
-TEST(Ply, BadGaussianRecordsAreSkippedWithOneCountingWarning) {
-  std::vector<GaussianRecord> records(5);
+TEST(Ply, BadGaussianPointsAreSkippedWithOneCountingWarning) {
+  std::vector<GaussianPoint> records(5);
   for (std::size_t i = 0; i < records.size(); ++i) {
     records[i].position = {float(i), 0, 0};
     records[i].logScale = logOf(glm::dvec3(0.1));
@@ -188,7 +163,7 @@ TEST(Ply, BadGaussianRecordsAreSkippedWithOneCountingWarning) {
   EXPECT_TRUE(contains(scene.warnings[0], "bad.ply: 3 of 5 Gaussian records were skipped; the first, vertex 1, has scale_1 = nan"));
 
   // A zero quaternion first.
-  std::vector<GaussianRecord> zero(records.begin(), records.begin() + 1);
+  std::vector<GaussianPoint> zero(records.begin(), records.begin() + 1);
   zero.push_back(records[3]);
   zero.push_back(records[0]);
   Scene second;
@@ -200,8 +175,8 @@ TEST(Ply, BadGaussianRecordsAreSkippedWithOneCountingWarning) {
                        "quaternion (rot_0..rot_3)"));
 }
 
-TEST(Ply, AllBadGaussianRecordsAreRefused) {
-  std::vector<GaussianRecord> records(2);
+TEST(Ply, AllBadGaussianPointsAreRefused) {
+  std::vector<GaussianPoint> records(2);
   records[0].rotation = glm::vec4(0.0f);
   records[1].logScale.x = NAN;
   const std::string message = plyError("allbad.ply", gaussianPly(records));
@@ -213,7 +188,7 @@ TEST(Ply, SplatsAlreadyInTheSceneBecomeSpheres) {
   Scene scene;
   scene.splats.resize(2);
   scene.splats[1].radius = 0.7f;
-  GaussianRecord r;
+  GaussianPoint r;
   r.logScale = logOf({0.1, 0.2, 0.4});
   loadPly(writeFile("more.ply", gaussianPly({r})), scene);
   ASSERT_EQ(scene.splats.size(), 3u);
