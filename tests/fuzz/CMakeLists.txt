@@ -7,7 +7,7 @@ endif()
 # Coverage feedback from the loaders themselves.
 target_compile_options(psplat_loaders PRIVATE -fsanitize=fuzzer-no-link)
 
-foreach(format nrrd nifti inv3 npz ply gltf)
+foreach(format nrrd nifti inv3 npz ply spz splat gltf)
   add_executable(psplat_fuzz_${format} fuzz_${format}.cpp)
   target_link_libraries(psplat_fuzz_${format} PRIVATE psplat_loaders)
   target_compile_options(psplat_fuzz_${format} PRIVATE -fsanitize=fuzzer)

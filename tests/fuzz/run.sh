@@ -18,12 +18,12 @@ done
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPSPLAT_FUZZ=ON \
   -DPSPLAT_SANITIZE=ON -DPSPLAT_BUILD_ENGINE=OFF -DPSPLAT_BUILD_TESTS=ON >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target psplat_fuzz_nrrd psplat_fuzz_nifti psplat_fuzz_inv3 psplat_fuzz_npz \
-  psplat_fuzz_ply psplat_fuzz_gltf
+  psplat_fuzz_ply psplat_fuzz_spz psplat_fuzz_splat psplat_fuzz_gltf
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/psplat-fuzz.XXXXXX")
 echo "fuzz: up to $runs inputs or $seconds s per loader; new inputs and any failing one go to $scratch"
 failed=()
-for loader in nrrd nifti inv3 npz ply gltf; do
+for loader in nrrd nifti inv3 npz ply spz splat gltf; do
   mkdir -p "$scratch/$loader"
   options=(-runs="$runs" -max_total_time="$seconds" -max_len=4096 -timeout=10 -print_final_stats=1
            -artifact_prefix="$scratch/$loader-")
