@@ -14,6 +14,7 @@ add_library(psplat_app STATIC
   compare.cpp
   bench.cpp
   flythrough.cpp
+  frame_sequence.cpp
 )
 target_include_directories(psplat_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_app

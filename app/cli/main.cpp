@@ -15,6 +15,7 @@ const char* kHelp =
     "\n"
     "commands:\n"
     "  render SCENE -o OUT.png|OUT.exr   render a scene file, data file or built-in scene\n"
+    "  render SCENE --camera-path P.json -o FRAMES/%04d.exr   one image per camera of a path\n"
     "  flythrough SCENE -o STRIP.png     one pixel column per frame of a camera path (Fig. 9): flicker\n"
     "  bench                             measure splats/s and fragments/s against the blended-fill rate\n"
     "  hw SCENE --accum FORMAT           render through the simulated high-precision splat hardware\n"

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -5,31 +6,82 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/engine_flags.h"
+#include "app/frame_sequence.h"
 #include "app/image_io.h"
 #include "app/render.h"
+#include "app/viewer/camera_path.h"
 #include "model/error.h"
 
 namespace psplat::cli {
 
+namespace {
+
+// Seconds as "25 s", "4 min 10 s" or "2 h 5 min", for the time left.
+std::string duration(double seconds) {
+  const long s = std::lround(seconds);
+  if (s < 60) return std::to_string(s) + " s";
+  if (s < 3600) return std::to_string(s / 60) + " min " + std::to_string(s % 60) + " s";
+  return std::to_string(s / 3600) + " h " + std::to_string(s % 3600 / 60) + " min";
+}
+
+// psplat render --camera-path: one image per camera, with progress on stderr.
+int renderFrames(const SceneFlags& flags, const Scene& scene, const RenderOptions& options, Context& ctx,
+                 const std::string& cameraPath, const std::vector<Camera>& cameras, bool resume) {
+  const SequenceResult result =
+      renderSequence(ctx, scene, options, cameras, flags.output, resume, [](const SequenceProgress& p) {
+        if (p.skipped)
+          std::fprintf(stderr, "psplat render: frame %zu of %zu already written (%s), skipped\n", p.frame + 1,
+                       p.frames, p.path.c_str());
+        else
+          std::fprintf(stderr, "psplat render: frame %zu of %zu written (%s); %.0f ms a frame, about %s left\n",
+                       p.frame + 1, p.frames, p.path.c_str(), p.msPerFrame, duration(p.secondsLeft).c_str());
+      });
+  if (reportValidation(ctx, "render")) return 3;
+  std::printf("psplat render: %zu frames written, %zu already there (%s)\n", result.written, result.skipped,
+              flags.output.c_str());
+  if (!flags.stats.empty()) {
+    const nlohmann::json stats = {{"scene", scene.name},          {"device", result.device},
+                                  {"camera_path", cameraPath},    {"pattern", flags.output},
+                                  {"frames", cameras.size()},     {"written", result.written},
+                                  {"skipped", result.skipped},    {"frame_ms", result.frameMs},
+                                  {"width", scene.image.width},   {"height", scene.image.height}};
+    writeTextFile(flags.stats, stats.dump(2) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
 int runRender(int argc, char** argv) {
   SceneFlags flags;
+  std::string cameraPath;
+  bool resume = false;
   TargetFormat format = TargetFormat::Rgba8;
   ContextOptions contextOptions = contextOptionsFromEnvironment();
   int binPixels = 0;
-  Command command("render", "usage: psplat render SCENE [options] -o OUT.png|OUT.exr",
+  Command command("render", "usage: psplat render SCENE [options] -o OUT.png|OUT.exr\n"
+                  "       psplat render SCENE --camera-path PATH.json [--resume] [options] -o FRAMES/%04d.exr",
                   "Renders SCENE with the paper's splat primitive and writes an 8-bit PNG (RGB over black) or a\n"
                   "float OpenEXR (linear, premultiplied RGBA). Options override the scene file.");
   addSceneFlags(command.app(), flags, {"FILE", "image to write, OUT.png or OUT.exr"});
   addEngineFlags(command.app(), format, contextOptions);
   addBinPixelsFlag(command.app(), binPixels);
+  startGroup(command.app(), "Frame sequences");
+  addValueOption(command.app(), "--camera-path", "FILE",
+                 "render one image per camera of a camera path (psplat view --record writes one); -o is then a "
+                 "pattern with the frame number, frames/%04d.exr",
+                 [&](const std::string& v) { cameraPath = v; });
+  addSwitch(command.app(), "--resume", "with --camera-path: skip the frames already written", resume);
   if (const auto done = command.parse(argc, argv, [&] {
         if (flags.scene.empty()) throw UsageError("no scene given");
         if (flags.output.empty()) throw UsageError("no output file given (-o OUT.png or -o OUT.exr)");
+        if (resume && cameraPath.empty()) throw UsageError("--resume continues a sequence; it needs --camera-path");
       }))
     return *done;
 
   try {
-    checkImagePath(flags.output);
+    if (cameraPath.empty()) checkImagePath(flags.output);
+    else checkFramePattern(flags.output);
     if (!flags.stats.empty() &&
         (flags.stats.size() < 5 || flags.stats.compare(flags.stats.size() - 5, 5, ".json") != 0))
       throw Error(flags.stats + ": the stats file is JSON; give it a .json name");
@@ -37,7 +89,10 @@ int runRender(int argc, char** argv) {
     RenderOptions options = renderOptionsFrom(flags, format);
     options.binPixels = binPixels;
 
+    std::vector<Camera> cameras;
+    if (!cameraPath.empty()) cameras = readCameraPath(cameraPath, scene.camera);  // before the device starts
     auto ctx = Context::create(contextOptions);
+    if (!cameraPath.empty()) return renderFrames(flags, scene, options, *ctx, cameraPath, cameras, resume);
     const RenderResult result = renderScene(*ctx, scene, options);
     noteWorkarounds(result.device, result.stats.workarounds);
     if (reportValidation(*ctx, "render")) return 3;

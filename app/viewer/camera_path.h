@@ -1,5 +1,6 @@
 // A camera path: one camera per frame, as JSON, written by `psplat view --record` and read by
-// `psplat view --camera-path` and `psplat flythrough --camera-path` (docs/viewer.md):
+// `psplat view --camera-path`, `psplat flythrough --camera-path` and `psplat render --camera-path`
+// (docs/viewer.md, docs/cli.md):
 //   {"cameras": [{"eye": [x,y,z], "target": [x,y,z], "up": [x,y,z], "fov_y_deg": 60}, ...]}
 // The fields mean what the scene file's `camera` fields mean; `up` and `fov_y_deg` may be left
 // out, and then are the scene's.
