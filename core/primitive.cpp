@@ -1,10 +1,12 @@
 #include "core/primitive.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/footprint.h"
 #include "model/error.h"
+#include "model/view_colour.h"
 
 namespace psplat {
 
@@ -51,6 +53,9 @@ PrimitiveFrame makePrimitiveFrame(const Scene& scene, const PrimitiveSettings& s
   frame.k = kDistance(frame.view.focalPx, scene.spacing);
   frame.kernelRadius = scene.kernel.radius;
   frame.ellipsoids = !scene.shapes.empty() && !settings.spheres;
+  frame.viewColour = scene.shDegree > 0;
+  frame.shDegree = drawnShDegree(scene, settings);
+  frame.shFloatsPerSplat = std::uint32_t(shFloatsPerSplat(scene.shDegree));
   frame.math = splatFrame64(frame);
   return frame;
 }
@@ -62,7 +67,8 @@ gpu::FrameParams frameParams(const PrimitiveFrame& frame, int lutEntries) {
   p.down = glm::vec4(glm::vec3(view.down), 0.0f);
   p.forward = glm::vec4(glm::vec3(view.forward), float(view.nearDepth));
   p.viewport = glm::vec4(float(view.width), float(view.height), float(view.focalPx), float(frame.k));
-  p.lut = glm::vec4(float(lutEntries), float(frame.kernelRadius), float(kernelAxisVariance(frame.settings.kernel)), 0.0f);
+  p.lut = glm::vec4(float(lutEntries), float(frame.kernelRadius), float(kernelAxisVariance(frame.settings.kernel)),
+                    float(frame.shFloatsPerSplat));
   p.filterParams = glm::vec4(float(frame.math.filterVariance), 0.0f, 0.0f, 0.0f);
   p.principal = glm::vec4(float(view.principalOffset.x), float(view.principalOffset.y), 0.0f, 0.0f);
   return p;
@@ -102,6 +108,46 @@ gpu::GpuSplat gpuSplat(const Scene& scene, std::size_t index, const View& view) 
   // Radius 0: the scene kernel's, which the vertex stage reads from FrameParams::lut.y.
   g.relPosition = glm::vec4(rel, g.relPosition.w > 0.0f ? g.relPosition.w : float(scene.kernel.radius));
   return g;
+}
+
+std::uint32_t drawnShDegree(const Scene& scene, const PrimitiveSettings& settings) {
+  return std::min(scene.shDegree, settings.shDegree);
+}
+
+namespace {
+template <class Real, class Vec3>
+Vec3 viewColour(const Scene& scene, std::size_t index, const Vec3& rel, std::uint32_t degree, const Vec3& base) {
+  if (scene.shDegree == 0) return base;
+  Real basis[15];
+  Vec3 d;
+  if constexpr (sizeof(Real) == 4) {
+    d = f32::shDirection(rel);
+    f32::shBasis(d, basis);
+  } else {
+    d = f64::shDirection(rel);
+    f64::shBasis(d, basis);
+  }
+  const std::size_t stride = shFloatsPerSplat(scene.shDegree);
+  const float* c = scene.sh.data() + index * stride;
+  Vec3 colour = base;
+  const std::uint32_t n = (degree + 1) * (degree + 1) - 1;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Vec3 coefficient(Real(c[3 * i]), Real(c[3 * i + 1]), Real(c[3 * i + 2]));
+    if constexpr (sizeof(Real) == 4) colour = f32::shAdd(colour, coefficient, basis[i]);
+    else colour = f64::shAdd(colour, coefficient, basis[i]);
+  }
+  if constexpr (sizeof(Real) == 4) return f32::shClamp(colour);
+  else return f64::shClamp(colour);
+}
+}  // namespace
+
+glm::vec3 viewColour32(const Scene& scene, std::size_t index, const glm::vec3& relPosition, std::uint32_t degree) {
+  return viewColour<float>(scene, index, relPosition, degree, scene.splats[index].color);
+}
+
+glm::dvec3 viewColour64(const Scene& scene, std::size_t index, const glm::dvec3& eye, std::uint32_t degree) {
+  return viewColour<double>(scene, index, scene.splats[index].position - eye, degree,
+                            glm::dvec3(scene.splats[index].color));
 }
 
 gpu::GpuShape gpuShape(const Scene& scene, std::size_t index) {

@@ -52,6 +52,9 @@ struct PrimitiveSettings {
   // Draw every ellipsoidal kernel as its bounding sphere (its largest semi-axis), which is what
   // psplat drew before it had ellipsoids: cheaper, and the comparison docs/kernels.md shows.
   bool spheres = false;
+  // The highest degree of view-dependent colour drawn (Scene::sh): 0 draws every splat's base
+  // colour; the scene's own degree where it is lower.
+  std::uint32_t shDegree = 3;
 };
 
 // The screen filter's variance, px^2: EWA's unit-variance low-pass (Zwicker et al. 2001) and
@@ -66,6 +69,9 @@ struct PrimitiveFrame {
   double spacing = 1.0;       // the scene's s
   double kernelRadius = 1.0;  // the scene kernel's radius r: a splat of radius r_i has k_i = k r_i / r
   bool ellipsoids = false;    // the scene's kernels carry shapes (Scene::shapes)
+  bool viewColour = false;     // the scene has view-dependent colour (Scene::shDegree > 0)
+  std::uint32_t shDegree = 0;  // the degree of it drawn (drawnShDegree)
+  std::uint32_t shFloatsPerSplat = 0;  // the scene's coefficients a splat (its own degree's)
   f64::SplatFrame math;       // the same in the shared mathematics' terms (splatFrame64)
 };
 
@@ -100,6 +106,16 @@ glm::vec3 eyeOffset(const View& view, const glm::dvec3& origin);
 // relPosition, relative to the eye), and its GpuShape.
 gpu::GpuSplat gpuSplat(const Scene& scene, std::size_t index, const View& view);
 gpu::GpuShape gpuShape(const Scene& scene, std::size_t index);
+
+// The degree of view-dependent colour a frame draws: the scene's, capped by settings.shDegree.
+std::uint32_t drawnShDegree(const Scene& scene, const PrimitiveSettings& settings);
+// A splat's colour seen from the eye (core/spherical_harmonics.glsl), up to `degree` (at most
+// the scene's; 0 keeps the base colour, clamped at 0): in float32 from gpuSplat's eye-relative
+// position, operation for operation as the vertex stage computes it; and in double from the
+// eye's world position, for the reference. A scene without view-dependent colour
+// (Scene::shDegree 0): Splat::color, unclamped, whatever `degree`.
+glm::vec3 viewColour32(const Scene& scene, std::size_t index, const glm::vec3& relPosition, std::uint32_t degree);
+glm::dvec3 viewColour64(const Scene& scene, std::size_t index, const glm::dvec3& eye, std::uint32_t degree);
 
 // Eq. 4 in screen space for a splat on the view axis: a kernel of world radius r at depth d
 // covers r*f/d pixels; with --aa swan, beyond k it covers r*f/k pixels whatever its depth.

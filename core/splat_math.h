@@ -1,4 +1,4 @@
-// core/splat_math.glsl in C++, twice: psplat::f32 in float, operation for operation what the
+// core/splat_math.glsl (and core/spherical_harmonics.glsl, view-dependent colour) in C++, twice: psplat::f32 in float, operation for operation what the
 // GPU computes (the hardware model's vertex and fragment stages), and psplat::f64 in double (the
 // reference, and the CPU's culling and draw-path choice). Both come from the one GLSL source, so
 // the engine, the model and the reference cannot drift apart; each namespace names its `real`
@@ -18,6 +18,7 @@
 
 #define PSPLAT_PRECISE
 #define PSPLAT_FN inline
+#define PSPLAT_OUT
 namespace psplat::f32 {
 using real = float;
 #include "core/splat_math_instance.h"
@@ -29,3 +30,4 @@ using real = double;
 }  // namespace psplat::f64
 #undef PSPLAT_PRECISE
 #undef PSPLAT_FN
+#undef PSPLAT_OUT

@@ -11,3 +11,4 @@ using std::max;
 using std::min;
 using std::sqrt;
 #include "core/splat_math.glsl"
+#include "core/spherical_harmonics.glsl"

@@ -102,6 +102,18 @@ void validateScene(const Scene& scene, const std::string& origin) {
     if (!(s.radius >= 0.0f) || !std::isfinite(s.radius))
       throw Error(which + "radius is " + std::to_string(s.radius) + "; it must be finite and >= 0 (0: the kernel's)");
   }
+  if (scene.shDegree > 3)
+    throw Error(at + "the view-dependent colour's degree (shDegree) is " + std::to_string(scene.shDegree) +
+                "; psplat draws spherical harmonics of degree 0 to 3");
+  const std::size_t perSplat = 3 * ((scene.shDegree + 1) * (scene.shDegree + 1) - 1);
+  if (scene.sh.size() != perSplat * scene.splats.size())
+    throw Error(at + "it holds " + std::to_string(scene.sh.size()) + " spherical-harmonic coefficients for " +
+                std::to_string(scene.splats.size()) + " splats of degree " + std::to_string(scene.shDegree) +
+                "; there must be " + std::to_string(perSplat) + " a splat");
+  for (std::size_t i = 0; i < scene.sh.size(); ++i)
+    if (!std::isfinite(scene.sh[i]))
+      throw Error(at + "splats[" + std::to_string(i / perSplat) + "] has a spherical-harmonic coefficient that is "
+                  "not finite");
 }
 
 }  // namespace psplat

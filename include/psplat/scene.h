@@ -82,11 +82,20 @@ struct Scene {
   // Empty: every kernel is spherical (Splat::radius, or kernel.radius). Otherwise one shape per
   // splat, and each splat's radius is its shape's largest semi-axis (its bounding sphere).
   std::vector<SplatShape> shapes;
+  // View-dependent colour, 3D Gaussian splatting's real spherical harmonics (docs/scene-format.md,
+  // core/spherical_harmonics.glsl): shDegree 1 to 3, and per splat (shDegree + 1)^2 - 1
+  // coefficients of red, green and blue, stored splat by splat, then coefficient by coefficient,
+  // then channel by channel. A splat's colour seen in the direction d from the eye to its centre
+  // is max(0, Splat::color + sum_i sh_i Y_i(d)): Splat::color is the degree-0 colour. shDegree 0
+  // and sh empty: every splat's colour is Splat::color from every side.
+  std::uint32_t shDegree = 0;
+  std::vector<float> sh;
   // Render options a scene file may carry; command-line flags override them.
   AAMode aa = AAMode::Swan;
   Composite composite = Composite::Over;
   FootprintMode footprint = FootprintMode::Plane;
   Backend backend = Backend::Raster;
+  std::uint32_t maxShDegree = 3;  // the highest degree of view-dependent colour drawn (render.sh_degree)
   // Sentences for the user about a scene that loaded but may not show what they expect (an
   // empty classification, a raised threshold). The program prints them; loading still succeeds.
   std::vector<std::string> warnings;
