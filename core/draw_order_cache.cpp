@@ -1,6 +1,7 @@
 #include "core/draw_order_cache.h"
 
 #include <bit>
+#include <cstddef>
 #include <cstring>
 
 namespace psplat {
@@ -12,6 +13,7 @@ static_assert(sizeof(Camera) == 104, "Camera changed: key FrameKey on the new fi
 static_assert(sizeof(ImageSize) == 8, "ImageSize changed: key FrameKey on the new field");
 static_assert(sizeof(Kernel) == 16, "Kernel changed: key FrameKey on the new field");
 static_assert(sizeof(PrimitiveSettings) == 32, "PrimitiveSettings changed: key FrameKey on the new field");
+static_assert(offsetof(PrimitiveSettings, shDegree) == 28, "PrimitiveSettings changed: key FrameKey on the new field");
 // The arrays are hashed as bytes: a new field is hashed with the rest, and there is no padding
 // whose indeterminate bytes could make one frame two.
 static_assert(sizeof(Splat) == 3 * 8 + 3 * 4 + 4 + 4 + 3 * 4, "Splat changed: check it has no padding");
@@ -86,6 +88,9 @@ FrameKey::FrameKey(const Scene& scene, const PrimitiveSettings& settings, Compos
   put(k, std::uint64_t(settings.kernel));
   put(k, settings.filterScale);
   put(k, std::uint64_t(settings.spheres));
+  put(k, std::uint64_t(settings.shDegree));
+  put(k, std::uint64_t(scene.shDegree));
+  put(k, revision ? *revision : hashBytes(scene.sh.data(), scene.sh.size() * sizeof(float)));
   put(k, std::uint64_t(composite));
   put(k, std::uint64_t(showK));
   put(k, maxPointSize);

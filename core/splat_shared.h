@@ -42,6 +42,8 @@ using uint = std::uint32_t;
 // splat.vert only: llvmpipe's vector width, else 0 (engine/device_workarounds.h; 5-9 are
 // core/compute_shared.h's).
 #define PSPLAT_SPEC_LANE_BITS 10
+// splat.vert's view-dependent colour: 0 where the scene has none, else 1 + the degree drawn (0 to 3).
+#define PSPLAT_SPEC_SH_DEGREE 11
 
 // Draw paths (specialization constant PSPLAT_SPEC_PATH). A point sprite is one vertex; splats
 // wider than the device's largest point, or whose centre lies off screen (a point is clipped by
@@ -54,6 +56,9 @@ using uint = std::uint32_t;
 #define PSPLAT_BINDING_SPLATS 0
 #define PSPLAT_BINDING_FOOTPRINT 1
 #define PSPLAT_BINDING_SHAPES 2
+// View-dependent colour (splat.vert, kShDegree > 0): Scene::sh as it is, float32, FrameParams::lut.w
+// floats a splat (core/spherical_harmonics.glsl).
+#define PSPLAT_BINDING_SH 4
 
 // One splat as the device stores it (std430, 32 bytes), uploaded once.
 // relPosition.xyz: world position minus the scene's origin (core/primitive.h's sceneOrigin),
@@ -85,7 +90,8 @@ struct FrameParams {
   vec4 forward;   // xyz: eye-space +z, the viewing direction; w: near-plane depth
   vec4 viewport;  // x: width px, y: height px, z: focal length in pixels (D/p), w: k (Eq. 3)
   vec4 lut;       // x: entries per footprint table, y: the scene kernel's radius (k_i = k r_i / y),
-                  // z: the kernel's per-axis variance in units of its radius squared, w: 0
+                  // z: the kernel's per-axis variance in units of its radius squared, w: the
+                  // view-dependent colour's floats a splat (binding PSPLAT_BINDING_SH; 0 without)
   vec4 filterParams;  // x: the screen filter's variance in px^2 (ewa, mip); y, z: a host's depth of a
                       // centre at eye depth d is y + z / d (engine/host_view.h; else 0, 0); w: 0
   vec4 eye;       // xyz: the eye minus the scene's origin, float32 (core/primitive.h's eyeOffset);

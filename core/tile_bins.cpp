@@ -59,8 +59,10 @@ struct SetUp {
 void setUp(const TileInputs& in, const f32::SplatFrame& frame, std::size_t i, bool atK, SetUp& out) {
   const Scene& scene = *in.scene;
   gpu::GpuSplat s = gpuSplat(scene, i, in.frame->view);
-  if (atK) s.colorAlpha = glm::vec4(in.kColour, 1.0f);
   const glm::vec3 rel(s.relPosition);
+  if (in.frame->viewColour)  // splat.vert's view-dependent colour, then the line at k over it
+    s.colorAlpha = glm::vec4(viewColour32(scene, i, rel, in.frame->shDegree), s.colorAlpha.a);
+  if (atK) s.colorAlpha = glm::vec4(in.kColour, 1.0f);
   f32::SplatSetup& setup = out.setup;
   if (in.ellipsoids) {
     const gpu::GpuShape g = gpuShape(scene, i);

@@ -11,7 +11,7 @@ namespace psplat {
 static_assert(sizeof(RenderSettings) == 56, "RenderSettings changed: key frames on the new field");
 
 PrimitiveSettings primitiveSettings(const RenderSettings& s) {
-  return {s.aa, s.footprint, s.kernel, s.filterScale, s.spheres};
+  return {s.aa, s.footprint, s.kernel, s.filterScale, s.spheres, std::uint32_t(s.shDegree)};
 }
 
 std::array<std::uint64_t, 4> settingsWords(const RenderSettings& s) {
@@ -27,9 +27,10 @@ FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Cont
 }
 
 std::uint64_t sceneContentHash(const Scene& scene) {
-  const std::uint64_t words[4] = {hashBytes(scene.splats.data(), scene.splats.size() * sizeof(Splat)),
+  const std::uint64_t words[6] = {hashBytes(scene.splats.data(), scene.splats.size() * sizeof(Splat)),
                                   hashBytes(scene.shapes.data(), scene.shapes.size() * sizeof(SplatShape)),
-                                  scene.splats.size(), scene.shapes.size()};
+                                  scene.splats.size(), scene.shapes.size(), scene.shDegree,
+                                  hashBytes(scene.sh.data(), scene.sh.size() * sizeof(float))};
   return hashBytes(words, sizeof words);
 }
 

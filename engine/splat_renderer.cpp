@@ -63,7 +63,8 @@ SplatRenderer::SplatRenderer(Context& ctx, const RendererOptions& options)
         {PSPLAT_BINDING_SPLATS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
         {PSPLAT_BINDING_FOOTPRINT, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {PSPLAT_BINDING_SHAPES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
-        {PSPLAT_BINDING_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
+        {PSPLAT_BINDING_ORDER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
+        {PSPLAT_BINDING_SH, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr}};
     const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::FrameParams)};
     adoptFrameDescriptors(createFrameDescriptors(ctx_, bindings, push, options_.framesInFlight), setLayout_, layout_, pool_,
                           slots_);
@@ -134,14 +135,15 @@ void SplatRenderer::ensureFootprintTables(int entries) {
 void SplatRenderer::writeDescriptors(FrameSlot& slot) {
   if (!slot.descriptorsDirty) return;
   // Every binding is written, always (lavapipe 22.3 crashes on an unwritten one).
-  const VkDescriptorBufferInfo infos[4] = {{splats_.device.buffer.get(), 0, VK_WHOLE_SIZE},
+  const VkDescriptorBufferInfo infos[5] = {{splats_.device.buffer.get(), 0, VK_WHOLE_SIZE},
                                            {footprint_.buffer.get(), 0, VK_WHOLE_SIZE},
                                            {shapes_.device.buffer.get(), 0, VK_WHOLE_SIZE},
-                                           {slot.order.buffer.get(), 0, VK_WHOLE_SIZE}};
-  const std::uint32_t bindings[4] = {PSPLAT_BINDING_SPLATS, PSPLAT_BINDING_FOOTPRINT, PSPLAT_BINDING_SHAPES,
-                                     PSPLAT_BINDING_ORDER};
-  VkWriteDescriptorSet writes[4] = {};
-  for (int i = 0; i < 4; ++i) {
+                                           {slot.order.buffer.get(), 0, VK_WHOLE_SIZE},
+                                           {sh_.device.buffer.get(), 0, VK_WHOLE_SIZE}};
+  const std::uint32_t bindings[5] = {PSPLAT_BINDING_SPLATS, PSPLAT_BINDING_FOOTPRINT, PSPLAT_BINDING_SHAPES,
+                                     PSPLAT_BINDING_ORDER, PSPLAT_BINDING_SH};
+  VkWriteDescriptorSet writes[5] = {};
+  for (int i = 0; i < 5; ++i) {
     writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     writes[i].dstSet = slot.set;
     writes[i].dstBinding = bindings[i];
@@ -149,7 +151,7 @@ void SplatRenderer::writeDescriptors(FrameSlot& slot) {
     writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[i].pBufferInfo = &infos[i];
   }
-  ctx_.vk().UpdateDescriptorSets(ctx_.device(), 4, writes, 0, nullptr);
+  ctx_.vk().UpdateDescriptorSets(ctx_.device(), 5, writes, 0, nullptr);
   slot.descriptorsDirty = false;
 }
 
@@ -213,6 +215,7 @@ FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const Hos
                                            ctx_.maxPointSize(), words, revision_, camera);
   const View& view = order.frame.view;
   ellipsoids_ = order.frame.ellipsoids;
+  shDegree_ = order.frame.viewColour ? order.frame.shDegree + 1 : 0;  // splat.vert's kShTerms
 
   FrameSlot& slot = slots_[frame_];
   slot.pending = true;  // from here on the host may submit what it records
@@ -243,7 +246,7 @@ FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const Hos
   }
   // Every pipeline the draws need exists before recording starts.
   runPipelines_.clear();
-  for (const Run& run : runs_) runPipelines_.push_back(ensurePipeline(settings_, run.path, ellipsoids_));
+  for (const Run& run : runs_) runPipelines_.push_back(ensurePipeline(settings_, run.path, ellipsoids_, shDegree_));
 
   params_ = frameParams(order.frame, settings.lutEntries);
   params_.eye = glm::vec4(eyeOffset(view, origin_), settings.composite != Composite::Xray ? 0.0f : 1.0f);
@@ -267,25 +270,27 @@ FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const Hos
 }
 
 SplatRenderer::PipelineKey SplatRenderer::pipelineKey(const RenderSettings& settings, std::uint32_t path,
-                                                      bool ellipsoids) const {
+                                                      bool ellipsoids, std::uint32_t shDegree) const {
   const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   return std::make_tuple(std::uint32_t(settings.kernel), std::uint32_t(settings.aa), std::uint32_t(settings.footprint),
-                         std::uint32_t(settings.composite), path, shape);
+                         std::uint32_t(settings.composite), path, shape, shDegree);
 }
 
-VkPipeline SplatRenderer::ensurePipeline(const RenderSettings& settings, std::uint32_t path, bool ellipsoids) {
-  const auto key = pipelineKey(settings, path, ellipsoids);
+VkPipeline SplatRenderer::ensurePipeline(const RenderSettings& settings, std::uint32_t path, bool ellipsoids,
+                                         std::uint32_t shDegree) {
+  const auto key = pipelineKey(settings, path, ellipsoids, shDegree);
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
 
   const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   // kLaneBits (splat.vert) makes each llvmpipe vector width's vertex shader a shader cache entry
   // of its own (engine/device_workarounds.h); splat.frag does not declare it.
-  const std::uint32_t spec[6] = {std::uint32_t(settings.kernel), std::uint32_t(settings.aa),
-                                 std::uint32_t(settings.footprint), path, shape, laneBits_};
-  const VkSpecializationMapEntry entries[6] = {{PSPLAT_SPEC_KERNEL, 0, 4},    {PSPLAT_SPEC_AA, 4, 4},
+  const std::uint32_t spec[7] = {std::uint32_t(settings.kernel), std::uint32_t(settings.aa),
+                                 std::uint32_t(settings.footprint), path, shape, laneBits_, shDegree};
+  const VkSpecializationMapEntry entries[7] = {{PSPLAT_SPEC_KERNEL, 0, 4},    {PSPLAT_SPEC_AA, 4, 4},
                                                {PSPLAT_SPEC_FOOTPRINT, 8, 4}, {PSPLAT_SPEC_PATH, 12, 4},
-                                               {PSPLAT_SPEC_SHAPE, 16, 4},    {PSPLAT_SPEC_LANE_BITS, 20, 4}};
-  VkSpecializationInfo specInfo{6, entries, sizeof(spec), spec};
+                                               {PSPLAT_SPEC_SHAPE, 16, 4},    {PSPLAT_SPEC_LANE_BITS, 20, 4},
+                                               {PSPLAT_SPEC_SH_DEGREE, 24, 4}};
+  VkSpecializationInfo specInfo{7, entries, sizeof(spec), spec};
   PipelineDesc desc;
   desc.layout = layout_.get();
   desc.vertex = vert_.get();
@@ -310,8 +315,11 @@ VkPipeline SplatRenderer::ensurePipeline(const RenderSettings& settings, std::ui
 void SplatRenderer::warmUp(const RenderSettings& settings) {
   guarded("warmUp", [&] {
     for (std::uint32_t path : {std::uint32_t(PSPLAT_PATH_POINT), std::uint32_t(PSPLAT_PATH_QUAD)}) {
-      ensurePipeline(settings, path, false);
-      if (!settings.spheres) ensurePipeline(settings, path, true);
+      // The view-dependent colour's degree comes with the scene: without one, none.
+      const std::uint32_t sh =
+          scene_ && scene_->shDegree > 0 ? std::min(scene_->shDegree, std::uint32_t(settings.shDegree)) + 1 : 0u;
+      ensurePipeline(settings, path, false, sh);
+      if (!settings.spheres) ensurePipeline(settings, path, true, sh);
     }
   });
 }
@@ -326,6 +334,7 @@ void SplatRenderer::recordUpload(VkCommandBuffer cmd) {
     memoryBarrier(ctx_, cmd, VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, 0);
     splats_.recordCopy(ctx_, cmd);
     shapes_.recordCopy(ctx_, cmd);
+    sh_.recordCopy(ctx_, cmd);
     memoryBarrier(ctx_, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   });

@@ -93,7 +93,7 @@ class SplatRenderer {
   // device-local memory; otherwise nothing. Call after prepare() and outside any rendering (a
   // copy may not be inside one), before the rendering that recordDraws() draws in.
   void recordUpload(VkCommandBuffer cmd);
-  bool needsUpload() const { return splats_.pending || shapes_.pending; }
+  bool needsUpload() const { return splats_.pending || shapes_.pending || sh_.pending; }
   bool staged() const { return !splats_.device.mapped; }
 
   // Record the draws of the last prepare() inside dynamic rendering that the caller has begun
@@ -144,9 +144,11 @@ class SplatRenderer {
     Buffer buffer;
     std::vector<std::pair<std::uint32_t, std::uint64_t>> waits;  // (slot, epoch) to pass
   };
-  using PipelineKey = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>;
-  PipelineKey pipelineKey(const RenderSettings& settings, std::uint32_t path, bool ellipsoids) const;
-  VkPipeline ensurePipeline(const RenderSettings& settings, std::uint32_t path, bool ellipsoids);
+  using PipelineKey =
+      std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>;
+  // shDegree: splat.vert's kShTerms (0: no view-dependent colour; else 1 + the degree drawn).
+  PipelineKey pipelineKey(const RenderSettings& settings, std::uint32_t path, bool ellipsoids, std::uint32_t shDegree) const;
+  VkPipeline ensurePipeline(const RenderSettings& settings, std::uint32_t path, bool ellipsoids, std::uint32_t shDegree);
   void retire(Buffer&& buffer);
   bool readersPending() const;  // a slot other than the one being prepared may read the scene's buffers
   void prepareWrite(UploadBuffer& buffer, const char* purpose);  // make a host write safe
@@ -154,8 +156,9 @@ class SplatRenderer {
   void ensureFootprintTables(int entries);
   void writeSplats(std::size_t first, std::size_t count);
   // Throws Error (engine/device_memory.h) when a scene of `count` splats (and `shapeCount`
-  // shape records) needs more device memory than the device has.
-  void requireSceneMemory(std::size_t count, std::size_t shapeCount) const;
+  // shape records, `shFloats` view-dependent colour coefficients) needs more device memory than
+  // the device has.
+  void requireSceneMemory(std::size_t count, std::size_t shapeCount, std::size_t shFloats) const;
   void adopt(const Scene& scene);
   void writeDescriptors(FrameSlot& slot);
   FrameStats prepareFrame(const RenderSettings& settings, const HostCamera* host);
@@ -177,11 +180,11 @@ class SplatRenderer {
   int lutEntries_ = 0;
   // The scene on the device, shared by every slot: written at setScene and update.
   const Scene* scene_ = nullptr;
-  std::size_t sceneSplats_ = 0, sceneShapes_ = 0;  // the counts setScene saw
+  std::size_t sceneSplats_ = 0, sceneShapes_ = 0, sceneSh_ = 0;  // the counts setScene saw
   glm::dvec3 origin_{0.0};                          // core/primitive.h's sceneOrigin, at setScene
   std::uint64_t revision_ = 0;                      // counts setScene and update
   std::optional<std::uint64_t> adoptedHash_;        // the older forms' sceneContentHash at setScene
-  UploadBuffer splats_, shapes_;
+  UploadBuffer splats_, shapes_, sh_;  // sh_: Scene::sh as it is (one stand-in float without)
   std::vector<Retired> retired_;
   std::vector<FrameSlot> slots_;
   std::uint32_t frame_ = 0;
@@ -193,6 +196,7 @@ class SplatRenderer {
   std::size_t splatCount_ = 0;
   RenderSettings settings_;
   bool ellipsoids_ = false;
+  std::uint32_t shDegree_ = 0;  // splat.vert's kShTerms: 0 without view-dependent colour, else 1 + its degree
   gpu::FrameParams params_{};
   VkExtent2D extent_{0, 0};
   DrawOrderCache drawOrders_;

@@ -1,6 +1,6 @@
-// SplatRenderer's scene on the device (splat_renderer.h): the splats and shapes written once at
-// setScene, again where update() says they were edited, and the buffers they replace retired
-// by frame slot.
+// SplatRenderer's scene on the device (splat_renderer.h): the splats, shapes and view-dependent
+// colour coefficients written once at setScene, again where update() says they were edited, and
+// the buffers they replace retired by frame slot.
 #include "engine/splat_renderer.h"
 #include "engine/renderer_parts.h"
 
@@ -9,6 +9,7 @@
 
 #include "core/primitive.h"
 #include "engine/device_memory.h"
+#include "model/view_colour.h"
 #include "model/error.h"
 
 namespace psplat {
@@ -55,7 +56,7 @@ void SplatRenderer::prepareWrite(UploadBuffer& buffer, const char* purpose) {
   }
 }
 
-void SplatRenderer::requireSceneMemory(std::size_t count, std::size_t shapeCount) const {
+void SplatRenderer::requireSceneMemory(std::size_t count, std::size_t shapeCount, std::size_t shFloats) const {
   // What the renderer will hold for the scene: its buffers (reused where large enough) with their
   // staging copies where the device's memory is not host-written, each frame slot's draw order
   // (made at prepare), and, while pending frames read them, the buffers these replace.
@@ -72,6 +73,7 @@ void SplatRenderer::requireSceneMemory(std::size_t count, std::size_t shapeCount
   };
   upload(splats_, count * sizeof(gpu::GpuSplat), "splat buffer", "its staging copy");
   upload(shapes_, shapeCount * sizeof(gpu::GpuShape), "shape buffer", "the shapes' staging copy");
+  upload(sh_, shFloats * sizeof(float), "view-dependent colour buffer", "its coefficients' staging copy");
   if (replaced) needs.push_back({"the buffers pending frames still read", replaced, MemoryUse::Upload});
   std::uint64_t order = 0;
   for (const FrameSlot& slot : slots_) order += std::max(slot.orderCapacity, count) * sizeof(std::uint32_t);
@@ -96,11 +98,17 @@ void SplatRenderer::setScene(const Scene& scene) {
     const std::size_t shapeCount = shapes ? count : 1;  // spheres: one record stands in (every binding is written)
     // A scene the device cannot hold is refused before anything is allocated or written: the
     // renderer keeps its scene and its frames.
-    requireSceneMemory(count, shapeCount);
+    // View-dependent colour: the coefficients as the scene holds them (one stand-in float without).
+    if (scene.sh.size() != scene.splats.size() * shFloatsPerSplat(scene.shDegree))
+      throw Error("the scene has " + std::to_string(scene.sh.size()) + " spherical-harmonic coefficients for " +
+                  std::to_string(scene.splats.size()) + " splats of degree " + std::to_string(scene.shDegree) +
+                  "; it needs " + std::to_string(shFloatsPerSplat(scene.shDegree)) + " a splat");
+    const std::size_t shFloats = std::max<std::size_t>(scene.sh.size(), 1);
+    requireSceneMemory(count, shapeCount, shFloats);
     adoptedHash_.reset();
     // A failure half-way leaves no scene rather than half of one.
     scene_ = nullptr;
-    sceneSplats_ = sceneShapes_ = 0;
+    sceneSplats_ = sceneShapes_ = sceneSh_ = 0;
     // The old buffers may be read by pending slots: retired, never overwritten in place.
     if (splats_.device.size < count * sizeof(gpu::GpuSplat)) {
       retire(std::move(splats_.device));
@@ -122,12 +130,28 @@ void SplatRenderer::setScene(const Scene& scene) {
     } else if (shapes) {
       prepareWrite(shapes_, "shape buffer");
     }
+    bool freshSh = false;
+    if (sh_.device.size < shFloats * sizeof(float)) {
+      freshSh = true;
+      retire(std::move(sh_.device));
+      retire(std::move(sh_.staging));
+      sh_ = {};
+      sh_ = createUploadBuffer(ctx_, shFloats * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                               "view-dependent colour buffer", options_.forceStaging);
+    } else if (!scene.sh.empty()) {
+      prepareWrite(sh_, "view-dependent colour buffer");
+    }
     for (FrameSlot& slot : slots_) slot.descriptorsDirty = true;
     origin_ = sceneOrigin(scene);
     scene_ = &scene;
     sceneSplats_ = scene.splats.size();
     sceneShapes_ = scene.shapes.size();
+    sceneSh_ = scene.sh.size();
     writeSplats(0, scene.splats.size());
+    if (scene.sh.empty() && freshSh) {  // never read without coefficients: the stand-in alone
+      std::memset(sh_.target(), 0, sizeof(float));
+      sh_.wrote(0, sizeof(float));
+    }
     if (!shapes && freshShapes) {  // spheres never read it: a new buffer's stand-in record alone
       std::memset(shapes_.target(), 0, sizeof(gpu::GpuShape));
       shapes_.wrote(0, sizeof(gpu::GpuShape));
@@ -139,7 +163,7 @@ void SplatRenderer::setScene(const Scene& scene) {
 void SplatRenderer::update(std::size_t first, std::size_t count) {
   guarded("update", [&] {
     if (!scene_) throw Error("SplatRenderer::update was called with no scene; call setScene(scene) first");
-    if (scene_->splats.size() != sceneSplats_ || scene_->shapes.size() != sceneShapes_)
+    if (scene_->splats.size() != sceneSplats_ || scene_->shapes.size() != sceneShapes_ || scene_->sh.size() != sceneSh_)
       throw Error("the scene now has " + std::to_string(scene_->splats.size()) + " splats and " +
                   std::to_string(scene_->shapes.size()) + " shapes, setScene saw " + std::to_string(sceneSplats_) +
                   " and " + std::to_string(sceneShapes_) + "; a scene that grows or shrinks is set again (setScene)");
@@ -156,6 +180,7 @@ void SplatRenderer::update(std::size_t first, std::size_t count) {
     }
     prepareWrite(splats_, "splat buffer");
     if (!scene_->shapes.empty()) prepareWrite(shapes_, "shape buffer");
+    if (!scene_->sh.empty()) prepareWrite(sh_, "view-dependent colour buffer");
     writeSplats(first, count);
     ++revision_;
     adoptedHash_.reset();
@@ -172,6 +197,12 @@ void SplatRenderer::writeSplats(std::size_t first, std::size_t count) {
     for (std::size_t i = first; i < first + count; ++i) shapes[i] = gpuShape(scene, i);
     shapes_.wrote(first * sizeof(gpu::GpuShape), count * sizeof(gpu::GpuShape));
   }
+  if (!scene.sh.empty()) {
+    const std::size_t stride = shFloatsPerSplat(scene.shDegree);
+    std::memcpy(static_cast<float*>(sh_.target()) + first * stride, scene.sh.data() + first * stride,
+                count * stride * sizeof(float));
+    sh_.wrote(first * stride * sizeof(float), count * stride * sizeof(float));
+  }
 }
 
 std::uint64_t SplatRenderer::deviceBytes(bool deviceLocalOnly) const {
@@ -181,6 +212,7 @@ std::uint64_t SplatRenderer::deviceBytes(bool deviceLocalOnly) const {
   };
   add(splats_.device);
   add(shapes_.device);
+  add(sh_.device);
   add(footprint_);
   for (const FrameSlot& slot : slots_) add(slot.order);
   return bytes;

@@ -213,7 +213,8 @@ GroundTruth renderGroundTruth(const Scene& scene, const GroundTruthOptions& opti
     Prepared p;
     p.rel = s.position - view.eye;
     if (!(glm::dot(p.rel, view.forward) > view.nearDepth)) continue;
-    p.color = glm::dvec3(s.color);
+    // View-dependent colour in double, every degree the scene holds (the truth a cap departs from).
+    p.color = viewColour64(scene, i, view.eye, scene.shDegree);
     p.alpha = s.alpha;
     if (!scene.shapes.empty()) {
       const SplatShape& shape = scene.shapes[i];

@@ -1,7 +1,8 @@
 // The yardstick for every error psplat reports: the continuous image the splats define,
 // integrated over each pixel, in float64 on the CPU (docs/reference.md).
 //
-// Each splat's kernel contributes, along a ray, its exact line integral normalised by the
+// A splat's colour is the one seen from the eye (its view-dependent colour, Scene::sh, every
+// degree the scene holds, in double). Each splat's kernel contributes, along a ray, its exact line integral normalised by the
 // integral along the ray through its centre, times its opacity: for a sphere of radius r,
 // alpha f(b / r) with b the distance from the centre to the ray and f the kernel's exact
 // footprint (normalisedLineIntegral, reference/line_integral.h: closed form for both kernels; no

@@ -2,7 +2,7 @@
 # engine as a uint32 array (generated header `<name>_spv.h`, array `psplat_<name>_spv`).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-set(PSPLAT_SHADER_HEADERS ${PROJECT_SOURCE_DIR}/core/splat_shared.h ${PROJECT_SOURCE_DIR}/core/splat_math.glsl ${CMAKE_CURRENT_SOURCE_DIR}/splat_common.glsl
+set(PSPLAT_SHADER_HEADERS ${PROJECT_SOURCE_DIR}/core/splat_shared.h ${PROJECT_SOURCE_DIR}/core/splat_math.glsl ${PROJECT_SOURCE_DIR}/core/spherical_harmonics.glsl ${CMAKE_CURRENT_SOURCE_DIR}/splat_common.glsl
     ${PROJECT_SOURCE_DIR}/core/compute_shared.h ${PROJECT_SOURCE_DIR}/core/composite.glsl)
 set(PSPLAT_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${PSPLAT_SHADER_OUT})

@@ -10,6 +10,11 @@ layout(std430, set = 0, binding = PSPLAT_BINDING_SHAPES) readonly buffer Shapes 
 // The frame's draw order: scene indices, back to front (or front to back for under).
 layout(std430, set = 0, binding = PSPLAT_BINDING_ORDER) readonly buffer Order { uint order[]; };
 
+// View-dependent colour (core/spherical_harmonics.glsl): Scene::sh, frame.lut.w floats a splat.
+layout(std430, set = 0, binding = PSPLAT_BINDING_SH) readonly buffer Sh { float sh[]; };
+// 0: the scene has none; else 1 + the degree drawn (1: the base colour, clamped at 0).
+layout(constant_id = PSPLAT_SPEC_SH_DEGREE) const uint kShTerms = 0u;
+
 // llvmpipe's vector width, 0 on other devices: see the end of main().
 layout(constant_id = PSPLAT_SPEC_LANE_BITS) const uint kLaneBits = 0u;
 
@@ -31,6 +36,15 @@ void main() {
   precise vec3 rel = s.relPosition.xyz - frame.eye.xyz;
   s.relPosition.xyz = rel;
   if (!(s.relPosition.w > 0.0)) s.relPosition.w = frame.lut.y;  // the scene kernel's radius
+  if (kShTerms > 0u) {  // the colour seen from the eye, as core/primitive.h's viewColour32
+    float basis[15];
+    shBasis(shDirection(rel), basis);
+    const uint first = index * uint(frame.lut.w);
+    vec3 colour = s.colorAlpha.rgb;
+    for (uint i = 0u; i < shCoefficients(kShTerms - 1u); ++i)
+      colour = shAdd(colour, vec3(sh[first + 3u * i], sh[first + 3u * i + 1u], sh[first + 3u * i + 2u]), basis[i]);
+    s.colorAlpha.rgb = shClamp(colour);
+  }
   if ((entry & PSPLAT_ORDER_AT_K) != 0u) s.colorAlpha = vec4(vec3(frame.eye.w), 1.0);
   const SplatFrame f = splatFrame();
   SplatSetup setup;

@@ -30,6 +30,9 @@ struct RenderSettings {
   // it that wide (binPixels / binWidth high), 0 keeps the default shape.
   int binPixels = 0;
   int binWidth = 0;
+  // The highest degree of view-dependent colour drawn (Scene::sh), 0 to 3: 0 draws every splat's
+  // base colour, cheapest; a scene of lower degree draws its own.
+  int shDegree = 3;
 };
 
 struct FrameStats {

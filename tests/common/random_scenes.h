@@ -125,4 +125,16 @@ inline Scene withRandomShapes(Scene scene, unsigned seed, const ShapeSpread& spr
   return scene;
 }
 
+// `scene` with view-dependent colour of `degree`: every coefficient uniform in
+// [-amplitude, amplitude], seeded `seed` (a 3DGS capture's lie mostly within +-0.5).
+inline Scene withRandomSh(Scene scene, std::uint32_t degree, unsigned seed, float amplitude = 0.4f) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> coefficient(-amplitude, amplitude);
+  scene.shDegree = degree;
+  scene.sh.resize(scene.splats.size() * 3 * ((degree + 1) * (degree + 1) - 1));
+  for (float& c : scene.sh) c = coefficient(random);
+  scene.name += "-sh" + std::to_string(degree);
+  return scene;
+}
+
 }  // namespace psplat::test

@@ -268,6 +268,21 @@ TEST_F(ComputeBackend, HardwareModelComputePolicyMatchesEveryBit) {
   }
 }
 
+TEST_F(ComputeBackend, ViewDependentColourMatchesTheComputePolicyEveryBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
+  // The CPU set-up's float32 harmonics (the records' colours) are the model's, capped or not.
+  for (std::uint32_t cap : {3u, 2u, 0u}) {
+    Scene scene = test::withRandomSh(randomEllipsoids(11, 400), 3, 23);
+    scene.maxShDegree = cap;
+    for (Composite composite : {Composite::Over, Composite::Under}) {
+      scene.composite = composite;
+      const hw::TargetComparison cmp = compareComputeModel(scene, "fp32", TargetFormat::Rgba32f);
+      EXPECT_EQ(cmp.mismatchedPixels, 0u) << "degree " << cap << " " << toString(composite) << ": first at pixel "
+                                           << cmp.firstMismatch << ", max diff " << cmp.maxLsbDiff;
+    }
+  }
+}
+
 TEST_F(ComputeBackend, HardwareModelComputePolicyCanFail) {
   // The comparison sees a difference: the raster backend's rgba8 image (blended in 8 bits at
   // every fragment) is not the compute backend's (rounded once).

@@ -54,6 +54,23 @@ TargetComparison compare(const Scene& scene, const Case& c, ArithmeticPolicy pol
   return compareWithReadback(model, gpu.image.raw, int(bytesPerPixel(c.target) / 4), config.formats);
 }
 
+// The model of `modelScene` against the device's image of `gpuScene`.
+TargetComparison compareModelOf(const Scene& modelScene, const Scene& gpuScene, const Case& c) {
+  SplatUnitConfig config;
+  const NumberFormat f = parseNumberFormat(c.format, "test");
+  config.formats = {f, f, f, f};
+  config.policy = ArithmeticPolicy::Lavapipe;
+  config.maxPointSize = context().maxPointSize();
+  config.reference = false;
+  const SimulationResult model = simulate(prepareDrawList(modelScene, false, config.maxPointSize),
+                                          modelScene.kernel.type, blendOperatorFor(modelScene.composite), config);
+  RenderOptions options;
+  options.format = c.target;
+  options.footprint = gpuScene.footprint;
+  const RenderResult gpu = renderScene(context(), gpuScene, options);
+  return compareWithReadback(model, gpu.image.raw, int(bytesPerPixel(c.target) / 4), config.formats);
+}
+
 TEST_P(GpuCompare, RandomSplatsMatchEveryBit) {
   PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (unsigned seed : {1u, 2u})
@@ -92,6 +109,26 @@ TEST_P(GpuCompare, EveryMappingAndSchemeMatchesEveryBitForSpheresAndEllipsoids) 
                                              << ": first at pixel " << cmp.firstMismatch << ", max diff "
                                              << cmp.maxLsbDiff;
       }
+}
+
+TEST_P(GpuCompare, ViewDependentColourMatchesEveryBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
+  // Degree 3 drawn in full and capped at 1 and 0 (the base colour clamped at 0), spheres and
+  // ellipsoids: the vertex stage's float32 harmonics are the model's.
+  for (bool ellipsoids : {false, true})
+    for (std::uint32_t cap : {3u, 1u, 0u}) {
+      Scene scene = test::withRandomSh(ellipsoids ? randomEllipsoids(6) : randomScene(6), 3, 17);
+      scene.maxShDegree = cap;
+      const TargetComparison cmp = compare(scene, GetParam());
+      EXPECT_EQ(cmp.mismatchedPixels, 0u) << scene.name << " drawn to degree " << cap << ": first at pixel "
+                                           << cmp.firstMismatch << ", max diff " << cmp.maxLsbDiff;
+      if (cap == 3) {  // and the harmonics change the image: the model without them misses the device
+        Scene plain = scene;
+        plain.shDegree = 0;
+        plain.sh.clear();
+        EXPECT_GT(compareModelOf(plain, scene, GetParam()).mismatchedPixels, 200u) << scene.name;
+      }
+    }
 }
 
 TEST_P(GpuCompare, CheckerboardMatchesEveryBit) {
