@@ -20,6 +20,7 @@ RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options)
   s.tileSize = options.tileSize;
   s.binPixels = options.binPixels;
   s.binWidth = options.binWidth;
+  s.shDegree = int(scene.maxShDegree);
   return s;
 }
 

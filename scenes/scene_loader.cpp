@@ -1,4 +1,6 @@
 #include "scenes/scene_loader.h"
+
+#include "model/view_colour.h"
 #include "model/scene_checks.h"
 
 #include <algorithm>
@@ -180,11 +182,12 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
   }
   if (root.has("render")) {
     JsonFields f = root.object("render");
-    f.allowOnly({"aa", "composite", "footprint", "backend"});
+    f.allowOnly({"aa", "composite", "footprint", "backend", "sh_degree"});
     if (f.has("aa")) scene.aa = parseAAMode(f.string("aa"), f.where("aa"));
     if (f.has("footprint")) scene.footprint = parseFootprintMode(f.string("footprint"), f.where("footprint"));
     if (f.has("composite")) scene.composite = parseComposite(f.string("composite"), f.where("composite"));
     if (f.has("backend")) scene.backend = parseBackend(f.string("backend"), f.where("backend"));
+    if (f.has("sh_degree")) scene.maxShDegree = f.count("sh_degree", 3, 0, 3);
   }
   if (root.has("splats")) readSplats(root, scene);
   if (root.has("camera")) {
@@ -202,6 +205,7 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
   } else if (!haveCamera && !root.has("source")) {
     if (const std::size_t far = frameSplats(scene)) scene.warnings.push_back(framingWarning(scene, far, origin));
   }
+  completeSh(scene);  // splats a generator or the file added after view-dependent colour: none of it
   return scene;
 }
 
@@ -250,6 +254,7 @@ Scene loadScene(const std::string& nameOrPath) {
     const std::string baseDir = fs::path(nameOrPath).parent_path().string();
     scene = parseSceneJson(document, nameOrPath, baseDir);
   }
+  completeSh(scene);  // a data file's loader may leave splats after its view-dependent colour
   validateScene(scene, scene.name.empty() ? nameOrPath : scene.name);
   return scene;
 }

@@ -222,6 +222,10 @@ void addSceneOverrideFlags(CLI::App& app, SceneFlags& f, const std::string& size
   addShowKFlag(app, f.showK);
   addSpheresFlag(app, f.spheres);
   addLutEntriesFlag(app, f.lutEntries);
+  addValueOption(app, "--sh-degree", "N",
+                 withDefault("the highest degree of view-dependent colour (spherical harmonics) drawn, 0 to 3",
+                             "the scene's, 3"),
+                 [&f](const std::string& v) { f.shDegree = std::uint32_t(parseInteger(v, "--sh-degree", 0, 3)); });
 }
 
 Scene loadSceneWithFlags(const SceneFlags& f) {
@@ -236,6 +240,7 @@ Scene loadSceneWithFlags(const SceneFlags& f) {
   if (f.kernel) scene.kernel.type = *f.kernel;
   if (f.composite) scene.composite = *f.composite;
   if (f.backend) scene.backend = *f.backend;
+  if (f.shDegree) scene.maxShDegree = *f.shDegree;
   if (f.size) scene.image = *f.size;
   if (f.eye) scene.camera.eye = *f.eye;
   if (f.target) scene.camera.target = *f.target;

@@ -31,6 +31,7 @@ struct SceneFlags {
   bool showK = false;
   bool spheres = false;
   int lutEntries = 0;  // 0: the default
+  std::optional<std::uint32_t> shDegree;  // --sh-degree
 };
 
 // Every shared option, each under the help heading "Scene options". `output` describes -o for

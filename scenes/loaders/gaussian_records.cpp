@@ -6,18 +6,20 @@
 
 #include "model/ellipsoid.h"
 #include "model/error.h"
+#include "model/view_colour.h"
 #include "scenes/robust_extent.h"
 
 namespace psplat {
 
-GaussianSink::GaussianSink(const std::string& origin, std::string recordName, std::size_t expected)
-    : origin_(origin), recordName_(std::move(recordName)) {
+GaussianSink::GaussianSink(const std::string& origin, std::string recordName, std::size_t expected,
+                           std::uint32_t shDegree)
+    : origin_(origin), recordName_(std::move(recordName)), shDegree_(shDegree) {
   splats_.reserve(expected);
   shapes_.reserve(expected);
   recordOf_.reserve(expected);
 }
 
-void GaussianSink::add(std::size_t index, const GaussianRecord& r) {
+void GaussianSink::add(std::size_t index, const GaussianRecord& r, const float* sh) {
   ++records_;
   const std::string what = recordName_ + " " + std::to_string(index);
   if (!std::isfinite(r.position.x + r.position.y + r.position.z))
@@ -35,7 +37,8 @@ void GaussianSink::add(std::size_t index, const GaussianRecord& r) {
   }
   Splat s;
   s.position = r.position;
-  s.color = glm::vec3(glm::clamp(r.color, 0.0, 1.0));
+  s.color = shDegree_ > 0 ? glm::vec3(r.color) : glm::vec3(glm::clamp(r.color, 0.0, 1.0));
+  if (shDegree_ > 0) sh_.insert(sh_.end(), sh, sh + shFloatsPerSplat(shDegree_));
   s.alpha = float(std::clamp(r.alpha, 0.0, 1.0));
   s.radius = float(largestRadius(*shape));
   splats_.push_back(s);
@@ -56,6 +59,8 @@ void GaussianSink::finish(Scene& scene) {
   scene.splats.insert(scene.splats.end(), splats_.begin(), splats_.end());
   scene.shapes.insert(scene.shapes.end(), shapes_.begin(), shapes_.end());
   scene.kernel.type = KernelType::Gaussian;
+  if (shDegree_ > 0) setSh(scene, first, shDegree_, sh_);
+  completeSh(scene);
   if (splats_.empty()) return;
   const std::vector<bool> far = setPointSpacing(scene, first, true);
   std::size_t farCount = 0, firstFar = 0;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,10 +31,13 @@ struct GaussianRecord {
 class GaussianSink {
  public:
   // `origin` names the file in messages; `recordName` what one record is called there ("point").
-  GaussianSink(const std::string& origin, std::string recordName, std::size_t expected);
+  // With view-dependent colour of `shDegree` (1 to 3), each record brings its coefficients
+  // (model/view_colour.h's shFloatsPerSplat, Scene::sh's order) and its base colour is kept
+  // unclamped; without, the colour is clamped to [0, 1].
+  GaussianSink(const std::string& origin, std::string recordName, std::size_t expected, std::uint32_t shDegree = 0);
 
   // Record `index` of the file; skipped (and counted) when it makes no Gaussian.
-  void add(std::size_t index, const GaussianRecord& record);
+  void add(std::size_t index, const GaussianRecord& record, const float* sh = nullptr);
 
   // The splats appended to `scene` (splats already there become spheres), the Gaussian kernel,
   // the spacing from the new splats, and the warnings. Throws Error when every record was skipped.
@@ -44,6 +48,8 @@ class GaussianSink {
   std::vector<Splat> splats_;
   std::vector<SplatShape> shapes_;
   std::vector<std::size_t> recordOf_;
+  std::uint32_t shDegree_ = 0;
+  std::vector<float> sh_;
   std::size_t records_ = 0, skipped_ = 0;
   std::string firstSkipped_;
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/ellipsoid.h"
+#include "model/view_colour.h"
 #include "scenes/loaders/raw_data.h"
 #include "scenes/robust_extent.h"
 #include "model/error.h"
@@ -210,6 +211,10 @@ struct VertexLayout {
   const char* sizeName;
   int dc0, dc1, dc2, opacity, s0, s1, s2, q0, q1, q2, q3;
   bool gaussian, rotated, rgb, normals;
+  // 3DGS's view-dependent colour: f_rest_0.. (all of red's coefficients, then green's, then
+  // blue's), the degree from their count; a degree above psplat's 3 is read up to 3.
+  std::vector<int> rest;
+  std::uint32_t shDegree = 0, shKept = 0;
 };
 
 VertexLayout vertexLayout(const Element& e, const std::string& origin) {
@@ -236,7 +241,30 @@ VertexLayout vertexLayout(const Element& e, const std::string& origin) {
     throw Error(origin + ": PLY vertex element has some of rot_0..rot_3 but not all four");
   l.rgb = l.red >= 0 && l.green >= 0 && l.blue >= 0;
   l.normals = l.nx >= 0 && l.ny >= 0 && l.nz >= 0;
+  for (int i = find("f_rest_0"); i >= 0; i = find(("f_rest_" + std::to_string(l.rest.size())).c_str()))
+    l.rest.push_back(i);
+  if (l.gaussian && !l.rest.empty()) {
+    const std::size_t n = l.rest.size();
+    l.shDegree = n == 9 ? 1 : n == 24 ? 2 : n == 45 ? 3 : n == 72 ? 4 : 0;
+    if (l.shDegree == 0)
+      throw Error(origin + ": PLY vertex element has " + std::to_string(n) + " f_rest_* properties; 3D Gaussian "
+                  "splatting stores 9, 24, 45 or 72 (spherical harmonics of degree 1 to 4)");
+    l.shKept = std::min(l.shDegree, kMaxShDegree);
+  }
   return l;
+}
+
+// A Gaussian record's view-dependent colour (f_rest_*, channel by channel in the file) appended
+// coefficient by coefficient (Scene::sh's order); false when a coefficient is not finite.
+bool readSh(const std::vector<double>& v, const VertexLayout& l, std::vector<float>& sh) {
+  const std::size_t perChannel = l.rest.size() / 3, kept = shFloatsPerSplat(l.shKept) / 3;
+  for (std::size_t k = 0; k < kept; ++k)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double value = v[std::size_t(l.rest[c * perChannel + k])];
+      if (!std::isfinite(value)) return false;
+      sh.push_back(float(value));
+    }
+  return true;
 }
 
 // A Gaussian splatting record's ellipsoid, colour and opacity into `s` and `shape`; what makes
@@ -267,7 +295,8 @@ std::string readGaussian(const std::vector<double>& v, const VertexLayout& l, Sp
     const glm::dvec3 dc(v[l.dc0], v[l.dc1], v[l.dc2]);
     if (!std::isfinite(dc.x + dc.y + dc.z)) bad = "a colour (f_dc_0..f_dc_2) that is not finite";
     else if (std::isnan(v[l.opacity])) bad = "an opacity that is not a number";
-    s.color = glm::vec3(glm::clamp(0.5 + kShC0 * dc, 0.0, 1.0));
+    // With view-dependent colour the base is kept as it is: the harmonics may bring it into range.
+    s.color = l.shDegree > 0 ? glm::vec3(0.5 + kShC0 * dc) : glm::vec3(glm::clamp(0.5 + kShC0 * dc, 0.0, 1.0));
     s.alpha = float(1.0 / (1.0 + std::exp(-v[l.opacity])));
   }
   return bad;
@@ -332,6 +361,7 @@ void readVertices(const Element& e, Body& body, const std::string& origin, Scene
   const std::size_t first = scene.splats.size();
   scene.splats.reserve(first + e.count);
   std::vector<SplatShape> shapes;  // the Gaussians' ellipsoids, one per splat from `first` on
+  std::vector<float> sh;           // their view-dependent colour, Scene::sh's order
   if (l.gaussian) shapes.reserve(e.count);
   SetAside aside;
   aside.recordOf.reserve(e.count);
@@ -344,7 +374,12 @@ void readVertices(const Element& e, Body& body, const std::string& origin, Scene
       throw Error(origin + ": " + what + " has a position that is not finite");
     if (l.gaussian) {
       std::optional<SplatShape> shape;
-      const std::string bad = readGaussian(v, l, s, shape);
+      std::string bad = readGaussian(v, l, s, shape);
+      const std::size_t shBefore = sh.size();
+      if (bad.empty() && l.shKept > 0 && !readSh(v, l, sh)) {
+        sh.resize(shBefore);
+        bad = "a spherical-harmonic coefficient (f_rest_*) that is not finite";
+      }
       if (!bad.empty()) {  // skipped; one warning after the loop counts them
         if (aside.skipped++ == 0) aside.firstSkipped = what + ", has " + bad;
         continue;
@@ -372,6 +407,11 @@ void readVertices(const Element& e, Body& body, const std::string& origin, Scene
                              " Gaussian records were skipped; the first, " + aside.firstSkipped);
   }
   if (l.gaussian) scene.kernel.type = KernelType::Gaussian;
+  if (l.shKept > 0 && scene.splats.size() > first) setSh(scene, first, l.shKept, sh);
+  if (l.shDegree > kMaxShDegree)
+    scene.warnings.push_back(origin + ": its Gaussians carry spherical harmonics of degree " +
+                             std::to_string(l.shDegree) + "; psplat draws degrees 0 to 3 and leaves degree 4 out");
+  completeSh(scene);
   if (scene.splats.size() > first) setSpacingAndWarn(l, origin, first, aside, scene);
   if (l.gaussian && !shapes.empty()) {
     addSphereShapes(scene, first);  // splats already in the scene become spheres

@@ -1,5 +1,6 @@
 #include "scenes/loaders/spz.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -12,6 +13,7 @@
 #include "scenes/loaders/header_fields.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/raw_data.h"
+#include "model/view_colour.h"
 
 namespace psplat {
 
@@ -91,7 +93,12 @@ void decode(const Header& h, const Streams& s, const std::string& origin, std::v
   requireMemory(checkedProduct(h.points, sizeof(Splat) + sizeof(SplatShape), origin, "the splat list"), origin,
                 "the splat list");
   const double unit = std::ldexp(1.0, -h.fractionalBits);
-  GaussianSink sink(origin, "point", h.points);
+  // View-dependent colour: int8 around 128 over 128, coefficient by coefficient, channel by
+  // channel (Scene::sh's order); degree 4's last 9 coefficients are left out.
+  const std::uint32_t kept = std::min<std::uint32_t>(std::uint32_t(h.shDegree), kMaxShDegree);
+  const std::size_t stored = std::size_t(shCoefficients(h.shDegree)) * 3, keptFloats = shFloatsPerSplat(kept);
+  std::vector<float> sh(keptFloats);
+  GaussianSink sink(origin, "point", h.points, kept);
   for (std::size_t i = 0; i < h.points; ++i) {
     GaussianRecord r;
     for (int a = 0; a < 3; ++a) {
@@ -105,14 +112,17 @@ void decode(const Header& h, const Streams& s, const std::string& origin, std::v
     }
     r.alpha = s.alphas[i] / 255.0;
     r.rotation = h.version >= 3 ? smallestThree(s.rotations + 4 * i) : firstThree(s.rotations + 3 * i);
-    sink.add(i, r);
+    if (kept == 0) {
+      r.color = glm::clamp(r.color, 0.0, 1.0);
+    }
+    for (std::size_t k = 0; k < keptFloats; ++k) sh[k] = (float(s.sh[stored * i + k]) - 128.0f) / 128.0f;
+    sink.add(i, r, sh.data());
   }
   sink.finish(scene);
   scene.warnings.insert(scene.warnings.end(), notes.begin(), notes.end());
-  if (h.shDegree > 0)
-    scene.warnings.push_back(origin + ": its Gaussians carry spherical harmonics up to degree " +
-                             std::to_string(h.shDegree) +
-                             " (view-dependent colour); psplat draws their base colour (degree 0) only");
+  if (h.shDegree > int(kMaxShDegree))
+    scene.warnings.push_back(origin + ": its Gaussians carry spherical harmonics of degree " +
+                             std::to_string(h.shDegree) + "; psplat draws degrees 0 to 3 and leaves degree 4 out");
   if (h.flags & kFlagAntialiased) {
     scene.aa = AAMode::Mip;
     scene.warnings.push_back(origin + ": the SPZ header says the splats were trained with anti-aliasing "

@@ -14,10 +14,10 @@
 // Coordinates are read as stored (SPZ's stated convention is right-up-back; `ply_to_spz` keeps a
 // PLY capture's own axes). The header's antialiased flag (trained with Mip-Splatting) sets
 // Scene::aa to Mip with a warning saying so; a scheme the user chooses wins. The SH coefficients
-// beyond degree 0 are read but not drawn: psplat draws the base colour (a warning
-// says so). Bad magic, versions, fields, truncated or corrupt streams and point counts that do not
-// match the streams' lengths are refused with a sentence naming the file and the field; nothing
-// is added to the scene then.
+// of degrees 1 to 3 become the scene's view-dependent colour (Scene::sh); degree 4's are left
+// out with a warning. Bad magic, versions, fields, truncated or corrupt streams and point counts
+// that do not match the streams' lengths are refused with a sentence naming the file and the
+// field; nothing is added to the scene then.
 #pragma once
 
 #include <cstddef>

@@ -26,6 +26,9 @@ struct GaussianPoint {
   float opacity = 0.0f;
   glm::vec3 logScale{0.0f};
   glm::vec4 rotation{1, 0, 0, 0};  // rot_0..rot_3 in that order: the quaternion's w, x, y, z
+  // f_rest_0.. as a 3DGS PLY stores them: red's coefficients, then green's, then blue's (9, 24
+  // or 45 for degree 1, 2, 3); empty for none.
+  std::vector<float> rest;
 };
 
 // A binary little-endian 3DGS file of `points`; without rot_* properties when `rotations` is false.
@@ -35,12 +38,15 @@ inline std::string gaussianPly(const std::vector<GaussianPoint>& points, bool ro
                            "scale_2"})
     header += std::string("property float ") + name + "\n";
   if (rotations) header += "property float rot_0\nproperty float rot_1\nproperty float rot_2\nproperty float rot_3\n";
+  const std::size_t rest = points.empty() ? 0 : points[0].rest.size();
+  for (std::size_t i = 0; i < rest; ++i) header += "property float f_rest_" + std::to_string(i) + "\n";
   header += "end_header\n";
   std::vector<float> body;
   for (const GaussianPoint& r : points) {
     body.insert(body.end(), {r.position.x, r.position.y, r.position.z, 0, 0, 0, r.dc.x, r.dc.y, r.dc.z, r.opacity,
                              r.logScale.x, r.logScale.y, r.logScale.z});
     if (rotations) body.insert(body.end(), {r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w});
+    body.insert(body.end(), r.rest.begin(), r.rest.end());
   }
   return header + bytesOf(body);
 }
@@ -60,7 +66,9 @@ struct SpzOptions {
   int version = 3;
   int fractionalBits = 12;
   bool antialiased = false;
-  int shDegree = 0;  // SH coefficients beyond degree 0 are written as zeros (byte 128)
+  // SH degree of the file: each point's `rest` quantised (int8 around 128, times 128, coefficient
+  // by coefficient, channel by channel), zeros (byte 128) where a point has none.
+  int shDegree = 0;
 };
 
 // The six attribute streams of an SPZ file.
@@ -88,7 +96,13 @@ inline std::vector<std::string> spzStreams(const std::vector<GaussianPoint>& poi
       }
       putLe(s[4], word, 4);
     }
-    s[5] += std::string(std::size_t(3 * ((o.shDegree + 1) * (o.shDegree + 1) - 1)), char(128));
+    const std::size_t perChannel = std::size_t((o.shDegree + 1) * (o.shDegree + 1) - 1);
+    for (std::size_t k = 0; k < perChannel; ++k)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::size_t have = p.rest.size() / 3;
+        const double v = k < have ? p.rest[c * have + k] : 0.0;
+        s[5] += char(quantised(std::round(v * 128.0) + 128.0));
+      }
   }
   return s;
 }

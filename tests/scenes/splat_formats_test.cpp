@@ -142,7 +142,7 @@ TEST(SplatFormats, AntialiasedSpzSelectsMipWithANoteAndShDegreesAreNamed) {
   std::string all;
   for (const std::string& w : scene.warnings) all += w + "\n";
   EXPECT_TRUE(contains(all, "--aa mip"));
-  EXPECT_TRUE(contains(all, "up to degree 3"));
+  EXPECT_EQ(scene.shDegree, 3u);
   o.antialiased = false;
   o.version = 4;
   EXPECT_EQ(loaded("plain.spz", spzFile(somePoints(20), o)).aa, AAMode::Swan);
@@ -214,4 +214,60 @@ TEST(SplatFormats, BadSplatFilesAreRefusedNamingTheSize) {
   EXPECT_EQ(scene.splats.size(), 3u);
   ASSERT_EQ(scene.warnings.size(), 1u);
   EXPECT_TRUE(contains(scene.warnings[0], "record 0, has a zero rotation quaternion"));
+}
+
+namespace {
+// somePoints with view-dependent colour of `degree`: each coefficient in [-0.45, 0.45].
+std::vector<GaussianPoint> withRest(std::vector<GaussianPoint> points, int degree, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> c(-0.45f, 0.45f);
+  for (GaussianPoint& p : points) {
+    p.rest.resize(std::size_t(3 * ((degree + 1) * (degree + 1) - 1)));
+    for (float& v : p.rest) v = c(rng);
+  }
+  return points;
+}
+}  // namespace
+
+TEST(SplatFormats, PlyAndSpzCarryTheViewDependentColourInSceneOrder) {
+  const std::vector<GaussianPoint> points = withRest(somePoints(30), 3, 3);
+  const Scene ply = loaded("sh.ply", gaussianPly(points));
+  ASSERT_EQ(ply.shDegree, 3u);
+  ASSERT_EQ(ply.sh.size(), 30u * 45u);
+  // f_rest_* are red's 15 coefficients, then green's, then blue's; Scene::sh interleaves them.
+  for (std::size_t i = 0; i < 30; ++i)
+    for (std::size_t k = 0; k < 15; ++k)
+      for (std::size_t c = 0; c < 3; ++c) ASSERT_EQ(ply.sh[i * 45 + 3 * k + c], points[i].rest[c * 15 + k]);
+  // The base colour is kept unclamped, 0.5 + C0 dc, for the harmonics to add to.
+  EXPECT_FLOAT_EQ(ply.splats[0].color.x, float(0.5 + kShC0 * points[0].dc.x));
+  for (int version : {2, 3, 4}) {
+    SpzOptions o;
+    o.version = version;
+    o.shDegree = 3;
+    const Scene spz = loaded("sh.spz", spzFile(points, o));
+    ASSERT_EQ(spz.shDegree, 3u) << version;
+    ASSERT_EQ(spz.sh.size(), ply.sh.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < ply.sh.size(); ++i) worst = std::max(worst, double(std::abs(spz.sh[i] - ply.sh[i])));
+    EXPECT_LE(worst, 0.5 / 128.0 + 1e-6) << version;  // SPZ stores a coefficient in 1/128 steps
+  }
+}
+
+TEST(SplatFormats, PlyShDegreeComesFromTheCountOfFRestAndOddCountsAreRefused) {
+  std::vector<GaussianPoint> points = withRest(somePoints(4), 1, 4);
+  EXPECT_EQ(loaded("one.ply", gaussianPly(points)).shDegree, 1u);
+  points = withRest(somePoints(4), 4, 4);  // degree 4: read up to 3, with a warning
+  const Scene four = loaded("four.ply", gaussianPly(points));
+  EXPECT_EQ(four.shDegree, 3u);
+  ASSERT_FALSE(four.warnings.empty());
+  EXPECT_TRUE(contains(four.warnings.back(), "degree 4; psplat draws degrees 0 to 3"));
+  for (GaussianPoint& p : points) p.rest.resize(10);
+  EXPECT_TRUE(oneSentenceWith(errorOf([&] { loaded("ten.ply", gaussianPly(points)); }),
+                              "has 10 f_rest_* properties; 3D Gaussian splatting stores 9, 24, 45 or 72"));
+  points = withRest(somePoints(4), 1, 4);
+  points[2].rest[4] = std::nanf("");
+  const Scene skipped = loaded("nan.ply", gaussianPly(points));
+  EXPECT_EQ(skipped.splats.size(), 3u);
+  EXPECT_EQ(skipped.sh.size(), 3u * 9u);
+  EXPECT_TRUE(contains(skipped.warnings.back(), "vertex 2, has a spherical-harmonic coefficient (f_rest_*)"));
 }
