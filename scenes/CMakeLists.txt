@@ -22,6 +22,7 @@ add_library(psplat_loaders STATIC
   loaders/terrain.cpp
   loaders/ply.cpp
   loaders/gaussian_records.cpp
+  loaders/sh_rotation.cpp
   loaders/spz.cpp
   loaders/splat_file.cpp
   loaders/mesh_sampling.cpp

@@ -12,11 +12,13 @@
 #include <tiny_gltf.h>
 
 #include "model/ellipsoid.h"
+#include "model/view_colour.h"
 #include "scenes/loaders/gltf_accessor.h"
 #include "scenes/loaders/gltf_files.h"
 #include "scenes/loaders/mesh_sampling.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/loaders/raw_data.h"
+#include "scenes/loaders/sh_rotation.h"
 #include "scenes/robust_extent.h"
 #include "model/error.h"
 
@@ -75,6 +77,25 @@ struct Loader {
       if (a && a->count != pos.count)
         throw Error(origin + ": " + what + " has attributes of different lengths (" + std::to_string(a->count) +
                     " and " + std::to_string(pos.count) + " POSITION)");
+    // View-dependent colour: SH_DEGREE_l_COEF_n (VEC3) for every n of each degree l up to the highest.
+    std::vector<AccessorData> shData;
+    std::uint32_t shDegree = 0;
+    if (isGaussian)
+      for (std::uint32_t l = 1; l <= kMaxShDegree; ++l) {
+        std::vector<AccessorData> degree(2 * l + 1);
+        bool all = true;
+        for (std::uint32_t n = 0; n <= 2 * l && all; ++n)
+          all = attribute(p, g + "SH_DEGREE_" + std::to_string(l) + "_COEF_" + std::to_string(n), degree[n], what);
+        if (!all) break;
+        for (const AccessorData& a : degree)
+          if (a.components != 3 || a.count != pos.count)
+            throw Error(origin + ": " + what + " has a spherical-harmonic attribute of degree " + std::to_string(l) +
+                        " that is not VEC3 with one element per POSITION");
+        shData.insert(shData.end(), degree.begin(), degree.end());
+        shDegree = l;
+      }
+    std::vector<float> shCoefficients;  // Scene::sh's order, for the splats kept
+    const std::size_t firstSplat = scene.splats.size();
     const glm::dmat3 m3(m);
     std::size_t skipped = 0;
     std::string firstSkipped;
@@ -87,7 +108,10 @@ struct Loader {
         if (c->components == 4) splat.alpha = std::clamp(c->at(e, 3), 0.0f, 1.0f);
       }
       if (isGaussian) {
-        if (dc) splat.color = glm::vec3(glm::clamp(0.5 + kShC0 * glm::dvec3(dc->at(e, 0), dc->at(e, 1), dc->at(e, 2)), 0.0, 1.0));
+        if (dc) {  // kept unclamped where the harmonics add to it
+          const glm::dvec3 base = 0.5 + kShC0 * glm::dvec3(dc->at(e, 0), dc->at(e, 1), dc->at(e, 2));
+          splat.color = glm::vec3(shDegree > 0 ? base : glm::clamp(base, 0.0, 1.0));
+        }
         splat.alpha = std::clamp(o->at(e, 0), 0.0f, 1.0f);
         // SCALE is linear (standard deviations, as ratified); ROTATION is x, y, z, w. The
         // support, 3 sigma along the rotated axes, is carried through the node transform.
@@ -117,8 +141,18 @@ struct Loader {
         }
         splat.radius = float(largestRadius(*shape));
         shapes.emplace_back(scene.splats.size(), *shape);
+        for (const AccessorData& a : shData)
+          for (int channel = 0; channel < 3; ++channel) shCoefficients.push_back(a.at(e, channel));
       }
       scene.splats.push_back(splat);
+    }
+    if (shDegree > 0) {
+      // Seen in world direction d, a splat shows its local colour at R^T d: R, the node's rotation.
+      const glm::dmat3 rotation = rotationPart(m3);
+      double turn = 0.0;
+      for (int i = 0; i < 3; ++i) turn += glm::length(rotation[i] - glm::dmat3(1.0)[i]);
+      if (turn > 1e-12) rotateSh(shCoefficients, shDegree, rotation);
+      setSh(scene, firstSplat, shDegree, shCoefficients);
     }
     if (skipped == pos.count && skipped > 0)
       throw Error(origin + ": " + what + ": none of its " + std::to_string(pos.count) +
@@ -308,6 +342,7 @@ void parseGltf(const std::uint8_t* data, std::size_t size, const std::string& or
     scene.shapes.push_back(shape);
   }
   completeShapes(scene);
+  completeSh(scene);
   if (scene.splats.empty()) scene.warnings.push_back(origin + ": the glTF scene holds no points or triangles to splat");
   // The default camera frames the splats near the others (scenes/robust_extent.h): one warning
   // for those it leaves out, and for the points the spacing estimate left out.

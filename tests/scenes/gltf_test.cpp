@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <glm/gtc/quaternion.hpp>
 
+#include "core/primitive.h"
 #include "model/ellipsoid.h"
 #include "scenes/loaders/ply.h"
 #include "scenes/sources.h"
@@ -281,4 +283,52 @@ TEST(Gltf, TheDefaultCameraSeesTheFrontOfTheAssetFromPlusZ) {
   EXPECT_EQ(scene.camera.up, glm::dvec3(0, 1, 0));
   const glm::dvec3 fromTarget = scene.camera.eye - scene.camera.target;
   EXPECT_NEAR(glm::dot(glm::normalize(fromTarget), glm::dvec3(0, 0, 1)), 1.0, 1e-12);
+}
+
+namespace {
+// One Gaussian at the origin with view-dependent colour of degree 3 (coefficient i's channel c
+// is 0.05 (i + 1) (c + 1) (-1)^i), under a node turned by `rotation` (x, y, z, w).
+json shGaussian(const glm::dvec4& rotation) {
+  std::vector<float> data = {0, 0, 0, 0.1f, 0.1f, 0.1f, 0.8f, 0.2f, 0.4f, -0.3f};
+  std::vector<json> accessors = {accessor(0, 1, "VEC3", 5126), accessor(12, 1, "VEC3", 5126),
+                                 accessor(24, 1, "SCALAR", 5126), accessor(28, 1, "VEC3", 5126)};
+  json attributes = {{"POSITION", 0},
+                     {"KHR_gaussian_splatting:SCALE", 1},
+                     {"KHR_gaussian_splatting:OPACITY", 2},
+                     {"KHR_gaussian_splatting:SH_DEGREE_0_COEF_0", 3}};
+  int i = 0;
+  for (int l = 1; l <= 3; ++l)
+    for (int n = 0; n <= 2 * l; ++n, ++i) {
+      for (int c = 0; c < 3; ++c) data.push_back(float(0.05 * (i + 1) * (c + 1) * (i % 2 ? -1 : 1)));
+      accessors.push_back(accessor(40 + 12 * std::size_t(i), 1, "VEC3", 5126));
+      attributes["KHR_gaussian_splatting:SH_DEGREE_" + std::to_string(l) + "_COEF_" + std::to_string(n)] =
+          int(accessors.size()) - 1;
+    }
+  json doc = document(bytesOf(data), accessors,
+                      {{"mode", 0}, {"attributes", attributes}, {"extensions", {{"KHR_gaussian_splatting", json::object()}}}});
+  doc["nodes"][0]["rotation"] = {rotation.x, rotation.y, rotation.z, rotation.w};
+  return doc;
+}
+}  // namespace
+
+TEST(Gltf, KhrGaussianSplattingShCoefficientsTurnWithTheNode) {
+  const Scene local = load(shGaussian({0, 0, 0, 1}), "sh.gltf");
+  ASSERT_EQ(local.shDegree, 3u);
+  ASSERT_EQ(local.sh.size(), 45u);
+  EXPECT_FLOAT_EQ(local.sh[3 * 4 + 1], float(0.05 * 5 * 2));  // coefficient 4 (degree 2, n = 1), green
+  // A node turned by 40 degrees about (1, 2, 3): seen from world eye e, the splat shows the
+  // colour the unturned file shows from R^T e (both splats at their own centres).
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(1, 2, 3));
+  const double angle = 40.0 * M_PI / 180.0;
+  const glm::dquat q = glm::angleAxis(angle, axis);
+  const Scene turned = load(shGaussian({q.x, q.y, q.z, q.w}), "turned_sh.gltf");
+  ASSERT_EQ(turned.sh.size(), 45u);
+  const glm::dmat3 r = glm::mat3_cast(q);
+  for (const glm::dvec3& eye : {glm::dvec3(0, 0, -5), glm::dvec3(3, -1, 2), glm::dvec3(-2, 4, 1)}) {
+    const glm::dvec3 world = viewColour64(turned, 0, turned.splats[0].position + eye, 3);
+    const glm::dvec3 expected = viewColour64(local, 0, local.splats[0].position + glm::transpose(r) * eye, 3);
+    EXPECT_LT(glm::length(world - expected), 1e-5) << eye.x << " " << eye.y << " " << eye.z;
+  }
+  // And the turn matters: from the same world eye the two differ.
+  EXPECT_GT(glm::length(viewColour64(turned, 0, glm::dvec3(3, -1, 12), 3) - viewColour64(local, 0, glm::dvec3(3, -1, 12), 3)), 1e-2);
 }
