@@ -271,3 +271,29 @@ TEST(SplatFormats, PlyShDegreeComesFromTheCountOfFRestAndOddCountsAreRefused) {
   EXPECT_EQ(skipped.sh.size(), 3u * 9u);
   EXPECT_TRUE(contains(skipped.warnings.back(), "vertex 2, has a spherical-harmonic coefficient (f_rest_*)"));
 }
+
+TEST(SplatFormats, PlyAndSpzDrawTheSameViewDependentColoursWithinQuantisation) {
+  const std::vector<GaussianPoint> points = withRest(somePoints(300, 11), 3, 9);
+  Scene ply = loaded("shdraw.ply", gaussianPly(points));
+  frameSplats(ply);
+  ply.image = {48, 48};
+  ref::GroundTruthOptions options;
+  options.samples = 2;
+  options.convergence = false;
+  SpzOptions o;
+  o.shDegree = 3;
+  Scene spz = loaded("shdraw.spz", spzFile(points, o));
+  spz.camera = ply.camera, spz.image = ply.image, spz.spacing = ply.spacing, spz.kernel = ply.kernel;
+  const ref::GroundTruth a = ref::renderGroundTruth(ply, options), b = ref::renderGroundTruth(spz, options);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) sum += std::abs(a.rgba[i] - b.rgba[i]);
+  EXPECT_LE(sum / double(a.rgba.size()), 0.003);
+  // The colours depend on the view: the same splats without their harmonics draw another image.
+  Scene flat = ply;
+  flat.shDegree = 0;
+  flat.sh.clear();
+  const ref::GroundTruth c = ref::renderGroundTruth(flat, options);
+  double change = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) change += std::abs(a.rgba[i] - c.rgba[i]);
+  EXPECT_GT(change / double(a.rgba.size()), 0.01);
+}
