@@ -25,6 +25,7 @@ const char* toString(Key key) {
     case Key::Footprint: return "footprint";
     case Key::Kernel: return "kernel";
     case Key::Lut: return "lut";
+    case Key::ShDegree: return "sh_degree";
     case Key::Format: return "format";
     case Key::Accum: return "accum";
     case Key::Stage: return "stage";
@@ -44,11 +45,11 @@ std::vector<std::string> splitCommas(const std::string& text) {
 }
 
 Key parseKey(const std::string& name, const std::string& item) {
-  for (Key k : {Key::Aa, Key::Footprint, Key::Kernel, Key::Lut, Key::Format, Key::Accum})
+  for (Key k : {Key::Aa, Key::Footprint, Key::Kernel, Key::Lut, Key::ShDegree, Key::Format, Key::Accum})
     if (name == toString(k)) return k;
   if (hw::isStageKnob(name)) return Key::Stage;
-  throw Error("--sweep " + item + ": \"" + name + "\" is not a sweep key; the keys are aa, footprint, kernel, lut, format "
-              "and accum, and the hardware model's stage knobs setup_format, subpixel_bits, sort_key_bits, sort_scope and "
+  throw Error("--sweep " + item + ": \"" + name + "\" is not a sweep key; the keys are aa, footprint, kernel, lut, sh_degree, "
+              "format and accum, and the hardware model's stage knobs setup_format, subpixel_bits, sort_key_bits, sort_scope and "
               "alpha_eval");
 }
 
@@ -63,6 +64,10 @@ void checkValue(Key key, const std::string& stage, const std::string& value, con
     case Key::Kernel: parseKernelType(value, what + " kernel"); return;
     case Key::Format: parseTargetFormat(value, what + " format"); return;
     case Key::Accum: hw::parseNumberFormat(value, what + " accum"); return;
+    case Key::ShDegree:
+      if (value.size() != 1 || value[0] < '0' || value[0] > '3')
+        throw Error(what + " sh_degree is \"" + value + "\"; it must be a degree of view-dependent colour, 0 to 3");
+      return;
     case Key::Lut: {
       char* end = nullptr;
       const long n = std::strtol(value.c_str(), &end, 10);
@@ -111,6 +116,7 @@ std::vector<Axis> parseSweep(const std::vector<std::string>& items) {
 std::string Config::key() const {
   std::string k = std::string("aa=") + psplat::toString(aa) + " footprint=" + psplat::toString(footprint) +
                   " kernel=" + psplat::toString(kernel) + " lut=" + std::to_string(lutEntries);
+  if (shDegree != 3) k += " sh_degree=" + std::to_string(shDegree);  // keys without it stay as they were
   k += accum.empty() ? std::string(" format=") + psplat::toString(format) : " accum=" + accum;
   for (const std::string& knob : hw::stageKnobKeys())  // in the registry's order, whatever the sweep's
     for (const auto& [name, value] : stages)
@@ -130,6 +136,7 @@ std::vector<Config> expand(const std::vector<Axis>& axes, const Config& base) {
           case Key::Footprint: d.footprint = parseFootprintMode(v, "footprint"); break;
           case Key::Kernel: d.kernel = parseKernelType(v, "kernel"); break;
           case Key::Lut: d.lutEntries = int(std::strtol(v.c_str(), nullptr, 10)); break;
+          case Key::ShDegree: d.shDegree = v[0] - '0'; break;
           case Key::Format: d.format = parseTargetFormat(v, "format"); break;
           case Key::Accum: d.accum = hw::parseNumberFormat(v, "accum").name(); break;
           case Key::Stage: d.stages.emplace_back(axis.stage, v); break;
@@ -176,6 +183,7 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
   scene.aa = config.aa;
   scene.footprint = config.footprint;
   scene.kernel.type = config.kernel;
+  scene.maxShDegree = std::uint32_t(config.shDegree);
   Row row;
   row.config = config;
   std::vector<double> image;
@@ -273,7 +281,7 @@ std::string markdownTable(const std::vector<Row>& rows) {
 }
 
 std::string csvTable(const std::vector<Row>& rows) {
-  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto,stages\n";
+  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto,stages,sh_degree\n";
   char line[512];
   for (const Row& r : rows) {
     std::snprintf(line, sizeof line, "%s,%s,%s,%d,%s,%s,%s,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n",
@@ -285,7 +293,7 @@ std::string csvTable(const std::vector<Row>& rows) {
     out.pop_back();  // the stages column: "sort_key_bits=12 alpha_eval=pwl:8"
     std::string stages;
     for (const auto& [name, value] : r.config.stages) stages += (stages.empty() ? "" : " ") + name + "=" + value;
-    out += "," + stages + "\n";
+    out += "," + stages + "," + std::to_string(r.config.shDegree) + "\n";
   }
   return out;
 }
@@ -305,6 +313,7 @@ nlohmann::json toJson(const Row& r) {
           {"footprint", psplat::toString(r.config.footprint)},
           {"kernel", psplat::toString(r.config.kernel)},
           {"lut", r.config.lutEntries},
+          {"sh_degree", r.config.shDegree},
           {"format", r.hardware ? "" : psplat::toString(r.config.format)},
           {"accum", r.config.accum},
           {"path", r.hardware ? "model" : "device"},
@@ -328,6 +337,7 @@ Row rowFromJson(const nlohmann::json& j) {
     r.config.footprint = parseFootprintMode(j.at("footprint").get<std::string>(), "footprint");
     r.config.kernel = parseKernelType(j.at("kernel").get<std::string>(), "kernel");
     r.config.lutEntries = j.at("lut").get<int>();
+    r.config.shDegree = j.value("sh_degree", 3);
     r.config.accum = j.at("accum").get<std::string>();
     r.hardware = !r.config.accum.empty();
     for (const auto& [name, value] : j.value("stages", nlohmann::json::object()).items())
@@ -359,6 +369,7 @@ void writePlot(const std::string& path, const std::vector<Row>& rows, Cost cost,
         case Key::Footprint: v = psplat::toString(c.footprint); break;
         case Key::Kernel: v = psplat::toString(c.kernel); break;
         case Key::Lut: v = "lut " + std::to_string(c.lutEntries); break;
+        case Key::ShDegree: v = "sh " + std::to_string(c.shDegree); break;
         case Key::Format: v = psplat::toString(c.format); break;
         case Key::Accum: v = c.accum; break;
         case Key::Stage:

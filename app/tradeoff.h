@@ -23,7 +23,7 @@ namespace psplat::tradeoff {
 // The sweep's keys, in the order of a row's key string.
 // Stage: one of the hardware model's stage knobs (hwmodel/stage_knobs.h: setup_format,
 // subpixel_bits, sort_key_bits, sort_scope, alpha_eval), which Axis::stage names.
-enum class Key { Aa, Footprint, Kernel, Lut, Format, Accum, Stage };
+enum class Key { Aa, Footprint, Kernel, Lut, ShDegree, Format, Accum, Stage };
 const char* toString(Key key);
 
 struct Axis {
@@ -43,10 +43,12 @@ struct Config {
   FootprintMode footprint = FootprintMode::Plane;
   KernelType kernel = KernelType::Gaussian;
   int lutEntries = 4096;
+  int shDegree = 3;  // the highest degree of view-dependent colour drawn (the scene's render.sh_degree)
   TargetFormat format = TargetFormat::Rgba8;
   std::string accum;  // empty: drawn on the device; else through the hardware model in this format
   std::vector<std::pair<std::string, std::string>> stages;  // stage knobs swept, in sweep order (model rows)
-  std::string key() const;  // "aa=swan footprint=plane kernel=gaussian lut=4096 format=rgba8"
+  // "aa=swan footprint=plane kernel=gaussian lut=4096 format=rgba8" (and sh_degree=N below 3)
+  std::string key() const;
 };
 
 // The Cartesian product of the axes, in order (the last axis varies fastest).

@@ -150,6 +150,7 @@ int runTradeoff(int argc, char** argv) {
     base.footprint = scene.footprint;
     base.kernel = scene.kernel.type;
     base.lutEntries = flags.lutEntries ? flags.lutEntries : 4096;
+    base.shDegree = int(scene.maxShDegree);
     base.format = format;
     const std::vector<tradeoff::Config> configs = tradeoff::expand(axes, base);
     const glm::dvec3 eye = scene.camera.eye, target = scene.camera.target;

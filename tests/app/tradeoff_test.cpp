@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/common/gaussian_files.h"
 #include "tests/common/run_psplat.h"
 #include "tests/common/temp_folder.h"
 
@@ -183,3 +184,32 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
+
+// Gaussians with view-dependent colour of degree 3: drawing fewer degrees departs from the
+// reference, which draws every degree the scene holds.
+TEST_F(Tradeoff, ShDegreeIsASweepKeyWhoseLowerDegreesErrMore) {
+  std::vector<psplat::test::GaussianPoint> points(60);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    auto& p = points[i];
+    p.position = {float(i % 6) * 0.5f - 1.25f, float(i / 6) * 0.3f - 1.35f, float(i % 3) * 0.2f};
+    p.dc = {0.2f, -0.3f, 0.1f};
+    p.opacity = 1.0f;
+    p.logScale = {-2.0f, -2.2f, -2.4f};
+    p.rest.resize(45);
+    for (std::size_t k = 0; k < 45; ++k) p.rest[k] = 0.3f * float(((i + 1) * (k + 3)) % 7) / 7.0f - 0.1f;
+  }
+  const std::string scene = path("sh.ply");
+  std::ofstream(scene, std::ios::binary) << psplat::test::gaussianPly(points);
+  const Outcome o = run(scene + " --size 48x40 --frames 1 --ref-samples 2 --sweep sh_degree=0,1,3 --json " + path("sh.json"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("sh.json");
+  ASSERT_EQ(doc["rows"].size(), 3u);
+  std::map<int, double> rmse;
+  for (const auto& row : doc["rows"]) rmse[row["sh_degree"].get<int>()] = row["rmse"].get<double>();
+  EXPECT_GT(rmse[0], 2.0 * rmse[3]);
+  EXPECT_GT(rmse[1], rmse[3]);
+  const Outcome bad = run(scene + " --sweep sh_degree=4");
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_NE(bad.output.find("sh_degree is \"4\"; it must be a degree of view-dependent colour, 0 to 3"), std::string::npos)
+      << bad.output;
+}
