@@ -1,5 +1,7 @@
 #include "app/counters_output.h"
 
+#include "app/cairo_png.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -112,16 +114,7 @@ void writeTileHeatmap(const std::string& path, const hw::TileStatistics& t, cons
                 t.tileSize, t.mean, static_cast<unsigned long long>(t.max));
   text(cr, left, 24, line, 0.0, 14);
   cairo_destroy(cr);
-  try {
-    writeFileAtomically(path, [&](const std::string& temporary) {
-      const cairo_status_t status = cairo_surface_write_to_png(surface, temporary.c_str());
-      if (status != CAIRO_STATUS_SUCCESS) throw Error(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
-    });
-  } catch (...) {
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  cairo_surface_destroy(surface);
+  writeSurfacePng(surface, path);
 }
 
 void writeTrace(const std::string& path, const hw::DrawList& list, KernelType kernel, const hw::SplatUnitConfig& config,

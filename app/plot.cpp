@@ -1,5 +1,7 @@
 #include "app/plot.h"
 
+#include "app/cairo_png.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -154,16 +156,7 @@ void writeScatterPlot(const std::string& path, const std::vector<PlotPoint>& all
   if (used[1]) legend(1, false, spec.seriesNames[1], 0.2, 0.35, 0.7);
 
   cairo_destroy(cr);
-  try {
-    writeFileAtomically(path, [&](const std::string& temporary) {
-      const cairo_status_t status = cairo_surface_write_to_png(surface, temporary.c_str());
-      if (status != CAIRO_STATUS_SUCCESS) throw Error(path + ": cannot be written (" + cairo_status_to_string(status) + ")");
-    });
-  } catch (...) {
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  cairo_surface_destroy(surface);
+  writeSurfacePng(surface, path);
 }
 
 }  // namespace psplat
