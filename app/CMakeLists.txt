@@ -26,7 +26,7 @@ psplat_exact_float(psplat_app)
 # truth side by side, and its plot, drawn with cairo (text needs a font fontconfig finds).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(psplat_tradeoff STATIC tradeoff.cpp plot.cpp counters_output.cpp)
+add_library(psplat_tradeoff STATIC tradeoff.cpp popping.cpp plot.cpp counters_output.cpp)
 target_include_directories(psplat_tradeoff PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psplat_tradeoff PUBLIC psplat_app psplat_hwmodel psplat_reference PRIVATE PkgConfig::CAIRO)
 psplat_exact_float(psplat_tradeoff)

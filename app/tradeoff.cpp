@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/plot.h"
+#include "app/popping.h"
 #include "app/render.h"
 #include "engine/splat_renderer.h"
 #include "hwmodel/splat_unit.h"
@@ -46,10 +47,10 @@ std::vector<std::string> splitCommas(const std::string& text) {
 Key parseKey(const std::string& name, const std::string& item) {
   for (Key k : {Key::Aa, Key::Footprint, Key::Kernel, Key::Lut, Key::Format, Key::Accum})
     if (name == toString(k)) return k;
-  if (hw::isStageKnob(name)) return Key::Stage;
+  if (hw::isKnob(name)) return Key::Stage;
   throw Error("--sweep " + item + ": \"" + name + "\" is not a sweep key; the keys are aa, footprint, kernel, lut, format "
-              "and accum, and the hardware model's stage knobs setup_format, subpixel_bits, sort_key_bits, sort_scope and "
-              "alpha_eval");
+              "and accum, and the hardware model's stage knobs setup_format, subpixel_bits, sort_key_bits, sort_scope, "
+              "alpha_eval, et_threshold, et_format, et_granularity, et_latency and merge");
 }
 
 // Check one value of a key (throws Error naming the item).
@@ -105,6 +106,10 @@ std::vector<Axis> parseSweep(const std::vector<std::string>& items) {
     if (axis.key == Key::Stage && !seen.count("accum"))
       throw Error("--sweep " + axis.stage + "=...: stage knobs are the hardware model's; sweep accum as well (accum=fp32 "
                   "shows the knob alone)");
+  for (const char* knob : {"et_format", "et_granularity", "et_latency"})
+    if (seen.count(knob) && !seen.count("et_threshold"))
+      throw Error(std::string("--sweep ") + knob + "=...: the blend unit terminates early only with a threshold; sweep "
+                  "et_threshold as well (et_threshold=0.0009765625 is the compute backend's 2^-10)");
   return axes;
 }
 
@@ -112,7 +117,7 @@ std::string Config::key() const {
   std::string k = std::string("aa=") + psplat::toString(aa) + " footprint=" + psplat::toString(footprint) +
                   " kernel=" + psplat::toString(kernel) + " lut=" + std::to_string(lutEntries);
   k += accum.empty() ? std::string(" format=") + psplat::toString(format) : " accum=" + accum;
-  for (const std::string& knob : hw::stageKnobKeys())  // in the registry's order, whatever the sweep's
+  for (const std::string& knob : hw::knobKeys())  // in the registry's order, whatever the sweep's
     for (const auto& [name, value] : stages)
       if (name == knob) k += " " + name + "=" + value;
   return k;
@@ -171,7 +176,29 @@ double Row::errorIn(Metric m) const {
   return INFINITY;
 }
 
-Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const ref::GroundTruth& reference, int frames) {
+hw::SplatUnitConfig modelConfig(const Config& config) {
+  hw::SplatUnitConfig unit;
+  const hw::NumberFormat format = hw::parseNumberFormat(config.accum, "accum");
+  unit.formats = {format, format, format, format};
+  unit.lutEntries = config.lutEntries;
+  for (const auto& [name, value] : config.stages) hw::setStageKnob(unit, name, value, name);
+  return unit;
+}
+
+void checkModelRows(const std::vector<Config>& configs, Composite composite) {
+  for (const Config& c : configs) {
+    if (c.accum.empty()) continue;
+    const hw::SplatUnitConfig unit = modelConfig(c);
+    try {
+      hw::checkEarlyTermination(unit.earlyTermination, hw::blendOperatorFor(composite), false, unit.tileSize);
+    } catch (const Error& e) {
+      throw Error("--sweep " + c.key() + ": " + e.what());
+    }
+  }
+}
+
+Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const ref::GroundTruth& reference, int frames,
+               const std::vector<Camera>* path) {
   Scene scene = sceneIn;
   scene.aa = config.aa;
   scene.footprint = config.footprint;
@@ -207,12 +234,9 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
     row.bitsPerPixel = int(bytesPerPixel(config.format) * 8);
   } else {
     row.hardware = true;
-    hw::SplatUnitConfig unit;
-    const hw::NumberFormat format = hw::parseNumberFormat(config.accum, "accum");
-    unit.formats = {format, format, format, format};
-    unit.lutEntries = config.lutEntries;
+    hw::SplatUnitConfig unit = modelConfig(config);
+    const hw::NumberFormat format = unit.formats[3];
     unit.reference = false;  // measured against the ground truth instead
-    for (const auto& [name, value] : config.stages) hw::setStageKnob(unit, name, value, name);
     const auto start = std::chrono::steady_clock::now();
     const hw::DrawList list = hw::prepareDrawList(scene, false, ctx.maxPointSize());
     const hw::SimulationResult result = hw::simulate(list, config.kernel, hw::blendOperatorFor(scene.composite), unit);
@@ -221,6 +245,13 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
     row.bitsPerPixel = 4 * format.bits();
     // Each blended fragment reads and writes its pixel's accumulation value.
     row.bytesPerFrame = double(result.modelFragments) * 2.0 * row.bitsPerPixel / 8.0;
+    row.fragmentsBlended = result.modelFragments;
+    row.fragmentsKilledEt = result.et.fragmentsKilledEt;
+    if (path && !path->empty()) {
+      const Popping p = measurePopping(scene, unit, config.kernel, *path, ctx.maxPointSize());
+      row.popping = p.mean;
+      row.poppingMaxLsb8 = p.maxLsb8;
+    }
   }
   row.error = metrics::compareImages(image, reference.rgba);
   return row;
@@ -258,22 +289,29 @@ Choice choose(const std::vector<Row>& rows, Cost cost, Metric metric, double tol
 }
 
 std::string markdownTable(const std::vector<Row>& rows) {
-  std::string out =
-      "| configuration | path | prepare ms | draw ms | frame ms | bits/px | MB/frame | rmse | max abs | psnr dB | energy | Pareto |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|:-:|\n";
+  const bool popping = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.popping.has_value(); });
+  std::string out = std::string(
+      "| configuration | path | prepare ms | draw ms | frame ms | bits/px | MB/frame | rmse | max abs | psnr dB | energy | ") +
+      (popping ? "popping | " : "") + "Pareto |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|" +
+      (popping ? "---:|" : "") + ":-:|\n";
   char line[512];
   for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.2f | %.2f | %d | %s | %.3g | %.3g | %.1f | %+.2e | %s |\n",
+    std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.2f | %.2f | %d | %s | %.3g | %.3g | %.1f | %+.2e | ",
                   r.config.key().c_str(), r.hardware ? "model" : "device", r.prepareMs, r.drawMs, r.frameMs(),
                   r.bitsPerPixel, r.hardware ? std::to_string(r.bytesPerFrame / 1e6).substr(0, 6).c_str() : "",
-                  r.error.rmse, r.error.maxAbs, r.error.psnrDb, r.error.energyError, r.pareto ? "*" : "");
+                  r.error.rmse, r.error.maxAbs, r.error.psnrDb, r.error.energyError);
     out += line;
+    if (popping) {
+      std::snprintf(line, sizeof line, "%.3g | ", r.popping.value_or(0.0));
+      out += r.popping ? line : "| ";
+    }
+    out += std::string(r.pareto ? "*" : "") + " |\n";
   }
   return out;
 }
 
 std::string csvTable(const std::vector<Row>& rows) {
-  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto,stages\n";
+  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto,stages,fragments_blended,fragments_killed_et,popping\n";
   char line[512];
   for (const Row& r : rows) {
     std::snprintf(line, sizeof line, "%s,%s,%s,%d,%s,%s,%s,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n",
@@ -285,7 +323,12 @@ std::string csvTable(const std::vector<Row>& rows) {
     out.pop_back();  // the stages column: "sort_key_bits=12 alpha_eval=pwl:8"
     std::string stages;
     for (const auto& [name, value] : r.config.stages) stages += (stages.empty() ? "" : " ") + name + "=" + value;
-    out += "," + stages + "\n";
+    out += "," + stages + "," + std::to_string(r.fragmentsBlended) + "," + std::to_string(r.fragmentsKilledEt) + ",";
+    if (r.popping) {
+      std::snprintf(line, sizeof line, "%.6g", *r.popping);
+      out += line;
+    }
+    out += "\n";
   }
   return out;
 }
@@ -318,7 +361,11 @@ nlohmann::json toJson(const Row& r) {
           {"psnr_db", number(r.error.psnrDb)},
           {"energy_error", number(r.error.energyError)},
           {"pareto", r.pareto},
-          {"stages", stagesJson(r.config)}};
+          {"stages", stagesJson(r.config)},
+          {"fragments_blended", r.fragmentsBlended},
+          {"fragments_killed_et", r.fragmentsKilledEt},
+          {"popping", r.popping ? number(*r.popping) : nlohmann::json(nullptr)},
+          {"popping_max_lsb8", r.poppingMaxLsb8 ? number(*r.poppingMaxLsb8) : nlohmann::json(nullptr)}};
 }
 
 Row rowFromJson(const nlohmann::json& j) {
@@ -337,6 +384,11 @@ Row rowFromJson(const nlohmann::json& j) {
     r.drawMs = j.at("draw_ms").get<double>();
     r.bitsPerPixel = j.at("bits_per_pixel").get<int>();
     r.bytesPerFrame = j.at("bytes_per_frame").get<double>();
+    r.fragmentsBlended = j.value("fragments_blended", std::uint64_t(0));
+    r.fragmentsKilledEt = j.value("fragments_killed_et", std::uint64_t(0));
+    if (j.contains("popping") && !j["popping"].is_null()) r.popping = j["popping"].get<double>();
+    if (j.contains("popping_max_lsb8") && !j["popping_max_lsb8"].is_null())
+      r.poppingMaxLsb8 = j["popping_max_lsb8"].get<double>();
     auto number = [&](const char* key) { return j.at(key).is_null() ? INFINITY : j.at(key).get<double>(); };
     r.error.rmse = number("rmse");
     r.error.maxAbs = number("max_abs");

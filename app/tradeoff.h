@@ -15,14 +15,16 @@
 #include "core/metrics.h"
 #include "engine/context.h"
 #include "app/headless.h"
+#include "hwmodel/splat_unit.h"
 #include "reference/ground_truth.h"
 #include <psplat/scene.h>
 
 namespace psplat::tradeoff {
 
 // The sweep's keys, in the order of a row's key string.
-// Stage: one of the hardware model's stage knobs (hwmodel/stage_knobs.h: setup_format,
-// subpixel_bits, sort_key_bits, sort_scope, alpha_eval), which Axis::stage names.
+// Stage: one of the hardware model's knobs (hwmodel/stage_knobs.h's knobKeys(): setup_format,
+// subpixel_bits, sort_key_bits, sort_scope, alpha_eval, et_threshold, et_format, et_granularity,
+// et_latency, merge), which Axis::stage names.
 enum class Key { Aa, Footprint, Kernel, Lut, Format, Accum, Stage };
 const char* toString(Key key);
 
@@ -34,7 +36,8 @@ struct Axis {
 
 // "aa=none,swan" ... : every key known, every value valid, no key twice, no empty list, and not
 // both format and accum (both choose the target's precision); a stage knob only with accum (it
-// is the hardware model's). Throws Error with one sentence.
+// is the hardware model's); et_format, et_granularity and et_latency only with et_threshold (the
+// blend unit terminates only with a threshold). Throws Error with one sentence.
 std::vector<Axis> parseSweep(const std::vector<std::string>& items);
 
 // One configuration: the scene's own choice where the sweep does not name a key.
@@ -67,6 +70,9 @@ struct Row {
   metrics::ImageErrors error;
   int bitsPerPixel = 0;        // the target's or the accumulation buffer's RGBA bits
   double bytesPerFrame = 0.0;  // model rows: blended fragments x read and write of a pixel; 0 otherwise
+  std::uint64_t fragmentsBlended = 0, fragmentsKilledEt = 0;  // model rows: SimulationResult's counts
+  // Model rows with a camera path: the popping over it (app/popping.h), mean and max in 8-bit steps.
+  std::optional<double> popping, poppingMaxLsb8;
   bool pareto = false;
   double frameMs() const { return prepareMs + drawMs; }
   double cost(Cost c) const;   // time: frame ms; bits; bytes (0: not known)
@@ -81,8 +87,16 @@ struct Options {
   std::optional<double> tolerance;
 };
 
-// Render one configuration and measure it against the reference of its kernel.
-Row measureRow(Context& ctx, const Scene& scene, const Config& config, const ref::GroundTruth& reference, int frames);
+// A model row's hardware model: the accumulation format in every channel, the table, the knobs.
+hw::SplatUnitConfig modelConfig(const Config& config);
+// Refuse, naming the row, a model row whose knobs cannot apply to the scene's compositing (early
+// termination other than under), before anything renders.
+void checkModelRows(const std::vector<Config>& configs, Composite composite);
+
+// Render one configuration and measure it against the reference of its kernel; a model row with
+// a `path` of cameras also measures its popping over the path (app/popping.h).
+Row measureRow(Context& ctx, const Scene& scene, const Config& config, const ref::GroundTruth& reference, int frames,
+               const std::vector<Camera>* path = nullptr);
 
 // Mark the rows on the Pareto front of (cost, error): no other row is at most as costly and at
 // most as wrong, and strictly better in one. Rows without the cost (bytes of a device row) or

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
 
 #include "core/raster_rules.h"
 #include "hwmodel/splat_unit.h"
@@ -82,10 +85,63 @@ const std::vector<std::string>& stageKnobKeys() {
   return keys;
 }
 
+const std::vector<std::string>& etKnobKeys() {
+  static const std::vector<std::string> keys = {"et_threshold", "et_format", "et_granularity", "et_latency", "merge"};
+  return keys;
+}
+
+const std::vector<std::string>& knobKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> all = stageKnobKeys();
+    all.insert(all.end(), etKnobKeys().begin(), etKnobKeys().end());
+    return all;
+  }();
+  return keys;
+}
+
 bool isStageKnob(const std::string& key) {
   const auto& keys = stageKnobKeys();
   return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
+
+bool isKnob(const std::string& key) {
+  const auto& keys = knobKeys();
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+namespace {
+
+// The early-termination and merging knobs (etKnobKeys); false for another key.
+bool setEtKnob(SplatUnitConfig& config, const std::string& key, const std::string& value, const std::string& what) {
+  EarlyTermination& et = config.earlyTermination;
+  if (key == "et_threshold") {
+    et.threshold = value == "default" ? std::nullopt : std::optional<double>(parseEtThreshold(value, what));
+  } else if (key == "et_format") {
+    et.format = parseNumberFormat(value, what);
+  } else if (key == "et_granularity") {
+    et.granularity = parseEtGranularity(value, what);
+  } else if (key == "et_latency") {
+    et.latency = parseEtLatency(value, what);
+  } else if (key == "merge") {
+    config.merge = value == "none" ? Merge{} : parseMerge(value, what);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::string shortest(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  for (int digits = 1; digits <= 17; ++digits) {  // the fewest digits that read back as x
+    char t[32];
+    std::snprintf(t, sizeof t, "%.*g", digits, x);
+    if (std::strtod(t, nullptr) == x) return t;
+  }
+  return text;
+}
+
+}  // namespace
 
 void setStageKnob(SplatUnitConfig& config, const std::string& key, const std::string& value, const std::string& what) {
   StageKnobs& k = config.knobs;
@@ -103,9 +159,9 @@ void setStageKnob(SplatUnitConfig& config, const std::string& key, const std::st
     k.sortScope = parseSortScope(value, what);
   } else if (key == "alpha_eval") {
     k.alphaEval = parseAlphaEval(value, what);
-  } else {
+  } else if (!setEtKnob(config, key, value, what)) {
     throw Error(what + ": \"" + key + "\" is not a stage knob; they are setup_format, subpixel_bits, sort_key_bits, "
-                "sort_scope and alpha_eval");
+                "sort_scope, alpha_eval, et_threshold, et_format, et_granularity, et_latency and merge");
   }
 }
 
@@ -120,6 +176,12 @@ std::string stageKnobValue(const SplatUnitConfig& config, const std::string& key
   if (key == "sort_key_bits") return std::to_string(k.sortKeyBits);
   if (key == "sort_scope") return toString(k.sortScope);
   if (key == "alpha_eval") return toString(k.alphaEval, config.lutEntries);
+  const EarlyTermination& et = config.earlyTermination;
+  if (key == "et_threshold") return et.threshold ? shortest(*et.threshold) : "default";
+  if (key == "et_format") return et.format.name();
+  if (key == "et_granularity") return toString(et.granularity);
+  if (key == "et_latency") return std::to_string(et.latency);
+  if (key == "merge") return toString(config.merge);
   throw Error("\"" + key + "\" is not a stage knob");
 }
 

@@ -62,17 +62,27 @@ std::string toString(SortScope scope);
 // "table:4096", "pwl:16", "exact"; `lutEntries` names the table a count of 0 means.
 std::string toString(const AlphaEval& eval, int lutEntries);
 
-// The knobs by name, as psplat tradeoff's sweep keys and the stats file spell them:
-// setup_format, subpixel_bits, sort_key_bits, sort_scope, alpha_eval.
+// The knobs by name, as psplat tradeoff's sweep keys and the stats file spell them. The
+// pipeline's stages: setup_format, subpixel_bits, sort_key_bits, sort_scope, alpha_eval (the
+// stats file's "stages" and "stage_errors" list these).
 const std::vector<std::string>& stageKnobKeys();
-bool isStageKnob(const std::string& key);
-// Set knob `key` of `config` from text; throws Error naming `what` and the value.
+// Early termination and merging (hwmodel/early_termination.h): et_threshold, et_format,
+// et_granularity, et_latency, merge.
+const std::vector<std::string>& etKnobKeys();
+// Both, stages first: every key setStageKnob and stageKnobValue name, in the order a trade-off
+// row's key lists them.
+const std::vector<std::string>& knobKeys();
+bool isStageKnob(const std::string& key);  // one of stageKnobKeys()
+bool isKnob(const std::string& key);       // one of knobKeys()
+// Set knob `key` (any of knobKeys()) of `config` from text; throws Error naming `what` and the
+// value. et_threshold takes "default" for the policy's own (unset); merge takes "none".
 void setStageKnob(SplatUnitConfig& config, const std::string& key, const std::string& value, const std::string& what);
 // The knob's value as setStageKnob reads it.
 std::string stageKnobValue(const SplatUnitConfig& config, const std::string& key);
-// The knobs whose value in `config` differs from a default SplatUnitConfig's.
+// The stage knobs (stageKnobKeys) whose value in `config` differs from a default SplatUnitConfig's.
 std::vector<std::string> changedStageKnobs(const SplatUnitConfig& config);
-// `config` with every knob but `key` at its default (key empty: every knob at its default).
+// `config` with every stage knob but `key` at its default (key empty: every stage knob at its
+// default); early termination and merging are left as they are.
 SplatUnitConfig withOnlyStageKnob(const SplatUnitConfig& config, const std::string& key);
 
 }  // namespace psplat::hw

@@ -13,7 +13,9 @@
 #include "app/cli/commands.h"
 #include "app/cli/engine_flags.h"
 #include "app/image_io.h"
+#include "app/popping.h"
 #include "app/tradeoff.h"
+#include "app/viewer/camera_path.h"
 #include "model/error.h"
 
 namespace psplat::cli {
@@ -54,6 +56,7 @@ int runTradeoff(int argc, char** argv) {
   tradeoff::Metric metric = tradeoff::Metric::Rmse;
   tradeoff::Cost cost = tradeoff::Cost::Time;
   bool resume = false;
+  std::string cameraPath;  // --camera-path: orbit, dolly or FILE.json (app/popping.h)
 
   Command command("tradeoff",
                   "usage: psplat tradeoff SCENE --sweep KEY=V1,V2,... [KEY=...] [options]",
@@ -64,15 +67,23 @@ int runTradeoff(int argc, char** argv) {
                   "(plane, ray, exact), kernel (gaussian, cubic), lut (table entries), format (rgba8, rgba16,\n"
                   "rgba16f, rgba32f) and accum (an accumulation format, e.g. unorm8, unorm12, fp16; not with format).\n"
                   "With accum, the hardware model's stage knobs too: setup_format, subpixel_bits, sort_key_bits,\n"
-                  "sort_scope, alpha_eval (values as psplat hw's --setup-format etc., docs/hwmodel.md).\n"
+                  "sort_scope, alpha_eval, and early termination and merging: et_threshold, et_format,\n"
+                  "et_granularity, et_latency, merge (values as psplat hw's --setup-format, --et-threshold etc.,\n"
+                  "docs/hwmodel.md; merge=none is none).\n"
                   "Keys not swept take the scene's value (or the option's). Name the scene before --sweep.");
   startGroup(command.app(), "Sweep");
   addListOption(command.app(), "--sweep", "KEY=V1,V2", "the choices to sweep, one KEY=LIST per key (required)",
                 [&](const std::vector<std::string>& items) {
                   sweepItems.insert(sweepItems.end(), items.begin(), items.end());
                 });
-  addValueOption(command.app(), "--frames", "N", "timed frames per device row, the median is reported (default: 5)",
+  addValueOption(command.app(), "--frames", "N",
+                 "timed frames per device row, the median is reported; with --camera-path orbit or dolly also the "
+                 "path's frames (default: 5)",
                  [&](const std::string& v) { frames = int(parseInteger(v, "--frames", 1, 1000)); });
+  addValueOption(command.app(), "--camera-path", "orbit|dolly|FILE.json",
+                 "measure each model row's popping over this camera path: the built-in orbit (0.5 degree a frame) or "
+                 "dolly (1% nearer a frame) of --frames frames, or a path file as psplat view --record writes",
+                 [&](const std::string& v) { cameraPath = v; });
   addValueOption(command.app(), "--ref-samples", "N",
                  "the ground truth's sub-samples per pixel axis (default: 8; the change from N/2 is reported)",
                  [&](const std::string& v) { reference.samples = int(parseInteger(v, "--ref-samples", 1, 64)); });
@@ -140,6 +151,10 @@ int runTradeoff(int argc, char** argv) {
         checkOutput(csvPath, "--csv", ".csv");
         checkOutput(plotPath, "--plot", ".png");
         if (resume && jsonPath.empty()) throw UsageError("--resume reads the rows of --json FILE.json; give --json");
+        if (tradeoff::isBuiltinPath(cameraPath) && frames < 2)
+          throw UsageError("--camera-path " + cameraPath + " measures popping between frames; give --frames 2 or more");
+        if (!cameraPath.empty() && !tradeoff::isBuiltinPath(cameraPath) && !endsWith(cameraPath, ".json"))
+          throw UsageError("--camera-path " + cameraPath + ": give orbit, dolly or a camera path FILE.json");
       }))
     return *done;
 
@@ -152,8 +167,15 @@ int runTradeoff(int argc, char** argv) {
     base.lutEntries = flags.lutEntries ? flags.lutEntries : 4096;
     base.format = format;
     const std::vector<tradeoff::Config> configs = tradeoff::expand(axes, base);
+    tradeoff::checkModelRows(configs, scene.composite);  // before the device starts
+    std::vector<Camera> path;
+    if (!cameraPath.empty())
+      path = tradeoff::isBuiltinPath(cameraPath) ? tradeoff::builtinPath(cameraPath, scene.camera, frames)
+                                                 : readCameraPath(cameraPath, scene.camera);
+    if (!cameraPath.empty() && path.size() < 2)
+      throw Error(cameraPath + ": holds " + std::to_string(path.size()) + " camera; popping needs at least 2");
     const glm::dvec3 eye = scene.camera.eye, target = scene.camera.target;
-    const nlohmann::json sceneOptions = {{"scene", scene.name},
+    nlohmann::json sceneOptions = {{"scene", scene.name},
                                          {"width", scene.image.width},
                                          {"height", scene.image.height},
                                          {"eye", {eye.x, eye.y, eye.z}},
@@ -164,6 +186,7 @@ int runTradeoff(int argc, char** argv) {
                                          {"ref_filter", reference.filter == ref::PixelFilter::Box ? "box" : "gaussian"},
                                          {"ref_sigma_px", reference.gaussianSigmaPx},
                                          {"frames", frames}};
+    if (!cameraPath.empty()) sceneOptions["camera_path"] = cameraPath;
 
     // --resume: the rows a previous run of the same scene and options finished.
     std::map<std::string, tradeoff::Row> finished;
@@ -233,7 +256,7 @@ int runTradeoff(int argc, char** argv) {
       const std::string left = measured ? ", about " + seconds(elapsed / measured * (toMeasure - measured)) + " left" : "";
       std::fprintf(stderr, "psplat tradeoff: configuration %zu of %zu: %s%s\n", i + 1, configs.size(), c.key().c_str(),
                    left.c_str());
-      rows.push_back(tradeoff::measureRow(*ctx, scene, c, truths.at(c.kernel), frames));
+      rows.push_back(tradeoff::measureRow(*ctx, scene, c, truths.at(c.kernel), frames, &path));
       ++measured;
       if (!jsonPath.empty()) writeTextFile(jsonPath, document(rows, nullptr).dump(2) + "\n");  // so --resume can go on
     }

@@ -96,6 +96,105 @@ TEST_F(Tradeoff, StageKnobsAreSweepKeysOfTheModelRows) {
   EXPECT_NE(first.find(",sort_key_bits=1"), std::string::npos) << first;
 }
 
+// Early termination's knobs are sweep keys too, and the rows count what it does. Eight splats of
+// alpha 0.9 stacked in depth, composited front to back (under): a threshold of 0 blends every
+// fragment the fragment stage hands on; 0.25 stops each pixel once it is 75% covered, so
+// fragments are killed and the image lies further from the ground truth (each lost fragment would
+// have added colour); a latency of 256 lets fragments in flight blend: fewer killed, closer to
+// the truth. Every row blends or kills the same fragments in all.
+TEST_F(Tradeoff, EarlyTerminationKnobsAreSweepKeysWhoseRowsCountWhatTheyKill) {
+  std::string splats;
+  for (int i = 0; i < 8; ++i)
+    splats += std::string(i ? "," : "") + "{\"position\": [" + std::to_string(0.3 * (i % 3) - 0.3) + "," +
+              std::to_string(0.2 * (i % 2)) + "," + std::to_string(0.5 * i) + "], \"color\": [" +
+              std::to_string((i % 3) / 2.0) + "," + std::to_string(((i + 1) % 3) / 2.0) + "," +
+              std::to_string(((i + 2) % 3) / 2.0) + "], \"alpha\": 0.9}";
+  const std::string scene = path("stack.json");
+  std::ofstream(scene) << R"({"camera": {"eye": [0,0,-10], "target": [0,0,0], "up": [0,1,0], "fov_y_deg": 60},
+    "image": {"width": 48, "height": 40}, "spacing": 1.0, "kernel": {"type": "gaussian", "radius": 2.0},
+    "splats": [)" << splats << "]}";
+  const Outcome o = run(scene + " --composite under --frames 1 --ref-samples 2 --sweep accum=fp32 "
+                        "et_threshold=0,0.25 et_latency=0,256 --json " + path("e.json") + " --csv " + path("e.csv"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("e.json");
+  ASSERT_EQ(doc["rows"].size(), 4u);
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& row : doc["rows"])
+    rows[row["stages"]["et_threshold"].get<std::string>() + "/" + row["stages"]["et_latency"].get<std::string>()] = row;
+  ASSERT_EQ(rows.size(), 4u) << doc.dump(1);
+  auto killed = [&](const char* k) { return rows[k]["fragments_killed_et"].get<std::uint64_t>(); };
+  auto all = [&](const char* k) { return rows[k]["fragments_blended"].get<std::uint64_t>() + killed(k); };
+  auto rmse = [&](const char* k) { return rows[k]["rmse"].get<double>(); };
+  EXPECT_EQ(killed("0/0"), 0u);
+  EXPECT_EQ(killed("0/256"), 0u);
+  EXPECT_EQ(rmse("0/0"), rmse("0/256"));  // no stop bit is ever set: the latency changes nothing
+  EXPECT_GT(killed("0.25/0"), all("0/0") / 10) << "a quarter transmittance must stop many fragments";
+  EXPECT_GT(killed("0.25/256"), 0u);
+  EXPECT_LT(killed("0.25/256"), killed("0.25/0"));
+  for (const char* k : {"0/256", "0.25/0", "0.25/256"}) EXPECT_EQ(all(k), all("0/0")) << k;
+  EXPECT_GT(rmse("0.25/0"), 2.0 * rmse("0/0"));
+  EXPECT_LT(rmse("0.25/256"), rmse("0.25/0"));
+  EXPECT_NE(o.output.find("et_threshold=0.25 et_latency=256 |"), std::string::npos) << o.output;
+  std::ifstream csv(path("e.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",fragments_blended,fragments_killed_et"), std::string::npos) << header;
+}
+
+// Early termination is front to back: a row with it on a scene drawn back to front (over) is
+// refused, naming the row, before the device starts.
+TEST_F(Tradeoff, EarlyTerminationRowsOfABackToFrontSceneAreRefused) {
+  const Outcome o = run("checkerboard --size 48x40 --sweep accum=fp32 et_threshold=0.001 --json " + path("x.json"));
+  EXPECT_EQ(o.exitCode, 1) << o.output;
+  EXPECT_NE(o.output.find("et_threshold=0.001: early termination applies to front-to-back compositing (under)"),
+            std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(path("x.json")));
+  EXPECT_EQ(o.output.find("configuration 1"), std::string::npos);
+}
+
+// Popping over a camera path (app/popping.h): a 4-bit depth key over the checkerboard's depth
+// range buckets thousands of overlapping splats together, and as the camera orbits splats cross
+// bucket edges and jump in the draw order, which the float64 reference's order does not; the
+// engine's 64-bit key follows the reference's order, so its error image barely changes from
+// frame to frame (float32 blending alone). Device rows have no popping.
+TEST_F(Tradeoff, AShortDepthKeyPopsOverAnOrbitAndTheEnginesKeyDoesNot) {
+  const Outcome o = run("checkerboard --size 64x48 --frames 4 --ref-samples 2 --camera-path orbit --sweep "
+                        "accum=fp32 sort_key_bits=4,64 --json " + path("p.json"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("p.json");
+  ASSERT_EQ(doc["rows"].size(), 2u);
+  std::map<std::string, double> popping;
+  for (const auto& row : doc["rows"]) {
+    ASSERT_TRUE(row["popping"].is_number()) << row.dump();
+    popping[row["stages"]["sort_key_bits"].get<std::string>()] = row["popping"].get<double>();
+  }
+  EXPECT_GT(popping["4"], 1e-4);
+  EXPECT_GT(popping["4"], 100.0 * popping["64"]);
+  EXPECT_LT(popping["64"], 1e-6);
+  EXPECT_EQ(doc["scene_options"]["camera_path"], "orbit");
+  EXPECT_NE(o.output.find("| popping |"), std::string::npos) << o.output;
+}
+
+// A recorded path file serves too, and a device row next to the model rows has no popping.
+TEST_F(Tradeoff, ACameraPathFileGivesTheFramesAndDeviceRowsHaveNoPopping) {
+  std::ofstream(path("path.json")) << R"({"cameras": [{"eye": [0,0,-10], "target": [0,0,0]},
+      {"eye": [0.2,0,-10], "target": [0,0,0]}, {"eye": [0.4,0,-10], "target": [0,0,0]}]})";
+  const std::string scene = path("smooth.json");
+  std::ofstream(scene) << kSmooth;
+  const Outcome o = run(scene + " --frames 1 --ref-samples 2 --camera-path " + path("path.json") +
+                        " --sweep accum=fp32,unorm4 --json " + path("f.json"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json rows = read("f.json")["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  std::map<std::string, double> popping;
+  for (const auto& row : rows) popping[row["accum"].get<std::string>()] = row["popping"].get<double>();
+  EXPECT_GT(popping["unorm4"], popping["fp32"]) << "unorm4's rounding changes as the splats move";
+  const Outcome device = run(scene + " --frames 1 --ref-samples 2 --camera-path " + path("path.json") +
+                             " --sweep aa=swan --json " + path("d.json"));
+  ASSERT_EQ(device.exitCode, 0) << device.output;
+  EXPECT_TRUE(read("d.json")["rows"][0]["popping"].is_null());
+}
+
 // The cost is bits per pixel (--cost bits), which no timing moves: accumulation buffers of
 // unorm4, unorm8 and fp32 hold 16, 32 and 128 bits, and unorm4 is far the least accurate, so
 // a tolerance between the best and the worst error has a cheapest row within it and a cheaper
@@ -177,6 +276,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadSweep{"StageWithoutAccum", "--sweep sort_key_bits=8,12", "stage knobs are the hardware model's; sweep accum"},
         BadSweep{"BadStageValue", "--sweep accum=fp32 alpha_eval=pwl:0",
                  "alpha_eval is \"pwl:0\"; pwl:N takes 1 to 1048576 segments"},
+        BadSweep{"EtLatencyWithoutThreshold", "--sweep accum=fp32 et_latency=0,32",
+                 "et_latency=...: the blend unit terminates early only with a threshold; sweep et_threshold as well"},
+        BadSweep{"BadEtGranularity", "--sweep accum=fp32 et_threshold=0.001 et_granularity=warp",
+                 "et_granularity \"warp\" is not a granularity"},
+        BadSweep{"OrbitOfOneFrame", "--sweep accum=fp32 --camera-path orbit --frames 1",
+                 "--camera-path orbit measures popping between frames; give --frames 2 or more"},
+        BadSweep{"CameraPathNotJson", "--sweep accum=fp32 --camera-path circle",
+                 "--camera-path circle: give orbit, dolly or a camera path FILE.json"},
         BadSweep{"ToleranceNotANumber", "--sweep aa=none --tolerance small", "--tolerance expects a finite number, got \"small\""},
         BadSweep{"NoSweep", "--frames 2", "no --sweep given"},
         BadSweep{"BadMetric", "--sweep aa=none --metric snr", "--metric is \"snr\"; it must be rmse, max, psnr or energy"}),

@@ -175,6 +175,42 @@ TEST(StageKnobs, AlphaEvaluationsMatchTheFootprintAtTheirKnotsAndConvergeToTheRe
   }
 }
 
+// Early termination's and merging's knobs are in the registry too (psplat tradeoff's sweep keys):
+// each value set by name reads back as given, the defaults read back as setStageKnob takes them,
+// and they are not pipeline stages, so the stats file's per-stage errors leave them out.
+TEST(StageKnobs, EarlyTerminationAndMergingAreNamedKnobsThatReadBackAsGiven) {
+  SplatUnitConfig config;
+  EXPECT_EQ(stageKnobValue(config, "et_threshold"), "default");
+  EXPECT_EQ(stageKnobValue(config, "merge"), "none");
+  const std::pair<const char*, const char*> values[] = {{"et_threshold", "0.0009765625"}, {"et_format", "fp16"},
+                                                        {"et_granularity", "quad"}, {"et_latency", "32"},
+                                                        {"merge", "4:fp16"}};
+  for (const auto& [key, value] : values) {
+    EXPECT_TRUE(isKnob(key)) << key;
+    EXPECT_FALSE(isStageKnob(key)) << key;
+    setStageKnob(config, key, value, key);
+    EXPECT_EQ(stageKnobValue(config, key), value) << key;
+  }
+  EXPECT_EQ(*config.earlyTermination.threshold, 0.0009765625);
+  EXPECT_EQ(config.earlyTermination.format, binary16Format());
+  EXPECT_EQ(config.earlyTermination.granularity, EtGranularity::Quad);
+  EXPECT_EQ(config.earlyTermination.latency, 32);
+  EXPECT_EQ(config.merge.batch, 4);
+  EXPECT_TRUE(changedStageKnobs(config).empty());
+  setStageKnob(config, "et_threshold", "default", "x");
+  setStageKnob(config, "merge", "none", "x");
+  EXPECT_FALSE(config.earlyTermination.threshold.has_value());
+  EXPECT_FALSE(config.merge.enabled());
+  EXPECT_EQ(knobKeys().size(), stageKnobKeys().size() + etKnobKeys().size());
+  try {
+    setStageKnob(config, "et_latency", "-1", "--sweep et_latency=-1: et_latency");
+    ADD_FAILURE() << "a negative latency was taken";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "--sweep et_latency=-1: et_latency \"-1\" is not a latency: give a whole number of "
+                                     "fragments, 0 or more");
+  }
+}
+
 TEST(StageKnobs, BadValuesAreRefusedInOneSentenceNamingTheOptionAndTheValue) {
   auto message = [](auto&& f) {
     try {
@@ -195,9 +231,9 @@ TEST(StageKnobs, BadValuesAreRefusedInOneSentenceNamingTheOptionAndTheValue) {
   EXPECT_EQ(message([] { parseSortScope("row", "--sort-scope"); }),
             "--sort-scope is \"row\"; it must be global (one order for the frame) or tile (one order per tile)");
   SplatUnitConfig c;
-  EXPECT_EQ(message([&] { setStageKnob(c, "et_latency", "3", "--sweep et_latency=3"); }),
-            "--sweep et_latency=3: \"et_latency\" is not a stage knob; they are setup_format, subpixel_bits, "
-            "sort_key_bits, sort_scope and alpha_eval");
+  EXPECT_EQ(message([&] { setStageKnob(c, "raster_order", "3", "--sweep raster_order=3"); }),
+            "--sweep raster_order=3: \"raster_order\" is not a stage knob; they are setup_format, subpixel_bits, "
+            "sort_key_bits, sort_scope, alpha_eval, et_threshold, et_format, et_granularity, et_latency and merge");
 }
 
 }  // namespace
