@@ -39,6 +39,7 @@ add_executable(psplat
   cli/render_command.cpp
   cli/bench_command.cpp
   cli/hw_command.cpp
+  cli/hw_advise_stages.cpp
   cli/hw_stages.cpp
   cli/et_flags.cpp
   cli/hw_counters.cpp

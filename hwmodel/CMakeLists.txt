@@ -14,6 +14,7 @@ add_library(psplat_hwmodel STATIC
   format_reuse.cpp
   error_metrics.cpp
   advisor.cpp
+  stage_advisor.cpp
   compute_model.cpp
   stage_knobs.cpp
   stage_model.cpp

@@ -14,6 +14,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/engine_flags.h"
+#include "app/cli/hw_advise_stages.h"
 #include "app/cli/hw_stages.h"
 #include "app/cli/et_flags.h"
 #include "app/cli/hw_counters.h"
@@ -44,6 +45,7 @@ struct HwFlags {
   double tolerance = 1.0;
   EtFlags et;  // early termination and merging (app/cli/et_flags.h)
   CounterFlags counters;  // --counters, --tile-heatmap, --trace, --cost-table
+  AdviseStagesFlags stagesAdvice;  // advise --stages [--json]
   ContextOptions context = contextOptionsFromEnvironment();
 };
 
@@ -87,6 +89,7 @@ void addHwFlags(CLI::App& app, HwFlags& f) {
                  });
   addEtFlags(app, f.et);
   addCounterFlags(app, f.counters);
+  addAdviseStagesFlags(app, f.stagesAdvice);
   addSceneFlags(app, f.scene, {"FILE.exr", "write model minus reference as float RGBA"});
   addStageFlags(app, f.stages);
 }
@@ -327,9 +330,11 @@ int runHw(int argc, char** argv) {
   }
   Command command(f.advise ? "hw advise" : "hw",
                   "usage: psplat hw SCENE --accum FORMAT [options]\n"
-                  "       psplat hw advise SCENE [--tolerance LSB] [options]",
+                  "       psplat hw advise SCENE [--tolerance LSB] [options]\n"
+                  "       psplat hw advise SCENE --stages [--tolerance LSB] [--json] [options]",
                   "Renders SCENE through the hardware model and compares it with the float64 reference;\n"
-                  "advise finds the fewest accumulation bits that keep SCENE within --tolerance.");
+                  "advise finds the fewest accumulation bits that keep SCENE within --tolerance; with --stages,\n"
+                  "the fewest bits at every stage of the pipeline, and the stages SCENE does not need.");
   addHwFlags(command.app(), f);
   if (const auto done = command.parse(argc, argv, [&] {
         if (f.scene.scene.empty()) throw UsageError("no scene given");
@@ -338,6 +343,15 @@ int runHw(int argc, char** argv) {
         if (f.advise && f.counters.any())
           throw UsageError("the work counters (--counters, --tile-heatmap, --trace, --cost-table) apply to psplat hw, "
                            "not to advise");
+        if (!f.advise && (f.stagesAdvice.stages || f.stagesAdvice.json))
+          throw UsageError(std::string(f.stagesAdvice.stages ? "--stages" : "--json") + " applies to psplat hw advise");
+        if (f.stagesAdvice.json && !f.stagesAdvice.stages) throw UsageError("--json prints advise --stages' answer; give --stages");
+        if (f.stagesAdvice.stages && (f.stages.given.size() > (f.stages.subpixelGiven() ? 1u : 0u) ||
+                                      !f.et.firstEtFlag().empty() || !f.et.merge.empty()))
+          throw UsageError("advise --stages searches every stage from its default; drop the stage and early-termination "
+                           "options");
+        if (f.stagesAdvice.stages && (!f.accum.empty() || !f.color.empty()))
+          throw UsageError("advise --stages searches the accumulator itself; drop --accum and --color");
         checkBackendFlag(f);
         if (f.advise && f.policy == hw::ArithmeticPolicy::Lavapipe)
           throw UsageError("--policy lavapipe blends only lavapipe's four formats; advise sweeps formats");
@@ -383,6 +397,10 @@ int runHw(int argc, char** argv) {
       throw Error(scene.name + " asks for the compute backend, which --policy compute models and advise cannot "
                   "sweep; give --backend raster or another --policy");
     if (!f.advise) return runModel(f, scene, config);
+    if (f.stagesAdvice.stages)
+      return runAdviseStages(scene, hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize),
+                             f.op.value_or(hw::blendOperatorFor(scene.composite)), config, f.tolerance,
+                             f.stagesAdvice.json, f.scene.stats);
     return runAdvise(f, scene, hw::prepareDrawList(scene, f.scene.showK, config.maxPointSize), config);
   } catch (const Error& e) {
     return command.failed(e);

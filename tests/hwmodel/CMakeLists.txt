@@ -17,7 +17,7 @@ if(TARGET psplat_engine)
   psplat_add_test(test_hwmodel_gpu SOURCES gpu_compare_test.cpp LIBS psplat_hwmodel psplat_loaders psplat_app
     LABELS "fast;lavapipe")
   psplat_test_at_vector_width(test_hwmodel_gpu 128)
-  psplat_add_test(test_hw_cli SOURCES hw_cli_test.cpp hw_stages_cli_test.cpp LIBS psplat_engine nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+  psplat_add_test(test_hw_cli SOURCES hw_cli_test.cpp hw_stages_cli_test.cpp advise_stages_cli_test.cpp LIBS psplat_engine nlohmann_json::nlohmann_json OpenEXR::OpenEXR
     LABELS "fast;lavapipe")
   add_dependencies(test_hw_cli psplat)
   psplat_test_at_vector_width(test_hw_cli 128)
