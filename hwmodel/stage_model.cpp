@@ -65,16 +65,18 @@ std::vector<std::uint32_t> depthKeyOrder(const DrawList& list, const std::vector
   };
   std::vector<Keyed> keyed;
   keyed.reserve(positions.size());
-  const bool farFirst = list.composite == Composite::Over;
-  for (std::uint32_t n : positions) {
+  for (std::uint32_t n : positions) {  // far first, as over draws
     const double q = std::min(std::floor((list.items[n].projected.depth - lo) * scale), levels - 1.0);
     const std::uint64_t key = std::uint64_t(std::max(q, 0.0));
-    keyed.push_back({farFirst ? std::uint64_t(levels - 1.0) - key : key, list.items[n].index, n});
+    keyed.push_back({std::uint64_t(levels - 1.0) - key, list.items[n].index, n});
   }
   std::sort(keyed.begin(), keyed.end(),
             [](const Keyed& a, const Keyed& b) { return a.key != b.key ? a.key < b.key : a.index < b.index; });
   std::vector<std::uint32_t> out(keyed.size());
   for (std::size_t i = 0; i < keyed.size(); ++i) out[i] = keyed[i].position;
+  // Under draws exactly over's order reversed, as the engine does (core/draw_order.cpp), so that
+  // splats of equal depth come in the same order as the 64-bit key's.
+  if (list.composite == Composite::Under) std::reverse(out.begin(), out.end());
   return out;
 }
 

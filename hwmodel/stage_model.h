@@ -26,9 +26,10 @@ float evaluateFootprint(const FrameConstants& frame, const std::vector<float>& t
 
 // The splats at list positions `positions`, in the order an N-bit linear depth key sorts them:
 // the key is floor((d - dmin) / (dmax - dmin) * 2^N) over their own depth range, clamped to
-// 2^N - 1; `over` draws greater keys first, `under` smaller keys first, and equal keys keep
-// input order (a stable radix sort over the scene's splats). xray, which does not sort, and the
-// 64-bit key keep `positions` as they are.
+// 2^N - 1; `over` draws greater keys first, equal keys in input order (a stable radix sort over
+// the scene's splats), and `under` draws exactly that order reversed (smaller keys first, equal
+// keys in reverse input order), as the engine's 64-bit order does. xray, which does not sort, and
+// the 64-bit key keep `positions` as they are.
 std::vector<std::uint32_t> depthKeyOrder(const DrawList& list, const std::vector<std::uint32_t>& positions, int bits);
 
 // The model's order of each tile's splats under the sort knobs (tiles: the draw list's order per

@@ -135,6 +135,21 @@ TEST(StageKnobs, SortKeyBitsKeepInputOrderInABucketAndATileScopeSeparatesWhatThe
   EXPECT_EQ(run(xray, config).codes, exact.codes);
 }
 
+// Under draws over's order reversed, ties too, as the engine's 64-bit key does: the small
+// checkerboard, whose rows lie at equal depths, drawn front to back with a 24-bit key is the
+// 64-bit key's image to within a hundredth of an 8-bit step (keeping equal keys in input order
+// put overlapping squares of one row in the other order: 42 steps off).
+TEST(StageKnobs, UnderDrawsTheLinearKeysOverOrderReversedTiesToo) {
+  Scene scene = test::smallCheckerboard();
+  scene.composite = Composite::Under;
+  SplatUnitConfig config = fp32Config();
+  const double exact = errorLsb8(scene, config);
+  config.knobs.sortKeyBits = 24;
+  EXPECT_LT(errorLsb8(scene, config), exact + 0.01);
+  config.knobs.sortKeyBits = 2;
+  EXPECT_GT(errorLsb8(scene, config), 1.0) << "a 2-bit key must still be visibly wrong";
+}
+
 // --alpha-eval: the piecewise-linear function is exact at its knots (u^2 = j/N), and each
 // evaluation's error against the reference falls as it gets finer; the exact footprint lies
 // within a tenth of an 8-bit step of the reference (whose own table rounds the rim).
