@@ -26,6 +26,9 @@ struct Candidate {
 };
 
 constexpr double kEtThreshold = PSPLAT_UNDER_TERMINATION;  // 2^-10, the compute backend's
+// The accumulator's formats share the shaded fragments (8 bytes each) up to this much memory
+// (the head CT's 39 M fragments take 311 MB), so that each format costs only its blends.
+constexpr std::size_t kAccumCacheBytes = std::size_t(1) << 30;
 
 std::string lsb(double x) {
   char text[32];
@@ -78,10 +81,10 @@ class Trials {
     return measureError(r.model, reference_, 0);
   }
 
-  // Try candidate `c` on the defaults (or on `on`), noting the trial in `advice`.
-  StageTrial run(StageAdvice& advice, const Candidate& c, EtCounts* et = nullptr, const SplatUnitConfig* on = nullptr) {
+  // Try candidate `c` on the defaults, noting the trial in `advice`.
+  StageTrial run(StageAdvice& advice, const Candidate& c, EtCounts* et = nullptr) {
     if (progress_) progress_(advice.stage + " " + c.value);
-    SplatUnitConfig config = on ? *on : defaults_;
+    SplatUnitConfig config = defaults_;
     c.apply(config);
     StageTrial t{c.value, c.bits, measure(config, et), false};
     t.withinTolerance = t.error.maxErrorLsb8() <= tolerance_;
@@ -90,14 +93,20 @@ class Trials {
   }
 
   // The first of `cands` within the tolerance, by bisection. The last is the stage's default
-  // when `lastPasses` (within the tolerance without a trial: the defaults are); else past the end
-  // stands for none. Returns the index, cands.size() for none; `errors` holds each tried index's.
+  // when `lastPasses` (within the tolerance without a trial: the defaults are); else the last is
+  // tried first, and when it fails none is (past the end: cands.size()). `errors` holds each
+  // tried index's error.
   std::size_t firstWithin(StageAdvice& advice, const std::vector<Candidate>& cands, bool lastPasses,
-                          std::map<std::size_t, ErrorMetrics>& errors, const SplatUnitConfig* on = nullptr) {
-    std::ptrdiff_t lo = -1, hi = std::ptrdiff_t(cands.size()) - (lastPasses ? 1 : 0);
+                          std::map<std::size_t, ErrorMetrics>& errors) {
+    std::ptrdiff_t lo = -1, hi = std::ptrdiff_t(cands.size()) - 1;
+    if (!lastPasses && hi >= 0) {
+      const StageTrial t = run(advice, cands[std::size_t(hi)]);
+      errors[std::size_t(hi)] = t.error;
+      if (!t.withinTolerance) return cands.size();
+    }
     while (hi - lo > 1) {
       const std::ptrdiff_t mid = lo + (hi - lo) / 2;
-      const StageTrial t = run(advice, cands[std::size_t(mid)], nullptr, on);
+      const StageTrial t = run(advice, cands[std::size_t(mid)]);
       errors[std::size_t(mid)] = t.error;
       (t.withinTolerance ? hi : lo) = mid;
     }
@@ -238,23 +247,29 @@ Search etStage(Trials& t, StageAdvice& a) {
 Search accumStage(Trials& t, StageAdvice& a, StagesAdvice& out) {
   SplatUnitConfig config = t.defaults();
   config.reference = true;
+  config.fragmentCacheBytes = kAccumCacheBytes;
   PreparedSimulation prepared(t.list(), t.kernel(), t.op(), config);
   std::vector<Search> families;
   auto search = [&](std::vector<NumberFormat> formats) {
     Search s;
     for (const NumberFormat& f : formats)
       s.cands.push_back({f.name(), f.bits(), [f](SplatUnitConfig& c) { c.formats = {f, f, f, f}; }});
-    std::ptrdiff_t lo = -1, hi = std::ptrdiff_t(formats.size());
-    while (hi - lo > 1) {
-      const std::ptrdiff_t mid = lo + (hi - lo) / 2;
-      const NumberFormat& f = formats[std::size_t(mid)];
+    auto trial = [&](std::size_t i) {
+      const NumberFormat& f = formats[i];
       if (t.progress()) t.progress()("accum " + f.name());
-      StageTrial trial{f.name(), f.bits(), prepared.measure({f, f, f, f}), false};
-      trial.withinTolerance = trial.error.maxErrorLsb8() <= t.tolerance();
-      a.trials.push_back(trial);
+      StageTrial r{f.name(), f.bits(), prepared.measure({f, f, f, f}), false};
+      r.withinTolerance = r.error.maxErrorLsb8() <= t.tolerance();
+      a.trials.push_back(r);
       ++out.accumFormats;
-      s.errors[std::size_t(mid)] = trial.error;
-      (trial.withinTolerance ? hi : lo) = mid;
+      s.errors[i] = r.error;
+      return r.withinTolerance;
+    };
+    // The family's widest first: when it fails, so do the others.
+    std::ptrdiff_t lo = -1, hi = std::ptrdiff_t(formats.size()) - 1;
+    if (!trial(std::size_t(hi))) hi = std::ptrdiff_t(formats.size());
+    while (hi - lo > 1 && hi < std::ptrdiff_t(formats.size())) {
+      const std::ptrdiff_t mid = lo + (hi - lo) / 2;
+      (trial(std::size_t(mid)) ? hi : lo) = mid;
     }
     s.index = std::size_t(hi);
     if (hi < std::ptrdiff_t(formats.size())) families.push_back(std::move(s));
