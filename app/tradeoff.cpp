@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/plot.h"
+#include "app/popping.h"
 #include "app/render.h"
 #include "engine/splat_renderer.h"
 #include "hwmodel/splat_unit.h"
@@ -47,10 +48,10 @@ std::vector<std::string> splitCommas(const std::string& text) {
 Key parseKey(const std::string& name, const std::string& item) {
   for (Key k : {Key::Aa, Key::Footprint, Key::Kernel, Key::Lut, Key::ShDegree, Key::Format, Key::Accum})
     if (name == toString(k)) return k;
-  if (hw::isStageKnob(name)) return Key::Stage;
+  if (hw::isKnob(name)) return Key::Stage;
   throw Error("--sweep " + item + ": \"" + name + "\" is not a sweep key; the keys are aa, footprint, kernel, lut, sh_degree, "
-              "format and accum, and the hardware model's stage knobs setup_format, subpixel_bits, sort_key_bits, sort_scope and "
-              "alpha_eval");
+              "format and accum, and the hardware model's stage knobs setup_format, subpixel_bits, sort_key_bits, sort_scope, "
+              "alpha_eval, et_threshold, et_format, et_granularity, et_latency and merge");
 }
 
 // Check one value of a key (throws Error naming the item).
@@ -110,6 +111,10 @@ std::vector<Axis> parseSweep(const std::vector<std::string>& items) {
     if (axis.key == Key::Stage && !seen.count("accum"))
       throw Error("--sweep " + axis.stage + "=...: stage knobs are the hardware model's; sweep accum as well (accum=fp32 "
                   "shows the knob alone)");
+  for (const char* knob : {"et_format", "et_granularity", "et_latency"})
+    if (seen.count(knob) && !seen.count("et_threshold"))
+      throw Error(std::string("--sweep ") + knob + "=...: the blend unit terminates early only with a threshold; sweep "
+                  "et_threshold as well (et_threshold=0.0009765625 is the compute backend's 2^-10)");
   return axes;
 }
 
@@ -118,7 +123,7 @@ std::string Config::key() const {
                   " kernel=" + psplat::toString(kernel) + " lut=" + std::to_string(lutEntries);
   if (shDegree != 3) k += " sh_degree=" + std::to_string(shDegree);  // keys without it stay as they were
   k += accum.empty() ? std::string(" format=") + psplat::toString(format) : " accum=" + accum;
-  for (const std::string& knob : hw::stageKnobKeys())  // in the registry's order, whatever the sweep's
+  for (const std::string& knob : hw::knobKeys())  // in the registry's order, whatever the sweep's
     for (const auto& [name, value] : stages)
       if (name == knob) k += " " + name + "=" + value;
   return k;
@@ -178,7 +183,29 @@ double Row::errorIn(Metric m) const {
   return INFINITY;
 }
 
-Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const ref::GroundTruth& reference, int frames) {
+hw::SplatUnitConfig modelConfig(const Config& config) {
+  hw::SplatUnitConfig unit;
+  const hw::NumberFormat format = hw::parseNumberFormat(config.accum, "accum");
+  unit.formats = {format, format, format, format};
+  unit.lutEntries = config.lutEntries;
+  for (const auto& [name, value] : config.stages) hw::setStageKnob(unit, name, value, name);
+  return unit;
+}
+
+void checkModelRows(const std::vector<Config>& configs, Composite composite) {
+  for (const Config& c : configs) {
+    if (c.accum.empty()) continue;
+    const hw::SplatUnitConfig unit = modelConfig(c);
+    try {
+      hw::checkEarlyTermination(unit.earlyTermination, hw::blendOperatorFor(composite), false, unit.tileSize);
+    } catch (const Error& e) {
+      throw Error("--sweep " + c.key() + ": " + e.what());
+    }
+  }
+}
+
+Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const ref::GroundTruth& reference, int frames,
+               const std::vector<Camera>* path) {
   Scene scene = sceneIn;
   scene.aa = config.aa;
   scene.footprint = config.footprint;
@@ -215,12 +242,9 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
     row.bitsPerPixel = int(bytesPerPixel(config.format) * 8);
   } else {
     row.hardware = true;
-    hw::SplatUnitConfig unit;
-    const hw::NumberFormat format = hw::parseNumberFormat(config.accum, "accum");
-    unit.formats = {format, format, format, format};
-    unit.lutEntries = config.lutEntries;
+    hw::SplatUnitConfig unit = modelConfig(config);
+    const hw::NumberFormat format = unit.formats[3];
     unit.reference = false;  // measured against the ground truth instead
-    for (const auto& [name, value] : config.stages) hw::setStageKnob(unit, name, value, name);
     const auto start = std::chrono::steady_clock::now();
     const hw::DrawList list = hw::prepareDrawList(scene, false, ctx.maxPointSize());
     const hw::SimulationResult result = hw::simulate(list, config.kernel, hw::blendOperatorFor(scene.composite), unit);
@@ -229,6 +253,13 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
     row.bitsPerPixel = 4 * format.bits();
     // Each blended fragment reads and writes its pixel's accumulation value.
     row.bytesPerFrame = double(result.modelFragments) * 2.0 * row.bitsPerPixel / 8.0;
+    row.fragmentsBlended = result.modelFragments;
+    row.fragmentsKilledEt = result.et.fragmentsKilledEt;
+    if (path && !path->empty()) {
+      const Popping p = measurePopping(scene, unit, config.kernel, *path, ctx.maxPointSize());
+      row.popping = p.mean;
+      row.poppingMaxLsb8 = p.maxLsb8;
+    }
   }
   row.error = metrics::compareImages(image, reference.rgba);
   return row;
@@ -263,99 +294,6 @@ Choice choose(const std::vector<Row>& rows, Cost cost, Metric metric, double tol
     if (!c.nextCheaper || r.cost(cost) > rows[*c.nextCheaper].cost(cost)) c.nextCheaper = i;
   }
   return c;
-}
-
-std::string markdownTable(const std::vector<Row>& rows) {
-  std::string out =
-      "| configuration | path | prepare ms | draw ms | frame ms | bits/px | MB/frame | rmse | max abs | psnr dB | energy | Pareto |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|:-:|\n";
-  char line[512];
-  for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "| %s | %s | %.2f | %.2f | %.2f | %d | %s | %.3g | %.3g | %.1f | %+.2e | %s |\n",
-                  r.config.key().c_str(), r.hardware ? "model" : "device", r.prepareMs, r.drawMs, r.frameMs(),
-                  r.bitsPerPixel, r.hardware ? std::to_string(r.bytesPerFrame / 1e6).substr(0, 6).c_str() : "",
-                  r.error.rmse, r.error.maxAbs, r.error.psnrDb, r.error.energyError, r.pareto ? "*" : "");
-    out += line;
-  }
-  return out;
-}
-
-std::string csvTable(const std::vector<Row>& rows) {
-  std::string out = "aa,footprint,kernel,lut,format,accum,path,prepare_ms,draw_ms,frame_ms,bits_per_pixel,bytes_per_frame,rmse,max_abs,psnr_db,energy_error,pareto,stages,sh_degree\n";
-  char line[512];
-  for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "%s,%s,%s,%d,%s,%s,%s,%.6g,%.6g,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d\n",
-                  psplat::toString(r.config.aa), psplat::toString(r.config.footprint), psplat::toString(r.config.kernel),
-                  r.config.lutEntries, r.hardware ? "" : psplat::toString(r.config.format), r.config.accum.c_str(),
-                  r.hardware ? "model" : "device", r.prepareMs, r.drawMs, r.frameMs(), r.bitsPerPixel, r.bytesPerFrame,
-                  r.error.rmse, r.error.maxAbs, r.error.psnrDb, r.error.energyError, r.pareto ? 1 : 0);
-    out += line;
-    out.pop_back();  // the stages column: "sort_key_bits=12 alpha_eval=pwl:8"
-    std::string stages;
-    for (const auto& [name, value] : r.config.stages) stages += (stages.empty() ? "" : " ") + name + "=" + value;
-    out += "," + stages + "," + std::to_string(r.config.shDegree) + "\n";
-  }
-  return out;
-}
-
-namespace {
-nlohmann::json stagesJson(const Config& c) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& [name, value] : c.stages) j[name] = value;
-  return j;
-}
-}  // namespace
-
-nlohmann::json toJson(const Row& r) {
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"key", r.config.key()},
-          {"aa", psplat::toString(r.config.aa)},
-          {"footprint", psplat::toString(r.config.footprint)},
-          {"kernel", psplat::toString(r.config.kernel)},
-          {"lut", r.config.lutEntries},
-          {"sh_degree", r.config.shDegree},
-          {"format", r.hardware ? "" : psplat::toString(r.config.format)},
-          {"accum", r.config.accum},
-          {"path", r.hardware ? "model" : "device"},
-          {"prepare_ms", r.prepareMs},
-          {"draw_ms", r.drawMs},
-          {"frame_ms", r.frameMs()},
-          {"bits_per_pixel", r.bitsPerPixel},
-          {"bytes_per_frame", r.bytesPerFrame},
-          {"rmse", number(r.error.rmse)},
-          {"max_abs", number(r.error.maxAbs)},
-          {"psnr_db", number(r.error.psnrDb)},
-          {"energy_error", number(r.error.energyError)},
-          {"pareto", r.pareto},
-          {"stages", stagesJson(r.config)}};
-}
-
-Row rowFromJson(const nlohmann::json& j) {
-  try {
-    Row r;
-    r.config.aa = parseAAMode(j.at("aa").get<std::string>(), "aa");
-    r.config.footprint = parseFootprintMode(j.at("footprint").get<std::string>(), "footprint");
-    r.config.kernel = parseKernelType(j.at("kernel").get<std::string>(), "kernel");
-    r.config.lutEntries = j.at("lut").get<int>();
-    r.config.shDegree = j.value("sh_degree", 3);
-    r.config.accum = j.at("accum").get<std::string>();
-    r.hardware = !r.config.accum.empty();
-    for (const auto& [name, value] : j.value("stages", nlohmann::json::object()).items())
-      r.config.stages.emplace_back(name, value.get<std::string>());
-    if (!r.hardware) r.config.format = parseTargetFormat(j.at("format").get<std::string>(), "format");
-    r.prepareMs = j.at("prepare_ms").get<double>();
-    r.drawMs = j.at("draw_ms").get<double>();
-    r.bitsPerPixel = j.at("bits_per_pixel").get<int>();
-    r.bytesPerFrame = j.at("bytes_per_frame").get<double>();
-    auto number = [&](const char* key) { return j.at(key).is_null() ? INFINITY : j.at(key).get<double>(); };
-    r.error.rmse = number("rmse");
-    r.error.maxAbs = number("max_abs");
-    r.error.psnrDb = number("psnr_db");
-    r.error.energyError = number("energy_error");
-    return r;
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("a row of the trade-off JSON is malformed (") + e.what() + ")");
-  }
 }
 
 void writePlot(const std::string& path, const std::vector<Row>& rows, Cost cost, Metric metric, const std::string& title,

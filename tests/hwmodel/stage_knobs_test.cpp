@@ -135,6 +135,21 @@ TEST(StageKnobs, SortKeyBitsKeepInputOrderInABucketAndATileScopeSeparatesWhatThe
   EXPECT_EQ(run(xray, config).codes, exact.codes);
 }
 
+// Under draws over's order reversed, ties too, as the engine's 64-bit key does: the small
+// checkerboard, whose rows lie at equal depths, drawn front to back with a 24-bit key is the
+// 64-bit key's image to within a hundredth of an 8-bit step (keeping equal keys in input order
+// put overlapping squares of one row in the other order: 42 steps off).
+TEST(StageKnobs, UnderDrawsTheLinearKeysOverOrderReversedTiesToo) {
+  Scene scene = test::smallCheckerboard();
+  scene.composite = Composite::Under;
+  SplatUnitConfig config = fp32Config();
+  const double exact = errorLsb8(scene, config);
+  config.knobs.sortKeyBits = 24;
+  EXPECT_LT(errorLsb8(scene, config), exact + 0.01);
+  config.knobs.sortKeyBits = 2;
+  EXPECT_GT(errorLsb8(scene, config), 1.0) << "a 2-bit key must still be visibly wrong";
+}
+
 // --alpha-eval: the piecewise-linear function is exact at its knots (u^2 = j/N), and each
 // evaluation's error against the reference falls as it gets finer; the exact footprint lies
 // within a tenth of an 8-bit step of the reference (whose own table rounds the rim).
@@ -175,6 +190,42 @@ TEST(StageKnobs, AlphaEvaluationsMatchTheFootprintAtTheirKnotsAndConvergeToTheRe
   }
 }
 
+// Early termination's and merging's knobs are in the registry too (psplat tradeoff's sweep keys):
+// each value set by name reads back as given, the defaults read back as setStageKnob takes them,
+// and they are not pipeline stages, so the stats file's per-stage errors leave them out.
+TEST(StageKnobs, EarlyTerminationAndMergingAreNamedKnobsThatReadBackAsGiven) {
+  SplatUnitConfig config;
+  EXPECT_EQ(stageKnobValue(config, "et_threshold"), "default");
+  EXPECT_EQ(stageKnobValue(config, "merge"), "none");
+  const std::pair<const char*, const char*> values[] = {{"et_threshold", "0.0009765625"}, {"et_format", "fp16"},
+                                                        {"et_granularity", "quad"}, {"et_latency", "32"},
+                                                        {"merge", "4:fp16"}};
+  for (const auto& [key, value] : values) {
+    EXPECT_TRUE(isKnob(key)) << key;
+    EXPECT_FALSE(isStageKnob(key)) << key;
+    setStageKnob(config, key, value, key);
+    EXPECT_EQ(stageKnobValue(config, key), value) << key;
+  }
+  EXPECT_EQ(*config.earlyTermination.threshold, 0.0009765625);
+  EXPECT_EQ(config.earlyTermination.format, binary16Format());
+  EXPECT_EQ(config.earlyTermination.granularity, EtGranularity::Quad);
+  EXPECT_EQ(config.earlyTermination.latency, 32);
+  EXPECT_EQ(config.merge.batch, 4);
+  EXPECT_TRUE(changedStageKnobs(config).empty());
+  setStageKnob(config, "et_threshold", "default", "x");
+  setStageKnob(config, "merge", "none", "x");
+  EXPECT_FALSE(config.earlyTermination.threshold.has_value());
+  EXPECT_FALSE(config.merge.enabled());
+  EXPECT_EQ(knobKeys().size(), stageKnobKeys().size() + etKnobKeys().size());
+  try {
+    setStageKnob(config, "et_latency", "-1", "--sweep et_latency=-1: et_latency");
+    ADD_FAILURE() << "a negative latency was taken";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "--sweep et_latency=-1: et_latency \"-1\" is not a latency: give a whole number of "
+                                     "fragments, 0 or more");
+  }
+}
+
 TEST(StageKnobs, BadValuesAreRefusedInOneSentenceNamingTheOptionAndTheValue) {
   auto message = [](auto&& f) {
     try {
@@ -195,9 +246,9 @@ TEST(StageKnobs, BadValuesAreRefusedInOneSentenceNamingTheOptionAndTheValue) {
   EXPECT_EQ(message([] { parseSortScope("row", "--sort-scope"); }),
             "--sort-scope is \"row\"; it must be global (one order for the frame) or tile (one order per tile)");
   SplatUnitConfig c;
-  EXPECT_EQ(message([&] { setStageKnob(c, "et_latency", "3", "--sweep et_latency=3"); }),
-            "--sweep et_latency=3: \"et_latency\" is not a stage knob; they are setup_format, subpixel_bits, "
-            "sort_key_bits, sort_scope and alpha_eval");
+  EXPECT_EQ(message([&] { setStageKnob(c, "raster_order", "3", "--sweep raster_order=3"); }),
+            "--sweep raster_order=3: \"raster_order\" is not a stage knob; they are setup_format, subpixel_bits, "
+            "sort_key_bits, sort_scope, alpha_eval, et_threshold, et_format, et_granularity, et_latency and merge");
 }
 
 }  // namespace
