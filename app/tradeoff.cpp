@@ -15,6 +15,7 @@
 #include "app/render.h"
 #include "engine/splat_renderer.h"
 #include "hwmodel/splat_unit.h"
+#include "hwmodel/work_counters.h"
 #include "model/names.h"
 #include "model/error.h"
 
@@ -156,7 +157,8 @@ std::vector<Config> expand(const std::vector<Axis>& axes, const Config& base) {
 namespace {
 constexpr Named<Metric> kMetricNames[] = {
     {Metric::Rmse, "rmse"}, {Metric::MaxAbs, "max"}, {Metric::Psnr, "psnr"}, {Metric::Energy, "energy"}};
-constexpr Named<Cost> kCostNames[] = {{Cost::Time, "time"}, {Cost::Bits, "bits"}, {Cost::Bytes, "bytes"}};
+constexpr Named<Cost> kCostNames[] = {
+    {Cost::Time, "time"}, {Cost::Bits, "bits"}, {Cost::Bytes, "bytes"}, {Cost::Model, "model"}};
 }  // namespace
 
 Metric parseMetric(const std::string& text, const std::string& what) { return parseIn(kMetricNames, text, what); }
@@ -169,6 +171,7 @@ double Row::cost(Cost c) const {
     case Cost::Time: return frameMs();
     case Cost::Bits: return bitsPerPixel;
     case Cost::Bytes: return bytesPerFrame;
+    case Cost::Model: return modelNs;
   }
   return 0.0;
 }
@@ -255,6 +258,11 @@ Row measureRow(Context& ctx, const Scene& sceneIn, const Config& config, const r
     row.bytesPerFrame = double(result.modelFragments) * 2.0 * row.bitsPerPixel / 8.0;
     row.fragmentsBlended = result.modelFragments;
     row.fragmentsKilledEt = result.et.fragmentsKilledEt;
+    hw::WorkCounterOptions counting;  // the raster policy's counts, its sort key as the knob says
+    counting.sortKeyBits = unit.knobs.sortKeyBits;
+    const hw::CostEstimate estimate = hw::estimateCost(
+        hw::countWork(list, unit, counting, {result.modelFragments, result.et.fragmentsKilledEt}), hw::defaultCostTable());
+    row.modelNs = estimate.timeNs, row.modelPj = estimate.energyPj;
     if (path && !path->empty()) {
       const Popping p = measurePopping(scene, unit, config.kernel, *path, ctx.maxPointSize());
       row.popping = p.mean;
@@ -332,8 +340,9 @@ void writePlot(const std::string& path, const std::vector<Row>& rows, Cost cost,
   PlotSpec spec;
   spec.title = title;
   spec.xLabel = cost == Cost::Time ? "time per frame, ms (prepare + draw; model rows: simulation)"
-                : cost == Cost::Bits ? "bits per pixel (RGBA target or accumulation buffer)"
-                                     : "bytes read and written per frame (accumulation buffer)";
+                : cost == Cost::Bits  ? "bits per pixel (RGBA target or accumulation buffer)"
+                : cost == Cost::Model ? "modelled time per frame, ns (work counters x the default cost table)"
+                                      : "bytes read and written per frame (accumulation buffer)";
   spec.yLabel = metric == Metric::Rmse     ? "RMSE against the float64 reference"
                 : metric == Metric::MaxAbs ? "max abs error against the float64 reference"
                 : metric == Metric::Psnr   ? "PSNR, dB (higher is better)"

@@ -58,7 +58,9 @@ struct Config {
 std::vector<Config> expand(const std::vector<Axis>& axes, const Config& base);
 
 enum class Metric { Rmse, MaxAbs, Psnr, Energy };
-enum class Cost { Time, Bits, Bytes };
+// Model: the work counters' first-order time of a model row (hw::estimateCost with the default
+// cost table, docs/hwmodel.md "Work counters"); device rows have none.
+enum class Cost { Time, Bits, Bytes, Model };
 Metric parseMetric(const std::string& text, const std::string& what);
 Cost parseCost(const std::string& text, const std::string& what);
 const char* toString(Metric metric);
@@ -73,11 +75,12 @@ struct Row {
   int bitsPerPixel = 0;        // the target's or the accumulation buffer's RGBA bits
   double bytesPerFrame = 0.0;  // model rows: blended fragments x read and write of a pixel; 0 otherwise
   std::uint64_t fragmentsBlended = 0, fragmentsKilledEt = 0;  // model rows: SimulationResult's counts
+  double modelNs = 0.0, modelPj = 0.0;  // model rows: the work counters' estimate; 0 otherwise
   // Model rows with a camera path: the popping over it (app/popping.h), mean and max in 8-bit steps.
   std::optional<double> popping, poppingMaxLsb8;
   bool pareto = false;
   double frameMs() const { return prepareMs + drawMs; }
-  double cost(Cost c) const;   // time: frame ms; bits; bytes (0: not known)
+  double cost(Cost c) const;   // time: frame ms; bits; bytes; model: ns (0: not known)
   double errorIn(Metric m) const;  // psnr as -dB, so that smaller is better for every metric
 };
 

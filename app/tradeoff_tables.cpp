@@ -80,6 +80,8 @@ nlohmann::json toJson(const Row& r) {
           {"frame_ms", r.frameMs()},
           {"bits_per_pixel", r.bitsPerPixel},
           {"bytes_per_frame", r.bytesPerFrame},
+          {"model_ns", r.modelNs},
+          {"model_pj", r.modelPj},
           {"rmse", number(r.error.rmse)},
           {"max_abs", number(r.error.maxAbs)},
           {"psnr_db", number(r.error.psnrDb)},
@@ -109,6 +111,7 @@ Row rowFromJson(const nlohmann::json& j) {
     r.drawMs = j.at("draw_ms").get<double>();
     r.bitsPerPixel = j.at("bits_per_pixel").get<int>();
     r.bytesPerFrame = j.at("bytes_per_frame").get<double>();
+    r.modelNs = j.value("model_ns", 0.0), r.modelPj = j.value("model_pj", 0.0);
     r.fragmentsBlended = j.value("fragments_blended", std::uint64_t(0));
     r.fragmentsKilledEt = j.value("fragments_killed_et", std::uint64_t(0));
     if (j.contains("popping") && !j["popping"].is_null()) r.popping = j["popping"].get<double>();

@@ -104,9 +104,9 @@ int runTradeoff(int argc, char** argv) {
                  [&](const std::string& v) { tolerance = parseNumber(v, "--tolerance"); });
   addValueOption(command.app(), "--metric", "rmse|max|psnr|energy", "the error the front and --tolerance use (default: rmse)",
                  [&](const std::string& v) { metric = tradeoff::parseMetric(v, "--metric"); });
-  addValueOption(command.app(), "--cost", "time|bits|bytes",
-                 "the cost the front and --tolerance use: frame time, bits per pixel, or the accumulation buffer's "
-                 "bytes per frame (model rows only) (default: time)",
+  addValueOption(command.app(), "--cost", "time|bits|bytes|model",
+                 "the cost the front and --tolerance use: frame time, bits per pixel, the accumulation buffer's "
+                 "bytes per frame, or the work counters' modelled time (the last two model rows only) (default: time)",
                  [&](const std::string& v) { cost = tradeoff::parseCost(v, "--cost"); });
   startGroup(command.app(), "Output");
   addValueOption(command.app(), "--json", "FILE.json", "write every row, the device and every option",

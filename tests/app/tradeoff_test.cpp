@@ -320,3 +320,22 @@ TEST_F(Tradeoff, ShDegreeIsASweepKeyWhoseLowerDegreesErrMore) {
   EXPECT_NE(bad.output.find("sh_degree is \"4\"; it must be a degree of view-dependent colour, 0 to 3"), std::string::npos)
       << bad.output;
 }
+
+// --cost model: each model row carries the work counters' estimate, and a row that blends more
+// bits per fragment costs no less; device rows have none.
+TEST_F(Tradeoff, CostModelRanksModelRowsByTheWorkCountersEstimate) {
+  const Outcome o = run(std::string(kSmall) + " --sweep accum=unorm8,fp32 sort_key_bits=8,64 --cost model --json " +
+                        path("m.json"));
+  ASSERT_EQ(o.exitCode, 0) << o.output;
+  const nlohmann::json doc = read("m.json");
+  ASSERT_EQ(doc["rows"].size(), 4u);
+  std::map<std::string, double> ns;
+  for (const auto& row : doc["rows"]) {
+    EXPECT_GT(row["model_ns"].get<double>(), 0.0) << row["key"];
+    EXPECT_GT(row["model_pj"].get<double>(), 0.0) << row["key"];
+    ns[row["accum"].get<std::string>() + " " + row["stages"]["sort_key_bits"].get<std::string>()] = row["model_ns"].get<double>();
+  }
+  // Fewer key bits, fewer sort passes: cheaper in the model.
+  EXPECT_LT(ns["unorm8 8"], ns["unorm8 64"]);
+  EXPECT_NE(o.output.find("Pareto front (*) of model against"), std::string::npos) << o.output;
+}
