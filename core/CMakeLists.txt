@@ -11,6 +11,7 @@ add_library(psplat_core STATIC
   metrics.cpp
   parallel.cpp
   atomic_file.cpp
+  layers.cpp
 )
 target_include_directories(psplat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(psplat_core PUBLIC psplat_model glm::glm Threads::Threads)

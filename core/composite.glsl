@@ -41,3 +41,49 @@ PSPLAT_FN real unormCode(real x, real scale) {
   PSPLAT_PRECISE real y = c * scale;
   return roundEven(y);
 }
+
+// The layers (core/layers.h), composited as colour is, in the same float32 steps. `l` holds
+// (sum depth a T, sum normal a T) and `src` the splat's (depth a, normal a); `accAlpha` is
+// colour's accumulated alpha before this splat (under's transmittance).
+PSPLAT_FN vec4 compositeLayers(vec4 l, vec4 src, real alpha, real accAlpha, uint composite) {
+  if (composite == PSPLAT_COMPOSITE_OVER) {
+    PSPLAT_PRECISE real t = real(1) - alpha;
+    PSPLAT_PRECISE vec4 r = src + l * t;
+    return r;
+  }
+  if (composite == PSPLAT_COMPOSITE_UNDER) {
+    PSPLAT_PRECISE real t = real(1) - accAlpha;
+    PSPLAT_PRECISE vec4 r = l + src * t;
+    return r;
+  }
+  PSPLAT_PRECISE vec4 r = l + src;
+  return r;
+}
+
+// The id layer: a splat's contribution a T as it is composited (under: a times the
+// transmittance in front; over and xray: a, since the splats drawn later are in front), and the
+// best contribution so far as seen after it (over: every earlier one scaled by 1 - a). The splat
+// takes the pixel's id when its contribution is positive and at least the best (over, xray: it
+// is the nearer of equals) or above it (under: the earlier is the nearer).
+PSPLAT_FN real layerContribution(real alpha, real accAlpha, uint composite) {
+  if (composite == PSPLAT_COMPOSITE_UNDER) {
+    PSPLAT_PRECISE real t = real(1) - accAlpha;
+    PSPLAT_PRECISE real c = alpha * t;
+    return c;
+  }
+  return alpha;
+}
+
+PSPLAT_FN real layerBestAfter(real best, real alpha, uint composite) {
+  if (composite == PSPLAT_COMPOSITE_OVER) {
+    PSPLAT_PRECISE real t = real(1) - alpha;
+    PSPLAT_PRECISE real b = best * t;
+    return b;
+  }
+  return best;
+}
+
+PSPLAT_FN bool layerTakesId(real contribution, real best, uint composite) {
+  if (!(contribution > real(0))) return false;
+  return composite == PSPLAT_COMPOSITE_UNDER ? contribution > best : contribution >= best;
+}

@@ -26,6 +26,10 @@ inline float roundEven(float x) { return std::nearbyint(x); }  // the default ro
 using compositing::compositeStep;
 using compositing::terminated;
 using compositing::unormCode;
+using compositing::compositeLayers;
+using compositing::layerContribution;
+using compositing::layerBestAfter;
+using compositing::layerTakesId;
 }  // namespace psplat::f32
 #undef PSPLAT_PRECISE
 #undef PSPLAT_FN

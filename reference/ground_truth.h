@@ -35,11 +35,18 @@ struct GroundTruthOptions {
   bool convergence = true;        // also render with N/2 and report the change
   int threads = 0;                // 0: one per hardware thread
   std::function<void(double)> progress;  // fraction done, now and then, from a worker thread
+  // Also the layers of core/layers.h (depth, normal, id), filtered as colour is: Z is the
+  // filtered sum of depth a T over the filtered alpha, N the filtered sum of normal a T, id the
+  // splat whose filtered a T is largest (equal ones: the nearer).
+  bool layers = false;
 };
 
 struct GroundTruth {
   std::uint32_t width = 0, height = 0;
   std::vector<double> rgba;  // premultiplied linear RGBA, 4 per pixel, row 0 at the top
+  // With GroundTruthOptions::layers: Z (1 a pixel), N (3, premultiplied), id (kNoSplat: none).
+  std::vector<double> depth, normal;
+  std::vector<std::uint32_t> id;
   int samples = 0;
   // The change from N/2 to N sub-samples per axis (when convergence was asked for and N >= 2):
   // the largest and the root-mean-square change of any channel.

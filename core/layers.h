@@ -1,0 +1,54 @@
+// The per-pixel layers beside colour (issue 20, docs/rendering.md "Layers"), defined once for
+// the reference, the compute backend and the CPU side of both backends. Each splat carries:
+//  - depth: its centre's depth along the view axis, dot(position - eye, forward) (eye units);
+//  - normal: Splat::normal where the splat has one (a volume's gradient, a PLY's nx ny nz), else
+//    an ellipsoid's shortest axis (Scene::shapes; the first of equal shortest ones), else zero
+//    (a sphere without a normal); flipped to face the eye: dot(normal, eye - position) >= 0.
+//    World space, unit length (or zero);
+//  - id: its index in Scene::splats.
+// Per pixel, with a_i the splat's alpha there (after its footprint, Eq. 12 or the filter's
+// compensation) and T_i the transmittance in front of it (1 for xray):
+//  - Z = sum(depth_i a_i T_i) / sum(a_i T_i), the expected depth; 0 where nothing is drawn;
+//  - N = sum(normal_i a_i T_i), blended like colour (premultiplied: N / A is the mean normal);
+//  - id = argmax_i a_i T_i, the splat contributing most to the pixel; ties go to the splat nearer
+//    the eye (drawn later in over and xray, earlier in under); kNoSplat where nothing is drawn.
+// core/composite.glsl composites them per pixel in float32 as colour is.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <psplat/scene.h>
+
+namespace psplat {
+
+struct View;
+
+inline constexpr std::uint32_t kNoSplat = 0xffffffffu;
+
+// Which layers an output asks for (--layers depth,normal,id; render.layers).
+struct LayerSet {
+  bool depth = false, normal = false, id = false;
+  bool any() const { return depth || normal || id; }
+  bool operator==(const LayerSet&) const = default;
+};
+// "depth,normal,id", any of them, in any order, each once; throws Error naming `what` (the
+// option or field) and the value for an unknown or repeated name, or an empty list.
+LayerSet parseLayers(const std::string& list, const std::string& what);
+std::string toString(const LayerSet& layers);  // "depth,normal,id" as given to parseLayers
+
+// A splat's layer values, in double (the reference) and rounded once to float32 (the backends).
+double layerDepth(const View& view, const glm::dvec3& position);
+glm::dvec3 layerNormal(const Scene& scene, std::size_t index, const glm::dvec3& eye);
+
+// The layers of one image, row 0 at the top: depth 1 float a pixel, normal 3, id 1.
+struct PixelLayers {
+  std::uint32_t width = 0, height = 0;
+  std::vector<float> depth, normal;
+  std::vector<std::uint32_t> id;
+};
+
+}  // namespace psplat
