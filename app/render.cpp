@@ -21,6 +21,7 @@ RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options)
   s.binPixels = options.binPixels;
   s.binWidth = options.binWidth;
   s.shDegree = int(scene.maxShDegree);
+  s.layers = options.layers;
   return s;
 }
 
@@ -41,6 +42,7 @@ RenderResult renderScene(Context& ctx, const Scene& scene, const RenderOptions& 
   result.stats = orThrow(renderer.prepare(result.settings));
   result.timings = target.draw(renderer);
   orThrow(renderer.collectFrameStats(result.stats));
+  if (result.settings.layers) result.layers = orThrow(renderer.readLayers());
   result.image = target.readback(&result.timings);
   result.renderMs = result.stats.prepareMs + result.timings.gpuMs;
   return result;

@@ -27,6 +27,7 @@ struct RenderOptions {
   int tileSize = 0;          // see RenderSettings::tileSize
   int binPixels = 0;         // see RenderSettings::binPixels
   int binWidth = 0;          // see RenderSettings::binWidth
+  bool layers = false;       // see RenderSettings::layers: RenderResult::layers
 };
 
 struct RenderResult {
@@ -36,6 +37,7 @@ struct RenderResult {
   std::string device;
   double renderMs = 0.0;    // prepare + draw, excluding read-back
   HeadlessTimings timings;
+  PixelLayers layers;       // with RenderOptions::layers (compute backend); else empty
 };
 
 RenderSettings resolveSettings(const Scene& scene, const RenderOptions& options);

@@ -20,6 +20,7 @@ namespace psplat::gpu {
 #define PSPLAT_SPEC_TILE_Y 8     // tile height
 #define PSPLAT_SPEC_BIN_WIDTH 9  // bin width (its height is the bin's pixels / width)
 #define PSPLAT_SPEC_BIN_PIXELS 10  // pixels per bin: 8, 16, 32 or 64
+#define PSPLAT_SPEC_LAYERS 12      // 1: also the layers of core/layers.h (PSPLAT_CBINDING_LAYER*)
 
 #define PSPLAT_COMPOSITE_OVER 0
 #define PSPLAT_COMPOSITE_XRAY 1
@@ -41,7 +42,11 @@ namespace psplat::gpu {
 #define PSPLAT_CBINDING_PIXELS 6        // the packed output image, rows tightly packed, row 0 at the top
 #define PSPLAT_CBINDING_SKIPPED 7       // under: per pixel, the list entries early termination skipped
 #define PSPLAT_CBINDING_ACCUMULATION 8  // per pixel float32 RGBA between passes (one record with one pass)
-#define PSPLAT_CBINDING_COUNT 9
+// The layers (core/layers.h; RenderSettings::layers), else a one-record stand-in each:
+#define PSPLAT_CBINDING_LAYER_SPLATS 9  // texel buffer RGBA32UI: TileLayer[], at its TileSplat's slot
+#define PSPLAT_CBINDING_LAYERS 10       // per pixel PSPLAT_LAYER_WORDS words: Z, N.xyz, id, the best a T, 0, 0
+#define PSPLAT_CBINDING_COUNT 11
+#define PSPLAT_LAYER_WORDS 8u
 
 // Splats are binned per bin of 8, 16, 32 or 64 pixels (PSPLAT_SPEC_BIN_PIXELS), a rectangle of
 // binWidth x binHeight, both powers of two: by default the device's subgroup size clamped to
@@ -94,6 +99,17 @@ struct TileSplat {
   vec4 colorAlpha;    // straight colour, alpha after Eq. 12 or the filter's compensation
 };
 
+// One splat's layer values (core/layers.h), rounded once from float64: two RGBA32UI texels.
+// Between tile passes a pixel's record of PSPLAT_CBINDING_LAYERS holds the running sums
+// (depth a T, normal a T), the id and the best contribution; the last pass writes Z in place of
+// the first sum.
+struct TileLayer {
+  float depth;   // the centre's depth along the view axis
+  float normalX, normalY, normalZ;  // unit, facing the eye, or zero
+  uint id;       // the splat's index in the scene
+  uint unused0, unused1, unused2;
+};
+
 // An ellipsoid's further set-up, RGBA32UI texels after its TileSplat's: in the plane mapping one,
 // (t1, t2), the rest of the conic, whose 1 / det the tile pass recomputes
 // (conicInverseDeterminant: one texel fewer to fetch per entry); in the ray and exact mappings
@@ -104,6 +120,7 @@ struct TileSplat {
 #ifdef __cplusplus
 static_assert(sizeof(ComputeParams) == 16, "ComputeParams must match std430");
 static_assert(sizeof(TileSplat) == 32, "TileSplat must match std430");
+static_assert(sizeof(TileLayer) == 32, "TileLayer must be two texels");
 }  // namespace psplat::gpu
 #endif
 

@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 
 #include <psplat/scene.h>
+#include <psplat/settings.h>
 
 namespace psplat {
 
@@ -44,11 +45,5 @@ std::string toString(const LayerSet& layers);  // "depth,normal,id" as given to 
 double layerDepth(const View& view, const glm::dvec3& position);
 glm::dvec3 layerNormal(const Scene& scene, std::size_t index, const glm::dvec3& eye);
 
-// The layers of one image, row 0 at the top: depth 1 float a pixel, normal 3, id 1.
-struct PixelLayers {
-  std::uint32_t width = 0, height = 0;
-  std::vector<float> depth, normal;
-  std::vector<std::uint32_t> id;
-};
 
 }  // namespace psplat

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/layers.h"
 #include "core/parallel.h"
 #include "core/primitive.h"
 #include "core/radix_sort.h"
@@ -86,6 +87,13 @@ void writeShape(const f32::SplatSetup& setup, std::uint32_t mapping, glm::vec4* 
     e[2] = glm::vec4(setup.ar, 0.0f);
     e[3] = glm::vec4(setup.ad, 0.0f);
   }
+}
+
+// compute_shared.h's TileLayer of splat i (core/layers.h, rounded once to float32).
+gpu::TileLayer tileLayer(const TileInputs& in, std::size_t i) {
+  const View& view = in.frame->view;
+  const glm::vec3 n(layerNormal(*in.scene, i, view.eye));
+  return {float(layerDepth(view, in.scene->splats[i].position)), n.x, n.y, n.z, std::uint32_t(i), 0, 0, 0};
 }
 
 }  // namespace
@@ -209,6 +217,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
   gpu::TileSplat* outRecords = storage.records(m);
   glm::vec4* outShapes = shapeTexels ? storage.shapes(m * shapeTexels) : nullptr;
   std::uint32_t* list = storage.list(total * layout.listWords());
+  gpu::TileLayer* outLayers = in.layers ? storage.layers(m) : nullptr;
 
   // 2. Each chunk writes each record straight to its place, by tile.
   parallelFor(parts, [&](unsigned t) {
@@ -221,6 +230,7 @@ void TileBinner::run(const TileInputs& in, const BinLayout& layout, const TileSt
     for (std::size_t e = begin; e < end; ++e) {
       BinEntry& entry = entries[e];
       const std::uint32_t slot = next[tileOfRow[entry.y0] + tileOfColumn[entry.x0]]++;
+      if (outLayers) outLayers[slot] = tileLayer(in, entry.slot & ~(kBinEntryQuad | kBinEntryAtK));
       if (shapeTexels) {
         outRecords[slot] = keptRecords[kept + e];
         std::memcpy(&outShapes[slot * shapeTexels], &keptShapes[(kept + e) * shapeTexels], shapeTexels * sizeof(glm::vec4));

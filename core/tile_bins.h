@@ -59,6 +59,7 @@ struct TileInputs {
   std::uint32_t aa = 0, mapping = 0;
   int subpixelBits = 8;
   float maxPointSize = 255.0f;
+  bool layers = false;  // also each record's TileLayer (TileStorage::layers)
 };
 
 // The image, its bins and the tile pass's workgroups. binWidth x binHeight, powers of two, is the
@@ -96,6 +97,7 @@ struct TileStorage {
   std::function<gpu::TileSplat*(std::size_t records)> records;
   std::function<glm::vec4*(std::size_t texels)> shapes;  // ellipsoids' shape texels (compute_shared.h); asked for ellipsoids only
   std::function<std::uint32_t*(std::size_t words)> list;  // entries x BinLayout::listWords() words
+  std::function<gpu::TileLayer*(std::size_t records)> layers;  // one a record; asked for with TileInputs::layers only
 };
 
 struct TileBins {

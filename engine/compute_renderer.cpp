@@ -34,7 +34,8 @@ VkFormat texelFormat(std::uint32_t binding, std::uint32_t listWords = 1) {
   switch (binding) {
     case PSPLAT_CBINDING_FOOTPRINT: return VK_FORMAT_R32G32_SFLOAT;
     case PSPLAT_CBINDING_SPLATS: return VK_FORMAT_R32G32B32A32_UINT;
-    case PSPLAT_CBINDING_SHAPES: return VK_FORMAT_R32G32B32A32_UINT;
+    case PSPLAT_CBINDING_SHAPES:
+    case PSPLAT_CBINDING_LAYER_SPLATS: return VK_FORMAT_R32G32B32A32_UINT;
     case PSPLAT_CBINDING_LIST: return listWords == 1 ? VK_FORMAT_R32_UINT : VK_FORMAT_R32G32_UINT;
     default: return VK_FORMAT_UNDEFINED;
   }
@@ -221,6 +222,7 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   in.mapping = std::uint32_t(settings.footprint);
   in.subpixelBits = int(ctx_.properties().limits.subPixelPrecisionBits);
   in.maxPointSize = ctx_.maxPointSize();
+  in.layers = settings.layers;
   const BinLayout layout = binLayout(settings, slot.extent);
   slot.tileWidth = layout.tileWidth;
   slot.tileHeight = layout.tileHeight;
@@ -244,7 +246,13 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
     ensureBuffer(slot, PSPLAT_CBINDING_LIST, words * sizeof(std::uint32_t), "bin lists");
     return static_cast<std::uint32_t*>(slot.buffers[PSPLAT_CBINDING_LIST].mapped);
   };
+  storage.layers = [&](std::size_t records) {
+    uploaded += records * sizeof(gpu::TileLayer);
+    ensureBuffer(slot, PSPLAT_CBINDING_LAYER_SPLATS, records * sizeof(gpu::TileLayer), "layer set-up buffer");
+    return static_cast<gpu::TileLayer*>(slot.buffers[PSPLAT_CBINDING_LAYER_SPLATS].mapped);
+  };
   binner_.run(in, layout, storage, bins_);
+  if (!settings.layers) ensureBuffer(slot, PSPLAT_CBINDING_LAYER_SPLATS, sizeof(gpu::TileLayer), "layer set-up buffer");
   ensureFootprintTables(slot, settings.lutEntries);
   if (!slot.ellipsoids) ensureBuffer(slot, PSPLAT_CBINDING_SHAPES, sizeof(glm::vec4), "ellipsoid set-up buffer");
   stats.orderMs = bins_.orderMs;
@@ -260,6 +268,8 @@ FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, co
   ensureBuffer(slot, PSPLAT_CBINDING_PIXELS, pixels * pixelBytes(output_), "compute pixels");
   ensureBuffer(slot, PSPLAT_CBINDING_SKIPPED,
                (settings.composite == Composite::Under ? pixels : 1) * sizeof(std::uint32_t), "skipped evaluations");
+  ensureBuffer(slot, PSPLAT_CBINDING_LAYERS, (settings.layers ? pixels : 1) * PSPLAT_LAYER_WORDS * sizeof(std::uint32_t),
+               "layers");
   ensureBuffer(slot, PSPLAT_CBINDING_ACCUMULATION, (slot.passes > 1 ? pixels : 1) * sizeof(glm::vec4),
                "accumulation between tile passes");
   ensureBuffer(slot, PSPLAT_CBINDING_PARAMS, sizeof(gpu::ComputeParams), "compute parameters");
@@ -298,18 +308,19 @@ ComputeSplatRenderer::PipelineKey ComputeSplatRenderer::pipelineKey(const Render
   const std::uint32_t shape = ellipsoids ? PSPLAT_SHAPE_ELLIPSOID : PSPLAT_SHAPE_SPHERE;
   return {std::uint32_t(settings.kernel), std::uint32_t(settings.aa), std::uint32_t(settings.footprint), shape,
           std::uint32_t(settings.composite), output_, layout.tileWidth, layout.tileHeight, layout.binWidth,
-          layout.binPixels()};
+          layout.binPixels(), std::uint32_t(settings.layers)};
 }
 
 VkPipeline ComputeSplatRenderer::ensurePipeline(const RenderSettings& settings, bool ellipsoids) {
   const PipelineKey key = pipelineKey(settings, ellipsoids);
   if (auto it = tilePipelines_.find(key); it != tilePipelines_.end()) return it->second.get();
-  const VkSpecializationMapEntry entries[10] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
+  const VkSpecializationMapEntry entries[11] = {{PSPLAT_SPEC_KERNEL, 0, 4},     {PSPLAT_SPEC_AA, 4, 4},
                                                 {PSPLAT_SPEC_FOOTPRINT, 8, 4},  {PSPLAT_SPEC_SHAPE, 12, 4},
                                                 {PSPLAT_SPEC_COMPOSITE, 16, 4}, {PSPLAT_SPEC_OUTPUT, 20, 4},
                                                 {PSPLAT_SPEC_TILE_X, 24, 4},    {PSPLAT_SPEC_TILE_Y, 28, 4},
-                                                {PSPLAT_SPEC_BIN_WIDTH, 32, 4}, {PSPLAT_SPEC_BIN_PIXELS, 36, 4}};
-  const VkSpecializationInfo spec{10, entries, sizeof(key), key.data()};
+                                                {PSPLAT_SPEC_BIN_WIDTH, 32, 4}, {PSPLAT_SPEC_BIN_PIXELS, 36, 4},
+                                                {PSPLAT_SPEC_LAYERS, 40, 4}};
+  const VkSpecializationInfo spec{11, entries, sizeof(key), key.data()};
   return tilePipelines_.emplace(key, createComputePipeline(ctx_, layout_.get(), tileShader_.get(), spec))
       .first->second.get();
 }
@@ -388,7 +399,7 @@ void ComputeSplatRenderer::recordFrame(VkCommandBuffer cmd, VkImage target, VkEx
                       (slot.extent.height + slot.tileHeight - 1) / slot.tileHeight, 1);  // gl_WorkGroupID.z = pass
   }
   // The copy below reads the pixels; the host reads the skipped-evaluation counters
-  // (collectFrameStats) after the fence, which alone makes no device write visible to it.
+  // (collectFrameStats) and the layers (readLayers) after the fence, which alone makes no device write visible to it.
   computeBarrier(ctx_, cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
                  VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT);
   VkBufferImageCopy region{};

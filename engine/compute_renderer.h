@@ -19,6 +19,7 @@
 
 #include "core/compute_shared.h"
 #include "core/draw_order_cache.h"
+#include "core/layers.h"
 #include "core/tile_bins.h"
 #include "engine/context.h"
 #include "engine/host_view.h"
@@ -109,6 +110,10 @@ class ComputeSplatRenderer {
   // barrier makes the tile pass's writes visible to the host): the compute path's counters that
   // only the device knows (FrameStats::skippedEvaluations, with Composite::Under).
   void collectFrameStats(FrameStats& stats) const;
+  // After the frame's commands have completed, as collectFrameStats: the layers of a frame
+  // prepared with RenderSettings::layers (core/layers.h). Throws Error for a frame prepared
+  // without them.
+  PixelLayers readLayers() const;
 
   VkFormat colorFormat() const { return format_; }
   VkExtent2D preparedExtent() const {
@@ -150,7 +155,7 @@ class ComputeSplatRenderer {
     // new work.
     FrameKey key;
   };
-  using PipelineKey = std::array<std::uint32_t, 10>;
+  using PipelineKey = std::array<std::uint32_t, 11>;
   // The bins and tiles (compute_bins.cpp); throws Error for a tile size or bin it cannot draw.
   BinLayout binLayout(const RenderSettings& settings, VkExtent2D extent) const;
   static MemoryUse memoryUse(std::uint32_t binding);

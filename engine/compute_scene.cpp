@@ -5,6 +5,8 @@
 #include "engine/renderer_parts.h"
 
 #include "engine/device_memory.h"
+
+#include <cstring>
 #include "model/error.h"
 
 namespace psplat {
@@ -23,7 +25,8 @@ MemoryUse ComputeSplatRenderer::memoryUse(std::uint32_t binding) {
   switch (binding) {
     case PSPLAT_CBINDING_PIXELS:
     case PSPLAT_CBINDING_ACCUMULATION: return MemoryUse::DeviceOnly;
-    case PSPLAT_CBINDING_SKIPPED: return MemoryUse::Readback;
+    case PSPLAT_CBINDING_SKIPPED:
+    case PSPLAT_CBINDING_LAYERS: return MemoryUse::Readback;
     default: return MemoryUse::HostWrite;
   }
 }
@@ -78,6 +81,8 @@ void ComputeSplatRenderer::requireFrameMemory(const FrameSlot& slot, const Rende
       "skipped evaluations");
   ask(PSPLAT_CBINDING_ACCUMULATION, (passes > 1 ? pixels : 1) * sizeof(glm::vec4), "accumulation between tile passes");
   ask(PSPLAT_CBINDING_PARAMS, sizeof(gpu::ComputeParams), "compute parameters");
+  ask(PSPLAT_CBINDING_LAYER_SPLATS, (settings.layers ? records : 1) * sizeof(gpu::TileLayer), "layer set-up buffer");
+  ask(PSPLAT_CBINDING_LAYERS, (settings.layers ? pixels : 1) * PSPLAT_LAYER_WORDS * sizeof(std::uint32_t), "layers");
   std::vector<BufferNeed> needs;
   for (std::uint32_t b = 0; b < PSPLAT_CBINDING_COUNT; ++b)
     needs.push_back({purpose[b] ? purpose[b] : "compute buffer", grownCapacity(slot.buffers[b].size, bytes[b]),
@@ -142,6 +147,31 @@ FrameStats ComputeSplatRenderer::prepare(Scene& scene, const RenderSettings& set
     scene.image = host.image;
     adopt(scene);
     return prepareFrame(settings, nullptr);
+  });
+}
+
+PixelLayers ComputeSplatRenderer::readLayers() const {
+  return guarded("readLayers", [&] {
+    const FrameSlot& slot = slots_[frame_];
+    if (!slot.prepared || !slot.settings.layers)
+      throw Error("readLayers was called for a frame prepared without layers; set RenderSettings::layers before prepare()");
+    const Buffer& buffer = slot.buffers[PSPLAT_CBINDING_LAYERS];
+    buffer.invalidate();
+    const auto* words = static_cast<const std::uint32_t*>(buffer.mapped);
+    PixelLayers out;
+    out.width = slot.extent.width;
+    out.height = slot.extent.height;
+    const std::size_t pixels = std::size_t(out.width) * out.height;
+    out.depth.resize(pixels);
+    out.normal.resize(3 * pixels);
+    out.id.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const std::uint32_t* w = words + PSPLAT_LAYER_WORDS * p;
+      std::memcpy(&out.depth[p], &w[0], sizeof(float));
+      std::memcpy(&out.normal[3 * p], &w[1], 3 * sizeof(float));
+      out.id[p] = w[4];
+    }
+    return out;
   });
 }
 

@@ -8,14 +8,14 @@
 namespace psplat {
 
 // A new field changes what a frame draws: add it to settingsWords or primitiveSettings.
-static_assert(sizeof(RenderSettings) == 56, "RenderSettings changed: key frames on the new field");
+static_assert(sizeof(RenderSettings) == 64, "RenderSettings changed: key frames on the new field");
 
 PrimitiveSettings primitiveSettings(const RenderSettings& s) {
   return {s.aa, s.footprint, s.kernel, s.filterScale, s.spheres, std::uint32_t(s.shDegree)};
 }
 
 std::array<std::uint64_t, 4> settingsWords(const RenderSettings& s) {
-  return {std::uint64_t(std::uint32_t(s.lutEntries)), std::uint64_t(s.backend), std::uint64_t(std::uint32_t(s.tileSize)),
+  return {std::uint64_t(std::uint32_t(s.lutEntries)), std::uint64_t(s.backend) | std::uint64_t(s.layers) << 32, std::uint64_t(std::uint32_t(s.tileSize)),
           std::uint64_t(std::uint32_t(s.binWidth)) | std::uint64_t(std::uint32_t(s.binPixels)) << 32};
 }
 

@@ -187,6 +187,10 @@ FrameStats SplatRenderer::prepare(Scene& scene, const RenderSettings& settings, 
 FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const HostCamera* host) {
   const auto start = std::chrono::steady_clock::now();
   if (!scene_) throw Error("SplatRenderer::prepare was called with no scene; call setScene(scene) first");
+  if (settings.layers)
+    throw Error("the raster backend does not draw the depth, normal and id layers yet; draw them with the compute "
+                "backend (--backend compute, RenderSettings::backend = Backend::Compute)",
+                Error::Kind::Unsupported);
   // A renderer never told its frame slot (the headless path) reuses its slot, whose last
   // command buffer the caller has waited for. One that was told must be told every frame.
   if (!frameBegun_ && explicitFrames_)

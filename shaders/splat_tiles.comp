@@ -14,6 +14,7 @@ layout(constant_id = PSPLAT_SPEC_COMPOSITE) const uint kComposite = PSPLAT_COMPO
 layout(constant_id = PSPLAT_SPEC_OUTPUT) const uint kOutput = PSPLAT_OUTPUT_RGBA8;
 layout(constant_id = PSPLAT_SPEC_BIN_WIDTH) const uint kBinWidth = PSPLAT_BIN_WIDTH;
 layout(constant_id = PSPLAT_SPEC_BIN_PIXELS) const uint kBinPixels = PSPLAT_BIN_PIXELS;
+layout(constant_id = PSPLAT_SPEC_LAYERS) const uint kLayers = 0u;
 layout(local_size_x_id = PSPLAT_SPEC_TILE_X, local_size_y_id = PSPLAT_SPEC_TILE_Y) in;
 const uint kBinHeight = kBinPixels / kBinWidth;
 const bool kTwoWordEntries = kBinPixels > PSPLAT_BIN_PIXELS;  // compute_shared.h's list entries
@@ -30,6 +31,10 @@ layout(set = 0, binding = PSPLAT_CBINDING_LIST) uniform usamplerBuffer list;
 layout(std430, set = 0, binding = PSPLAT_CBINDING_PIXELS) writeonly buffer Pixels { uint pixels[]; };
 layout(std430, set = 0, binding = PSPLAT_CBINDING_SKIPPED) buffer Skipped { uint skipped[]; };
 layout(std430, set = 0, binding = PSPLAT_CBINDING_ACCUMULATION) buffer Accumulation { vec4 accumulation[]; };
+// The layers (kLayers 1; core/layers.h): per record its TileLayer (two texels), per pixel its
+// PSPLAT_LAYER_WORDS words (compute_shared.h).
+layout(set = 0, binding = PSPLAT_CBINDING_LAYER_SPLATS) uniform usamplerBuffer layerSplats;
+layout(std430, set = 0, binding = PSPLAT_CBINDING_LAYERS) buffer Layers { uint layers[]; };
 
 #include "core/composite.glsl"
 
@@ -73,6 +78,17 @@ void main() {
 
   vec4 acc = vec4(0.0);
   if (pass > 0u && inside) acc = accumulation[p];
+  // The layers' sums (depth a T, normal a T), the best a T so far and its splat's id.
+  vec4 layerSum = vec4(0.0);
+  float best = 0.0;
+  uint id = 0xffffffffu;
+  if (kLayers != 0u && pass > 0u && inside) {
+    const uint at = PSPLAT_LAYER_WORDS * p;
+    layerSum = vec4(uintBitsToFloat(layers[at]), uintBitsToFloat(layers[at + 1u]), uintBitsToFloat(layers[at + 2u]),
+                    uintBitsToFloat(layers[at + 3u]));
+    id = layers[at + 4u];
+    best = uintBitsToFloat(layers[at + 5u]);
+  }
   uint i = 0u;
   for (; i < count; ++i) {
     if (kComposite == PSPLAT_COMPOSITE_UNDER && terminated(acc)) break;
@@ -117,11 +133,36 @@ void main() {
     const vec4 colorAlpha = uintBitsToFloat(texelFetch(splats, 2 * n + 1));
     precise float alpha = colorAlpha.a * value;
     precise vec3 premultiplied = colorAlpha.rgb * alpha;
+    if (kLayers != 0u) {  // before acc takes this splat: under needs the transmittance in front
+      const vec4 layer = uintBitsToFloat(texelFetch(layerSplats, 2 * n));
+      precise vec4 weighted = layer * alpha;
+      layerSum = compositeLayers(layerSum, weighted, alpha, acc.w, kComposite);
+      const float contribution = layerContribution(alpha, acc.w, kComposite);
+      const float kept = layerBestAfter(best, alpha, kComposite);
+      if (layerTakesId(contribution, kept, kComposite)) {
+        best = contribution;
+        id = texelFetch(layerSplats, 2 * n + 1).x;
+      } else {
+        best = kept;
+      }
+    }
     acc = compositeStep(acc, vec4(premultiplied, alpha), kComposite);
   }
   if (!inside) return;
 
   if (kComposite == PSPLAT_COMPOSITE_UNDER) skipped[p] = (pass > 0u ? skipped[p] : 0u) + (count - i);
+  if (kLayers != 0u) {
+    const uint at = PSPLAT_LAYER_WORDS * p;
+    const bool last = pass + 1u == params.passes;
+    // Z = sum(depth a T) / sum(a T) on the last pass, 0 where nothing is drawn.
+    precise float z = acc.w > 0.0 ? layerSum.x / acc.w : 0.0;
+    layers[at] = floatBitsToUint(last ? z : layerSum.x);
+    layers[at + 1u] = floatBitsToUint(layerSum.y);
+    layers[at + 2u] = floatBitsToUint(layerSum.z);
+    layers[at + 3u] = floatBitsToUint(layerSum.w);
+    layers[at + 4u] = id;
+    layers[at + 5u] = floatBitsToUint(best);
+  }
   if (pass + 1u < params.passes) {
     accumulation[p] = acc;
     return;

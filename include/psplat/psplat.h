@@ -269,6 +269,9 @@ class Renderer {
   Status recordDraws(VkCommandBuffer cmd);
   // After the frame's fence: counters only the device knows (FrameStats::skippedEvaluations).
   Status collectFrameStats(FrameStats& stats) const;
+  // After the frame's fence, for a frame prepared with RenderSettings::layers: its depth, normal
+  // and id layers (PixelLayers), read from the device's memory. Compute backend only.
+  Result<PixelLayers> readLayers() const;
 
   const RendererOptions& options() const;
 

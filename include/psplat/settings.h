@@ -33,6 +33,20 @@ struct RenderSettings {
   // The highest degree of view-dependent colour drawn (Scene::sh), 0 to 3: 0 draws every splat's
   // base colour, cheapest; a scene of lower degree draws its own.
   int shDegree = 3;
+  // Also the layers of core/layers.h per pixel (docs/rendering.md, "Layers"): the expected depth,
+  // the normal and the id of the splat contributing most, read after the frame's fence with
+  // Renderer::readLayers. The compute backend draws them; the raster backend refuses them.
+  bool layers = false;
+};
+
+// The layers of one frame (RenderSettings::layers; docs/rendering.md, "Layers"), row 0 at the
+// top: per pixel the expected depth Z along the view axis (0 where nothing is drawn), the normal
+// N (3 floats, premultiplied: blended like colour) and the id of the splat contributing most
+// (4294967295 where none does).
+struct PixelLayers {
+  std::uint32_t width = 0, height = 0;
+  std::vector<float> depth, normal;
+  std::vector<std::uint32_t> id;
 };
 
 struct FrameStats {

@@ -20,3 +20,6 @@ psplat_test_at_vector_width(test_compute 128)
 psplat_add_test(test_device_workarounds SOURCES device_workarounds_test.cpp LIBS psplat_engine)
 # A host's jittered and asymmetric projections as psplat's camera, on the CPU: no device needed.
 psplat_add_test(test_host_camera SOURCES host_camera_test.cpp LIBS psplat_engine)
+# The compute backend's depth, normal and id layers against closed forms and the reference.
+psplat_add_test(test_compute_layers SOURCES compute_layers_test.cpp LIBS psplat_app psplat_reference
+  LABELS "fast;device")
