@@ -39,12 +39,19 @@ void checkImagePath(const std::string& path) {
     throw Error(path + ": cannot be written, the directory " + dir.string() + " does not exist");
 }
 
-void writeImage(const std::string& path, const ImageData& image) {
+void checkLayersPath(const std::string& path, LayerSet which) {
+  if (which.any() && extension(path) != ".exr")
+    throw Error(path + ": the " + toString(which) + " layers go into an OpenEXR file beside colour, and a PNG holds "
+                "colour only; write -o OUT.exr");
+}
+
+void writeImage(const std::string& path, const ImageData& image, const PixelLayers* layers, LayerSet which) {
   checkImagePath(path);
+  checkLayersPath(path, which);
   if (extension(path) == ".png")
     writePng(path, image);
   else
-    writeExr(path, image);
+    writeExr(path, image, layers, which);
 }
 
 void writePng(const std::string& path, const ImageData& image) {
@@ -75,17 +82,33 @@ void writePng(const std::string& path, const ImageData& image) {
   });
 }
 
-void writeExr(const std::string& path, const ImageData& image) {
+void writeExr(const std::string& path, const ImageData& image, const PixelLayers* layers, LayerSet which) {
+  if (which.any() && (!layers || layers->width != image.width || layers->height != image.height))
+    throw Error(path + ": the " + toString(which) + " layers were asked for, but the frame drew none");
   writeFileAtomically(path, [&](const std::string& tmp) {
     try {
       Imf::Header header(int(image.width), int(image.height));
       const char* names[4] = {"R", "G", "B", "A"};
       for (const char* n : names) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
+      const char* normalNames[3] = {"N.X", "N.Y", "N.Z"};
+      if (which.depth) header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+      if (which.normal)
+        for (const char* n : normalNames) header.channels().insert(n, Imf::Channel(Imf::FLOAT));
+      if (which.id) header.channels().insert("id", Imf::Channel(Imf::UINT));
       Imf::OutputFile file(tmp.c_str(), header);
       Imf::FrameBuffer fb;
       const std::size_t xStride = 4 * sizeof(float), yStride = xStride * image.width;
       for (int c = 0; c < 4; ++c)
         fb.insert(names[c], Imf::Slice(Imf::FLOAT, (char*)(image.rgba.data() + c), xStride, yStride));
+      if (which.depth)
+        fb.insert("Z", Imf::Slice(Imf::FLOAT, (char*)layers->depth.data(), sizeof(float), sizeof(float) * image.width));
+      if (which.normal)
+        for (int c = 0; c < 3; ++c)
+          fb.insert(normalNames[c], Imf::Slice(Imf::FLOAT, (char*)(layers->normal.data() + c), 3 * sizeof(float),
+                                               3 * sizeof(float) * image.width));
+      if (which.id)
+        fb.insert("id", Imf::Slice(Imf::UINT, (char*)layers->id.data(), sizeof(std::uint32_t),
+                                   sizeof(std::uint32_t) * image.width));
       file.setFrameBuffer(fb);
       file.writePixels(int(image.height));
     } catch (const std::exception& e) {

@@ -7,13 +7,22 @@
 #include <string>
 
 #include "app/headless.h"
+#include "model/layer_names.h"
+#include <psplat/settings.h>
 
 namespace psplat {
 
 // Pick the format from the extension (.png or .exr); throws Error for others or on failure.
-void writeImage(const std::string& path, const ImageData& image);
+// With `which` any, the layers go into the EXR beside colour: Z (float, the expected depth),
+// N.X N.Y N.Z (float, premultiplied) and id (uint, 4294967295 where nothing is drawn); a PNG
+// is refused with a sentence (checkLayersPath).
+void writeImage(const std::string& path, const ImageData& image, const PixelLayers* layers = nullptr,
+                LayerSet which = {});
 void writePng(const std::string& path, const ImageData& image);
-void writeExr(const std::string& path, const ImageData& image);
+void writeExr(const std::string& path, const ImageData& image, const PixelLayers* layers = nullptr,
+              LayerSet which = {});
+// Throws Error unless `path` can hold `which` layers (an .exr), naming the file.
+void checkLayersPath(const std::string& path, LayerSet which);
 
 // Throws Error unless `path` has a supported image extension and its directory exists.
 void checkImagePath(const std::string& path);

@@ -24,22 +24,13 @@
 #include <psplat/scene.h>
 #include <psplat/settings.h>
 
+#include "model/layer_names.h"
+
 namespace psplat {
 
 struct View;
 
 inline constexpr std::uint32_t kNoSplat = 0xffffffffu;
-
-// Which layers an output asks for (--layers depth,normal,id; render.layers).
-struct LayerSet {
-  bool depth = false, normal = false, id = false;
-  bool any() const { return depth || normal || id; }
-  bool operator==(const LayerSet&) const = default;
-};
-// "depth,normal,id", any of them, in any order, each once; throws Error naming `what` (the
-// option or field) and the value for an unknown or repeated name, or an empty list.
-LayerSet parseLayers(const std::string& list, const std::string& what);
-std::string toString(const LayerSet& layers);  // "depth,normal,id" as given to parseLayers
 
 // A splat's layer values, in double (the reference) and rounded once to float32 (the backends).
 double layerDepth(const View& view, const glm::dvec3& position);

@@ -4,6 +4,7 @@ add_library(psplat_model STATIC
   scene.cpp
   ellipsoid.cpp
   view_colour.cpp
+  layer_names.cpp
 )
 # The source root (psplat's internal headers) in the build tree; the public headers
 # (include/psplat/) in both trees: once installed, the prefix's include/ alone (cmake/install.cmake).

@@ -1,3 +1,4 @@
+#include "model/layer_names.h"
 #include "scenes/scene_loader.h"
 
 #include "model/view_colour.h"
@@ -182,12 +183,13 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
   }
   if (root.has("render")) {
     JsonFields f = root.object("render");
-    f.allowOnly({"aa", "composite", "footprint", "backend", "sh_degree"});
+    f.allowOnly({"aa", "composite", "footprint", "backend", "sh_degree", "layers"});
     if (f.has("aa")) scene.aa = parseAAMode(f.string("aa"), f.where("aa"));
     if (f.has("footprint")) scene.footprint = parseFootprintMode(f.string("footprint"), f.where("footprint"));
     if (f.has("composite")) scene.composite = parseComposite(f.string("composite"), f.where("composite"));
     if (f.has("backend")) scene.backend = parseBackend(f.string("backend"), f.where("backend"));
     if (f.has("sh_degree")) scene.maxShDegree = f.count("sh_degree", 3, 0, 3);
+    if (f.has("layers")) scene.layers = toString(parseLayers(f.string("layers"), f.where("layers")));
   }
   if (root.has("splats")) readSplats(root, scene);
   if (root.has("camera")) {

@@ -66,6 +66,15 @@ int runRender(int argc, char** argv) {
   addSceneFlags(command.app(), flags, {"FILE", "image to write, OUT.png or OUT.exr"});
   addEngineFlags(command.app(), format, contextOptions);
   addBinPixelsFlag(command.app(), binPixels);
+  std::string layerList;
+  bool layersGiven = false;
+  addValueOption(command.app(), "--layers", "LIST",
+                 "also write layers into the EXR beside colour: depth (Z), normal (N.X N.Y N.Z), id (id), "
+                 "comma-separated (compute backend)",
+                 [&](const std::string& v) {
+                   layerList = v;
+                   layersGiven = true;
+                 });
   startGroup(command.app(), "Frame sequences");
   addValueOption(command.app(), "--camera-path", "FILE",
                  "render one image per camera of a camera path (psplat view --record writes one); -o is then a "
@@ -85,9 +94,23 @@ int runRender(int argc, char** argv) {
     if (!flags.stats.empty() &&
         (flags.stats.size() < 5 || flags.stats.compare(flags.stats.size() - 5, 5, ".json") != 0))
       throw Error(flags.stats + ": the stats file is JSON; give it a .json name");
+    LayerSet layers;
+    if (layersGiven) layers = parseLayers(layerList, "--layers");
+    checkLayersPath(flags.output, layers);
     const Scene scene = loadSceneWithFlags(flags);
     RenderOptions options = renderOptionsFrom(flags, format);
     options.binPixels = binPixels;
+    if (!layers.any() && !scene.layers.empty()) layers = parseLayers(scene.layers, scene.name + ": render.layers");
+    if (layers.any()) {
+      checkLayersPath(flags.output, layers);
+      if (!cameraPath.empty())
+        throw Error("--layers (" + toString(layers) + ") with --camera-path is not written yet; render each frame "
+                    "with its own psplat render -o FRAME.exr");
+      if (options.backend.value_or(scene.backend) != Backend::Compute)
+        throw Error("--layers (" + toString(layers) + ") needs --backend compute: the raster backend does not draw "
+                    "the depth, normal and id layers yet");
+      options.layers = true;
+    }
 
     std::vector<Camera> cameras;
     if (!cameraPath.empty()) cameras = readCameraPath(cameraPath, scene.camera);  // before the device starts
@@ -96,7 +119,7 @@ int runRender(int argc, char** argv) {
     const RenderResult result = renderScene(*ctx, scene, options);
     noteWorkarounds(result.device, result.stats.workarounds);
     if (reportValidation(*ctx, "render")) return 3;
-    writeImage(flags.output, result.image);
+    writeImage(flags.output, result.image, &result.layers, layers);
     if (!flags.stats.empty()) {
       nlohmann::json stats = {
           {"scene", scene.name},

@@ -96,6 +96,9 @@ struct Scene {
   FootprintMode footprint = FootprintMode::Plane;
   Backend backend = Backend::Raster;
   std::uint32_t maxShDegree = 3;  // the highest degree of view-dependent colour drawn (render.sh_degree)
+  // render.layers as the file gives it ("depth,normal,id", any of them; the loader checks the
+  // names): the layers psplat render writes beside colour into an EXR. Empty: none.
+  std::string layers;
   // Sentences for the user about a scene that loaded but may not show what they expect (an
   // empty classification, a raised threshold). The program prints them; loading still succeeds.
   std::vector<std::string> warnings;

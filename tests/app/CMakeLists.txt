@@ -1,7 +1,7 @@
 # The application: the psplat program's commands, image files, the trade-off, and the viewer.
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
-psplat_add_test(test_cli SOURCES cli_test.cpp LIBS psplat_app PNG::PNG LABELS "fast;device")
+psplat_add_test(test_cli SOURCES cli_test.cpp cli_layers_test.cpp LIBS psplat_app PNG::PNG LABELS "fast;device")
 add_dependencies(test_cli psplat)
 psplat_test_at_vector_width(test_cli 128)
 psplat_add_test(test_frame_sequence SOURCES frame_sequence_test.cpp LIBS psplat_app PNG::PNG LABELS "fast;device")
