@@ -137,13 +137,13 @@ TEST_F(RenderTest, TheComputeBackendRefusesAFrameTheDeviceCannotHoldBeforeAnyBuf
   };
   // The parts: the footprint tables (4096 entries x 2 kernels x 8 bytes), 32 bytes a record, 4
   // an entry (about 1.8 a 2-px splat; 8192, every bin, a splat that covers the image), the
-  // ranges (8 bytes a bin) and the float32 pixels (16 bytes each).
+  // ranges (8 bytes a bin), the float32 pixels (16 bytes each) and the layers' two 32-byte stand-ins.
   const Case cases[] = {
       {makeBenchScene(100000, 2.0, {64, 64}, 6),
        "the compute backend's frame needs 4.1 MB of device memory, 40.7 bytes a splat for its 100,000 splats drawn "
        "(footprint tables 0.1 MB, splat set-up buffer 3.2 MB, bin lists 0.7 MB, compute pixels 0.1 MB)"},
       {makeBenchScene(50, 600.0, {256, 256}, 7),
-       "the compute backend's frame needs 2.8 MB of device memory, 56490.2 bytes a splat for its 50 splats drawn "
+       "the compute backend's frame needs 2.8 MB of device memory, 56491.5 bytes a splat for its 50 splats drawn "
        "(footprint tables 0.1 MB, bin ranges 0.1 MB, bin lists 1.6 MB, compute pixels 1.0 MB)"},
   };
   for (const Case& c : cases) {
