@@ -182,7 +182,9 @@ std::string bmp(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
 }
 
 // The first bytes of a WebP file: psplat tells the format from them.
-const std::string kWebp = std::string("RIFF\x1a\0\0\0WEBPVP8L\x0d\0\0\0\x2f\0\0\0\x10\x07\x10\x11\x11\x88\x88\xfe\x07\0", 38);
+// (34 bytes: the RIFF header's size field, 26, counts what follows its first 8.)
+const char kWebpBytes[] = "RIFF\x1a\0\0\0WEBPVP8L\x0d\0\0\0\x2f\0\0\0\x10\x07\x10\x11\x11\x88\x88\xfe\x07\0";
+const std::string kWebp(kWebpBytes, sizeof kWebpBytes - 1);
 
 // A triangle whose material has base colour (0.2, 0.4, 0.6) and texture 0, image 0 being `image`.
 json texturedTriangle(const json& image) {
