@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/layers.h"
+#include "tests/common/axis_scenes.h"
 #include "engine_fixture.h"
 #include "reference/ground_truth.h"
 #include "tests/common/random_scenes.h"
@@ -28,33 +29,21 @@ class ComputeLayers : public RenderTest {
   }
 };
 
-// Eye at the origin down +z, 5 x 5 pixels: pixel (2, 2)'s centre lies on the view axis.
-Scene axisScene(std::vector<Splat> splats) {
-  Scene scene;
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.up = {0, -1, 0};
-  scene.camera.fovYDeg = 90.0;
-  scene.image = {5, 5};
-  scene.kernel = {KernelType::Gaussian, 6.0};
-  scene.aa = AAMode::None;  // every splat's alpha its own at every depth
-  scene.splats = std::move(splats);
+// The axis scene (tests/common/axis_scenes.h) with a kernel of 6 and no anti-aliasing: every
+// splat's alpha its own at every depth.
+Scene layerScene(std::vector<Splat> splats) {
+  Scene scene = test::axisScene(std::move(splats), 6.0);
+  scene.aa = AAMode::None;
   return scene;
 }
 
-Splat at(double z, float alpha, glm::vec3 normal = glm::vec3(0.0f)) {
-  Splat s;
-  s.position = {0, 0, z};
-  s.alpha = alpha;
-  s.normal = normal;
-  return s;
-}
+Splat at(double z, float alpha, glm::vec3 normal = glm::vec3(0.0f)) { return test::axisSplat(z, alpha, normal); }
 
 constexpr std::size_t kCentre = 2 * 5 + 2;
 
 TEST_F(ComputeLayers, OneOpaqueSplatGivesItsDepthIdAndNormal) {
   for (Composite composite : {Composite::Over, Composite::Under, Composite::Xray}) {
-    const RenderResult r = withLayers(axisScene({at(10.0, 1.0f, {0, 0, 1})}), composite);
+    const RenderResult r = withLayers(layerScene({at(10.0, 1.0f, {0, 0, 1})}), composite);
     ASSERT_EQ(r.layers.depth.size(), 25u);
     const float a = r.image.rgba[kCentre * 4 + 3];
     ASSERT_GT(a, 0.9f) << toString(composite);
@@ -77,12 +66,12 @@ TEST_F(ComputeLayers, TwoSplatsOnOneRayWeighDepthAndChooseTheLargerContribution)
   // On the axis each splat's alpha is its peak: the front one (index 1) 0.75 at depth 8, the
   // back one 0.5 at depth 12 behind transmittance 0.25. Under and over agree; a tie goes to the nearer.
   for (Composite composite : {Composite::Over, Composite::Under}) {
-    const RenderResult r = withLayers(axisScene({at(12.0, 0.5f), at(8.0, 0.75f)}), composite);
+    const RenderResult r = withLayers(layerScene({at(12.0, 0.5f), at(8.0, 0.75f)}), composite);
     EXPECT_NEAR(r.layers.depth[kCentre], (8.0 * 0.75 + 12.0 * 0.125) / 0.875, 1e-5) << toString(composite);
     EXPECT_EQ(r.layers.id[kCentre], 1u) << toString(composite);
-    const RenderResult back = withLayers(axisScene({at(12.0, 1.0f), at(8.0, 0.25f)}), composite);
+    const RenderResult back = withLayers(layerScene({at(12.0, 1.0f), at(8.0, 0.25f)}), composite);
     EXPECT_EQ(back.layers.id[kCentre], 0u) << toString(composite);
-    const RenderResult tie = withLayers(axisScene({at(12.0, 1.0f), at(8.0, 0.5f)}), composite);
+    const RenderResult tie = withLayers(layerScene({at(12.0, 1.0f), at(8.0, 0.5f)}), composite);
     EXPECT_EQ(tie.layers.id[kCentre], 1u) << toString(composite);
   }
 }
@@ -145,7 +134,7 @@ TEST_F(ComputeLayers, TheRasterBackendRefusesLayersWithASentence) {
   options.backend = Backend::Raster;
   options.layers = true;
   try {
-    render(axisScene({at(10.0, 1.0f)}), options);
+    render(layerScene({at(10.0, 1.0f)}), options);
     FAIL() << "the raster backend drew layers";
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),

@@ -4,31 +4,15 @@
 #include <gtest/gtest.h>
 
 #include "core/layers.h"
+#include "tests/common/axis_scenes.h"
 #include "reference/ground_truth.h"
 
 namespace psplat::ref {
 namespace {
 
-// Eye at the origin looking down +z, 5 x 5 pixels: pixel (2, 2)'s centre lies on the view axis.
-Scene axisScene(std::vector<Splat> splats) {
-  Scene scene;
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.up = {0, -1, 0};
-  scene.camera.fovYDeg = 90.0;
-  scene.image = {5, 5};
-  scene.kernel = {KernelType::Gaussian, 1.0};
-  scene.splats = std::move(splats);
-  return scene;
-}
+Scene axisScene(std::vector<Splat> splats) { return test::axisScene(std::move(splats)); }
 
-Splat at(double z, float alpha, glm::vec3 normal = glm::vec3(0.0f)) {
-  Splat s;
-  s.position = {0, 0, z};
-  s.alpha = alpha;
-  s.normal = normal;
-  return s;
-}
+Splat at(double z, float alpha, glm::vec3 normal = glm::vec3(0.0f)) { return test::axisSplat(z, alpha, normal); }
 
 GroundTruth layersOf(const Scene& scene, int samples = 1) {
   GroundTruthOptions options;
