@@ -3,7 +3,7 @@
 //
 // Each kernel blends one fragment into a pixel's four stored codes. It has a fast path for the
 // common case and hands anything else (non-finite values, negative sources or stored values,
-// terms too far apart, the `under` operator, fixed-point channels) to BlendUnit::blendChannel,
+// terms too far apart, fixed-point channels) to BlendUnit::blendChannel,
 // the general path, channel by channel:
 //   exact     S*Fs + D*Fd is formed exactly in a 128-bit integer window when its terms span at
 //             most 125 bits (BlendUnit uses a 768-bit ExactSum for every blend), and rounded by

@@ -1,5 +1,5 @@
-// The exact policy's specialised kernel (BlendUnit::blendExact for every operator but `under`),
-// unorm and minifloat channels in any mix: S*Fs + D*Fd formed exactly in a 128-bit window when
+// The exact policy's specialised kernel (BlendUnit::blendExact for every operator), unorm and
+// minifloat channels in any mix: S*Fs + D*Fd formed exactly in a 128-bit window when
 // its terms span at most 125 bits (BlendUnit uses a 768-bit ExactSum for every blend), or
 // decided from a double close enough, and rounded as roundMagnitude rounds. blend_kernels.h
 // says how the kernels are chosen and checked.
@@ -20,8 +20,9 @@
 
 namespace psplat::hw::kernels {
 
-// The exact policy (BlendUnit::blendExact) for every operator but `under`, with unorm and
-// minifloat channels in any mix.
+// The exact policy (BlendUnit::blendExact) for every operator, with unorm and minifloat channels
+// in any mix. `under` (front to back: S*(1 - Da) + D) decides from a double or hands the channel
+// to the exact path; it has no 128-bit window of its own.
 template <BlendOperator Op>
 class ExactBlender {
  public:
@@ -33,7 +34,6 @@ class ExactBlender {
       k.kind = f.family == FormatFamily::Unorm       ? Kind::Unorm
                : f.family == FormatFamily::Minifloat ? Kind::Minifloat
                                                      : Kind::General;
-      if (Op == BlendOperator::Under) k.kind = Kind::General;
       k.format = f;
       k.max = f.codeMask();
       k.scale = f.codeScale();
@@ -76,6 +76,7 @@ class ExactBlender {
     const bool alphaFinite =
         std::isfinite(sa) && (!alphaMinifloat_ || ((da >> ka.mantissaBits) & ka.exponentMask) != ka.exponentMask);
     bool changed = false;
+    [[maybe_unused]] const Under under = Op == BlendOperator::Under && alphaFinite ? underFactor(da) : Under{};
     // Each computed channel reads only its own stored code and the alpha read above.
     for (int i = 0; i < plan_.count; ++i) {
       const int c = plan_.computed[i];
@@ -85,8 +86,12 @@ class ExactBlender {
       std::uint32_t result = 0;
       bool done = false, normal = false;
       if (alphaFinite && std::isfinite(src[c])) [[likely]] {
-        if (k.kind == Kind::Unorm) done = blendUnorm(k, c, src[c], sa, d, channelKey, result), normal = true;
-        else if (k.kind == Kind::Minifloat) done = blendMinifloat(k, c, src[c], sa, d, channelKey, result, normal);
+        if constexpr (Op == BlendOperator::Under) {
+          done = under.fast && blendUnder(k, src[c], d, under, result, normal);
+        } else {
+          if (k.kind == Kind::Unorm) done = blendUnorm(k, c, src[c], sa, d, channelKey, result), normal = true;
+          else if (k.kind == Kind::Minifloat) done = blendMinifloat(k, c, src[c], sa, d, channelKey, result, normal);
+        }
       }
       if (!done) [[unlikely]] result = unit_.blendChannel(c, src[c], sa, d, da, channelKey);
       normalOnly = normalOnly && normal;
@@ -208,35 +213,7 @@ class ExactBlender {
                                    : double(dm) * pow2(de);
       const double y = (srcAlpha ? double(s) * double(sa) : double(s)) +
                        (oneMinusSrcAlpha ? stored * (1.0 - double(sa)) : stored);
-      if (y == 0.0) {
-        result = 0;
-        normal = true;
-        return true;
-      }
-      const std::uint64_t bits = std::bit_cast<std::uint64_t>(y);
-      const int leading = int(bits >> 52) - 1023;
-      if (leading >= 1 - k.bias) [[likely]] {
-        // A normal result: round y's own bit pattern to M mantissa bits (a carry runs into the
-        // exponent), when the bits it drops are more than 8 units from half of M's unit (so x
-        // rounds the same way; a y in another binade than x lies within 4 units of the edge,
-        // where both round to the edge). Then the double's exponent bias becomes the format's.
-        const std::uint64_t dropped = bits & ((std::uint64_t(1) << k.drop) - 1), half = std::uint64_t(1) << (k.drop - 1);
-        const std::uint64_t distance = dropped > half ? dropped - half : half - dropped;
-        if (distance > 8) [[likely]] {
-          const std::uint64_t code = ((bits + half) >> k.drop) - k.codeOffset;
-          normal = code <= k.maxFinite;
-          result = normal ? std::uint32_t(code) : k.overflow;
-          return true;
-        }
-      }
-      const int emin = 1 - k.bias;
-      const bool below = leading < emin;
-      const int quantum = below ? k.belowQuantum : leading - k.mantissaBits;
-      std::uint64_t n;
-      if (nearestFromApproximation(y * pow2(-quantum), n)) {
-        result = minifloatCode(k, below, leading, n);
-        return true;
-      }
+      if (roundApproximation(k, y, result, normal)) return true;
     }
     // The terms S*Fs (below 2^48 or 2^24 times 2^se), D (below 2^24 times 2^de) and -D*Sa (at
     // most D, at 2^(de + A.e)), summed exactly from the lowest exponent when they span at most
@@ -330,6 +307,102 @@ class ExactBlender {
       n = 0;  // mag < 2^63: below half the quantum
     }
     return minifloatCode(k, below, leading, n);
+  }
+
+  // A minifloat's nearest-even code for y, a double within 2^-51 y of the exact value x >= 0 (4
+  // units in y's last place), when y tells which way x rounds; else false (the exact path decides).
+  [[gnu::always_inline]] static bool roundApproximation(const Channel& k, double y, std::uint32_t& result,
+                                                        bool& normal) {
+    if (y == 0.0) {
+      result = 0;
+      normal = true;
+      return true;
+    }
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(y);
+    const int leading = int(bits >> 52) - 1023;
+    if (leading >= 1 - k.bias) [[likely]] {
+      // A normal result: round y's own bit pattern to M mantissa bits (a carry runs into the
+      // exponent), when the bits it drops are more than 8 units from half of M's unit (so x
+      // rounds the same way; a y in another binade than x lies within 4 units of the edge,
+      // where both round to the edge). Then the double's exponent bias becomes the format's.
+      const std::uint64_t dropped = bits & ((std::uint64_t(1) << k.drop) - 1), half = std::uint64_t(1) << (k.drop - 1);
+      const std::uint64_t distance = dropped > half ? dropped - half : half - dropped;
+      if (distance > 8) [[likely]] {
+        const std::uint64_t code = ((bits + half) >> k.drop) - k.codeOffset;
+        normal = code <= k.maxFinite;
+        result = normal ? std::uint32_t(code) : k.overflow;
+        return true;
+      }
+    }
+    const int emin = 1 - k.bias;
+    const bool below = leading < emin;
+    const int quantum = below ? k.belowQuantum : leading - k.mantissaBits;
+    std::uint64_t n;
+    if (!nearestFromApproximation(y * pow2(-quantum), n)) return false;
+    result = minifloatCode(k, below, leading, n);
+    return true;
+  }
+
+  // `under`'s source factor 1 - Da for the stored alpha code da, once per fragment: for a unorm
+  // alpha (Ma - da) / Ma, its numerator exact; for a minifloat alpha in [0, 1], 1 - Da. `fast` is
+  // false where the exact path must decide (nearest even not the rounding, a fixed-point alpha, a
+  // negative or Inf/NaN stored alpha, one above 1).
+  struct Under {
+    bool fast = false;
+    double factor = 0.0;     // 1 - Da, within one rounding
+    double numerator = -1.0; // a unorm alpha: Ma - da, exactly; else -1
+    std::uint32_t alphaMax = 0;
+  };
+  Under underFactor(std::uint32_t da) const {
+    const Channel& ka = channels_[3];
+    Under u;
+    if (!ka.nearestEven) return u;
+    if (ka.kind == Kind::Unorm) {
+      u.numerator = double(ka.max - da);
+      u.factor = u.numerator / double(ka.max);
+      u.alphaMax = ka.max;
+      u.fast = true;
+    } else if (ka.kind == Kind::Minifloat) {
+      const std::uint32_t biased = (da >> ka.mantissaBits) & ka.exponentMask;
+      if (biased == ka.exponentMask || (da & ka.signBit)) return u;
+      const double value = storedValue(ka, da);
+      if (!(value <= 1.0)) return u;
+      u.factor = 1.0 - value;
+      u.fast = true;
+    }
+    return u;
+  }
+
+  // A minifloat's finite, non-negative stored code as a double, exactly.
+  static double storedValue(const Channel& k, std::uint32_t d) {
+    const std::uint32_t biased = (d >> k.mantissaBits) & k.exponentMask;
+    if (biased) return std::bit_cast<double>((std::uint64_t(d) << k.drop) + k.doubleOffset);
+    return k.subnormals ? double(d & ((std::uint32_t(1) << k.mantissaBits) - 1)) * pow2(1 - k.bias - k.mantissaBits)
+                        : 0.0;
+  }
+
+  // `under` (S*(1 - Da) + D) in channel k, nearest even, from a double y: every term is
+  // non-negative and y takes at most four roundings of 2^-53 (1 - Da; S*M, a 32-bit unorm's;
+  // the product; the sum), so it lies within 2^-51 y of the exact value, as for `over`. A
+  // unorm source is clamped to [0, 1]; a negative minifloat source, a negative or Inf/NaN stored
+  // value and every other format go to the exact path.
+  [[gnu::always_inline]] bool blendUnder(const Channel& k, float s, std::uint32_t d, const Under& u,
+                                         std::uint32_t& result, bool& normal) const {
+    if (!k.nearestEven) return false;
+    if (k.kind == Kind::Unorm) {
+      const double clamped = std::clamp(double(s), 0.0, 1.0);
+      const double source = u.numerator >= 0.0 && k.max == u.alphaMax ? clamped * u.numerator
+                                                                        : clamped * double(k.max) * u.factor;
+      std::uint64_t n;
+      if (!nearestFromApproximation(source + double(d), n)) return false;
+      result = n > k.max ? k.max : std::uint32_t(n);
+      normal = true;
+      return true;
+    }
+    if (k.kind != Kind::Minifloat || (std::signbit(s) && s != 0.0f)) return false;
+    const std::uint32_t biased = (d >> k.mantissaBits) & k.exponentMask;
+    if (biased == k.exponentMask || (d & k.signBit)) return false;
+    return roundApproximation(k, double(s) * u.factor + storedValue(k, d), result, normal);
   }
 
   // The code of n quanta: below the normal range a subnormal (or, flushed, the smallest normal

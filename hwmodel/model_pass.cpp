@@ -115,6 +115,7 @@ std::size_t withBlender(const BlendUnit& unit, const kernels::ChannelPlan& plan,
     if (unit.op() == Op::OverPremultiplied) return f(kernels::ExactBlender<Op::OverPremultiplied>(unit, plan));
     if (unit.op() == Op::Additive) return f(kernels::ExactBlender<Op::Additive>(unit, plan));
     if (unit.op() == Op::OverStraight) return f(kernels::ExactBlender<Op::OverStraight>(unit, plan));
+    if (unit.op() == Op::Under) return f(kernels::ExactBlender<Op::Under>(unit, plan));
   }
   return f(kernels::GeneralBlender(unit, plan));
 }

@@ -1,6 +1,6 @@
 // The specialised blend kernels (hwmodel/blend_kernels.h) against BlendUnit::blend, the general
 // path, fragment by fragment: every code and every "changed" answer must agree, for every
-// operator each kernel serves, unorm formats of 1 to 32 bits, minifloats with and without
+// operator each kernel serves (`under` included), unorm formats of 1 to 32 bits, minifloats with and without
 // subnormals and saturation, mixed colour and alpha formats, every rounding mode, and sources,
 // alphas and stored codes drawn to reach the edges: 0, 1, -0, values above 1 and below 0, alphas
 // down to 1e-12, Inf and NaN, stored Inf and NaN. The fast suite draws a few hundred fragments
@@ -139,6 +139,8 @@ TEST(PSPLAT_KERNELS_SUITE, ExactMatchesTheGeneralPathForEveryOperatorFormatAndRo
           BlendUnit(Op::Additive, ArithmeticPolicy::Exact, formats, rounding), seed++);
       compareWithGeneral<kernels::ExactBlender<Op::OverStraight>>(
           BlendUnit(Op::OverStraight, ArithmeticPolicy::Exact, formats, rounding), seed++);
+      compareWithGeneral<kernels::ExactBlender<Op::Under>>(
+          BlendUnit(Op::Under, ArithmeticPolicy::Exact, formats, rounding), seed++);
       if (HasFatalFailure()) return;
     }
 }
