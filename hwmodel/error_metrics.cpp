@@ -28,6 +28,14 @@ ErrorMetrics measureError(const std::vector<double>& model, const std::vector<do
   return m;
 }
 
+ErrorMetrics stoppedError(double stoppedAtLsb8) {
+  ErrorMetrics m;
+  m.maxAbsError = stoppedAtLsb8 / 255.0;
+  m.rmsError = m.psnrDb = std::numeric_limits<double>::quiet_NaN();
+  m.partial = true;
+  return m;
+}
+
 void writeErrorExr(const std::string& path, const SimulationResult& r) {
   std::vector<float> error(r.model.size());
   for (std::size_t i = 0; i < error.size(); ++i) error[i] = float(r.model[i] - r.reference[i]);

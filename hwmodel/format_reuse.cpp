@@ -1,6 +1,7 @@
 // PreparedSimulation::measure: one format after another, reusing an earlier run where a
 // minifloat differs from its format only in having more exponent bits.
 #include <algorithm>
+#include <cmath>
 
 #include "hwmodel/error_metrics.h"
 #include "hwmodel/exact_blender.h"
@@ -39,7 +40,9 @@ std::uint32_t widen(std::uint32_t code, const NumberFormat& from, const NumberFo
 // step by step from the same start (zero): the pixel's values, and whether each fragment changed
 // its code, are the earlier run's. Only the other pixels are blended again; the codes of the
 // reused ones are the earlier codes with the exponent rebiased.
-ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
+ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) { return measure(formats, INFINITY); }
+
+ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats, double stopAboveLsb8) {
   State& s = *state_;
   SplatUnitConfig config = s.config;
   config.formats = formats;
@@ -55,9 +58,11 @@ ErrorMetrics PreparedSimulation::measure(const ChannelFormats& formats) {
                        (s.op == BlendOperator::OverPremultiplied || s.op == BlendOperator::Additive ||
                         s.op == BlendOperator::OverStraight);
   if (!tracked) {
+    if (std::isfinite(stopAboveLsb8)) config.stopReference = &s.reference, config.stopAboveLsb8 = stopAboveLsb8;
     sim::runModel(s.p, s.list, s.facts, blend, config, pool, config.reference ? &s.referenceChanged : nullptr,
                   s.fragments.empty() ? nullptr : &s.fragments, result);
-    return measureError(result.model, s.reference, result.vanished.size());
+    return result.stopped ? stoppedError(result.stoppedAtLsb8)
+                          : measureError(result.model, s.reference, result.vanished.size());
   }
 
   // An earlier run this one can reuse: equal formats but for more exponent bits here.

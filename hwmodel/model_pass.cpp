@@ -3,6 +3,7 @@
 // operator and formats call for; and the same pass split in two, the fragments shaded once and
 // blended for each format.
 #include <algorithm>
+#include <cmath>
 
 #include "hwmodel/blend_kernels.h"
 #include "hwmodel/simulation.h"
@@ -130,14 +131,42 @@ std::size_t withGate(const Blender& inner, EtState* et, MergeState* merge, const
 
 }  // namespace
 
+TileStop::TileStop(const Preparation& p, const SplatUnitConfig& config)
+    : p_(p), formats_(config.formats), reference_(config.merge.enabled() ? nullptr : config.stopReference),
+      bound_(config.stopAboveLsb8) {}
+
+// The tile's largest error as ErrorMetrics::maxErrorLsb8 reads it (a NaN is the largest).
+void TileStop::check(std::uint32_t tile, const std::uint32_t* codes) {
+  if (!reference_) return;
+  const TileRect t = tileRect(p_, tile);
+  const double* reference = reference_->data();
+  double worst = 0.0;
+  for (std::int64_t y = t.y0; y <= t.y1; ++y)
+    for (std::int64_t x = t.x0; x <= t.x1; ++x)
+      for (int c = 0; c < 4; ++c) {
+        const std::size_t i = (std::size_t(y) * p_.width + std::size_t(x)) * 4 + std::size_t(c);
+        const double d = std::abs(formats_[c].decode(codes[i]) - reference[i]) * 255.0;
+        worst = std::isnan(d) ? INFINITY : std::max(worst, d);
+      }
+  double seen = worst_.load(std::memory_order_relaxed);
+  while (worst > seen && !worst_.compare_exchange_weak(seen, worst, std::memory_order_relaxed)) {
+  }
+  if (!(worst <= bound_)) stopped_.store(true, std::memory_order_relaxed);
+}
+
 // The model's pass: every fragment of every touched tile, shaded and blended.
 std::size_t drawModel(const Preparation& p, const BlendUnit& unit, const kernels::ChannelPlan& plan,
                       const SplatUnitConfig& config, TilePool& pool, std::uint32_t* codes,
-                      std::atomic<std::uint8_t>* changed, EtState* et, MergeState* merge) {
+                      std::atomic<std::uint8_t>* changed, EtState* et, MergeState* merge, TileStop* stop) {
   return withBlender(unit, plan, config, [&](const auto& kernel) {
     return withGate(kernel, et, merge, unit, [&](const auto& blend) {
     return withShader(p, [&](const auto& shade) {
-      return pool.run([&](std::uint32_t tile) { return drawModelTile(p, tile, shade, blend, codes, changed); });
+      return pool.run([&](std::uint32_t tile) -> std::size_t {
+        if (stop && stop->stopped()) return 0;
+        const std::size_t fragments = drawModelTile(p, tile, shade, blend, codes, changed);
+        if (stop) stop->check(tile, codes);
+        return fragments;
+      });
     });
     });
   });
@@ -167,10 +196,11 @@ std::vector<TileFragments> shadeFragments(const Preparation& p, TilePool& pool) 
 std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragments>& cache, const BlendUnit& unit,
                             const kernels::ChannelPlan& plan, const SplatUnitConfig& config, TilePool& pool,
                             std::uint32_t* codes, std::atomic<std::uint8_t>* changed, EtState* et,
-                            MergeState* merge) {
+                            MergeState* merge, TileStop* stop) {
   return withBlender(unit, plan, config, [&](const auto& kernel) {
     return withGate(kernel, et, merge, unit, [&](const auto& blend) {
-    return pool.run([&](std::uint32_t tile) {
+    return pool.run([&](std::uint32_t tile) -> std::size_t {
+      if (stop && stop->stopped()) return 0;
       const TileFragments& t = cache[tile];
       const std::vector<std::uint32_t>& splats = p.modelSplats(tile);
       std::uint32_t begin = 0;
@@ -186,6 +216,7 @@ std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragment
         begin = end;
         if (modelChanged && !changed[n].load(std::memory_order_relaxed)) changed[n].store(1, std::memory_order_relaxed);
       }
+      if (stop) stop->check(tile, codes);
       return t.fragments.size();
     });
     });

@@ -124,17 +124,39 @@ std::vector<TileFragments> shadeFragments(const Preparation& p, TilePool& pool);
 
 using Flags = std::vector<std::atomic<std::uint8_t>>;
 
+// SplatUnitConfig::stopReference for one pass: each tile's pixels, once drawn, against the
+// reference; past the bound, tiles not yet begun are skipped.
+class TileStop {
+ public:
+  TileStop(const Preparation& p, const SplatUnitConfig& config);
+  bool enabled() const { return reference_ != nullptr; }
+  bool stopped() const { return stopped_.load(std::memory_order_relaxed); }
+  // The largest error of the tiles checked, in steps of an 8-bit output: once stopped, a lower
+  // bound of the whole image's, past the bound.
+  double worstLsb8() const { return worst_.load(std::memory_order_relaxed); }
+  void check(std::uint32_t tile, const std::uint32_t* codes);
+
+ private:
+  const Preparation& p_;
+  const ChannelFormats& formats_;
+  const std::vector<double>* reference_;
+  double bound_;  // in steps of an 8-bit output
+  std::atomic<bool> stopped_{false};
+  std::atomic<double> worst_{0.0};
+};
+
 // The model's pass: every fragment of every touched tile, shaded and blended into `codes`;
 // changed[n] is set when splat n changed a code. Returns the fragments blended. With `et`, every
 // fragment passes early termination's test and `merge` (when given) first (et_state.h).
 std::size_t drawModel(const Preparation& p, const BlendUnit& unit, const kernels::ChannelPlan& plan,
                       const SplatUnitConfig& config, TilePool& pool, std::uint32_t* codes,
-                      std::atomic<std::uint8_t>* changed, EtState* et = nullptr, MergeState* merge = nullptr);
+                      std::atomic<std::uint8_t>* changed, EtState* et = nullptr, MergeState* merge = nullptr,
+                      TileStop* stop = nullptr);
 // The same over fragments shadeFragments shaded.
 std::size_t drawModelCached(const Preparation& p, const std::vector<TileFragments>& cache, const BlendUnit& unit,
                             const kernels::ChannelPlan& plan, const SplatUnitConfig& config, TilePool& pool,
                             std::uint32_t* codes, std::atomic<std::uint8_t>* changed, EtState* et = nullptr,
-                            MergeState* merge = nullptr);
+                            MergeState* merge = nullptr, TileStop* stop = nullptr);
 
 // The float64 reference's pass.
 std::size_t drawReference(const Preparation& p, const DrawList& list, BlendOperator op, TilePool& pool, double* image,

@@ -26,11 +26,16 @@ void runModel(const Preparation& p, const DrawList& list, const ColorFacts& fact
   if (config.merge.enabled()) merge.emplace(p.width, p.height, config.merge, unit.op(), config.formats, config.rounding);
   EtState* gate = et ? &*et : nullptr;
   MergeState* merging = merge ? &*merge : nullptr;
+  TileStop stop(p, config);
+  TileStop* stopping = stop.enabled() ? &stop : nullptr;
   if (config.model && cache)
-    result.modelFragments =
-        drawModelCached(p, *cache, unit, plan, config, pool, result.codes.data(), modelChanged.data(), gate, merging);
+    result.modelFragments = drawModelCached(p, *cache, unit, plan, config, pool, result.codes.data(),
+                                            modelChanged.data(), gate, merging, stopping);
   else if (config.model)
-    result.modelFragments = drawModel(p, unit, plan, config, pool, result.codes.data(), modelChanged.data(), gate, merging);
+    result.modelFragments =
+        drawModel(p, unit, plan, config, pool, result.codes.data(), modelChanged.data(), gate, merging, stopping);
+  result.stopped = stop.stopped();
+  result.stoppedAtLsb8 = result.stopped ? stop.worstLsb8() : 0.0;
   result.et.fragmentsBlended = result.modelFragments;
   if (et) result.et = et->counts(), result.modelFragments = result.et.fragmentsBlended;
   if (merge && config.model) {

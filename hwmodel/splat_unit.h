@@ -56,6 +56,13 @@ struct SplatUnitConfig {
   std::size_t fragmentCacheBytes = std::size_t(256) << 20;
   // Called now and then from a worker thread with (tiles done, tiles in all).
   std::function<void(std::size_t, std::size_t)> progress;
+  // A trial that asks only whether the model stays within `stopAboveLsb8` (a largest error in
+  // steps of an 8-bit output, as ErrorMetrics::maxErrorLsb8 reads it) of `stopReference` (4 values per pixel, as the reference's):
+  // the model's pass checks each tile when it is drawn and skips the tiles not yet begun once
+  // one is past the bound; SimulationResult::stopped says so. Merging (whose values are final
+  // only after the last tile) never stops. nullptr: every tile is drawn.
+  const std::vector<double>* stopReference = nullptr;
+  double stopAboveLsb8 = 0.0;
 };
 
 // The frame as the GPU's stages see it: push constants and the float32 frame built from them.
@@ -112,6 +119,12 @@ struct SimulationResult {
   std::vector<std::uint32_t> vanished;
   std::vector<double> vanishedDepthOverK;
   double k = 0.0;
+  // The model's pass stopped at a tile past SplatUnitConfig::stopAboveLsb8: the image and the
+  // counts hold only the tiles drawn (the others are 0, so an error measured on the image means
+  // nothing), and stoppedAtLsb8 is the largest error of the tiles checked, a lower bound of the
+  // whole image's.
+  bool stopped = false;
+  double stoppedAtLsb8 = 0.0;
 };
 
 // Throws Error when the configuration is impossible (the blend unit's policy and formats).
@@ -132,6 +145,11 @@ class PreparedSimulation {
   // measureError(run(formats)), without building the result: buffers are reused from call to
   // call (so calls must not overlap).
   ErrorMetrics measure(const ChannelFormats& formats);
+  // measure(formats), stopping at the first tile whose error against the reference exceeds
+  // `stopAboveLsb8` steps of an 8-bit output (SplatUnitConfig::stopReference; ErrorMetrics::
+  // partial then says so). Where the formats reuse an earlier run (format_reuse.cpp), every
+  // tile is drawn.
+  ErrorMetrics measure(const ChannelFormats& formats, double stopAboveLsb8);
 
  private:
   struct State;

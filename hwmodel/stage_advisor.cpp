@@ -73,21 +73,26 @@ class Trials {
     return *defaultsError_;
   }
 
-  // Run `config` and measure it against the reference.
-  ErrorMetrics measure(const SplatUnitConfig& config, EtCounts* et = nullptr) {
+  // Run `config` and measure it against the reference; `stoppable`: a pass-or-fail trial, which
+  // stops at the first tile past the tolerance (its error is then partial, a lower bound).
+  ErrorMetrics measure(SplatUnitConfig config, EtCounts* et = nullptr, bool stoppable = false) {
+    if (stoppable) config.stopReference = &reference_, config.stopAboveLsb8 = tolerance_;
     const SimulationResult r = simulate(list_, kernel_, op_, config);
     ++out_.modelRuns;
     if (et) *et = r.et;
-    return measureError(r.model, reference_, 0);
+    out_.stoppedEarly += r.stopped;
+    return r.stopped ? stoppedError(r.stoppedAtLsb8) : measureError(r.model, reference_, 0);
   }
 
-  // Try candidate `c` on the defaults, noting the trial in `advice`.
+  // Try candidate `c` on the defaults, noting the trial in `advice`; a trial that needs only its
+  // verdict stops at the first tile past the tolerance, one that must count its fragments (`et`)
+  // draws every tile.
   StageTrial run(StageAdvice& advice, const Candidate& c, EtCounts* et = nullptr) {
     if (progress_) progress_(advice.stage + " " + c.value);
     SplatUnitConfig config = defaults_;
     c.apply(config);
-    StageTrial t{c.value, c.bits, measure(config, et), false};
-    t.withinTolerance = t.error.maxErrorLsb8() <= tolerance_;
+    StageTrial t{c.value, c.bits, measure(config, et, et == nullptr), false};
+    t.withinTolerance = !t.error.partial && t.error.maxErrorLsb8() <= tolerance_;
     advice.trials.push_back(t);
     return t;
   }
@@ -257,8 +262,9 @@ Search accumStage(Trials& t, StageAdvice& a, StagesAdvice& out) {
     auto trial = [&](std::size_t i) {
       const NumberFormat& f = formats[i];
       if (t.progress()) t.progress()("accum " + f.name());
-      StageTrial r{f.name(), f.bits(), prepared.measure({f, f, f, f}), false};
-      r.withinTolerance = r.error.maxErrorLsb8() <= t.tolerance();
+      StageTrial r{f.name(), f.bits(), prepared.measure({f, f, f, f}, t.tolerance()), false};
+      r.withinTolerance = !r.error.partial && r.error.maxErrorLsb8() <= t.tolerance();
+      out.stoppedEarly += r.error.partial;
       a.trials.push_back(r);
       ++out.accumFormats;
       s.errors[i] = r.error;
@@ -333,9 +339,13 @@ StagesAdvice adviseStages(const DrawList& list, KernelType kernel, BlendOperator
   for (int round = 0;; ++round) {
     out.combined = combine();
     if (progress) progress("every answer together");
-    out.combinedError = t.measure(out.combined);
-    out.combinedWithin = out.combinedError.maxErrorLsb8() <= toleranceLsb8;
-    if (out.combinedWithin || round == kMaxTightenings) break;
+    out.combinedError = t.measure(out.combined, nullptr, true);
+    out.combinedWithin = !out.combinedError.partial && out.combinedError.maxErrorLsb8() <= toleranceLsb8;
+    if (out.combinedWithin) break;
+    if (round == kMaxTightenings) {
+      out.combinedError = t.measure(out.combined);  // the error reported: the whole image's
+      break;
+    }
     // The worst stage that has a next value: its error alone, known or (not tried) assumed half
     // of the value before's.
     std::ptrdiff_t worst = -1;
@@ -347,7 +357,10 @@ StagesAdvice adviseStages(const DrawList& list, KernelType kernel, BlendOperator
       const double e = it != s.errors.end() ? it->second.maxErrorLsb8() : 0.0;
       if (e > worstError) worstError = e, worst = std::ptrdiff_t(i);
     }
-    if (worst < 0) break;
+    if (worst < 0) {
+      out.combinedError = t.measure(out.combined);
+      break;
+    }
     Search& s = searches[std::size_t(worst)];
     const StageAdvice& a = out.stages[std::size_t(worst)];
     const std::string before = s.cands[s.index].value;

@@ -14,7 +14,9 @@
 //   no pixel's transmittance falls below the threshold (nothing becomes opaque);
 // - accum: advise()'s sweep (hwmodel/advisor.h), with the other stages at their defaults.
 // The search is a bisection over each family's values, which assumes the error does not grow as
-// bits are added; the float64 reference is drawn once and every trial runs the model alone.
+// bits are added; the float64 reference is drawn once and every trial runs the model alone, and a
+// trial that needs only its verdict stops at the first tile past the tolerance (its error is then
+// ErrorMetrics::partial, a lower bound).
 // Then the answers are checked together; while the combination exceeds the tolerance, the stage
 // whose error alone is largest is tightened by one step (its next value) and the check repeated,
 // at most kMaxTightenings times.
@@ -61,6 +63,7 @@ struct StagesAdvice {
   std::vector<std::string> tightened;  // "sort_key_bits 12 -> 13", in order; the stages keep their answers alone
   int modelRuns = 0;                   // simulations of the model (the accumulator's sweep apart)
   int accumFormats = 0;                // formats the accumulator's sweep tried
+  int stoppedEarly = 0;                // trials that stopped at the first tile past the tolerance
   double referenceMs = 0.0, searchMs = 0.0, accumMs = 0.0, combineMs = 0.0;
 };
 

@@ -16,7 +16,7 @@ namespace {
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json errorJson(const hw::ErrorMetrics& e) {
-  return {{"max_error_lsb8", e.maxErrorLsb8()}, {"rms_error", e.rmsError}, {"psnr_db", number(e.psnrDb)}};
+  return {{"max_error_lsb8", number(e.maxErrorLsb8())}, {"rms_error", number(e.rmsError)}, {"psnr_db", number(e.psnrDb)}};
 }
 
 nlohmann::json stageJson(const hw::StageAdvice& a) {
@@ -38,6 +38,7 @@ nlohmann::json stageJson(const hw::StageAdvice& a) {
   for (const hw::StageTrial& t : a.trials) {
     nlohmann::json tj = {{"value", t.value}, {"bits", t.bits}, {"within_tolerance", t.withinTolerance}};
     tj.update(errorJson(t.error));
+    tj["stopped_early"] = t.error.partial;
     trials.push_back(tj);
   }
   j["trials"] = trials;
@@ -79,6 +80,7 @@ int runAdviseStages(const Scene& scene, const hw::DrawList& list, hw::BlendOpera
                     {"rms_error", advice.combinedError.rmsError}}},
       {"model_runs", advice.modelRuns},
       {"accum_formats", advice.accumFormats},
+      {"stopped_early", advice.stoppedEarly},
       {"ms", {{"reference", advice.referenceMs}, {"stages", advice.searchMs}, {"accum", advice.accumMs},
               {"combined", advice.combineMs}}},
   };
@@ -111,10 +113,10 @@ int runAdviseStages(const Scene& scene, const hw::DrawList& list, hw::BlendOpera
   std::printf("together       max_error_lsb8 %.3g, rms_error %.3g: %s%s\n", advice.combinedError.maxErrorLsb8(),
               advice.combinedError.rmsError, advice.combinedWithin ? "within the tolerance" : "beyond the tolerance",
               tightened.empty() ? "" : (" after tightening " + tightened).c_str());
-  std::printf("searched       %d model runs and %d accumulation formats by bisection; reference %.0f ms, stages %.0f ms, "
-              "accumulator %.0f ms, together %.0f ms\n",
-              advice.modelRuns, advice.accumFormats, advice.referenceMs, advice.searchMs, advice.accumMs,
-              advice.combineMs);
+  std::printf("searched       %d model runs and %d accumulation formats by bisection, %d stopped at the first tile past "
+              "the tolerance; reference %.0f ms, stages %.0f ms, accumulator %.0f ms, together %.0f ms\n",
+              advice.modelRuns, advice.accumFormats, advice.stoppedEarly, advice.referenceMs, advice.searchMs,
+              advice.accumMs, advice.combineMs);
   return 0;
 }
 

@@ -102,6 +102,19 @@ TEST_F(AdviseStages, UnderFindsTheTransmittanceFormatOfEarlyTermination) {
   ASSERT_EQ(format.rfind("unorm", 0), 0u) << format;
   expectTight("under", "et_format", "--accum fp32 --et-threshold 0.0009765625 --et-format ", format, oneBitFewer(format));
   EXPECT_TRUE(doc["combined"]["within_tolerance"].get<bool>()) << doc["combined"].dump(1);
+  // A trial that stopped at its first tile past the tolerance failed, and its error (the tiles
+  // drawn) is past the tolerance already; a search of one bit at a time stops at least once.
+  int stopped = 0;
+  for (const auto& [name, stage] : doc["stages"].items())
+    for (const nlohmann::json& trial : stage["trials"]) {
+      if (!trial["stopped_early"].get<bool>()) continue;
+      ++stopped;
+      EXPECT_FALSE(trial["within_tolerance"].get<bool>()) << name << " " << trial.dump();
+      EXPECT_GT(trial["max_error_lsb8"].get<double>(), tolerance) << name << " " << trial.dump();
+      EXPECT_TRUE(trial["rms_error"].is_null()) << name << " " << trial.dump();
+    }
+  EXPECT_GT(stopped, 0);
+  EXPECT_GE(doc["stopped_early"].get<int>(), stopped);  // and the combinations that stopped
 }
 
 TEST_F(AdviseStages, XrayNeedsNoSortAndTheHumanLinesAndJsonSayIt) {

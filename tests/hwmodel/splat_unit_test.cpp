@@ -338,3 +338,52 @@ TEST(SplatUnit, Unorm8LosesSplatsAt25KAndUnorm10FirstKeepsThem) {
 
 }  // namespace
 }  // namespace psplat::hw
+
+namespace psplat::hw {
+namespace {
+
+// A pass-or-fail trial (SplatUnitConfig::stopReference) stops at the first tile past its bound
+// and says so, and one within its bound is the whole simulation, bit for bit; so too
+// PreparedSimulation::measure with a bound, front to back (the cached fragments' pass).
+TEST(SplatUnit, ATrialStopsAtTheFirstTilePastItsBoundAndOneWithinItDrawsEveryTile) {
+  const Scene scene = smallScene(Composite::Over);
+  const DrawList list = prepareDrawList(scene, false, 255.0);
+  for (BlendOperator op : {BlendOperator::OverPremultiplied, BlendOperator::Under}) {
+    SplatUnitConfig config;
+    config.formats = all(unormFormat(5));
+    config.threads = 1;  // tiles in order: the first one past the bound is the last drawn
+    const SimulationResult whole = simulate(list, scene.kernel.type, op, config);
+    const double error = measureError(whole).maxErrorLsb8();
+    ASSERT_GT(error, 1.0) << toString(op);
+    ASSERT_GT(whole.tilesTouched, 2u);
+
+    SplatUnitConfig trial = config;
+    trial.reference = false;
+    trial.stopReference = &whole.reference;
+    trial.stopAboveLsb8 = 1e-6;
+    const SimulationResult stopped = simulate(list, scene.kernel.type, op, trial);
+    EXPECT_TRUE(stopped.stopped) << toString(op);
+    EXPECT_LT(stopped.modelFragments, whole.modelFragments) << toString(op);
+    EXPECT_GT(stopped.stoppedAtLsb8, 1e-6) << toString(op);  // the tiles drawn: a lower bound
+    EXPECT_LE(stopped.stoppedAtLsb8, error) << toString(op);
+
+    trial.stopAboveLsb8 = error;  // the whole image's largest error is within its own bound
+    const SimulationResult within = simulate(list, scene.kernel.type, op, trial);
+    EXPECT_FALSE(within.stopped) << toString(op);
+    EXPECT_EQ(within.codes, whole.codes) << toString(op);
+
+    PreparedSimulation prepared(list, scene.kernel.type, op, config);
+    const ErrorMetrics all5 = prepared.measure(config.formats);
+    EXPECT_FALSE(all5.partial);
+    const ErrorMetrics early = prepared.measure(config.formats, 1e-6);
+    EXPECT_TRUE(early.partial) << toString(op);
+    EXPECT_GT(early.maxErrorLsb8(), 1e-6) << toString(op);
+    EXPECT_LE(early.maxErrorLsb8(), error) << toString(op);
+    const ErrorMetrics bounded = prepared.measure(config.formats, error);
+    EXPECT_FALSE(bounded.partial) << toString(op);
+    EXPECT_EQ(0, std::memcmp(&bounded.maxAbsError, &all5.maxAbsError, sizeof(double))) << toString(op);
+  }
+}
+
+}  // namespace
+}  // namespace psplat::hw
