@@ -111,7 +111,9 @@ TEST(EarlyTermination, CoarserGranularityKillsFewerFragmentsAndErrsLess) {
     EXPECT_LE(e, error) << toString(g);
     error = e;
     killed = r.et.fragmentsKilledEt;
-    if (g == EtGranularity::Quad) EXPECT_GT(killed, 0u);
+    if (g == EtGranularity::Quad) {
+      EXPECT_GT(killed, 0u);
+    }
   }
   config.earlyTermination.granularity = EtGranularity::Pixel;
   const std::uint64_t pixelKilled = raster(scene, config).et.fragmentsKilledEt;
