@@ -67,7 +67,7 @@ bool classifySplat(const PrimitiveFrame& frame, const Scene& scene, std::size_t 
   // This splat's spacing, in proportion to its k (Eq. 3 per splat).
   const double spacing = scene.spacing * p.k / frame.k;
   entry = {p.depth, std::uint32_t(i), centreOnScreen && fitsPoint ? DrawPath::Point : DrawPath::Quad,
-           showK && atKDistance(p.depth, p.k, spacing)};
+           showK && atKDistance(frame, p.depth, p.k, spacing)};
   return true;
 }
 

@@ -9,7 +9,7 @@ namespace psplat {
 namespace {
 
 // A new field in one of these changes what a frame draws: add it to FrameKey.
-static_assert(sizeof(Camera) == 104, "Camera changed: key FrameKey on the new field");
+static_assert(sizeof(Camera) == 120, "Camera changed: key FrameKey on the new field");
 static_assert(sizeof(ImageSize) == 8, "ImageSize changed: key FrameKey on the new field");
 static_assert(sizeof(Kernel) == 16, "Kernel changed: key FrameKey on the new field");
 static_assert(sizeof(PrimitiveSettings) == 32, "PrimitiveSettings changed: key FrameKey on the new field");
@@ -73,6 +73,8 @@ FrameKey::FrameKey(const Scene& scene, const PrimitiveSettings& settings, Compos
   put(k, c.target);
   put(k, c.up);
   put(k, c.fovYDeg);
+  put(k, std::uint64_t(c.projection));
+  put(k, c.orthoHeight);
   put(k, c.nearDepth);
   put(k, c.principalOffset);
   put(k, std::uint64_t(image.width) << 32 | image.height);

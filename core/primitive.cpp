@@ -21,16 +21,29 @@ View makeView(const Camera& camera, const ImageSize& image) {
     throw Error("camera.up is zero or parallel to the view direction; choose an up vector across it");
   view.right = glm::normalize(right);
   view.down = glm::cross(view.forward, view.right);  // right-handed (right, down, forward)
-  if (!(camera.fovYDeg > 0.0 && camera.fovYDeg < 180.0))
+  if (camera.projection == Projection::Orthographic) {
+    if (!(camera.orthoHeight > 0.0) || !std::isfinite(camera.orthoHeight))
+      throw Error("camera.ortho_height is " + std::to_string(camera.orthoHeight) +
+                  "; an orthographic camera needs a positive finite height in world units");
+  } else if (camera.projection != Projection::Perspective) {
+    throw Error("camera.projection is " + std::to_string(unsigned(camera.projection)) +
+                ", which psplat does not draw; it must be perspective or orthographic");
+  } else if (!(camera.fovYDeg > 0.0 && camera.fovYDeg < 180.0)) {
     throw Error("camera.fov_y_deg is " + std::to_string(camera.fovYDeg) +
                 "; it must lie strictly between 0 and 180 degrees");
+  }
   if (!std::isfinite(camera.principalOffset.x) || !std::isfinite(camera.principalOffset.y))
     throw Error("the camera's principal point offset is not finite; it must be a finite number of pixels");
   view.principalOffset = camera.principalOffset;
   view.eye = camera.eye;
   view.width = image.width;
   view.height = image.height;
-  view.focalPx = 0.5 * image.height / std::tan(0.5 * camera.fovYDeg * M_PI / 180.0);
+  view.projection = camera.projection;
+  // Orthographic: m = height / orthoHeight pixels a world unit, the role the focal length's f / d
+  // plays in a perspective at every depth (docs/antialiasing.md).
+  view.focalPx = camera.projection == Projection::Orthographic
+                     ? image.height / camera.orthoHeight
+                     : 0.5 * image.height / std::tan(0.5 * camera.fovYDeg * M_PI / 180.0);
   view.nearDepth = camera.nearDepth;
   return view;
 }
@@ -70,7 +83,7 @@ gpu::FrameParams frameParams(const PrimitiveFrame& frame, int lutEntries) {
   p.lut = glm::vec4(float(lutEntries), float(frame.kernelRadius), float(kernelAxisVariance(frame.settings.kernel)),
                     float(frame.shFloatsPerSplat));
   p.filterParams = glm::vec4(float(frame.math.filterVariance), 0.0f, 0.0f, 0.0f);
-  p.principal = glm::vec4(float(view.principalOffset.x), float(view.principalOffset.y), 0.0f, 0.0f);
+  p.principal = glm::vec4(float(view.principalOffset.x), float(view.principalOffset.y), float(view.projection), 0.0f);
   return p;
 }
 
@@ -84,6 +97,7 @@ f64::SplatFrame splatFrame64(const PrimitiveFrame& frame) {
   f.width = frame.view.width;
   f.height = frame.view.height;
   f.principal = frame.view.principalPoint();
+  f.projection = std::uint32_t(frame.view.projection);
   f.focal = frame.view.focalPx;
   f.k = frame.k;
   f.kernelRadius = frame.kernelRadius;
@@ -165,6 +179,7 @@ f64::SplatFrame onAxisFrame(double focalPx, double k, AAMode aa) {
   f.forward = {0, 0, 1};
   f.width = f.height = 2.0;
   f.principal = {1.0, 1.0};
+  f.projection = PSPLAT_PROJECTION_PERSPECTIVE;
   f.focal = focalPx;
   f.k = k;
   f.kernelRadius = 1.0;
@@ -230,5 +245,10 @@ glm::vec2 footprintCoordinate32(const f32::SplatFrame& frame, bool ellipsoids, F
 }
 
 bool atKDistance(double depth, double k, double spacing) { return std::abs(depth - k) < 0.5 * spacing; }
+
+bool atKDistance(const PrimitiveFrame& frame, double depth, double k, double spacing) {
+  // Orthographic: a spacing covers the same pixels at every depth; no depth is k.
+  return frame.view.projection == Projection::Perspective && atKDistance(depth, k, spacing);
+}
 
 }  // namespace psplat

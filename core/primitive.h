@@ -28,16 +28,20 @@ struct View {
   double height = 1.0;
   double nearDepth = 0.0;
   glm::dvec2 principalOffset{0.0};  // Camera::principalOffset, px
+  // Orthographic: pixel coordinates are x = cx + m x, y = cy + m y with m = focalPx, pixels a
+  // world unit at every depth (height / Camera::orthoHeight), the rays parallel to forward.
+  Projection projection = Projection::Perspective;
   // The principal point (cx, cy), pixels from the upper-left corner.
   glm::dvec2 principalPoint() const { return glm::dvec2(0.5 * width, 0.5 * height) + principalOffset; }
 };
 
 // Build the view of a camera for an image; throws Error for a degenerate camera (eye at the
-// target, up parallel to the view direction, field of view outside (0, 180) degrees, a
-// non-finite principal offset).
+// target, up parallel to the view direction, field of view outside (0, 180) degrees or an
+// orthographic height that is not positive, a non-finite principal offset).
 View makeView(const Camera& camera, const ImageSize& image);
 
-// Eq. 3: k = D*s/p, with D/p the focal length in pixels.
+// Eq. 3: k = D*s/p, with D/p the focal length in pixels. Orthographic (focalPx = m): m s, the
+// pixels one spacing covers at every depth, which takes k's place (docs/antialiasing.md).
 double kDistance(double focalPx, double spacing);
 
 // The choices that make a splat primitive: anti-aliasing scheme, footprint mapping, kernel.
@@ -148,5 +152,7 @@ glm::vec2 footprintCoordinate32(const f32::SplatFrame& frame, bool ellipsoids, F
 // --show-k: the paper draws a black line at depth k. The splats whose depth lies within half a
 // sample spacing of their k are drawn black (white in X-ray mode) and opaque, after all others.
 bool atKDistance(double depth, double k, double spacing);
+// The same for a frame: never under an orthographic projection, where no depth is k.
+bool atKDistance(const PrimitiveFrame& frame, double depth, double k, double spacing);
 
 }  // namespace psplat

@@ -50,12 +50,20 @@ struct SplatFrame {
   // principal offset (Camera::principalOffset), where the view axis meets the image. Every
   // projection to the screen and every ray through a pixel is taken about it.
   vec2 principal;
-  real focal;         // D/p, pixels
-  real k;             // Eq. 3 for the scene's spacing
+  real focal;         // D/p, pixels; orthographic: m, pixels a world unit
+  real k;             // Eq. 3 for the scene's spacing; orthographic: m s, the pixels a spacing covers
   real kernelRadius;  // the scene kernel's radius: a splat of radius r has k_i = k r / kernelRadius
   real unitVariance;  // the kernel's per-axis variance in units of its radius squared
   real filterVariance;  // ewa / mip: the screen filter's variance, px^2
+  uint projection;      // PSPLAT_PROJECTION_*
 };
+
+// Orthographic: every pixel's ray is parallel to the view axis, so the plane, ray and exact
+// mappings are one (the plane mapping's formulas, exact there), and a splat's screen scale is m at
+// every depth. The scale formulas below take `scaleDepth` where a perspective divides by the
+// depth: the depth itself, or 1 in orthographic, where focal = m and k = m s make f / d and k / d
+// into m and m s (docs/antialiasing.md derives the rule).
+PSPLAT_FN bool parallelRays(SplatFrame f) { return f.projection == uint(PSPLAT_PROJECTION_ORTHOGRAPHIC); }
 
 // The frame's constants from its push constants (core/splat_shared.h's FrameParams): the
 // shaders' splatFrame(), and the hardware model's and the compute backend's from the same floats.
@@ -76,6 +84,7 @@ PSPLAT_FN SplatFrame splatFrameFrom(FrameParams p) {
   f.kernelRadius = p.lut.y;
   f.unitVariance = p.lut.z;
   f.filterVariance = p.filterParams.x;
+  f.projection = uint(p.principal.z);
   return f;
 }
 
@@ -151,8 +160,8 @@ PSPLAT_FN SplatSetup placeSplat(vec3 rel, SplatFrame f) {
   PSPLAT_PRECISE real ey = dot3(f.down, rel);
   PSPLAT_PRECISE real px = f.focal * ex;
   PSPLAT_PRECISE real py = f.focal * ey;
-  PSPLAT_PRECISE real qx = px / depth;
-  PSPLAT_PRECISE real qy = py / depth;
+  PSPLAT_PRECISE real qx = parallelRays(f) ? px : px / depth;
+  PSPLAT_PRECISE real qy = parallelRays(f) ? py : py / depth;
   s.depth = depth;
   s.center = vec2(f.principal.x + qx, f.principal.y + qy);
   return s;
@@ -185,33 +194,33 @@ PSPLAT_FN real sphereCover(vec2 center, real radius, SplatFrame f) {
 // A spherical kernel of world radius r (Eq. 3 per splat, Eq. 4, Eq. 12, EWA and Mip).
 PSPLAT_FN SplatSetup setupSphere(vec3 rel, real r, SplatFrame f, uint aa, uint mapping) {
   SplatSetup s = placeSplat(rel, f);
-  PSPLAT_PRECISE real depth = s.depth;
+  PSPLAT_PRECISE real scaleDepth = parallelRays(f) ? real(1) : s.depth;
   // Eq. 3 with this splat's own spacing: k_i = f s_i, s_i in proportion to its radius.
   PSPLAT_PRECISE real kRatio = r / f.kernelRadius;
   PSPLAT_PRECISE real k = f.k * kRatio;
   s.k = k;
   PSPLAT_PRECISE real rf = r * f.focal;
   if (aa == PSPLAT_AA_SWAN) {
-    const bool widened = depth > k;
+    const bool widened = scaleDepth > k;
     // Eq. 4: beyond k the kernel grows as d/k, so its screen radius stays at its value at k.
-    s.radius = rf / (widened ? k : depth);
+    s.radius = rf / (widened ? k : scaleDepth);
     // Eq. 12: and its energy is attenuated by (k/d)^2.
-    PSPLAT_PRECISE real ratio = k / depth;
+    PSPLAT_PRECISE real ratio = k / scaleDepth;
     PSPLAT_PRECISE real attenuation = widened ? ratio * ratio : real(1);
     s.alphaScale = attenuation;
   } else if (aa == PSPLAT_AA_EWA || aa == PSPLAT_AA_MIP) {
     // The footprint's per-axis variance R^2 v_u grows by the filter's variance: R'^2 = R^2 + v / v_u;
     // the peak scales by R^2 / R'^2 so that the energy (alpha R^2) is kept.
-    PSPLAT_PRECISE real r0 = rf / depth;
+    PSPLAT_PRECISE real r0 = rf / scaleDepth;
     PSPLAT_PRECISE real r02 = r0 * r0;
     PSPLAT_PRECISE real grown = r02 + f.filterVariance / f.unitVariance;
     s.radius = sqrt(grown);
     s.alphaScale = r02 / grown;
   } else {
-    s.radius = rf / depth;
+    s.radius = rf / scaleDepth;
     s.alphaScale = real(1);
   }
-  s.cover = mapping == PSPLAT_FOOTPRINT_PLANE ? s.radius : sphereCover(s.center, s.radius, f);
+  s.cover = mapping == PSPLAT_FOOTPRINT_PLANE || parallelRays(f) ? s.radius : sphereCover(s.center, s.radius, f);
   return s;
 }
 
@@ -223,7 +232,7 @@ PSPLAT_FN SplatSetup setupSphere(vec3 rel, real r, SplatFrame f, uint aa, uint m
 // computed from the small offset d so that nothing cancels for far or off-axis splats.
 PSPLAT_FN real sphereCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
   PSPLAT_PRECISE vec2 offset = pixel - s.center;
-  if (mapping == PSPLAT_FOOTPRINT_PLANE) {
+  if (mapping == PSPLAT_FOOTPRINT_PLANE || parallelRays(f)) {
     PSPLAT_PRECISE real distance = sqrt(offset.x * offset.x + offset.y * offset.y);
     PSPLAT_PRECISE real u = distance / s.radius;
     return u;
@@ -258,7 +267,7 @@ PSPLAT_FN vec3 whiten(vec3 x, vec3 a0, vec3 a1, vec3 a2, vec3 radii) {
 // An ellipsoidal kernel: axes a_i, support semi-axes s_i (world units).
 PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 radii, SplatFrame f, uint aa, uint mapping) {
   SplatSetup s = placeSplat(rel, f);
-  PSPLAT_PRECISE real depth = s.depth;
+  PSPLAT_PRECISE real scaleDepth = parallelRays(f) ? real(1) : s.depth;
   // Eq. 3 per splat, with the median semi-axis as the splat's sampling size: a surfel's (flat
   // Gaussian's) is its in-plane extent, not its thickness, and a voxel's its finer spacings.
   // The smallest axis made a flat sheet 0.06 thick and 2 wide widen 30-fold in all three axes
@@ -270,20 +279,21 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
   PSPLAT_PRECISE vec3 widenedRadii = radii;
   // The energy the footprint deposits is proportional to sqrt(det Q) lambda_c: the support's
   // volume over the whitened length of the centre ray (docs/kernels.md).
-  PSPLAT_PRECISE real wcx = s.center.x - f.principal.x;
-  PSPLAT_PRECISE real wcy = s.center.y - f.principal.y;
+  // Orthographic: the centre's ray is the view axis's direction.
+  PSPLAT_PRECISE real wcx = parallelRays(f) ? real(0) : s.center.x - f.principal.x;
+  PSPLAT_PRECISE real wcy = parallelRays(f) ? real(0) : s.center.y - f.principal.y;
   PSPLAT_PRECISE vec3 wc = f.right * wcx + f.down * wcy + f.forward * f.focal;
   if (aa == PSPLAT_AA_SWAN) {
-    if (depth > k) {
-      PSPLAT_PRECISE real grow = depth / k;  // Eq. 4
+    if (scaleDepth > k) {
+      PSPLAT_PRECISE real grow = scaleDepth / k;  // Eq. 4
       widenedRadii = radii * grow;
-      PSPLAT_PRECISE real ratio = k / depth;
+      PSPLAT_PRECISE real ratio = k / scaleDepth;
       s.alphaScale = ratio * ratio;  // Eq. 12
     }
   } else if (aa == PSPLAT_AA_EWA || aa == PSPLAT_AA_MIP) {
     // The screen filter's variance v px^2 is a world variance v (d/f)^2 at the splat's depth,
     // added isotropically to the kernel's: s_i'^2 = s_i^2 + v (d/f)^2 / v_u, exact per axis.
-    PSPLAT_PRECISE real dof = depth / f.focal;
+    PSPLAT_PRECISE real dof = scaleDepth / f.focal;
     PSPLAT_PRECISE real added = f.filterVariance / f.unitVariance * dof * dof;
     widenedRadii = vec3(sqrt(radii.x * radii.x + added), sqrt(radii.y * radii.y + added),
                         sqrt(radii.z * radii.z + added));
@@ -292,8 +302,8 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
     PSPLAT_PRECISE real volumeRatio = (radii.x / widenedRadii.x) * (radii.y / widenedRadii.y) * (radii.z / widenedRadii.z);
     s.alphaScale = volumeRatio * (norm3(before) / norm3(after));
   }
-  PSPLAT_PRECISE real dof = depth / f.focal;
-  if (mapping != PSPLAT_FOOTPRINT_PLANE) {
+  PSPLAT_PRECISE real dof = scaleDepth / f.focal;
+  if (mapping != PSPLAT_FOOTPRINT_PLANE && !parallelRays(f)) {
     s.awc = whiten(wc, a0, a1, a2, widenedRadii);
     s.ar = whiten(f.right, a0, a1, a2, widenedRadii);
     s.ad = whiten(f.down, a0, a1, a2, widenedRadii);
@@ -333,7 +343,7 @@ PSPLAT_FN SplatSetup setupEllipsoid(vec3 rel, vec3 a0, vec3 a1, vec3 a2, vec3 ra
 //        from the eye); the factor is lambda_c / lambda_p, the rays' whitened lengths' ratio.
 PSPLAT_FN vec2 ellipsoidCoordinate(SplatSetup s, vec2 pixel, SplatFrame f, uint mapping) {
   PSPLAT_PRECISE vec2 offset = pixel - s.center;
-  if (mapping == PSPLAT_FOOTPRINT_PLANE) {
+  if (mapping == PSPLAT_FOOTPRINT_PLANE || parallelRays(f)) {
     PSPLAT_PRECISE real e0 = cross2(s.t0, offset);
     PSPLAT_PRECISE real e1 = cross2(s.t1, offset);
     PSPLAT_PRECISE real e2 = cross2(s.t2, offset);

@@ -29,6 +29,12 @@ using uint = std::uint32_t;
 #define PSPLAT_FOOTPRINT_RAY 1    // footprint perpendicular to the centre ray (the paper's condition 1)
 #define PSPLAT_FOOTPRINT_EXACT 2  // each pixel's own ray (condition 2): the exact line integral
 
+// Projections (FrameParams::principal.z; psplat::Projection). Orthographic: FrameParams::viewport.z
+// is m, pixels a world unit at every depth, and viewport.w is m s (the pixels one spacing covers,
+// k's place in the paper's rule); the ray and exact mappings are the plane mapping there.
+#define PSPLAT_PROJECTION_PERSPECTIVE 0
+#define PSPLAT_PROJECTION_ORTHOGRAPHIC 1
+
 // Kernel shapes (specialization constant PSPLAT_SPEC_SHAPE).
 #define PSPLAT_SHAPE_SPHERE 0     // radius per splat
 #define PSPLAT_SHAPE_ELLIPSOID 1  // three axes and semi-axes per splat (binding PSPLAT_BINDING_SHAPES)
@@ -88,7 +94,8 @@ struct FrameParams {
   vec4 right;     // xyz: eye-space +x in world coordinates
   vec4 down;      // xyz: eye-space +y (image rows grow downward)
   vec4 forward;   // xyz: eye-space +z, the viewing direction; w: near-plane depth
-  vec4 viewport;  // x: width px, y: height px, z: focal length in pixels (D/p), w: k (Eq. 3)
+  vec4 viewport;  // x: width px, y: height px, z: focal length in pixels (D/p), w: k (Eq. 3);
+                  // orthographic: z m px a world unit, w m s
   vec4 lut;       // x: entries per footprint table, y: the scene kernel's radius (k_i = k r_i / y),
                   // z: the kernel's per-axis variance in units of its radius squared, w: the
                   // view-dependent colour's floats a splat (binding PSPLAT_BINDING_SH; 0 without)
@@ -97,7 +104,8 @@ struct FrameParams {
   vec4 eye;       // xyz: the eye minus the scene's origin, float32 (core/primitive.h's eyeOffset);
                   // w: the grey of the splats at k (0 black; 1 white in X-ray mode)
   vec4 principal;  // xy: the principal point's offset from the image centre, px, x right and y down
-                   // (Camera::principalOffset; 0, 0 for a centred view axis); zw: 0
+                   // (Camera::principalOffset; 0, 0 for a centred view axis); z: the projection
+                   // (PSPLAT_PROJECTION_*); w: 0
 };
 
 #ifdef __cplusplus

@@ -170,9 +170,10 @@ FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings, const H
   });
 }
 
-FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& settings, const FrameCamera* camera) {
+FrameStats ComputeSplatRenderer::prepareFrame(const RenderSettings& requested, const FrameCamera* camera) {
   if (!scene_) throw Error("ComputeSplatRenderer::prepare was called with no scene; call setScene(scene) first");
   const Scene& scene = *scene_;
+  const RenderSettings settings = drawnSettings(requested, camera ? camera->camera : scene.camera);
   const ImageSize& image = camera ? camera->image : scene.image;
   const auto start = std::chrono::steady_clock::now();
   // A renderer never told its frame slot (the headless path) reuses its slot, whose last

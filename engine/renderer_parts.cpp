@@ -14,6 +14,12 @@ PrimitiveSettings primitiveSettings(const RenderSettings& s) {
   return {s.aa, s.footprint, s.kernel, s.filterScale, s.spheres, std::uint32_t(s.shDegree)};
 }
 
+RenderSettings drawnSettings(const RenderSettings& settings, const Camera& camera) {
+  RenderSettings drawn = settings;
+  if (camera.projection == Projection::Orthographic) drawn.footprint = FootprintMode::Plane;
+  return drawn;
+}
+
 std::array<std::uint64_t, 4> settingsWords(const RenderSettings& s) {
   return {std::uint64_t(std::uint32_t(s.lutEntries)), std::uint64_t(s.backend) | std::uint64_t(s.layers) << 32, std::uint64_t(std::uint32_t(s.tileSize)),
           std::uint64_t(std::uint32_t(s.binWidth)) | std::uint64_t(std::uint32_t(s.binPixels)) << 32};

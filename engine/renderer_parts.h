@@ -40,6 +40,10 @@ auto guardedCall(const char* renderer, const char* call, F&& body) -> decltype(b
 // (core/draw_order_cache.h). primitiveSettings and settingsWords are its parts: the settings the
 // primitive takes, and the rest of RenderSettings as FrameKey's `extra` words.
 PrimitiveSettings primitiveSettings(const RenderSettings& settings);
+// The settings a frame of `camera` draws with: under an orthographic camera the ray and exact
+// mappings are the plane mapping (parallel rays), and the compute backend lays its shape texels
+// out for the plane mapping's conic.
+RenderSettings drawnSettings(const RenderSettings& settings, const Camera& camera);
 std::array<std::uint64_t, 4> settingsWords(const RenderSettings& settings);
 FrameKey frameKey(const Scene& scene, const RenderSettings& settings, const Context& ctx, std::uint64_t revision,
                   const FrameCamera* camera);

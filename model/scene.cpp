@@ -18,6 +18,8 @@ constexpr Named<FootprintMode> kFootprintNames[] = {
 constexpr Named<Composite> kCompositeNames[] = {
     {Composite::Over, "over"}, {Composite::Under, "under"}, {Composite::Xray, "xray"}};
 constexpr Named<Backend> kBackendNames[] = {{Backend::Raster, "raster"}, {Backend::Compute, "compute"}};
+constexpr Named<Projection> kProjectionNames[] = {{Projection::Perspective, "perspective"},
+                                                  {Projection::Orthographic, "orthographic"}};
 }  // namespace
 
 const char* toString(KernelType t) { return nameIn(kKernelNames, t); }
@@ -25,6 +27,7 @@ const char* toString(AAMode m) { return nameIn(kAANames, m); }
 const char* toString(FootprintMode m) { return nameIn(kFootprintNames, m); }
 const char* toString(Composite c) { return nameIn(kCompositeNames, c); }
 const char* toString(Backend b) { return nameIn(kBackendNames, b); }
+const char* toString(Projection p) { return nameIn(kProjectionNames, p); }
 
 KernelType parseKernelType(const std::string& name, const std::string& what) {
   return parseIn(kKernelNames, name, what);
@@ -37,6 +40,13 @@ Composite parseComposite(const std::string& name, const std::string& what) {
   return parseIn(kCompositeNames, name, what);
 }
 Backend parseBackend(const std::string& name, const std::string& what) { return parseIn(kBackendNames, name, what); }
+Projection parseProjection(const std::string& name, const std::string& what) {
+  // Named in the issue but not drawn yet: refused by name rather than drawn as a pinhole.
+  if (name == "fisheye" || name == "equirectangular")
+    throw Error(what + " is \"" + name + "\"; psplat does not draw " + name +
+                " projections yet, only perspective or orthographic");
+  return parseIn(kProjectionNames, name, what);
+}
 
 namespace {
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -60,7 +70,14 @@ void validateScene(const Scene& scene, const std::string& origin) {
                 "; the view direction is undefined");
   if (glm::length(glm::cross(view, scene.camera.up)) <= 1e-12 * glm::length(view) * glm::length(scene.camera.up))
     throw Error(at + "camera.up " + str(scene.camera.up) + " is zero or parallel to the view direction");
-  if (!(scene.camera.fovYDeg > 0.0 && scene.camera.fovYDeg < 180.0))
+  if (scene.camera.projection == Projection::Orthographic) {
+    if (!(scene.camera.orthoHeight > 0.0) || !std::isfinite(scene.camera.orthoHeight))
+      throw Error(at + "camera.ortho_height is " + std::to_string(scene.camera.orthoHeight) +
+                  "; an orthographic camera needs a positive finite height in world units");
+  } else if (scene.camera.projection != Projection::Perspective) {
+    throw Error(at + "camera.projection is " + std::to_string(unsigned(scene.camera.projection)) +
+                ", which is not a projection psplat knows; it must be perspective or orthographic");
+  } else if (!(scene.camera.fovYDeg > 0.0 && scene.camera.fovYDeg < 180.0))
     throw Error(at + "camera.fov_y_deg is " + std::to_string(scene.camera.fovYDeg) +
                 "; it must lie strictly between 0 and 180");
   const glm::dvec2 principal = scene.camera.principalOffset;

@@ -17,6 +17,8 @@ AAMode parseAAMode(const std::string& name, const std::string& what);
 Composite parseComposite(const std::string& name, const std::string& what);
 FootprintMode parseFootprintMode(const std::string& name, const std::string& what);
 Backend parseBackend(const std::string& name, const std::string& what);
+// perspective or orthographic; fisheye and equirectangular are refused by name (not drawn yet).
+Projection parseProjection(const std::string& name, const std::string& what);
 
 // Throw Error unless the scene can be rendered: finite camera and splats, non-degenerate view,
 // positive sizes. `origin` names the file or built-in for the message.

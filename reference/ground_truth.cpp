@@ -52,6 +52,22 @@ Tiles binSamples(const View& view, const std::vector<Prepared>& splats, const Gr
   const glm::dvec2 principal = view.principalPoint();  // where the view axis meets the image
   for (std::uint32_t s = 0; s < splats.size(); ++s) {
     const Prepared& p = splats[s];
+    std::int64_t x0 = 0, x1 = grid.width - 1, y0 = 0, y1 = grid.height - 1;
+    auto toSample = [&](double px) { return px * grid.n + grid.margin; };
+    auto clip = [&](const glm::dvec2& centre, double reach) {
+      x0 = std::max<std::int64_t>(x0, std::int64_t(std::floor(toSample(centre.x - reach))));
+      x1 = std::min<std::int64_t>(x1, std::int64_t(std::ceil(toSample(centre.x + reach))));
+      y0 = std::max<std::int64_t>(y0, std::int64_t(std::floor(toSample(centre.y - reach))));
+      y1 = std::min<std::int64_t>(y1, std::int64_t(std::ceil(toSample(centre.y + reach))));
+    };
+    if (view.projection == Projection::Orthographic) {
+      // Parallel rays: the bounding sphere's shadow is a disc of radius m r about the centre.
+      const double m = view.focalPx;
+      clip(principal + m * glm::dvec2(glm::dot(p.rel, view.right), glm::dot(p.rel, view.down)), p.radius * m + 1.0);
+      for (std::int64_t ty = y0 / kTile; y0 <= y1 && ty <= y1 / kTile; ++ty)
+        for (std::int64_t tx = x0 / kTile; x0 <= x1 && tx <= x1 / kTile; ++tx) tiles[ty * tilesX + tx].push_back(s);
+      continue;
+    }
     // The sphere's silhouette reaches R / cos(phi + alpha) from its projected centre.
     const double depth = glm::dot(p.rel, view.forward), distance = glm::length(p.rel);
     const glm::dvec2 centre(principal.x + view.focalPx * glm::dot(p.rel, view.right) / depth,
@@ -59,15 +75,7 @@ Tiles binSamples(const View& view, const std::vector<Prepared>& splats, const Gr
     const double sinAlpha = p.radius / distance, cosPhi = depth / distance;
     const double cosSum = cosPhi * std::sqrt(std::max(0.0, 1.0 - sinAlpha * sinAlpha)) -
                           std::sqrt(std::max(0.0, 1.0 - cosPhi * cosPhi)) * sinAlpha;
-    std::int64_t x0 = 0, x1 = grid.width - 1, y0 = 0, y1 = grid.height - 1;
-    if (sinAlpha < 1.0 && cosSum > 1.0 / 64.0) {
-      const double reach = (p.radius * view.focalPx / depth) / cosSum + 1.0;
-      auto toSample = [&](double px) { return px * grid.n + grid.margin; };
-      x0 = std::max<std::int64_t>(x0, std::int64_t(std::floor(toSample(centre.x - reach))));
-      x1 = std::min<std::int64_t>(x1, std::int64_t(std::ceil(toSample(centre.x + reach))));
-      y0 = std::max<std::int64_t>(y0, std::int64_t(std::floor(toSample(centre.y - reach))));
-      y1 = std::min<std::int64_t>(y1, std::int64_t(std::ceil(toSample(centre.y + reach))));
-    }
+    if (sinAlpha < 1.0 && cosSum > 1.0 / 64.0) clip(centre, (p.radius * view.focalPx / depth) / cosSum + 1.0);
     for (std::int64_t ty = y0 / kTile; y0 <= y1 && ty <= y1 / kTile; ++ty)
       for (std::int64_t tx = x0 / kTile; x0 <= x1 && tx <= x1 / kTile; ++tx) tiles[ty * tilesX + tx].push_back(s);
   }
@@ -79,23 +87,35 @@ void addLayers(double* out, const Prepared& p, double weight) {
   for (int a = 0; a < 3; ++a) out[5 + a] += weight * p.normal[a];
 }
 
-glm::dvec3 sampleRay(const View& view, const Grid& grid, std::uint32_t i, std::uint32_t j) {
+// A sub-sample's ray: its origin relative to the eye and its unit direction. Perspective: from
+// the eye through the pixel; orthographic: along the view axis from the point of the eye's plane
+// m pixels a world unit off the axis.
+struct Ray {
+  glm::dvec3 origin{0.0};
+  glm::dvec3 dir{0.0};
+};
+
+Ray sampleRay(const View& view, const Grid& grid, std::uint32_t i, std::uint32_t j) {
   const glm::dvec2 principal = view.principalPoint();
-  return glm::normalize(view.forward * view.focalPx + view.right * (grid.pixelX(i) - principal.x) +
-                        view.down * (grid.pixelY(j) - principal.y));
+  const double x = grid.pixelX(i) - principal.x, y = grid.pixelY(j) - principal.y;
+  if (view.projection == Projection::Orthographic)
+    return {(view.right * x + view.down * y) / view.focalPx, view.forward};
+  return {glm::dvec3(0.0), glm::normalize(view.forward * view.focalPx + view.right * x + view.down * y)};
 }
 
 // The contributions along one ray of the splats in `list`; sorted front to back for over and
 // under (equal distances keep input order).
-void castRay(const std::vector<Prepared>& splats, const std::vector<std::uint32_t>& list, const glm::dvec3& dir,
+void castRay(const std::vector<Prepared>& splats, const std::vector<std::uint32_t>& list, const Ray& ray,
              KernelType kernel, bool over, std::vector<Contribution>& along, std::size_t& evaluations) {
   along.clear();
+  const glm::dvec3& dir = ray.dir;
   for (std::uint32_t s : list) {
     const Prepared& p = splats[s];
     ++evaluations;
     double t, value;
+    const glm::dvec3 rel = p.rel - ray.origin;
     if (p.ellipsoid) {
-      const glm::dvec3 cw(glm::dot(p.whiten[0], p.rel), glm::dot(p.whiten[1], p.rel), glm::dot(p.whiten[2], p.rel));
+      const glm::dvec3 cw(glm::dot(p.whiten[0], rel), glm::dot(p.whiten[1], rel), glm::dot(p.whiten[2], rel));
       const glm::dvec3 ww(glm::dot(p.whiten[0], dir), glm::dot(p.whiten[1], dir), glm::dot(p.whiten[2], dir));
       const double lambda = glm::length(ww);
       const double m = glm::length(glm::cross(cw, ww)) / lambda;
@@ -103,8 +123,8 @@ void castRay(const std::vector<Prepared>& splats, const std::vector<std::uint32_
       t = glm::dot(cw, ww) / (lambda * lambda);
       value = p.alpha * (p.lambdaC / lambda) * normalisedLineIntegral(kernel, m);
     } else {
-      t = glm::dot(p.rel, dir);
-      const double b = glm::length(glm::cross(p.rel, dir));
+      t = glm::dot(rel, dir);
+      const double b = glm::length(glm::cross(rel, dir));
       if (!(b < p.radius)) continue;
       value = p.alpha * normalisedLineIntegral(kernel, b / p.radius);
     }
@@ -332,7 +352,8 @@ GroundTruth renderGroundTruth(const Scene& scene, const GroundTruthOptions& opti
       p.ellipsoid = true;
       p.radius = std::max({shape.radii.x, shape.radii.y, shape.radii.z});
       for (int a = 0; a < 3; ++a) p.whiten[a] = glm::dvec3(shape.axes[a]) / double(shape.radii[a]);
-      const glm::dvec3 c = glm::normalize(p.rel);
+      // The ray through the centre: from the eye, or the view axis's direction (orthographic).
+      const glm::dvec3 c = view.projection == Projection::Orthographic ? view.forward : glm::normalize(p.rel);
       p.lambdaC = glm::length(glm::dvec3(glm::dot(p.whiten[0], c), glm::dot(p.whiten[1], c), glm::dot(p.whiten[2], c)));
     } else {
       p.radius = s.radius > 0.0f ? double(s.radius) : scene.kernel.radius;

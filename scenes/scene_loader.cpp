@@ -194,14 +194,27 @@ Scene parseSceneJson(const nlohmann::json& document, const std::string& origin, 
   if (root.has("splats")) readSplats(root, scene);
   if (root.has("camera")) {
     JsonFields f = root.object("camera");
-    f.allowOnly({"eye", "target", "up", "fov_y_deg", "near"});
+    f.allowOnly({"eye", "target", "up", "fov_y_deg", "near", "projection", "ortho_height"});
     Camera& c = scene.camera;
     c.eye = f.vec3("eye", c.eye);
     c.target = f.vec3("target", c.target);
     c.up = f.vec3("up", c.up);
-    c.fovYDeg = f.number("fov_y_deg", c.fovYDeg);
-    if (!(c.fovYDeg > 0.0 && c.fovYDeg < 180.0))
-      f.fail("fov_y_deg", "is " + std::to_string(c.fovYDeg) + "; it must lie strictly between 0 and 180");
+    if (f.has("projection")) c.projection = parseProjection(f.string("projection"), f.where("projection"));
+    if (c.projection == Projection::Orthographic) {
+      if (f.has("fov_y_deg"))
+        f.fail("fov_y_deg", "is given for an orthographic camera, which has no field of view; give ortho_height");
+      if (!f.has("ortho_height") && !(c.orthoHeight > 0.0))
+        f.fail("ortho_height", "is missing; an orthographic camera needs the world height its image covers");
+      c.orthoHeight = f.number("ortho_height", c.orthoHeight);
+      if (!(c.orthoHeight > 0.0) || !std::isfinite(c.orthoHeight))
+        f.fail("ortho_height", "is " + std::to_string(c.orthoHeight) + "; it must be a positive finite number of world units");
+    } else {
+      if (f.has("ortho_height"))
+        f.fail("ortho_height", "is given for a perspective camera; set projection to \"orthographic\" or leave it out");
+      c.fovYDeg = f.number("fov_y_deg", c.fovYDeg);
+      if (!(c.fovYDeg > 0.0 && c.fovYDeg < 180.0))
+        f.fail("fov_y_deg", "is " + std::to_string(c.fovYDeg) + "; it must lie strictly between 0 and 180");
+    }
     c.nearDepth = f.number("near", c.nearDepth);
     if (c.nearDepth < 0.0) f.fail("near", "is negative; it must be >= 0");
   } else if (!haveCamera && !root.has("source")) {

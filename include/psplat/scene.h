@@ -22,12 +22,15 @@ enum class FootprintMode : std::uint32_t { Plane = 0, Ray = 1, Exact = 2 };
 enum class Composite : std::uint32_t { Over = 0, Xray = 1, Under = 2 };
 // The draw backend: point sprites and quads through the rasterizer, or compute-shader tiles.
 enum class Backend : std::uint32_t { Raster = 0, Compute = 1 };
+// The camera's projection (Camera::projection; core/splat_shared.h's PSPLAT_PROJECTION_*).
+enum class Projection : std::uint32_t { Perspective = 0, Orthographic = 1 };
 
 const char* toString(KernelType);
 const char* toString(AAMode);
 const char* toString(Composite);
 const char* toString(FootprintMode);
 const char* toString(Backend);
+const char* toString(Projection);
 
 struct Kernel {
   KernelType type = KernelType::Gaussian;
@@ -38,7 +41,13 @@ struct Camera {
   glm::dvec3 eye{0.0, 0.0, -10.0};
   glm::dvec3 target{0.0, 0.0, 0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
-  double fovYDeg = 60.0;  // full vertical field of view
+  // Perspective (a pinhole: fovYDeg) or orthographic (parallel rays along the view direction:
+  // the image's height covers orthoHeight world units, so m = height / orthoHeight pixels a world
+  // unit at every depth, and a point x right and y down of the view axis lands at
+  // (width/2 + principalOffset.x + m x, height/2 + principalOffset.y + m y)).
+  Projection projection = Projection::Perspective;
+  double fovYDeg = 60.0;  // perspective: full vertical field of view
+  double orthoHeight = 0.0;  // orthographic: the world extent of the image's height, > 0
   double nearDepth = 0.01;  // splats whose centre depth is not beyond this are culled
   // The principal point (where the view direction meets the image) as an offset from the
   // image's centre, in pixels: x right, y down the image. A point at eye depth d, x right and y

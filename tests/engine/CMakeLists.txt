@@ -5,7 +5,7 @@ psplat_add_test(test_render SOURCES splat_render_test.cpp checkerboard_aa_test.c
   footprint_modes_test.cpp mixed_sizes_test.cpp edit_in_place_test.cpp LIBS psplat_app
   LABELS "fast;device;lavapipe")
 psplat_test_at_vector_width(test_render 128)
-psplat_add_test(test_host_api SOURCES host_api_test.cpp host_jitter_test.cpp LIBS psplat_app psplat_reference
+psplat_add_test(test_host_api SOURCES host_api_test.cpp host_jitter_test.cpp orthographic_render_test.cpp LIBS psplat_app psplat_reference
   LABELS "fast;device")
 psplat_test_at_vector_width(test_host_api 128)
 psplat_add_test(test_context SOURCES context_test.cpp resources_test.cpp LIBS psplat_app LABELS "fast;device")

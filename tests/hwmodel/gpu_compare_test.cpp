@@ -131,6 +131,25 @@ TEST_P(GpuCompare, ViewDependentColourMatchesEveryBit) {
     }
 }
 
+TEST_P(GpuCompare, AnOrthographicViewMatchesEveryBit) {
+  PSPLAT_SKIP_UNLESS_LAVAPIPE();
+  // randomScene's splats seen with parallel rays, 150 world units high (m = 0.43 px a unit, so
+  // m s = 0.21 and swan widens every splat): the shared mathematics' orthographic branch on the
+  // device and in the model, spheres and ellipsoids.
+  for (bool ellipsoids : {false, true})
+    for (AAMode aa : {AAMode::Swan, AAMode::None}) {
+      Scene scene = ellipsoids ? randomEllipsoids(5) : randomScene(5);
+      scene.camera.projection = Projection::Orthographic;
+      scene.camera.orthoHeight = 150.0;
+      scene.aa = aa;
+      scene.composite = ellipsoids ? Composite::Xray : Composite::Over;
+      EXPECT_GT(prepareDrawList(scene, false, context().maxPointSize()).items.size(), 300u);
+      const TargetComparison cmp = compare(scene, GetParam());
+      EXPECT_EQ(cmp.mismatchedPixels, 0u) << scene.name << " orthographic " << toString(aa) << ": first at pixel "
+                                           << cmp.firstMismatch << ", max diff " << cmp.maxLsbDiff;
+    }
+}
+
 TEST_P(GpuCompare, CheckerboardMatchesEveryBit) {
   PSPLAT_SKIP_UNLESS_LAVAPIPE();
   for (Composite composite : {Composite::Over, Composite::Xray}) {

@@ -1,1 +1,1 @@
-psplat_add_test(test_reference SOURCES ground_truth_test.cpp layers_test.cpp LIBS psplat_reference)
+psplat_add_test(test_reference SOURCES ground_truth_test.cpp layers_test.cpp orthographic_test.cpp LIBS psplat_reference)

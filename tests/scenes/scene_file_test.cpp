@@ -86,3 +86,35 @@ TEST(SceneFile, NonFiniteCovarianceIsAnError) {
   const std::string message = errorOf([&] { parseSceneJson(document, "nan.json", ""); });
   EXPECT_TRUE(contains(message, "nan.json: field splats[0].covariance is not finite"));
 }
+
+TEST(SceneFile, AnOrthographicCameraReadsItsHeight) {
+  const Scene scene = loadScene(writeFile("ortho.json", R"({"splats": [{"position": [0, 0, 0]}],
+    "camera": {"eye": [0, 0, -5], "target": [0, 0, 0], "projection": "orthographic", "ortho_height": 12.5}})"));
+  EXPECT_EQ(scene.camera.projection, Projection::Orthographic);
+  EXPECT_EQ(scene.camera.orthoHeight, 12.5);
+  const Scene pinhole = loadScene(writeFile("pinhole.json", R"({"splats": [{"position": [0, 0, 0]}],
+    "camera": {"eye": [0, 0, -5], "projection": "perspective", "fov_y_deg": 40}})"));
+  EXPECT_EQ(pinhole.camera.projection, Projection::Perspective);
+  EXPECT_EQ(pinhole.camera.fovYDeg, 40.0);
+}
+
+TEST(SceneFile, BadProjectionsAreErrorsNamingTheFieldAndValue) {
+  auto message = [](const char* name, const std::string& camera) {
+    return errorOf([&] { loadScene(writeFile(name, R"({"splats": [{"position": [0, 0, 0]}], "camera": )" + camera + "}")); });
+  };
+  EXPECT_TRUE(contains(message("fisheye.json", R"({"projection": "fisheye"})"),
+                       "fisheye.json: field camera.projection is \"fisheye\"; psplat does not draw fisheye projections "
+                       "yet, only perspective or orthographic"));
+  EXPECT_TRUE(contains(message("panorama.json", R"({"projection": "equirectangular"})"),
+                       "field camera.projection is \"equirectangular\"; psplat does not draw equirectangular"));
+  EXPECT_TRUE(contains(message("pinhole.json", R"({"projection": "pinhole"})"),
+                       "field camera.projection is \"pinhole\"; it must be perspective or orthographic"));
+  EXPECT_TRUE(contains(message("noheight.json", R"({"projection": "orthographic"})"),
+                       "field camera.ortho_height is missing; an orthographic camera needs the world height its image covers"));
+  EXPECT_TRUE(contains(message("zero.json", R"({"projection": "orthographic", "ortho_height": 0})"),
+                       "field camera.ortho_height is 0.000000; it must be a positive finite number of world units"));
+  EXPECT_TRUE(contains(message("fov.json", R"({"projection": "orthographic", "ortho_height": 3, "fov_y_deg": 30})"),
+                       "field camera.fov_y_deg is given for an orthographic camera"));
+  EXPECT_TRUE(contains(message("stray.json", R"({"ortho_height": 3})"),
+                       "field camera.ortho_height is given for a perspective camera"));
+}
