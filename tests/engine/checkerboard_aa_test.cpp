@@ -212,5 +212,102 @@ TEST_F(RenderTest, OnAGrazingSheetBeforeKEwaAndMipFilterWhatSwanLeaves) {
   EXPECT_LT(flicker[int(AAMode::Mip)], flicker[int(AAMode::None)]);
 }
 
+// The paper's rule under orthographic projection (docs/antialiasing.md#orthographic-projection):
+// no depth is k; m s, the pixels one spacing covers, is the same for every splat, and the rule
+// widens every footprint to one pixel a spacing and attenuates by (m s)^2 once m s < 1. A
+// checkerboard of 2-spacing squares seen straight down with parallel rays, 128 x 128, at m s =
+// 1, 0.7, 0.4 and 0.3 (a period of 4, 2.8, 1.6 and 1.2 px), in the image's middle 64 x 64
+// pixels, all on the board: its summed alpha (X-ray, rgba32f, over the analytic alpha F (r / s)^2
+// a pixel, the same at every m); the 1x image's contrast (the green channel's RMS about its
+// mean: signal while the period is above 2 px, all of it aliasing below, where a band-limited
+// image is flat; a period of exactly 1 px would alias to a flat image of the wrong colour, which
+// only the flicker sees); and its flicker along a zoom path (the height shrinks by 1% a frame for 20
+// frames, so m s grows to 1.19 times its start; column 80, rows 32-96), the fly-through's code
+// path with a camera a frame. The fraction of power above Nyquist the perspective tests report
+// is 1 for every scheme here once the period is below 2 px (the board's only frequencies are then
+// above it), so it measures nothing.
+Scene orthoBoard(double ms) {
+  CheckerboardParams board;
+  board.square = 2;
+  Scene scene;
+  generateCheckerboard(board, scene);
+  scene.image = {128, 128};
+  const glm::dvec3 centre{0.5 * (board.columns - 1) + 0.25, 0.0, 0.5 * (board.rows - 1) + 0.25};
+  scene.camera.eye = centre + glm::dvec3(0.0, 100.0, 0.0);
+  scene.camera.target = centre;
+  scene.camera.up = {0.0, 0.0, 1.0};
+  scene.camera.projection = Projection::Orthographic;
+  scene.camera.orthoHeight = 128.0 * scene.spacing / ms;  // m = 128 / height
+  return scene;
+}
+
+double greenContrast(const ImageData& image, Rect r) {
+  double sum = 0.0, squares = 0.0;
+  const double n = double((r.x1 - r.x0) * (r.y1 - r.y0));
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const double g = pixel(image, x, y, 1);
+      sum += g;
+      squares += g * g;
+    }
+  return std::sqrt(std::max(0.0, squares / n - (sum / n) * (sum / n)));
+}
+
+TEST_F(RenderTest, UnderOrthographicProjectionSwanKeepsTheEnergyAndRemovesTheAliasingOnceMsIsBelowOnePixel) {
+  const Rect region{32, 32, 96, 96};
+  constexpr int kRows = 4;
+  const double msValues[kRows] = {1.0, 0.7, 0.4, 0.3};
+  double contrast[kRows][4], flicker[kRows][4], energy[kRows][4];
+  for (int i = 0; i < kRows; ++i) {
+    const Scene scene = orthoBoard(msValues[i]);
+    FlythroughPath path;
+    path.column = 80;
+    path.rowBegin = 32;
+    path.rowEnd = 96;
+    for (int f = 0; f < 20; ++f) {
+      Camera c = scene.camera;
+      c.orthoHeight /= 1.0 + 0.01 * f;
+      path.cameras.push_back(c);
+    }
+    Scene xray = scene;
+    xray.composite = Composite::Xray;
+    const double analytic = footprintEnergy(scene.kernel.type) * std::pow(scene.kernel.radius / scene.spacing, 2);
+    for (AAMode aa : kSchemes) {
+      RenderOptions options;
+      options.aa = aa;
+      flicker[i][int(aa)] = renderFlythrough(sharedContext(), scene, options, path).temporalVariation;
+      options.format = TargetFormat::Rgba32f;
+      contrast[i][int(aa)] = greenContrast(renderImage(scene, options), region);
+      const ImageData image = renderImage(xray, options);
+      double sum = 0.0;
+      for (int y = region.y0; y < region.y1; ++y)
+        for (int x = region.x0; x < region.x1; ++x) sum += pixel(image, x, y, 3);
+      energy[i][int(aa)] = sum / double((region.x1 - region.x0) * (region.y1 - region.y0)) / analytic;
+      std::printf("orthographic board, m s = %.2f: %s summed alpha / analytic %.4f, contrast %.4f, "
+                  "mean change per frame %.4f\n",
+                  msValues[i], toString(aa), energy[i][int(aa)], contrast[i][int(aa)], flicker[i][int(aa)]);
+    }
+  }
+  const int none = int(AAMode::None), swan = int(AAMode::Swan), ewa = int(AAMode::Ewa), mip = int(AAMode::Mip);
+  // m s >= 1 on the whole path: one spacing covers a pixel, the rule does not act.
+  EXPECT_EQ(contrast[0][swan], contrast[0][none]);
+  EXPECT_EQ(flicker[0][swan], flicker[0][none]);
+  for (int i = 0; i < kRows; ++i) {
+    EXPECT_NEAR(energy[i][swan], 1.0, 0.02) << "m s = " << msValues[i];
+    EXPECT_NEAR(energy[i][ewa], 1.0, 0.02) << "m s = " << msValues[i];
+  }
+  // Periods of 1.6 and 1.2 px: standard splatting aliases; the rule removes most of it.
+  for (int i = 2; i < kRows; ++i) {
+    SCOPED_TRACE(testing::Message() << "m s = " << msValues[i]);
+    EXPECT_GT(contrast[i][none], 0.05);
+    EXPECT_GT(flicker[i][none], 0.005);
+    EXPECT_LT(contrast[i][swan], contrast[i][none] / 4.0);
+    EXPECT_LT(flicker[i][swan], flicker[i][none] / 3.0);
+    EXPECT_LT(contrast[i][ewa], contrast[i][none] / 4.0);
+    EXPECT_LT(flicker[i][ewa], flicker[i][none] / 3.0);
+    EXPECT_LT(flicker[i][mip], flicker[i][none]);
+  }
+}
+
 }  // namespace
 }  // namespace psplat::test
