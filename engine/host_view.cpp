@@ -19,6 +19,52 @@ std::string number(double v) {
 
 bool nearlyZero(double v, double scale) { return std::abs(v) <= 1e-9 * scale; }
 
+// An orthographic projection, last row 0 0 0 w: clip x = p00 x_e + p30 (and y alike) over w, so
+// m = (W/2) |p00 / w| pixels a world unit; p30 / w and p31 / w (an off-centre volume, a jitter
+// translated after projecting) move the principal point; z = (p22 z_e + p32) / w is affine in the
+// depth. The view direction is the image's: framebuffer right x down.
+HostCamera orthographicCamera(const HostView& host, const glm::dvec3 axis[3], const glm::dvec3& eye, double scale) {
+  const VkExtent2D extent = host.extent;
+  const glm::dmat4& p = host.projection;
+  const double w = p[3][3];
+  if (!nearlyZero(p[1][0], scale) || !nearlyZero(p[0][1], scale) || !nearlyZero(p[0][2], scale) ||
+      !nearlyZero(p[1][2], scale) || !nearlyZero(p[2][0], scale) || !nearlyZero(p[2][1], scale))
+    throw Error("the host's orthographic projection is skewed, oblique or mixes x and y into z (an off-diagonal "
+                "element of its first three columns is not zero); psplat needs an unskewed parallel projection "
+                "along the view axis");
+  if (p[0][0] == 0.0 || p[1][1] == 0.0 || p[2][2] == 0.0)
+    throw Error("the host's orthographic projection has a zero scale ([0][0], [1][1] or [2][2] is zero)");
+  const double mx = 0.5 * extent.width * std::abs(p[0][0] / w), my = 0.5 * extent.height * std::abs(p[1][1] / w);
+  if (std::abs(mx - my) > 1e-6 * my)
+    throw Error("the host's orthographic projection has non-square pixels on a " + std::to_string(extent.width) +
+                "x" + std::to_string(extent.height) + " target (" + number(mx) + " and " + number(my) +
+                " px a world unit); its width / height must be the extent's");
+  const glm::dvec3 right = (p[0][0] / w > 0 ? 1.0 : -1.0) * axis[0];
+  const glm::dvec3 down = (p[1][1] / w > 0 ? 1.0 : -1.0) * axis[1];
+  const glm::dvec3 forward = glm::cross(right, down);  // the right-handed eye space's view direction
+  HostCamera out;
+  out.focalPx = my;
+  out.camera.projection = Projection::Orthographic;
+  out.camera.orthoHeight = extent.height / my;
+  out.camera.principalOffset = {0.5 * extent.width * p[3][0] / w, 0.5 * extent.height * p[3][1] / w};
+  // A point at depth d along `forward` has z_e = (forward . axis[2]) d: z = depthScale + depthOffset d.
+  const double along = glm::dot(forward, axis[2]) > 0.0 ? 1.0 : -1.0;
+  out.depthScale = p[3][2] / w;
+  out.depthOffset = along * p[2][2] / w;
+  // The depths where z crosses 0 and 1: the visible slab. psplat draws what lies in front of the eye.
+  const double d0 = -out.depthScale / out.depthOffset, d1 = (1.0 - out.depthScale) / out.depthOffset;
+  if (!(std::max(d0, d1) > 0.0))
+    throw Error("the host's orthographic projection puts its whole depth range 0..1 behind the eye along the "
+                "image's view direction (depths " + number(std::min(d0, d1)) + " to " + number(std::max(d0, d1)) +
+                "); a mirrored view, or near and far on the wrong side");
+  out.camera.eye = eye;
+  out.camera.target = eye + forward;
+  out.camera.up = -down;
+  out.camera.nearDepth = std::max(0.0, std::min(d0, d1));
+  out.image = {extent.width, extent.height};
+  return out;
+}
+
 }  // namespace
 
 HostCamera hostCamera(const HostView& host) {
@@ -50,10 +96,8 @@ HostCamera hostCamera(const HostView& host) {
   // The projection: clip w = p32 z_e (p[2][3]) with nothing else in the last row.
   const double p00 = p[0][0], p11 = p[1][1], p22 = p[2][2], p23 = p[3][2], p32 = p[2][3];
   const double scale = std::max({std::abs(p00), std::abs(p11), std::abs(p32), std::abs(p[3][3])});
-  if (nearlyZero(p32, scale) && !nearlyZero(p[3][3], scale) && nearlyZero(p[0][3], scale) &&
-      nearlyZero(p[1][3], scale))
-    throw Error("the host's projection is not a perspective but orthographic (its last row is 0 0 0 w); "
-                "orthographic projections are not supported yet, psplat draws only perspective views");
+  if (p32 == 0.0 && p[3][3] != 0.0 && nearlyZero(p[0][3], scale) && nearlyZero(p[1][3], scale))
+    return orthographicCamera(host, axis, eye, scale);
   if (p32 == 0.0 || !nearlyZero(p[0][3], scale) || !nearlyZero(p[1][3], scale) || !nearlyZero(p[3][3], scale))
     throw Error("the host's projection is not a perspective (its last row must be 0 0 c 0 with c != 0); psplat "
                 "draws only perspective views");

@@ -23,15 +23,19 @@ struct HostCamera {
   ImageSize image;   // the extent
   double focalPx = 0.0;      // D/p: the projection's focal length in pixels
   // The host's depth-buffer value of a point at eye depth d > 0 (along the view direction):
-  // z = depthScale + depthOffset / d (for a perspective, z is affine in 1/d).
+  // z = depthScale + depthOffset / d (for a perspective, z is affine in 1/d); for an
+  // orthographic projection (camera.projection) z = depthScale + depthOffset d, affine in d.
+  // focalPx is then m, pixels a world unit.
   double depthScale = 0.0, depthOffset = 0.0;
 };
 
 // Throws Error, one sentence naming what is wrong, when psplat cannot represent the host's
-// camera: a zero extent, a view matrix that is not rigid, a projection that is orthographic
-// (not supported yet) or otherwise not a perspective, is skewed, adds a constant to clip x or y
-// ([3][0], [3][1]: a shift that depends on depth), has non-square pixels (its aspect is not the
-// extent's), or mirrors the image.
+// camera: a zero extent, a view matrix that is not rigid, a projection that is neither a
+// perspective nor orthographic (last row 0 0 0 w: glm::ortho's, Vulkan or OpenGL depth, reverse-Z
+// too), is skewed or oblique, adds a constant to clip x or y in a perspective ([3][0], [3][1]: a
+// shift that depends on depth; in an orthographic projection they are the off-centre volume's
+// principal point), has non-square pixels (its aspect is not the extent's), mirrors the image, or
+// puts its whole depth range behind the eye.
 HostCamera hostCamera(const HostView& view);
 
 }  // namespace psplat

@@ -255,7 +255,7 @@ FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const Hos
   params_ = frameParams(order.frame, settings.lutEntries);
   params_.eye = glm::vec4(eyeOffset(view, origin_), settings.composite != Composite::Xray ? 0.0f : 1.0f);
   if (host) {
-    // The vertex stage's z = filterParams.y + filterParams.z / d: the host's depth of the centre.
+    // The vertex stage's z = filterParams.y + filterParams.z / d (orthographic: * d): the host's depth of the centre.
     params_.filterParams.y = float(host->depthScale);
     params_.filterParams.z = float(host->depthOffset);
   }

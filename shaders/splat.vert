@@ -64,7 +64,9 @@ void main() {
   // Depth: a host's projection depth of the centre, z = a + b / d (HostCamera's depthScale and
   // depthOffset); the whole footprint is tested at it. Without a host view a = b = 0: z = 0.
   const float depth = dot(s.relPosition.xyz, f.forward);
-  const float z = frame.filterParams.y + frame.filterParams.z / depth;
+  // Orthographic (parallelRays): z = a + b d, affine in the depth.
+  const float z = parallelRays(f) ? frame.filterParams.y + frame.filterParams.z * depth
+                                  : frame.filterParams.y + frame.filterParams.z / depth;
   gl_Position = vec4(position / vec2(f.width, f.height) * 2.0 - 1.0, z, 1.0);
   gl_PointSize = 2.0 * setup.cover;
   outCenter = setup.center;

@@ -59,11 +59,68 @@ TEST(HostCamera, PutsEverySplatCentreWhereTheHostsProjectionPutsIt) {
   }
 }
 
+TEST(HostCamera, PutsEverySplatCentreWhereTheHostsOrthographicProjectionPutsIt) {
+  const VkExtent2D extent{320, 200};
+  const glm::dmat4 view = glm::lookAtRH(glm::dvec3(1.0, 2.0, -3.0), glm::dvec3(0.5, 0.3, 4.0), glm::dvec3(0, 1, 0));
+  const glm::dmat4 flipY = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, -1.0, 1.0));
+  // 6.4 x 4 world units (square pixels, m = 50 px a unit), depth 0.5 to 50: Vulkan depth, OpenGL
+  // depth (-1..1, of which Vulkan keeps 0..1: near -50 and far 50 put z = 0 at the eye),
+  // reverse-Z, an off-centre volume and one jittered by (0.37, -0.21) px.
+  const glm::dmat4 vulkan = flipY * glm::orthoRH_ZO(-3.2, 3.2, -2.0, 2.0, 0.5, 50.0);
+  const glm::dmat4 gl = flipY * glm::orthoRH_NO(-3.2, 3.2, -2.0, 2.0, -50.0, 50.0);
+  const glm::dmat4 reverse = flipY * glm::orthoRH_ZO(-3.2, 3.2, -2.0, 2.0, 50.0, 0.5);
+  const glm::dmat4 offCentre = flipY * glm::orthoRH_ZO(-2.2, 4.2, -1.5, 2.5, 0.5, 50.0);
+  const glm::dmat4 jittered =
+      glm::translate(glm::dmat4(1.0), glm::dvec3(2.0 * 0.37 / extent.width, 2.0 * -0.21 / extent.height, 0.0)) * vulkan;
+  struct Case {
+    const char* name;
+    glm::dmat4 projection;
+    double nearDepth;
+  } cases[] = {{"vulkan", vulkan, 0.5}, {"gl depth", gl, 0.0}, {"reverse z", reverse, 0.5},
+               {"off-centre", offCentre, 0.5}, {"jittered", jittered, 0.5}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const HostView host{view, c.projection, extent};
+    const HostCamera camera = hostCamera(host);
+    EXPECT_EQ(camera.camera.projection, Projection::Orthographic);
+    EXPECT_NEAR(camera.camera.orthoHeight, 4.0, 1e-12);
+    EXPECT_NEAR(camera.camera.nearDepth, c.nearDepth, 1e-12);
+    Scene scene;
+    scene.camera = camera.camera;
+    scene.image = camera.image;
+    const PrimitiveFrame frame = makePrimitiveFrame(scene, {});
+    EXPECT_NEAR(frame.view.focalPx, 50.0, 1e-9);
+    const f32::SplatFrame f32 = splatFrame32(frameParams(frame, 4096));
+    for (int i = 0; i < 20; ++i) {
+      Splat s;
+      s.position = {0.5 + std::sin(i * 1.7) * 3.0, 0.3 + std::cos(i * 0.9) * 2.0, 4.0 + 0.8 * i};
+      scene.splats = {s};
+      const ProjectedSplat projected = projectSplat(frame, scene, 0);
+      const glm::dvec3 expected = hostPixel(host, s.position);
+      EXPECT_NEAR(projected.centerPx.x, expected.x, 1e-6);
+      EXPECT_NEAR(projected.centerPx.y, expected.y, 1e-6);
+      // The depth the splats are tested at is the host's depth of the centre, affine in d.
+      EXPECT_NEAR(camera.depthScale + camera.depthOffset * projected.depth, expected.z, 1e-12);
+      // And the float32 set-up the vertex stage makes, to float32's precision.
+      const gpu::GpuSplat g = gpuSplat(scene, 0, frame.view);
+      const f32::SplatSetup setup = f32::setupSphere(glm::vec3(g.relPosition), g.relPosition.w, f32, PSPLAT_AA_NONE,
+                                                     PSPLAT_FOOTPRINT_PLANE);
+      EXPECT_NEAR(setup.center.x, expected.x, 1e-4);
+      EXPECT_NEAR(setup.center.y, expected.y, 1e-4);
+    }
+  }
+}
+
 TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
   const VkExtent2D extent{64, 48};
   const glm::dmat4 view = glm::lookAtRH(glm::dvec3(0, 0, 5), glm::dvec3(0, 0, 0), glm::dvec3(0, 1, 0));
   const glm::dmat4 good = hostProjection(60.0, extent, 0.1, 10.0);
-  glm::dmat4 ortho = glm::orthoRH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0);
+  glm::dmat4 ortho = glm::orthoRH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0);  // 64 x 48 px over 2 x 2 units
+  // Square pixels but y not flipped for Vulkan: the image's view direction points away from the
+  // volume, which lies wholly behind the eye.
+  const glm::dmat4 orthoUnflipped = glm::orthoRH_ZO(-4.0 / 3.0, 4.0 / 3.0, -1.0, 1.0, 0.1, 10.0);
+  glm::dmat4 oblique = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, -1.0, 1.0)) * orthoUnflipped;
+  oblique[2][0] = 0.1;  // x shifts with depth: an oblique parallel projection
   // Off-centre (an asymmetric frustum, square pixels on 64 x 48, y flipped for Vulkan): accepted,
   // its principal point 1/3 of the half-width left of the centre and 1/5 of the half-height down.
   const glm::dmat4 offCentre = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, -1.0, 1.0)) *
@@ -84,7 +141,9 @@ TEST(HostCamera, RefusesWhatPsplatCannotDrawWithOneSentence) {
     HostView host;
     const char* message;
   } cases[] = {{{view, good, {0, 48}}, "extent is 0x48"},
-               {{view, ortho, extent}, "orthographic projections are not supported yet"},
+               {{view, ortho, extent}, "orthographic projection has non-square pixels"},
+               {{view, orthoUnflipped, extent}, "whole depth range 0..1 behind the eye"},
+               {{view, oblique, extent}, "orthographic projection is skewed, oblique"},
                {{view, depthShifted, extent}, "adds a constant to clip x or y"},
                {{view, skewed, extent}, "skewed"},
                {{view, unflipped, extent}, "mirror the image"},

@@ -1,10 +1,18 @@
 // Orthographic scenes drawn on the device by both backends against the float64 reference, which
 // casts parallel rays (reference/ground_truth.cpp): spheres and ellipsoids, every footprint
-// mapping (one mapping under parallel rays), X-ray and over compositing. Validation layer on.
+// mapping (one mapping under parallel rays), X-ray and over compositing; and a host's
+// orthographic projections (glm::ortho's, Vulkan and OpenGL depth, reverse-Z, off-centre,
+// jittered) through SplatRenderer / ComputeSplatRenderer::prepare(scene, settings, hostView).
+// Validation layer on.
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <type_traits>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "engine_fixture.h"
+#include "host_frame.h"
 #include "reference/ground_truth.h"
 
 namespace psplat::test {
@@ -87,6 +95,64 @@ TEST_F(RenderTest, AnOrthographicViewDrawsTheReferencesImageWithBothBackends) {
   o.aa = AAMode::None;
   o.format = TargetFormat::Rgba32f;
   EXPECT_GT(maxAbsDifference(renderImage(pinhole, o).rgba, ref::renderGroundTruth(scene, options).rgba), 0.1);
+}
+
+// The host's frame drawn by `Renderer` (either backend) into an rgba32f target.
+template <class Renderer>
+std::vector<float> drawHostFrame(Scene& scene, RenderSettings settings, const HostView& host) {
+  Context& ctx = sharedContext();
+  Renderer renderer(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
+  HostTarget frame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, host.extent);
+  if constexpr (std::is_same_v<Renderer, ComputeSplatRenderer>) settings.backend = Backend::Compute;
+  renderer.prepare(scene, settings, host);
+  frame.submit(renderer);
+  const std::vector<std::uint8_t> bytes = frame.wait();
+  std::vector<float> out(bytes.size() / 4);
+  std::memcpy(out.data(), bytes.data(), out.size() * 4);
+  return out;
+}
+
+template <class Renderer>
+void expectTheHostsOrthographicViewToDrawTheReferencesImage() {
+  const VkExtent2D extent{64, 48};
+  const glm::dmat4 flipY = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, -1.0, 1.0));
+  // 4 x 3 world units (m = 16 px a unit), depth 0.1 to 100, looking down -z from the origin.
+  const glm::dmat4 vulkan = flipY * glm::orthoRH_ZO(-2.0, 2.0, -1.5, 1.5, 0.1, 100.0);
+  const struct {
+    const char* name;
+    glm::dmat4 projection;
+  } cases[] = {{"vulkan", vulkan},
+               {"gl depth", flipY * glm::orthoRH_NO(-2.0, 2.0, -1.5, 1.5, -100.0, 100.0)},  // z = 0 at the eye
+               {"reverse z", flipY * glm::orthoRH_ZO(-2.0, 2.0, -1.5, 1.5, 100.0, 0.1)},
+               {"off-centre", flipY * glm::orthoRH_ZO(-1.5, 2.5, -1.2, 1.8, 0.1, 100.0)},
+               {"jittered", glm::translate(glm::dmat4(1.0), glm::dvec3(2.0 * 0.37 / 64, -2.0 * 0.21 / 48, 0.0)) * vulkan}};
+  RenderSettings settings;
+  settings.aa = AAMode::None;
+  settings.composite = Composite::Xray;
+  ref::GroundTruthOptions options;
+  options.samples = 1;
+  options.convergence = false;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    Scene scene = orthoScene(false);
+    scene.composite = Composite::Xray;
+    for (Splat& s : scene.splats) s.position.z = -s.position.z - 5.0;  // in front of kView: -z
+    const std::vector<float> drawn = drawHostFrame<Renderer>(scene, settings, {kView, c.projection, extent});
+    EXPECT_EQ(scene.camera.projection, Projection::Orthographic);
+    const ref::GroundTruth truth = ref::renderGroundTruth(scene, options);
+    EXPECT_LT(maxAbsDifference(drawn, truth.rgba), 1e-3);
+    double alpha = 0.0;
+    for (std::size_t i = 3; i < drawn.size(); i += 4) alpha += drawn[i];
+    EXPECT_GT(alpha, 40.0);
+  }
+}
+
+TEST_F(RenderTest, AHostsOrthographicProjectionDrawsTheReferencesImage) {
+  expectTheHostsOrthographicViewToDrawTheReferencesImage<SplatRenderer>();
+}
+
+TEST_F(RenderTest, AHostsOrthographicProjectionDrawsTheReferencesImageWithTheComputeBackend) {
+  expectTheHostsOrthographicViewToDrawTheReferencesImage<ComputeSplatRenderer>();
 }
 
 }  // namespace
