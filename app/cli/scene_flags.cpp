@@ -219,6 +219,14 @@ void addSceneOverrideFlags(CLI::App& app, SceneFlags& f, const std::string& size
   addEyeFlag(app, f.eye);
   addTargetFlag(app, f.target);
   addFovFlag(app, f.fov);
+  addValueOption(app, "--ortho-height", "H",
+                 withDefault("an orthographic camera whose image height covers H world units", "the scene's projection"),
+                 [&f](const std::string& v) {
+                   const double h = parseNumber(v, "--ortho-height");
+                   if (!(h > 0.0) || !std::isfinite(h))
+                     throw UsageError("--ortho-height is " + v + "; it must be a positive finite number of world units");
+                   f.orthoHeight = h;
+                 });
   addShowKFlag(app, f.showK);
   addSpheresFlag(app, f.spheres);
   addLutEntriesFlag(app, f.lutEntries);
@@ -244,6 +252,14 @@ Scene loadSceneWithFlags(const SceneFlags& f) {
   if (f.size) scene.image = *f.size;
   if (f.eye) scene.camera.eye = *f.eye;
   if (f.target) scene.camera.target = *f.target;
+  if (f.fov && f.orthoHeight) throw UsageError("--fov and --ortho-height are both given; a camera has one or the other");
+  if (f.orthoHeight) {
+    scene.camera.projection = Projection::Orthographic;
+    scene.camera.orthoHeight = *f.orthoHeight;
+  }
+  if (f.fov && scene.camera.projection == Projection::Orthographic)
+    throw UsageError("--fov is given but " + f.scene + "'s camera is orthographic, which has no field of view; give "
+                     "--ortho-height instead");
   if (f.fov) scene.camera.fovYDeg = *f.fov;
   validateScene(scene, f.scene);
   return scene;

@@ -28,6 +28,7 @@ struct SceneFlags {
   std::optional<ImageSize> size;
   std::optional<glm::dvec3> eye, target;
   std::optional<double> fov;
+  std::optional<double> orthoHeight;  // --ortho-height: an orthographic camera of this height
   bool showK = false;
   bool spheres = false;
   int lutEntries = 0;  // 0: the default

@@ -48,6 +48,22 @@ TEST_F(CliTest, RendersASceneFileAndWritesStats) {
   EXPECT_NEAR(stats["k"].get<double>(), 12.0 / std::tan(M_PI / 6.0), 1e-9);  // (24/2)/tan(30 deg) * s
 }
 
+TEST_F(CliTest, OrthoHeightDrawsAnOrthographicViewAndRefusesAFieldOfViewBeside) {
+  const std::string scene = write("one.json", kOneSplat);
+  const Outcome r = run("render " + scene + " --ortho-height 6 -o " + path("out.png") + " --stats " + path("s.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto stats = nlohmann::json::parse(std::ifstream(path("s.json")));
+  EXPECT_EQ(stats["splats_drawn"], 1);
+  EXPECT_NEAR(stats["k"].get<double>(), 24.0 / 6.0, 1e-9);  // m s: 24 rows over 6 units, s = 1
+  const Outcome both = run("render " + scene + " --ortho-height 6 --fov 30 -o " + path("b.png"));
+  EXPECT_EQ(both.exitCode, 1) << both.output;  // found while loading the scene, as its other refusals
+  EXPECT_NE(both.output.find("--fov and --ortho-height are both given"), std::string::npos) << both.output;
+  const Outcome bad = run("render " + scene + " --ortho-height -1 -o " + path("c.png"));
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--ortho-height is -1; it must be a positive finite number of world units"),
+            std::string::npos) << bad.output;
+}
+
 using psplat::test::PngImage;
 using psplat::test::readPng;
 
