@@ -174,10 +174,11 @@ TEST_F(RenderTest, BadComputeHostInputIsAnErrorWithOneSentence) {
                                 "the target extent is 0x3"));
   EXPECT_TRUE(throwsOneSentence([&] { renderer.record(VK_NULL_HANDLE, VK_NULL_HANDLE, {8, 6}); },
                                 "the compute backend's target is 8x6 but the prepared scene is 4x3"));
-  // What hostCamera refuses, the compute backend refuses with the same sentence.
+  // What hostCamera refuses, the compute backend refuses with the same sentence: an orthographic
+  // projection of 2 x 2 units on a 4 x 3 target has non-square pixels.
   EXPECT_TRUE(throwsOneSentence([&] {
     renderer.prepare(scene, RenderSettings{}, {kView, glm::orthoRH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0), {4, 3}});
-  }, "is not a perspective"));
+  }, "the host's orthographic projection has non-square pixels on a 4x3 target"));
 }
 
 }  // namespace
