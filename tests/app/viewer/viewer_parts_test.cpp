@@ -88,6 +88,26 @@ TEST(CameraPath, UpAndFieldOfViewDefaultToTheScenes) {
   EXPECT_EQ(back[0].fovYDeg, 33.0);
 }
 
+TEST(CameraPath, AnOrthographicScenesPathKeepsItsProjectionAndZoomsByOrthoHeight) {
+  Camera defaults;
+  defaults.projection = Projection::Orthographic;
+  defaults.orthoHeight = 8.0;
+  Camera zoomed = defaults;
+  zoomed.orthoHeight = 2.5;
+  const auto back = readCameraPath(write(cameraPathText({defaults, zoomed})), defaults);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].projection, Projection::Orthographic);
+  EXPECT_EQ(back[0].orthoHeight, 8.0);
+  EXPECT_EQ(back[1].orthoHeight, 2.5);
+  const auto plain = readCameraPath(write(R"({"cameras": [{"eye": [0,0,0], "target": [1,0,0]}]})"), defaults);
+  EXPECT_EQ(plain[0].projection, Projection::Orthographic);
+  EXPECT_EQ(plain[0].orthoHeight, 8.0);
+  std::string p = write(R"({"cameras": [{"eye": [0,0,0], "target": [1,0,0], "ortho_height": -1}]})");
+  EXPECT_EQ(errorOf([&] { readCameraPath(p, defaults); }),
+            p + ": field cameras[0].ortho_height is -1.000000; it must be a positive number of world units");
+  EXPECT_NE(errorOf([&] { readCameraPath(p, Camera{}); }).find("the scene's camera is perspective"), std::string::npos);
+}
+
 TEST(CameraPath, BadPathsNameTheFileTheCameraAndTheField) {
   const Camera d;
   std::string p = write(R"({"cameras": []})");
