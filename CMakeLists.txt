@@ -22,6 +22,9 @@ option(PSPLAT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(PSPLAT_INSTALL "Install the engine library, its headers and the psplat package config" ${PROJECT_IS_TOP_LEVEL})
 option(PSPLAT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PSPLAT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# psplat_mpi, the sort-last distributed renderer on MPI and IceT (docs/distributed.md): a program
+# of its own beside psplat, so that neither psplat nor the engine a host embeds links MPI.
+option(PSPLAT_MPI "Build psplat_mpi, the distributed renderer (needs MPI and IceT: ./setup.sh --mpi)" OFF)
 
 if(PSPLAT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -56,6 +59,12 @@ if(PSPLAT_BUILD_ENGINE)
 endif()
 if(psplat_with_loaders)
   find_package(nlohmann_json 3 REQUIRED)
+endif()
+if(PSPLAT_MPI)
+  if(NOT psplat_with_app)
+    message(FATAL_ERROR "PSPLAT_MPI=ON builds psplat_mpi on the application: it needs PSPLAT_BUILD_ENGINE and PSPLAT_BUILD_APP")
+  endif()
+  include(cmake/psplat_mpi.cmake)
 endif()
 
 # psplat_exact_float(target): the target's own files compute as the GPU does, operation by

@@ -5,16 +5,20 @@
 #   ./setup.sh --build    install and build only
 #   --data                also install the Debian packages that hold the head CT and terrain data
 #                         (scenes/head_ct.json, scenes/terrain.json); combines with either form
+#   --mpi                 also install MPI and IceT and build psplat_mpi, the distributed renderer
+#                         (-DPSPLAT_MPI=ON, docs/distributed.md); combines with the others
 set -euo pipefail
 cd "$(dirname "$0")"
 
 build_only=false
 data=false
+mpi=false
 for arg in "$@"; do
   case "$arg" in
     --build) build_only=true ;;
     --data) data=true ;;
-    *) echo "setup: unknown option $arg (use --build, --data or both)" >&2; exit 2 ;;
+    --mpi) mpi=true ;;
+    *) echo "setup: unknown option $arg (use --build, --data, --mpi or several)" >&2; exit 2 ;;
   esac
 done
 
@@ -30,6 +34,13 @@ data_files=(/usr/share/doc/invesalius-examples/examples/Cranium.inv3
             /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz)
 if $data; then
   packages+=(invesalius-examples python-matplotlib-data)
+fi
+# Open MPI 4.1, and IceT, which Debian 12 packages inside ParaView: paraview-dev has IceT.h and
+# IceTMPI.h, paraview (which it pulls in) the libraries (cmake/psplat_mpi.cmake).
+cmake_options=()
+if $mpi; then
+  packages+=(libopenmpi-dev openmpi-bin paraview-dev)
+  cmake_options+=(-DPSPLAT_MPI=ON)
 fi
 missing=()
 for p in "${packages[@]}"; do
@@ -50,7 +61,7 @@ if $data; then
   done
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${cmake_options[@]}"
 cmake --build build -j"$(nproc)"
 
 if ! $build_only; then
