@@ -12,6 +12,7 @@ add_library(psplat_core STATIC
   parallel.cpp
   atomic_file.cpp
   layers.cpp
+  bricks.cpp
 )
 target_include_directories(psplat_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(psplat_core PUBLIC psplat_model glm::glm Threads::Threads)
