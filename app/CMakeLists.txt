@@ -56,3 +56,20 @@ set_target_properties(psplat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINAR
 add_subdirectory(viewer)
 target_sources(psplat PRIVATE cli/view_command.cpp)
 target_link_libraries(psplat PRIVATE psplat_viewer)
+
+# psplat_mpi, the distributed renderer on MPI and IceT (-DPSPLAT_MPI=ON, docs/distributed.md): a
+# program of its own, so that psplat and the engine never link MPI. It shares the psplat
+# program's option parsing (app/cli/), compiled into it again.
+if(PSPLAT_MPI)
+  add_executable(psplat_mpi
+    mpi/main.cpp
+    mpi/render_distributed.cpp
+    mpi/composite.cpp
+    cli/command_line.cpp
+    cli/scene_flags.cpp
+    cli/engine_flags.cpp
+  )
+  target_link_libraries(psplat_mpi PRIVATE psplat_app psplat::icet MPI::MPI_CXX CLI11::CLI11 nlohmann_json::nlohmann_json)
+  psplat_exact_float(psplat_mpi)
+  set_target_properties(psplat_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

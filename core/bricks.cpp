@@ -113,4 +113,29 @@ std::vector<int> brickOrder(const BrickSplit& split, const glm::dvec3& eye) {
   return out;
 }
 
+Scene sceneOfSplats(const Scene& scene, const std::vector<std::uint32_t>& indices) {
+  Scene out;
+  // Copy everything but the per-splat arrays, then those for the indices.
+  {
+    Scene copy = scene;
+    copy.splats.clear();
+    copy.shapes.clear();
+    copy.sh.clear();
+    out = std::move(copy);
+  }
+  out.splats.reserve(indices.size());
+  for (std::uint32_t i : indices) out.splats.push_back(scene.splats[i]);
+  if (!scene.shapes.empty()) {
+    out.shapes.reserve(indices.size());
+    for (std::uint32_t i : indices) out.shapes.push_back(scene.shapes[i]);
+  }
+  if (!scene.sh.empty() && !scene.splats.empty()) {
+    const std::size_t per = scene.sh.size() / scene.splats.size();
+    out.sh.reserve(indices.size() * per);
+    for (std::uint32_t i : indices)
+      out.sh.insert(out.sh.end(), scene.sh.begin() + std::ptrdiff_t(i * per), scene.sh.begin() + std::ptrdiff_t((i + 1) * per));
+  }
+  return out;
+}
+
 }  // namespace psplat

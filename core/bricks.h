@@ -44,4 +44,8 @@ BrickSplit splitBricks(std::span<const Splat> splats, int count);
 // (the low side for an eye on the plane). Any ray from the eye meets the bricks in this order.
 std::vector<int> brickOrder(const BrickSplit& split, const glm::dvec3& eye);
 
+// `scene` holding only the splats `indices` (in that order), with their shapes and view-dependent
+// colour where the scene has them; everything else (camera, image, kernel, options) is kept.
+Scene sceneOfSplats(const Scene& scene, const std::vector<std::uint32_t>& indices);
+
 }  // namespace psplat

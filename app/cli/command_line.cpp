@@ -78,13 +78,20 @@ class Formatter : public CLI::Formatter {
 // The first name of a CLI11 name list ("-o,--output" -> "-o"): what messages call the option.
 std::string firstName(const std::string& names) { return names.substr(0, names.find(',')); }
 
+std::string& programName() {
+  static std::string name = "psplat";
+  return name;
+}
+
 // An option as typed, without an attached value ("--size=4" -> "--size").
 std::string optionAsTyped(const std::string& arg) { return arg.substr(0, arg.find('=')); }
 
 }  // namespace
 
+void setProgramName(const std::string& name) { programName() = name; }
+
 Command::Command(std::string name, const std::string& usage, const std::string& description)
-    : name_(std::move(name)), app_(std::make_unique<CLI::App>(description, "psplat " + name_)) {
+    : name_(std::move(name)), app_(std::make_unique<CLI::App>(description, programName() + " " + name_)) {
   app_->formatter(std::make_shared<Formatter>(usage));
   // Unknown arguments are collected and refused below, in psplat's words, rather than by CLI11.
   app_->allow_extras();
@@ -98,13 +105,15 @@ Command::Command(std::string name, const std::string& usage, const std::string& 
 Command::~Command() = default;
 
 int Command::usageError(const std::string& sentence) const {
-  std::fprintf(stderr, "psplat %s: %s (see psplat %s --help)\n", name_.c_str(), sentence.c_str(), name_.c_str());
+  const char* program = programName().c_str();
+  std::fprintf(stderr, "%s %s: %s (see %s %s --help)\n", program, name_.c_str(), sentence.c_str(), program,
+               name_.c_str());
   return 2;
 }
 
 int Command::failed(const Error& error) const {
   // The library names its API fields; the program words them as the flags that set them.
-  std::fprintf(stderr, "psplat %s: %s\n", name_.c_str(), flagWording(error.what()).c_str());
+  std::fprintf(stderr, "%s %s: %s\n", programName().c_str(), name_.c_str(), flagWording(error.what()).c_str());
   return 1;
 }
 

@@ -26,6 +26,9 @@ class UsageError : public Error {
   using Error::Error;
 };
 
+// The program that messages and the help name, "psplat" unless set (psplat_mpi sets its own).
+void setProgramName(const std::string& name);
+
 // One command's parser. `name` is what follows "psplat" ("render", "hw advise"); `usage` is the
 // help's first line(s); `description` the paragraph under them.
 class Command {

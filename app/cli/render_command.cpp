@@ -81,7 +81,14 @@ int runRender(int argc, char** argv) {
                  "pattern with the frame number, frames/%04d.exr",
                  [&](const std::string& v) { cameraPath = v; });
   addSwitch(command.app(), "--resume", "with --camera-path: skip the frames already written", resume);
+  bool distributed = false;
+  addSwitch(command.app(), "--distributed",
+            "refused here: the distributed renderer is the program psplat_mpi (docs/distributed.md)", distributed);
   if (const auto done = command.parse(argc, argv, [&] {
+        if (distributed)
+          throw UsageError("--distributed renders under MPI, which this psplat does not link: configure with "
+                           "-DPSPLAT_MPI=ON (./setup.sh --mpi) and run mpirun -np N build/psplat_mpi render SCENE "
+                           "--distributed -o OUT.exr (docs/distributed.md)");
         if (flags.scene.empty()) throw UsageError("no scene given");
         if (flags.output.empty()) throw UsageError("no output file given (-o OUT.png or -o OUT.exr)");
         if (resume && cameraPath.empty()) throw UsageError("--resume continues a sequence; it needs --camera-path");

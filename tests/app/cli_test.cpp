@@ -383,6 +383,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         UsageCase{"RenderMissingValue", "render", "checkerboard -o OUT.png --aa", "--aa needs a value"},
         UsageCase{"RenderMissingOutput", "render", "checkerboard -o", "-o needs a value"},
+        UsageCase{"RenderDistributedIsPsplatMpis", "render", "checkerboard --distributed -o OUT.exr",
+                  "--distributed renders under MPI, which this psplat does not link: configure with -DPSPLAT_MPI=ON "
+                  "(./setup.sh --mpi) and run mpirun -np N build/psplat_mpi render SCENE --distributed -o OUT.exr "
+                  "(docs/distributed.md)"},
         UsageCase{"RenderRepeatedOption", "render", "checkerboard --aa none --aa swan -o OUT.png",
                   "--aa was given more than once"},
         UsageCase{"RenderRepeatedSwitch", "render", "checkerboard --show-k -o OUT.png --show-k",

@@ -185,5 +185,34 @@ TEST(Bricks, OneBrickIsEverySplatInOrder) {
   EXPECT_EQ(brickOrder(split, {0, 0, 0}), std::vector<int>{0});
 }
 
+TEST(Bricks, SceneOfSplatsKeepsEachSplatsShapeAndColourCoefficients) {
+  Scene scene;
+  scene.name = "four";
+  scene.spacing = 0.5;
+  scene.shDegree = 1;  // 3 coefficients of 3 channels a splat
+  for (int i = 0; i < 4; ++i) {
+    Splat s;
+    s.position = {double(i), 0, 0};
+    scene.splats.push_back(s);
+    SplatShape shape;
+    shape.radii = glm::vec3(float(i + 1));
+    scene.shapes.push_back(shape);
+    for (int c = 0; c < 9; ++c) scene.sh.push_back(float(10 * i + c));
+  }
+  const Scene part = sceneOfSplats(scene, {3, 1});
+  EXPECT_EQ(part.name, "four");
+  EXPECT_EQ(part.spacing, 0.5);
+  ASSERT_EQ(part.splats.size(), 2u);
+  EXPECT_EQ(part.splats[0].position.x, 3.0);
+  EXPECT_EQ(part.splats[1].position.x, 1.0);
+  ASSERT_EQ(part.shapes.size(), 2u);
+  EXPECT_EQ(part.shapes[0].radii.x, 4.0f);
+  ASSERT_EQ(part.sh.size(), 18u);
+  EXPECT_EQ(part.sh[0], 30.0f);
+  EXPECT_EQ(part.sh[9], 10.0f);
+  EXPECT_EQ(part.sh[17], 18.0f);
+  EXPECT_TRUE(sceneOfSplats(Scene{}, {}).shapes.empty());
+}
+
 }  // namespace
 }  // namespace psplat
