@@ -19,3 +19,7 @@ psplat_test_at_vector_width(test_compare 128)
 # vector widths, repeated runs and, where promised, the two backends. It sets the widths itself.
 psplat_add_test(test_determinism SOURCES determinism_test.cpp LIBS psplat_loaders nlohmann_json::nlohmann_json)
 add_dependencies(test_determinism psplat)
+# psplat_mpi under mpirun, only where it is built (-DPSPLAT_MPI=ON): label `mpi`.
+if(PSPLAT_MPI)
+  add_subdirectory(mpi)
+endif()
