@@ -69,15 +69,29 @@ struct Splitter {
   }
 };
 
-void visit(const BrickSplit& split, int child, const glm::dvec3& eye, std::vector<int>& out) {
+// lowFirst(node): whether the node's low side comes first.
+template <class LowFirst>
+void visit(const BrickSplit& split, int child, const LowFirst& lowFirst, std::vector<int>& out) {
   if (child < 0) {
     out.push_back(-child - 1);
     return;
   }
   const BrickSplit::Node& n = split.nodes[std::size_t(child)];
-  const bool lowFirst = eye[n.axis] <= n.plane;
-  visit(split, lowFirst ? n.low : n.high, eye, out);
-  visit(split, lowFirst ? n.high : n.low, eye, out);
+  const bool low = lowFirst(n);
+  visit(split, low ? n.low : n.high, lowFirst, out);
+  visit(split, low ? n.high : n.low, lowFirst, out);
+}
+
+template <class LowFirst>
+std::vector<int> orderBy(const BrickSplit& split, const LowFirst& lowFirst) {
+  std::vector<int> out;
+  out.reserve(split.bricks.size());
+  if (split.nodes.empty()) {
+    if (!split.bricks.empty()) out.push_back(0);
+    return out;
+  }
+  visit(split, 0, lowFirst, out);
+  return out;
 }
 
 }  // namespace
@@ -103,14 +117,13 @@ BrickSplit splitBricks(std::span<const Splat> splats, int count) {
 }
 
 std::vector<int> brickOrder(const BrickSplit& split, const glm::dvec3& eye) {
-  std::vector<int> out;
-  out.reserve(split.bricks.size());
-  if (split.nodes.empty()) {
-    if (!split.bricks.empty()) out.push_back(0);
-    return out;
-  }
-  visit(split, 0, eye, out);
-  return out;
+  return orderBy(split, [&](const BrickSplit::Node& n) { return eye[n.axis] <= n.plane; });
+}
+
+std::vector<int> brickOrder(const BrickSplit& split, const Camera& camera) {
+  if (camera.projection != Projection::Orthographic) return brickOrder(split, camera.eye);
+  const glm::dvec3 d = camera.target - camera.eye;
+  return orderBy(split, [&](const BrickSplit::Node& n) { return d[n.axis] >= 0.0; });
 }
 
 Scene sceneOfSplats(const Scene& scene, const std::vector<std::uint32_t>& indices) {

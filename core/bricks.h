@@ -43,6 +43,12 @@ BrickSplit splitBricks(std::span<const Splat> splats, int count);
 // The bricks front to back for an eye at `eye`: at each split plane the side the eye is on first
 // (the low side for an eye on the plane). Any ray from the eye meets the bricks in this order.
 std::vector<int> brickOrder(const BrickSplit& split, const glm::dvec3& eye);
+// The bricks front to back for `camera`: a perspective camera's eye as above; an orthographic
+// camera's rays all run along the view direction d, so at each plane the side d leaves first
+// (low where d's component along the plane's axis is >= 0), whichever side of the plane a ray
+// starts on (a ray that starts beyond the plane never meets the other side's splats in front of
+// the eye plane).
+std::vector<int> brickOrder(const BrickSplit& split, const Camera& camera);
 
 // `scene` holding only the splats `indices` (in that order), with their shapes and view-dependent
 // colour where the scene has them; everything else (camera, image, kernel, options) is kept.

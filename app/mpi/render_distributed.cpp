@@ -165,7 +165,7 @@ int runDistributedRender(int argc, char** argv) {
         const Scene scene = loadSceneWithFlags(flags);
         totalSplats = scene.splats.size();
         const BrickSplit split = splitBricks(scene.splats, world.size);
-        order = brickOrder(split, scene.camera.eye);
+        order = brickOrder(split, scene.camera);
         brick = sceneOfSplats(scene, split.bricks[std::size_t(world.rank)].splats);
       }))
     return code;

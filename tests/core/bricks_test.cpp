@@ -216,3 +216,50 @@ TEST(Bricks, SceneOfSplatsKeepsEachSplatsShapeAndColourCoefficients) {
 
 }  // namespace
 }  // namespace psplat
+
+namespace psplat {
+namespace {
+
+// An orthographic camera's rays are parallel and start anywhere on the eye's plane: every one
+// meets the bricks in brickOrder(camera)'s order, also where the eye's plane crosses a split
+// plane (where the eye's side, the perspective rule, would be wrong for some rays).
+TEST(Bricks, AnOrthographicCamerasParallelRaysMeetTheBricksInItsOrder) {
+  for (int count : {2, 3, 5}) {
+    const auto centres = randomCentres(300, unsigned(30 + count), {2, 1.5, 1});
+    const BrickSplit split = splitBricks(centres, count);
+    std::mt19937 rng(unsigned(count));
+    std::normal_distribution<double> g;
+    bool perspectiveRuleWrong = false;
+    for (int c = 0; c < 40; ++c) {
+      Camera camera;
+      camera.projection = Projection::Orthographic;
+      camera.orthoHeight = 4.0;
+      camera.eye = {g(rng), g(rng), g(rng)};
+      const glm::dvec3 d = glm::normalize(glm::dvec3(g(rng), g(rng), g(rng)));
+      camera.target = camera.eye + d;
+      const std::vector<int> order = brickOrder(split, camera);
+      ASSERT_EQ(order.size(), split.bricks.size());
+      std::vector<int> rank(order.size());
+      for (std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = int(i);
+      perspectiveRuleWrong |= order != brickOrder(split, camera.eye);
+      const glm::dvec3 u = glm::normalize(glm::cross(d, glm::dvec3(0.3, 1, 0.2))), v = glm::cross(d, u);
+      for (int r = 0; r < 200; ++r) {
+        const glm::dvec3 origin = camera.eye + 3.0 * g(rng) * u + 3.0 * g(rng) * v;
+        std::vector<std::pair<double, int>> hits;
+        for (std::size_t b = 0; b < split.bricks.size(); ++b) {
+          const double t = entry(split.bricks[b], origin, d);
+          if (!std::isnan(t)) hits.push_back({t, int(b)});
+        }
+        std::sort(hits.begin(), hits.end());
+        for (std::size_t i = 1; i < hits.size(); ++i)
+          if (hits[i].first > hits[i - 1].first) {
+            ASSERT_LT(rank[std::size_t(hits[i - 1].second)], rank[std::size_t(hits[i].second)]) << "camera " << c;
+          }
+      }
+    }
+    EXPECT_TRUE(perspectiveRuleWrong) << count << " bricks: no camera told the two rules apart";
+  }
+}
+
+}  // namespace
+}  // namespace psplat
