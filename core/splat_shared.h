@@ -59,6 +59,11 @@ using uint = std::uint32_t;
 // View-dependent colour (splat.vert, kShDegree > 0): Scene::sh as it is, float32, FrameParams::lut.w
 // floats a splat (core/spherical_harmonics.glsl).
 #define PSPLAT_BINDING_SH 4
+// The raster backend's layers pass (engine/splat_layers.h), set 1: the two layer attachments as
+// input attachments, and per scene splat vec4(depth, normal) (core/layers.h).
+#define PSPLAT_BINDING_LAYER_SUMS 0
+#define PSPLAT_BINDING_LAYER_STATE 1
+#define PSPLAT_BINDING_LAYER_SPLATS 2
 
 // One splat as the device stores it (std430, 32 bytes), uploaded once.
 // relPosition.xyz: world position minus the scene's origin (core/primitive.h's sceneOrigin),

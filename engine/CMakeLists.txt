@@ -21,6 +21,7 @@ add_library(psplat_engine STATIC
   device_workarounds.cpp
   renderer_parts.cpp
   splat_renderer.cpp
+  splat_layers.cpp
   splat_scene.cpp
   compute_bins.cpp
   compute_renderer.cpp

@@ -146,11 +146,7 @@ Status Renderer::collectFrameStats(FrameStats& stats) const {
 Result<PixelLayers> Renderer::readLayers() const {
   return guardResult<PixelLayers>([&] {
     if (!impl_) throw Error("Renderer::readLayers was called on a Renderer that was moved from");
-    if (!impl_->compute)
-      throw Error("the raster backend does not draw the depth, normal and id layers yet; draw them with the compute "
-                  "backend (RendererOptions::backend = Backend::Compute)",
-                  Error::Kind::Unsupported);
-    return impl_->compute->readLayers();
+    return impl_->compute ? impl_->compute->readLayers() : impl_->raster->readLayers();
   });
 }
 

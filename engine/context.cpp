@@ -256,6 +256,11 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
   deviceInfo.pQueueCreateInfos = &queueInfo;
   std::vector<const char*> deviceExtensions;
   for (const std::string& name : options.deviceExtensions) deviceExtensions.push_back(name.c_str());
+  // VK_EXT_rasterization_order_attachment_access's colour feature where the device has it: the
+  // raster backend's layers pass reads its attachments in rasterization order (engine/splat_layers.h).
+  VkPhysicalDeviceRasterizationOrderAttachmentAccessFeaturesEXT rasterOrder{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RASTERIZATION_ORDER_ATTACHMENT_ACCESS_FEATURES_EXT};
+  VkPhysicalDeviceFeatures2 hasRasterOrder{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &rasterOrder};
   // VK_EXT_memory_budget where the device has it: VMA then reports the driver's budgets.
   {
     std::uint32_t count = 0;
@@ -266,6 +271,16 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options) {
       if (std::strcmp(e.extensionName, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME) == 0) {
         deviceExtensions.push_back(VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
         ctx->memoryBudget_ = true;
+      } else if (std::strcmp(e.extensionName, VK_EXT_RASTERIZATION_ORDER_ATTACHMENT_ACCESS_EXTENSION_NAME) == 0) {
+        rasterOrder.pNext = f13.pNext;
+        vk.GetPhysicalDeviceFeatures2(ctx->physicalDevice_, &hasRasterOrder);
+        if (rasterOrder.rasterizationOrderColorAttachmentAccess) {
+          deviceExtensions.push_back(VK_EXT_RASTERIZATION_ORDER_ATTACHMENT_ACCESS_EXTENSION_NAME);
+          rasterOrder.rasterizationOrderDepthAttachmentAccess = VK_FALSE;
+          rasterOrder.rasterizationOrderStencilAttachmentAccess = VK_FALSE;
+          f13.pNext = &rasterOrder;
+          ctx->rasterOrderAttachments_ = true;
+        }
       }
   }
   deviceInfo.enabledExtensionCount = std::uint32_t(deviceExtensions.size());

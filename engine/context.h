@@ -88,6 +88,9 @@ class Context {
   bool memoryBudget() const { return memoryBudget_; }
   // ContextOptions::pipelineStatistics was asked for and the device has both features.
   bool pipelineStatistics() const { return pipelineStatistics_; }
+  // VK_EXT_rasterization_order_attachment_access with its colour feature is enabled (a context
+  // psplat made, on a device that has it): the raster backend can draw the layers.
+  bool rasterOrderAttachments() const { return rasterOrderAttachments_; }
   // What psplat's owned objects are destroyed through (vk_object.h).
   operator DeviceRef() const { return {device_, &vk_, allocationCallbacks_}; }
 
@@ -126,7 +129,7 @@ class Context {
   VulkanFunctions vk_;
   const VkAllocationCallbacks* allocationCallbacks_ = nullptr;
   VmaAllocator allocator_ = nullptr;
-  bool ownsAllocator_ = false, memoryBudget_ = false, pipelineStatistics_ = false;
+  bool ownsAllocator_ = false, memoryBudget_ = false, pipelineStatistics_ = false, rasterOrderAttachments_ = false;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "engine/vk_check.h"
 
@@ -184,7 +185,6 @@ bool hasStencilAspect(VkFormat format) {
          format == VK_FORMAT_D32_SFLOAT_S8_UINT;
 }
 
-namespace {
 // A device-local 2D image of one level and layer, optimal tiling, with its memory and a view of
 // `aspect`: what a colour or depth target is.
 Image createTargetImage(const Context& ctx, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
@@ -231,7 +231,6 @@ Image createTargetImage(const Context& ctx, VkFormat format, VkExtent2D extent, 
   return img;
 }
 
-}  // namespace
 
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent) {
   VkFormatProperties fp;
@@ -291,8 +290,10 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   depthState.depthWriteEnable = VK_FALSE;
   depthState.depthCompareOp = desc.depthCompare;
   VkPipelineColorBlendStateCreateInfo blendState{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blendState.attachmentCount = 1;
-  blendState.pAttachments = &desc.blend;
+  const std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorAttachments, desc.blend);
+  blendState.flags = desc.blendFlags;
+  blendState.attachmentCount = desc.colorAttachments;
+  blendState.pAttachments = blends.data();
   const VkDynamicState dynamic[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamicState{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dynamicState.dynamicStateCount = 2;
@@ -303,7 +304,8 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   rendering.depthAttachmentFormat = desc.depthFormat;
   if (hasStencilAspect(desc.depthFormat)) rendering.stencilAttachmentFormat = desc.depthFormat;
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  info.pNext = &rendering;
+  info.pNext = desc.renderPass ? nullptr : &rendering;
+  info.renderPass = desc.renderPass;
   info.stageCount = 2;
   info.pStages = stages;
   info.pVertexInputState = &vertexInput;

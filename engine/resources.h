@@ -112,6 +112,9 @@ bool hasStencilAspect(VkFormat format);
 // A device-local 2D colour image usable as attachment and copy source; throws Error when the
 // format cannot be blended into on this device.
 Image createColorTarget(const Context& ctx, VkFormat format, VkExtent2D extent);
+// A device-local 2D image of `usage` with its memory and a view of `aspect`.
+Image createTargetImage(const Context& ctx, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+                        VkImageAspectFlags aspect, const char* purpose);
 
 // A device-local 2D depth image usable as a depth attachment, with a view of its depth aspect;
 // throws Error when `format` is not a depth format or not a depth attachment on this device.
@@ -132,6 +135,11 @@ struct PipelineDesc {
   VkFormat colorFormat = VK_FORMAT_UNDEFINED;
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+  // A render pass instead of dynamic rendering (the raster backend's layers pass): its subpass 0,
+  // `colorAttachments` attachments each with `blend`, and the blend state's flags.
+  VkRenderPass renderPass = VK_NULL_HANDLE;
+  std::uint32_t colorAttachments = 1;
+  VkPipelineColorBlendStateCreateFlags blendFlags = 0;
 };
 UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc);
 

@@ -187,10 +187,6 @@ FrameStats SplatRenderer::prepare(Scene& scene, const RenderSettings& settings, 
 FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const HostCamera* host) {
   const auto start = std::chrono::steady_clock::now();
   if (!scene_) throw Error("SplatRenderer::prepare was called with no scene; call setScene(scene) first");
-  if (settings.layers)
-    throw Error("the raster backend does not draw the depth, normal and id layers yet; draw them with the compute "
-                "backend (--backend compute, RenderSettings::backend = Backend::Compute)",
-                Error::Kind::Unsupported);
   // A renderer never told its frame slot (the headless path) reuses its slot, whose last
   // command buffer the caller has waited for. One that was told must be told every frame.
   if (!frameBegun_ && explicitFrames_)
@@ -251,6 +247,18 @@ FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const Hos
   // Every pipeline the draws need exists before recording starts.
   runPipelines_.clear();
   for (const Run& run : runs_) runPipelines_.push_back(ensurePipeline(settings_, run.path, ellipsoids_, shDegree_));
+  layerPipelines_.clear();
+  if (settings.layers) {  // the layers pass: made, sized and written only for frames that ask
+    if (!layers_) layers_ = std::make_unique<RasterLayers>(ctx_, setLayout_.get(), std::uint32_t(slots_.size()));
+    layers_->prepare(frame_, scene, view, {image.width, image.height});
+    for (const Run& run : runs_) {
+      const std::uint32_t spec[7] = {std::uint32_t(settings.kernel), std::uint32_t(settings.aa),
+                                     std::uint32_t(settings.footprint), run.path,
+                                     ellipsoids_ ? std::uint32_t(PSPLAT_SHAPE_ELLIPSOID) : PSPLAT_SHAPE_SPHERE,
+                                     laneBits_, shDegree_};
+      layerPipelines_.push_back(layers_->pipeline(spec, settings.composite));
+    }
+  }
 
   params_ = frameParams(order.frame, settings.lutEntries);
   params_.eye = glm::vec4(eyeOffset(view, origin_), settings.composite != Composite::Xray ? 0.0f : 1.0f);
@@ -400,6 +408,23 @@ void SplatRenderer::record(VkCommandBuffer cmd, VkImageView target, VkImageView 
     beginRendering(ctx_, cmd, target, depth, options_.depthFormat, extent, clear);
     recordDraws(cmd);
     ctx_.vk().CmdEndRendering(cmd);
+    if (settings_.layers) recordLayers(cmd);
+  });
+}
+
+void SplatRenderer::recordLayers(VkCommandBuffer cmd) {
+  guarded("recordLayers", [&] {
+    if (!prepared_ || !settings_.layers)
+      throw Error("recordLayers was called for a frame prepared without layers; set RenderSettings::layers before prepare()");
+    layers_->record(cmd, frame_, slots_[frame_].set, params_, runs_, layerPipelines_);
+  });
+}
+
+PixelLayers SplatRenderer::readLayers() const {
+  return guarded("readLayers", [&] {
+    if (!prepared_ || !settings_.layers)
+      throw Error("readLayers was called for a frame prepared without layers; set RenderSettings::layers before prepare()");
+    return layers_->read(frame_);
   });
 }
 

@@ -32,6 +32,7 @@
 #include "engine/device_workarounds.h"
 #include "engine/host_view.h"
 #include "engine/resources.h"
+#include "engine/splat_layers.h"
 
 namespace psplat {
 
@@ -112,6 +113,12 @@ class SplatRenderer {
   void record(VkCommandBuffer cmd, VkImageView target, VkExtent2D extent, bool clear);
   void record(VkCommandBuffer cmd, VkImageView target, VkImageView depth, VkExtent2D extent, bool clear);
 
+  // A frame prepared with RenderSettings::layers: its layers pass (engine/splat_layers.h),
+  // outside any rendering, after the rendering recordDraws drew in (record() records it itself).
+  void recordLayers(VkCommandBuffer cmd);
+  // After the fence of the submission that recorded it: the layers of that frame.
+  PixelLayers readLayers() const;
+
   const RendererOptions& options() const { return options_; }
   VkExtent2D preparedExtent() const { return prepared_ ? extent_ : VkExtent2D{0, 0}; }
   std::size_t pipelineCount() const { return pipelines_.size(); }
@@ -126,9 +133,7 @@ class SplatRenderer {
   std::uint64_t deviceBytes(bool deviceLocalOnly) const;
 
  private:
-  struct Run {
-    std::uint32_t path, first, count;
-  };
+  using Run = DrawRun;
   // One frame slot's draw order and descriptor set; only the slot's own submissions read them.
   struct FrameSlot {
     Buffer order;  // one word a drawn splat (PSPLAT_BINDING_ORDER), host-written
@@ -202,6 +207,9 @@ class SplatRenderer {
   DrawOrderCache drawOrders_;
   std::vector<Run> runs_;
   std::vector<VkPipeline> runPipelines_;  // one per run, made at prepare()
+  // The layers pass, made at the first prepare() with RenderSettings::layers; its pipelines, one per run.
+  std::unique_ptr<RasterLayers> layers_;
+  std::vector<VkPipeline> layerPipelines_;
 };
 
 }  // namespace psplat

@@ -215,6 +215,7 @@ std::uint64_t SplatRenderer::deviceBytes(bool deviceLocalOnly) const {
   add(sh_.device);
   add(footprint_);
   for (const FrameSlot& slot : slots_) add(slot.order);
+  if (layers_ && !deviceLocalOnly) bytes += layers_->deviceBytes();
   return bytes;
 }
 

@@ -69,6 +69,12 @@
   X(DestroyFence)                     \
   X(ResetFences)                      \
   X(WaitForFences)                    \
+  X(CreateRenderPass)                 \
+  X(DestroyRenderPass)                \
+  X(CreateFramebuffer)                \
+  X(DestroyFramebuffer)               \
+  X(CmdBeginRenderPass)               \
+  X(CmdEndRenderPass)                 \
   X(CmdBeginRendering)                \
   X(CmdEndRendering)                  \
   X(CmdBindPipeline)                  \

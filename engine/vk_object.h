@@ -61,6 +61,8 @@ using UniquePipelineLayout = DeviceObject<VkPipelineLayout, &VulkanFunctions::De
 using UniqueDescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, &VulkanFunctions::DestroyDescriptorSetLayout>;
 using UniqueDescriptorPool = DeviceObject<VkDescriptorPool, &VulkanFunctions::DestroyDescriptorPool>;  // frees its sets
 using UniqueCommandPool = DeviceObject<VkCommandPool, &VulkanFunctions::DestroyCommandPool>;  // frees its buffers
+using UniqueRenderPass = DeviceObject<VkRenderPass, &VulkanFunctions::DestroyRenderPass>;
+using UniqueFramebuffer = DeviceObject<VkFramebuffer, &VulkanFunctions::DestroyFramebuffer>;
 using UniqueFence = DeviceObject<VkFence, &VulkanFunctions::DestroyFence>;
 
 }  // namespace psplat

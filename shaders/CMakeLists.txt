@@ -2,7 +2,7 @@
 # engine as a uint32 array (generated header `<name>_spv.h`, array `psplat_<name>_spv`).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-set(PSPLAT_SHADER_HEADERS ${PROJECT_SOURCE_DIR}/core/splat_shared.h ${PROJECT_SOURCE_DIR}/core/splat_math.glsl ${PROJECT_SOURCE_DIR}/core/spherical_harmonics.glsl ${CMAKE_CURRENT_SOURCE_DIR}/splat_common.glsl
+set(PSPLAT_SHADER_HEADERS ${PROJECT_SOURCE_DIR}/core/splat_shared.h ${PROJECT_SOURCE_DIR}/core/splat_math.glsl ${PROJECT_SOURCE_DIR}/core/spherical_harmonics.glsl ${CMAKE_CURRENT_SOURCE_DIR}/splat_common.glsl ${CMAKE_CURRENT_SOURCE_DIR}/splat_vert.glsl ${CMAKE_CURRENT_SOURCE_DIR}/splat_frag.glsl
     ${PROJECT_SOURCE_DIR}/core/compute_shared.h ${PROJECT_SOURCE_DIR}/core/composite.glsl)
 set(PSPLAT_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${PSPLAT_SHADER_OUT})
@@ -30,6 +30,8 @@ endfunction()
 
 psplat_compile_shader(splat.vert)
 psplat_compile_shader(splat.frag)
+psplat_compile_shader(splat_layers.vert)
+psplat_compile_shader(splat_layers.frag)
 psplat_compile_shader(fill.vert)
 psplat_compile_shader(fill.frag)
 psplat_compile_shader(splat_tiles.comp vulkan1.2)

@@ -106,9 +106,6 @@ int runRender(int argc, char** argv) {
       if (!cameraPath.empty())
         throw Error("--layers (" + toString(layers) + ") with --camera-path is not written yet; render each frame "
                     "with its own psplat render -o FRAME.exr");
-      if (options.backend.value_or(scene.backend) != Backend::Compute)
-        throw Error("--layers (" + toString(layers) + ") needs --backend compute: the raster backend does not draw "
-                    "the depth, normal and id layers yet");
       options.layers = true;
     }
 

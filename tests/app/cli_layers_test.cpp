@@ -1,6 +1,6 @@
 // psplat render --layers and render.layers: the EXR's Z, N.X N.Y N.Z and id channels for a disc
 // seen face on (its depth, its index, its shortest axis facing the eye), colour unchanged, and
-// the refusals (a PNG, the raster backend, a bad name in the option or the scene file), each one
+// on both backends, and the refusals (a PNG, a bad name in the option or the scene file), each one
 // sentence and exit 1 with no file written.
 #include <gtest/gtest.h>
 
@@ -40,24 +40,27 @@ double at(const psplat::ImageFile& image, const std::string& channel, std::size_
 
 TEST_F(CliLayers, TheExrCarriesDepthNormalAndIdBesideUnchangedColour) {
   const std::string file = write("disc.json", scene(""));
-  const Outcome plain = psplat::test::runPsplat("render " + file + " --format rgba32f -o " + path("plain.exr"));
-  ASSERT_EQ(plain.exitCode, 0) << plain.output;
-  const Outcome r =
-      psplat::test::runPsplat("render " + file + " --format rgba32f --layers depth,normal,id -o " + path("layers.exr"));
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const psplat::ImageFile image = psplat::readExr(path("layers.exr")), colour = psplat::readExr(path("plain.exr"));
-  EXPECT_EQ(image.channels, (std::vector<std::string>{"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "Z", "id"}));
-  const std::size_t centre = 12 * 33 + 16;  // on the view axis
-  for (const char* c : {"R", "G", "B", "A"}) EXPECT_EQ(at(image, c, centre), at(colour, c, centre)) << c;
-  const double a = at(image, "A", centre);
-  ASSERT_GT(a, 0.9);
-  // The disc covers the faint splat behind it almost wholly: Z lies within 1 - a of 10 toward 15.
-  EXPECT_GE(at(image, "Z", centre), 10.0);
-  EXPECT_LE(at(image, "Z", centre), 10.0 + 5.0 * (1.0 - a) * 0.2 / a + 1e-4);
-  EXPECT_EQ(at(image, "id", centre), 1.0);
-  EXPECT_NEAR(at(image, "N.Z", centre), -a, 1e-3);  // the disc's normal, facing the eye, times alpha
-  EXPECT_EQ(at(image, "Z", 0), 0.0);                // the corner: nothing drawn
-  EXPECT_EQ(at(image, "id", 0), double(4294967295.0f));  // none; readExr reads every channel as float
+  for (const std::string backend : {"compute", "raster"}) {
+    SCOPED_TRACE(backend);
+    const std::string args = " --format rgba32f --backend " + backend;
+    const Outcome plain = psplat::test::runPsplat("render " + file + args + " -o " + path("plain.exr"));
+    ASSERT_EQ(plain.exitCode, 0) << plain.output;
+    const Outcome r = psplat::test::runPsplat("render " + file + args + " --layers depth,normal,id -o " + path("layers.exr"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const psplat::ImageFile image = psplat::readExr(path("layers.exr")), colour = psplat::readExr(path("plain.exr"));
+    EXPECT_EQ(image.channels, (std::vector<std::string>{"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "Z", "id"}));
+    const std::size_t centre = 12 * 33 + 16;  // on the view axis
+    for (const char* c : {"R", "G", "B", "A"}) EXPECT_EQ(at(image, c, centre), at(colour, c, centre)) << c;
+    const double a = at(image, "A", centre);
+    ASSERT_GT(a, 0.9);
+    // The disc covers the faint splat behind it almost wholly: Z lies within 1 - a of 10 toward 15.
+    EXPECT_GE(at(image, "Z", centre), 10.0);
+    EXPECT_LE(at(image, "Z", centre), 10.0 + 5.0 * (1.0 - a) * 0.2 / a + 1e-4);
+    EXPECT_EQ(at(image, "id", centre), 1.0);
+    EXPECT_NEAR(at(image, "N.Z", centre), -a, 1e-3);  // the disc's normal, facing the eye, times alpha
+    EXPECT_EQ(at(image, "Z", 0), 0.0);                // the corner: nothing drawn
+    EXPECT_EQ(at(image, "id", 0), double(4294967295.0f));  // none; readExr reads every channel as float
+  }
 }
 
 TEST_F(CliLayers, SceneFileLayersAreWrittenAndOnlyThose) {
@@ -75,9 +78,6 @@ TEST_F(CliLayers, RefusalsAreOneSentenceAndWriteNothing) {
       {"--layers depth -o " + path("out.png"),
        path("out.png") + ": the depth layers go into an OpenEXR file beside colour, and a PNG holds colour only; "
                          "write -o OUT.exr"},
-      {"--layers depth,id --backend raster -o " + path("out.exr"),
-       "--layers (depth,id) needs --backend compute: the raster backend does not draw the depth, normal and id "
-       "layers yet"},
       {"--layers depth,colour -o " + path("out.exr"),
        "--layers names the layer \"colour\" in \"depth,colour\"; the layers are depth, normal and id, separated by commas"},
   };

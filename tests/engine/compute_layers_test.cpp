@@ -1,6 +1,6 @@
 // The compute backend's layers (core/layers.h): one opaque splat's depth, id and normal as closed
 // forms; nothing drawn; colour bit for bit the same with layers on; random ellipsoids against
-// the float64 reference's layers at the pixel centres; the raster backend's refusal.
+// the float64 reference's layers at the pixel centres (the raster backend's: raster_layers_test.cpp).
 // Validation layer on.
 #include <cmath>
 #include <string>
@@ -127,20 +127,6 @@ TEST_F(ComputeLayers, RandomEllipsoidsMatchTheReferenceAtPixelCentres) {
   EXPECT_LE(depthError, alphaError);
   EXPECT_LE(normalError, alphaError);
   EXPECT_GE(double(sameId), 0.99 * double(lit));
-}
-
-TEST_F(ComputeLayers, TheRasterBackendRefusesLayersWithASentence) {
-  RenderOptions options;
-  options.backend = Backend::Raster;
-  options.layers = true;
-  try {
-    render(layerScene({at(10.0, 1.0f)}), options);
-    FAIL() << "the raster backend drew layers";
-  } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "the raster backend does not draw the depth, normal and id layers yet; draw them with the compute "
-              "backend (--backend compute, RenderSettings::backend = Backend::Compute)");
-  }
 }
 
 }  // namespace
