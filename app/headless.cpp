@@ -90,7 +90,8 @@ HeadlessTarget::~HeadlessTarget() {
 }
 
 double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& recordInside,
-                              const std::function<void(VkCommandBuffer)>& recordBefore) {
+                              const std::function<void(VkCommandBuffer)>& recordBefore,
+                              const std::function<void(VkCommandBuffer)>& recordAfter) {
   beginOneTimeCommands(ctx_, cmd_);
   if (recordBefore) recordBefore(cmd_);
   imageBarrier(ctx_, cmd_, image_.image.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -99,14 +100,19 @@ double HeadlessTarget::submit(const std::function<void(VkCommandBuffer)>& record
   beginRendering(ctx_, cmd_, image_.view.get(), image_.extent, /*clear=*/true);
   recordInside(cmd_);
   vkCmdEndRendering(cmd_);
+  if (recordAfter) recordAfter(cmd_);
   PSPLAT_VK_CHECK(vkEndCommandBuffer(cmd_));
   return submitAndWait(ctx_, cmd_, fence_.get());
 }
 
 HeadlessTimings HeadlessTarget::draw(SplatRenderer& renderer) {
   HeadlessTimings t;
+  const bool layers = renderer.preparedSettings().layers;
   t.gpuMs = submit([&](VkCommandBuffer cmd) { renderer.recordDraws(cmd); },
-                   [&](VkCommandBuffer cmd) { renderer.recordUpload(cmd); });
+                   [&](VkCommandBuffer cmd) { renderer.recordUpload(cmd); },
+                   [&](VkCommandBuffer cmd) {
+                     if (layers) renderer.recordLayers(cmd);
+                   });
   return t;
 }
 

@@ -63,10 +63,12 @@ class HeadlessTarget {
   VkExtent2D extent() const { return image_.extent; }
 
  private:
-  // `recordBefore` (optional) records outside the rendering, before it begins (uploads).
+  // `recordBefore` (optional) records outside the rendering, before it begins (uploads);
+  // `recordAfter` (optional) after it ends (the raster backend's layers pass).
   // Milliseconds from the submit to the fence.
   double submit(const std::function<void(VkCommandBuffer)>& recordInside,
-                const std::function<void(VkCommandBuffer)>& recordBefore = {});
+                const std::function<void(VkCommandBuffer)>& recordBefore = {},
+                const std::function<void(VkCommandBuffer)>& recordAfter = {});
   Context& ctx_;
   TargetFormat format_;
   // Owned objects go in reverse order of declaration; a constructor that throws half-way

@@ -137,6 +137,15 @@ Status Renderer::recordDraws(VkCommandBuffer cmd) {
   });
 }
 
+Status Renderer::recordLayers(VkCommandBuffer cmd) {
+  return onRenderer(impl_.get(), "recordLayers", [&](Impl& r) {
+    if (!r.raster)
+      throw Error("the compute backend draws its layers in its tile pass; record(cmd, target) records them",
+                  Error::Kind::Unsupported);
+    r.raster->recordLayers(cmd);
+  });
+}
+
 Status Renderer::collectFrameStats(FrameStats& stats) const {
   return onRenderer(impl_.get(), "collectFrameStats", [&](Impl& r) {
     if (r.compute) r.compute->collectFrameStats(stats);

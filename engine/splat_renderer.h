@@ -121,6 +121,7 @@ class SplatRenderer {
 
   const RendererOptions& options() const { return options_; }
   VkExtent2D preparedExtent() const { return prepared_ ? extent_ : VkExtent2D{0, 0}; }
+  const RenderSettings& preparedSettings() const { return settings_; }
   std::size_t pipelineCount() const { return pipelines_.size(); }
   std::uint32_t currentFrame() const { return frame_; }
   // What this renderer works around on its device (rasterWorkarounds of the device's name),

@@ -69,6 +69,9 @@ int runBench(int argc, char** argv) {
                      throw UsageError("--bin-width is " + v + "; it must be 8, 4 or 2");
                  });
   addBinPixelsFlag(app, binSizes);
+  bool layers = false;
+  addSwitch(app, "--layers",
+            "also draw the depth, normal and id layers in every timed frame (both backends; rows 'name +layers')", layers);
   addEngineFlags(app, format, contextOptions);
   if (const auto done = command.parse(argc, argv)) return *done;
 
@@ -118,6 +121,7 @@ int runBench(int argc, char** argv) {
     settings.footprint = mappings.front();
     settings.tileSize = tileSize;
     settings.binWidth = binWidth;
+    settings.layers = layers;
     for (const auto& [backend, pixels] : runs) {  // each case's pipelines compile outside the timing
       settings.backend = backend;
       settings.binPixels = pixels;
@@ -162,10 +166,11 @@ int runBench(int argc, char** argv) {
               const std::string peakMB = peakBytes ? std::to_string(std::llround(*peakBytes * 1e-6)) : "n/a";
               // The compute backend's row names its bins: "compute 4x2".
               const std::string bins = std::to_string(t.binWidth) + "x" + std::to_string(t.binHeight);
-              const std::string name = backend == Backend::Compute ? "compute " + bins : toString(backend);
+              const std::string name =
+                  (backend == Backend::Compute ? "compute " + bins : std::string(toString(backend))) + (layers ? " +layers" : "");
               nlohmann::json row = {{"backend", toString(backend)}, {"aa", toString(aa)}, {"footprint", toString(mapping)},
                                     {"splats", count}, {"prepare_ms", t.prepareMs}, {"draw_ms", t.drawMs},
-                                    {"frame_ms", t.frameMs}, {"splats_per_s", t.splatsPerSecond}};
+                                    {"frame_ms", t.frameMs}, {"splats_per_s", t.splatsPerSecond}, {"layers", layers}};
               row["peak_rss_bytes"] = peakBytes ? nlohmann::json(*peakBytes) : nlohmann::json(nullptr);
               if (backend == Backend::Compute) {
                 row["prepare_stages_ms"] = {{"order", t.orderMs}, {"setup", t.setupMs}, {"bin", t.binMs}};

@@ -267,10 +267,14 @@ class Renderer {
   // it, then recordDraws inside rendering on a target of the renderer's formats.
   Status recordUpload(VkCommandBuffer cmd);
   Status recordDraws(VkCommandBuffer cmd);
+  // For such a host, a frame prepared with RenderSettings::layers (raster): the layers pass,
+  // outside any rendering, after the rendering recordDraws drew in (record() does it itself).
+  Status recordLayers(VkCommandBuffer cmd);
   // After the frame's fence: counters only the device knows (FrameStats::skippedEvaluations).
   Status collectFrameStats(FrameStats& stats) const;
   // After the frame's fence, for a frame prepared with RenderSettings::layers: its depth, normal
-  // and id layers (PixelLayers), read from the device's memory. Compute backend only.
+  // and id layers (PixelLayers), read from the device's memory. Both backends; the raster backend's
+  // come from a pass record() records after the colour (recordLayers for a host's own rendering).
   Result<PixelLayers> readLayers() const;
 
   const RendererOptions& options() const;

@@ -35,7 +35,8 @@ struct RenderSettings {
   int shDegree = 3;
   // Also the layers of core/layers.h per pixel (docs/rendering.md, "Layers"): the expected depth,
   // the normal and the id of the splat contributing most, read after the frame's fence with
-  // Renderer::readLayers. The compute backend draws them; the raster backend refuses them.
+  // Renderer::readLayers. Both backends draw them; the raster backend needs
+  // VK_EXT_rasterization_order_attachment_access (a psplat-made context enables it where the device has it).
   bool layers = false;
 };
 
