@@ -22,6 +22,7 @@ add_library(psplat_engine STATIC
   renderer_parts.cpp
   splat_renderer.cpp
   splat_layers.cpp
+  layer_depth.cpp
   splat_scene.cpp
   compute_bins.cpp
   compute_renderer.cpp

@@ -146,6 +146,13 @@ Status Renderer::recordLayers(VkCommandBuffer cmd) {
   });
 }
 
+Status Renderer::recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkFormat depthFormat) {
+  return onRenderer(impl_.get(), "recordLayerDepth", [&](Impl& r) {
+    if (r.raster) r.raster->recordLayerDepth(cmd, depth, depthFormat);
+    else r.compute->recordLayerDepth(cmd, depth, depthFormat);
+  });
+}
+
 Status Renderer::collectFrameStats(FrameStats& stats) const {
   return onRenderer(impl_.get(), "collectFrameStats", [&](Impl& r) {
     if (r.compute) r.compute->collectFrameStats(stats);

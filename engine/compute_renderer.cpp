@@ -159,12 +159,16 @@ void ComputeSplatRenderer::invalidate() {
 }
 
 FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings) {
-  return guarded("prepare", [&] { return prepareFrame(settings, nullptr); });
+  return guarded("prepare", [&] {
+    hostDepth_.reset();
+    return prepareFrame(settings, nullptr);
+  });
 }
 
 FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings, const HostView& view) {
   return guarded("prepare", [&] {
     const HostCamera host = hostCamera(view);
+    hostDepth_ = glm::dvec2(host.depthScale, host.depthOffset);
     const FrameCamera camera{host.camera, host.image};
     return prepareFrame(settings, &camera);
   });

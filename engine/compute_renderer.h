@@ -23,6 +23,7 @@
 #include "core/tile_bins.h"
 #include "engine/context.h"
 #include "engine/host_view.h"
+#include "engine/layer_depth.h"
 #include "engine/resources.h"
 #include "engine/splat_renderer.h"
 #include <psplat/scene.h>
@@ -114,6 +115,9 @@ class ComputeSplatRenderer {
   // prepared with RenderSettings::layers (core/layers.h). Throws Error for a frame prepared
   // without them.
   PixelLayers readLayers() const;
+  // After record(), for a frame prepared with layers and a host's view: the expected depth as
+  // the host's depth value into `depth` (engine/layer_depth.h).
+  void recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkFormat depthFormat);
 
   VkFormat colorFormat() const { return format_; }
   VkExtent2D preparedExtent() const {
@@ -193,6 +197,8 @@ class ComputeSplatRenderer {
   std::map<PipelineKey, UniquePipeline> tilePipelines_;
   std::vector<FrameSlot> slots_;
   std::uint32_t frame_ = 0;
+  std::optional<glm::dvec2> hostDepth_;  // the last prepare()'s host depth (depthScale, depthOffset), if a host's view
+  std::unique_ptr<LayerDepthPass> depthPass_;  // made at the first recordLayerDepth
   bool frameBegun_ = false;
   bool explicitFrames_ = false;  // the host calls beginFrame
 

@@ -136,6 +136,7 @@ void ComputeSplatRenderer::adopt(const Scene& scene) {
 FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSettings& settings) {
   return guarded("prepare", [&] {
     adopt(scene);
+    hostDepth_.reset();
     return prepareFrame(settings, nullptr);
   });
 }
@@ -143,10 +144,23 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
 FrameStats ComputeSplatRenderer::prepare(Scene& scene, const RenderSettings& settings, const HostView& view) {
   return guarded("prepare", [&] {
     const HostCamera host = hostCamera(view);
+    hostDepth_ = glm::dvec2(host.depthScale, host.depthOffset);
     scene.camera = host.camera;
     scene.image = host.image;
     adopt(scene);
     return prepareFrame(settings, nullptr);
+  });
+}
+
+void ComputeSplatRenderer::recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkFormat depthFormat) {
+  guarded("recordLayerDepth", [&] {
+    const FrameSlot& slot = slots_[frame_];
+    if (!slot.prepared || !slot.settings.layers || !hostDepth_)
+      throw Error("recordLayerDepth needs a frame prepared with RenderSettings::layers and the host's view "
+                  "(prepare(settings, hostView)), recorded first");
+    if (!depthPass_) depthPass_ = std::make_unique<LayerDepthPass>(ctx_, std::uint32_t(slots_.size()));
+    const LayerBuffer layers{slot.buffers[PSPLAT_CBINDING_LAYERS].buffer.get(), 1u, 0u, slot.extent};
+    depthPass_->record(cmd, frame_, layers, hostDepth_->x, hostDepth_->y, depth, depthFormat);
   });
 }
 

@@ -287,7 +287,7 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   VkPipelineDepthStencilStateCreateInfo depthState{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   const bool depth = desc.depthFormat != VK_FORMAT_UNDEFINED;
   depthState.depthTestEnable = depth ? VK_TRUE : VK_FALSE;
-  depthState.depthWriteEnable = VK_FALSE;
+  depthState.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
   depthState.depthCompareOp = desc.depthCompare;
   VkPipelineColorBlendStateCreateInfo blendState{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   const std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorAttachments, desc.blend);
@@ -299,7 +299,7 @@ UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& de
   dynamicState.dynamicStateCount = 2;
   dynamicState.pDynamicStates = dynamic;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
+  rendering.colorAttachmentCount = desc.colorAttachments;
   rendering.pColorAttachmentFormats = &desc.colorFormat;
   rendering.depthAttachmentFormat = desc.depthFormat;
   if (hasStencilAspect(desc.depthFormat)) rendering.stencilAttachmentFormat = desc.depthFormat;

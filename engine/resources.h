@@ -140,6 +140,7 @@ struct PipelineDesc {
   VkRenderPass renderPass = VK_NULL_HANDLE;
   std::uint32_t colorAttachments = 1;
   VkPipelineColorBlendStateCreateFlags blendFlags = 0;
+  bool depthWrite = false;  // the depth test writes (the expected-depth pass, engine/layer_depth.h)
 };
 UniquePipeline createGraphicsPipeline(const Context& ctx, const PipelineDesc& desc);
 

@@ -140,7 +140,7 @@ void RasterLayers::prepare(std::uint32_t index, const Scene& scene, const View& 
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     slot.sums = createTargetImage(ctx_, kSumsFormat, extent, usage, VK_IMAGE_ASPECT_COLOR_BIT, "depth and normal layers");
     slot.state = createTargetImage(ctx_, kStateFormat, extent, usage, VK_IMAGE_ASPECT_COLOR_BIT, "id layer");
-    slot.readback = createBuffer(ctx_, 2 * kTexel * extent.width * extent.height, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    slot.readback = createBuffer(ctx_, 2 * kTexel * extent.width * extent.height, VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                  MemoryUse::Readback, "layers read-back buffer");
     const VkImageView views[2] = {slot.sums.view.get(), slot.state.view.get()};
     VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
@@ -268,6 +268,12 @@ PixelLayers RasterLayers::read(std::uint32_t index) const {
     out.id[p] = state[4 * p + 2];
   }
   return out;
+}
+
+LayerBuffer RasterLayers::buffer(std::uint32_t index) const {
+  const Slot& slot = slots_[index];
+  if (!slot.recorded) throw Error("recordLayerDepth was called before the layers pass was recorded; record the frame first");
+  return {slot.readback.buffer.get(), 0u, std::uint32_t(4 * slot.extent.width * slot.extent.height), slot.extent};
 }
 
 std::uint64_t RasterLayers::deviceBytes() const {

@@ -22,6 +22,7 @@
 #include "core/primitive.h"
 #include "core/splat_shared.h"
 #include "engine/context.h"
+#include "engine/layer_depth.h"
 #include "engine/resources.h"
 
 namespace psplat {
@@ -48,6 +49,8 @@ class RasterLayers {
               const std::vector<DrawRun>& runs, const std::vector<VkPipeline>& pipelines);
   // After the fence of the submission that recorded the slot's pass.
   PixelLayers read(std::uint32_t slot) const;
+  // Where the slot's layers are once its pass's copy is done (engine/layer_depth.h).
+  LayerBuffer buffer(std::uint32_t slot) const;
   std::uint64_t deviceBytes() const;
 
  private:

@@ -118,6 +118,9 @@ class SplatRenderer {
   void recordLayers(VkCommandBuffer cmd);
   // After the fence of the submission that recorded it: the layers of that frame.
   PixelLayers readLayers() const;
+  // After them, for a frame prepared with layers and a host's view: the expected depth as the
+  // host's depth value into `depth` (engine/layer_depth.h).
+  void recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkFormat depthFormat);
 
   const RendererOptions& options() const { return options_; }
   VkExtent2D preparedExtent() const { return prepared_ ? extent_ : VkExtent2D{0, 0}; }
@@ -211,6 +214,8 @@ class SplatRenderer {
   // The layers pass, made at the first prepare() with RenderSettings::layers; its pipelines, one per run.
   std::unique_ptr<RasterLayers> layers_;
   std::vector<VkPipeline> layerPipelines_;
+  std::optional<glm::dvec2> hostDepth_;  // the last prepare()'s host depth (depthScale, depthOffset), if a host's view
+  std::unique_ptr<LayerDepthPass> depthPass_;
 };
 
 }  // namespace psplat

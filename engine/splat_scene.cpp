@@ -205,6 +205,16 @@ void SplatRenderer::writeSplats(std::size_t first, std::size_t count) {
   }
 }
 
+void SplatRenderer::recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkFormat depthFormat) {
+  guardedCall("SplatRenderer", "recordLayerDepth", [&] {
+    if (!prepared_ || !settings_.layers || !hostDepth_)
+      throw Error("recordLayerDepth needs a frame prepared with RenderSettings::layers and the host's view "
+                  "(prepare(settings, hostView)), recorded first");
+    if (!depthPass_) depthPass_ = std::make_unique<LayerDepthPass>(ctx_, std::uint32_t(slots_.size()));
+    depthPass_->record(cmd, frame_, layers_->buffer(frame_), hostDepth_->x, hostDepth_->y, depth, depthFormat);
+  });
+}
+
 std::uint64_t SplatRenderer::deviceBytes(bool deviceLocalOnly) const {
   std::uint64_t bytes = 0;
   auto add = [&](const Buffer& b) {

@@ -270,6 +270,13 @@ class Renderer {
   // For such a host, a frame prepared with RenderSettings::layers (raster): the layers pass,
   // outside any rendering, after the rendering recordDraws drew in (record() does it itself).
   Status recordLayers(VkCommandBuffer cmd);
+  // After record() (and recordLayers), for a frame prepared with RenderSettings::layers and the
+  // host's view: each pixel's expected depth Z as the host's depth value, its projection of
+  // view-space depth Z, written into `depth` (a view of a `depthFormat` image of the frame's
+  // extent, in DEPTH_ATTACHMENT_OPTIMAL, or DEPTH_STENCIL_ATTACHMENT_OPTIMAL with stencil, kept),
+  // at every pixel: the far plane's value (1; 0 for reverse-Z) where no splat is drawn. Outside
+  // any rendering; both backends (docs/embedding.md, "Depth for the host").
+  Status recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkFormat depthFormat);
   // After the frame's fence: counters only the device knows (FrameStats::skippedEvaluations).
   Status collectFrameStats(FrameStats& stats) const;
   // After the frame's fence, for a frame prepared with RenderSettings::layers: its depth, normal

@@ -20,6 +20,8 @@ psplat_test_at_vector_width(test_compute 128)
 psplat_add_test(test_device_workarounds SOURCES device_workarounds_test.cpp LIBS psplat_engine)
 # A host's jittered and asymmetric projections as psplat's camera, on the CPU: no device needed.
 psplat_add_test(test_host_camera SOURCES host_camera_test.cpp LIBS psplat_engine)
+# The expected depth in a host's depth attachment, both backends.
+psplat_add_test(test_host_depth SOURCES host_depth_test.cpp LIBS psplat_app LABELS "fast;device")
 # The raster backend's layers against the compute backend's.
 psplat_add_test(test_raster_layers SOURCES raster_layers_test.cpp LIBS psplat_app LABELS "fast;device")
 # The compute backend's depth, normal and id layers against closed forms and the reference.
