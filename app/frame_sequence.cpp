@@ -73,8 +73,11 @@ void checkFramePattern(const std::string& pattern) {
 
 SequenceResult renderSequence(Context& ctx, const Scene& scene, const RenderOptions& options,
                               const std::vector<Camera>& cameras, const std::string& pattern, bool resume,
-                              const std::function<void(const SequenceProgress&)>& progress) {
+                              const std::function<void(const SequenceProgress&)>& progress, LayerSet layers) {
   checkFramePattern(pattern);
+  checkLayersPath(framePath(pattern, 0), layers);
+  if (layers.any() && !options.layers)
+    throw Error("renderSequence was asked for the " + toString(layers) + " layers without RenderOptions::layers");
   SequenceResult result;
   result.device = ctx.deviceName();
   HeadlessTarget target(ctx, options.format, {scene.image.width, scene.image.height});
@@ -97,7 +100,12 @@ SequenceResult renderSequence(Context& ctx, const Scene& scene, const RenderOpti
         frame.camera = cameras[f];
         renderer.prepare(frame, settings);
         target.draw(renderer);
-        writeImage(p.path, target.readback());
+        if (layers.any()) {
+          const PixelLayers drawn = renderer.readLayers();  // after the draw's fence
+          writeImage(p.path, target.readback(), &drawn, layers);
+        } else {
+          writeImage(p.path, target.readback());
+        }
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         result.frameMs.push_back(ms);
         totalMs += ms;

@@ -4,7 +4,7 @@
 // printf-style number. Each frame is written atomically (app/image_io.h), so a frame file that
 // exists is complete: with `resume`, frames already on disk are skipped, and an interrupted
 // sequence continues where it stopped. One renderer draws every frame (the scene is uploaded
-// once).
+// once). With `layers` (and RenderOptions::layers) every frame's EXR carries them beside colour.
 #pragma once
 
 #include <cstddef>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/render.h"
+#include "model/layer_names.h"
 
 namespace psplat {
 
@@ -39,6 +40,6 @@ struct SequenceResult {
 
 SequenceResult renderSequence(Context& ctx, const Scene& scene, const RenderOptions& options,
                               const std::vector<Camera>& cameras, const std::string& pattern, bool resume,
-                              const std::function<void(const SequenceProgress&)>& progress = {});
+                              const std::function<void(const SequenceProgress&)>& progress = {}, LayerSet layers = {});
 
 }  // namespace psplat

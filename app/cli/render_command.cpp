@@ -26,7 +26,7 @@ std::string duration(double seconds) {
 
 // psplat render --camera-path: one image per camera, with progress on stderr.
 int renderFrames(const SceneFlags& flags, const Scene& scene, const RenderOptions& options, Context& ctx,
-                 const std::string& cameraPath, const std::vector<Camera>& cameras, bool resume) {
+                 const std::string& cameraPath, const std::vector<Camera>& cameras, bool resume, LayerSet layers) {
   const SequenceResult result =
       renderSequence(ctx, scene, options, cameras, flags.output, resume, [](const SequenceProgress& p) {
         if (p.skipped)
@@ -35,7 +35,7 @@ int renderFrames(const SceneFlags& flags, const Scene& scene, const RenderOption
         else
           std::fprintf(stderr, "psplat render: frame %zu of %zu written (%s); %.0f ms a frame, about %s left\n",
                        p.frame + 1, p.frames, p.path.c_str(), p.msPerFrame, duration(p.secondsLeft).c_str());
-      });
+      }, layers);
   if (reportValidation(ctx, "render")) return 3;
   std::printf("psplat render: %zu frames written, %zu already there (%s)\n", result.written, result.skipped,
               flags.output.c_str());
@@ -103,16 +103,13 @@ int runRender(int argc, char** argv) {
     if (!layers.any() && !scene.layers.empty()) layers = parseLayers(scene.layers, scene.name + ": render.layers");
     if (layers.any()) {
       checkLayersPath(flags.output, layers);
-      if (!cameraPath.empty())
-        throw Error("--layers (" + toString(layers) + ") with --camera-path is not written yet; render each frame "
-                    "with its own psplat render -o FRAME.exr");
       options.layers = true;
     }
 
     std::vector<Camera> cameras;
     if (!cameraPath.empty()) cameras = readCameraPath(cameraPath, scene.camera);  // before the device starts
     auto ctx = Context::create(contextOptions);
-    if (!cameraPath.empty()) return renderFrames(flags, scene, options, *ctx, cameraPath, cameras, resume);
+    if (!cameraPath.empty()) return renderFrames(flags, scene, options, *ctx, cameraPath, cameras, resume, layers);
     const RenderResult result = renderScene(*ctx, scene, options);
     noteWorkarounds(result.device, result.stats.workarounds);
     if (reportValidation(*ctx, "render")) return 3;

@@ -1,7 +1,8 @@
 // psplat render --camera-path: one image per camera, each the image a single render with that
 // camera gives, progress and time left on stderr, --resume continuing a sequence, and bad
 // output patterns refused with one sentence before anything is written. Runs the program with
-// the validation layer on (a validation message fails it).
+// the validation layer on (a validation message fails it). With --layers, every frame's EXR
+// carries the layers a single render with its camera writes, on both backends.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "app/image_read.h"
 #include "tests/common/png_image.h"
 #include "tests/common/run_psplat.h"
 #include "tests/common/temp_folder.h"
@@ -54,6 +56,36 @@ TEST(FrameSequence, EachFrameIsTheSingleRenderOfItsCameraWithProgress) {
   }
   // The cameras differ, and so do their frames.
   EXPECT_GT(largestDifference(readPng((frames / "f000.png").string()), readPng((frames / "f002.png").string())), 16);
+}
+
+TEST(FrameSequence, LayersAreWrittenInEveryFrameAsASingleRenderWritesThem) {
+  for (const std::string backend : {"raster", "compute"}) {
+    SCOPED_TRACE(backend);
+    const fs::path frames = testFolder() / ("layers_" + backend);
+    fs::create_directories(frames);
+    const std::string args = " --size 40x32 --format rgba32f --backend " + backend + " --layers depth,id";
+    const Outcome out = runPsplat("render checkerboard" + args + " --camera-path " + cameraPath() + " -o " +
+                                  quoted((frames / "%04d.exr").string()));
+    ASSERT_EQ(out.exitCode, 0) << out.output;
+    for (int f = 0; f < 3; ++f) {
+      SCOPED_TRACE("frame " + std::to_string(f));
+      const std::string scene = writeFile("layers_camera" + std::to_string(f) + ".json",
+                                          std::string(R"({"generator": {"type": "checkerboard"}, "camera": )") +
+                                              kCameras[f] + "}");
+      const std::string single = tempPath("layers_single_" + backend + std::to_string(f) + ".exr");
+      const Outcome one = runPsplat("render " + scene + args + " -o " + single);
+      ASSERT_EQ(one.exitCode, 0) << one.output;
+      const psplat::ImageFile frame = psplat::readExr((frames / ("000" + std::to_string(f) + ".exr")).string());
+      const psplat::ImageFile expected = psplat::readExr(single);
+      EXPECT_EQ(frame.channels, (std::vector<std::string>{"R", "G", "B", "A", "Z", "id"}));
+      EXPECT_EQ(frame.values, expected.values);
+      // The checkerboard fills the lower part of the view: some pixels have a depth, some none.
+      const std::size_t z = 4, stride = frame.channels.size();
+      std::size_t deep = 0;
+      for (std::size_t p = 0; p < frame.values.size() / stride; ++p) deep += frame.values[p * stride + z] > 0.0f;
+      EXPECT_GT(deep, 0u);
+    }
+  }
 }
 
 TEST(FrameSequence, ResumeRendersOnlyTheMissingFrames) {
