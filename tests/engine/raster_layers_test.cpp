@@ -1,11 +1,15 @@
 // The raster backend's layers (engine/splat_layers.h) against the compute backend's, which
 // compute_layers_test.cpp checks against closed forms and the reference: the same Z and N within
 // 1e-4 and the same id on hand-built scenes and random ellipsoids, in each composite; its colour
-// bit for bit the same with layers on. Validation layer on.
+// bit for bit the same with layers on; a host's own rendering (recordDraws, then recordLayers
+// after it) gets the same layers as record(). Validation layer on.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/layers.h"
+#include "app/headless.h"
+#include "engine/splat_renderer.h"
 #include "engine_fixture.h"
 #include "tests/common/axis_scenes.h"
 #include "tests/common/random_scenes.h"
@@ -111,6 +115,24 @@ TEST_F(RasterLayers, ColourIsBitForBitTheSameWithLayers) {
     EXPECT_EQ(plain.image.raw, layered.image.raw) << toString(composite);
     EXPECT_TRUE(plain.layers.depth.empty());
   }
+}
+
+TEST_F(RasterLayers, ARecordDrawsHostCallsRecordLayersAfterItsRenderingAndGetsTheSameLayers) {
+  Scene scene = withRandomShapes(randomSplats({.seed = 5, .count = 300, .image = {40, 32}}), 4);
+  const RenderResult viaRecord = draw(scene, Backend::Raster, Composite::Over);
+  // HeadlessTarget::draw records the draws inside its own rendering and recordLayers after it.
+  HeadlessTarget target(sharedContext(), TargetFormat::Rgba32f, {40, 32});
+  SplatRenderer renderer(sharedContext(), vkFormat(TargetFormat::Rgba32f));
+  RenderSettings settings = resolveSettings(scene, RenderOptions{});
+  settings.layers = true;
+  renderer.setScene(scene);
+  renderer.prepare(settings);
+  target.draw(renderer);
+  const PixelLayers own = renderer.readLayers();
+  EXPECT_EQ(own.depth, viaRecord.layers.depth);
+  EXPECT_EQ(own.normal, viaRecord.layers.normal);
+  EXPECT_EQ(own.id, viaRecord.layers.id);
+  EXPECT_GT(std::count_if(own.id.begin(), own.id.end(), [](std::uint32_t id) { return id != kNoSplat; }), 100);
 }
 
 }  // namespace
