@@ -137,6 +137,22 @@ Status Renderer::recordDraws(VkCommandBuffer cmd) {
   });
 }
 
+Status Renderer::recordLayers(VkCommandBuffer cmd) {
+  return onRenderer(impl_.get(), "recordLayers", [&](Impl& r) {
+    if (!r.raster)
+      throw Error("the compute backend draws its layers in its tile pass; record(cmd, target) records them",
+                  Error::Kind::Unsupported);
+    r.raster->recordLayers(cmd);
+  });
+}
+
+Status Renderer::recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkFormat depthFormat) {
+  return onRenderer(impl_.get(), "recordLayerDepth", [&](Impl& r) {
+    if (r.raster) r.raster->recordLayerDepth(cmd, depth, depthFormat);
+    else r.compute->recordLayerDepth(cmd, depth, depthFormat);
+  });
+}
+
 Status Renderer::collectFrameStats(FrameStats& stats) const {
   return onRenderer(impl_.get(), "collectFrameStats", [&](Impl& r) {
     if (r.compute) r.compute->collectFrameStats(stats);
@@ -146,11 +162,7 @@ Status Renderer::collectFrameStats(FrameStats& stats) const {
 Result<PixelLayers> Renderer::readLayers() const {
   return guardResult<PixelLayers>([&] {
     if (!impl_) throw Error("Renderer::readLayers was called on a Renderer that was moved from");
-    if (!impl_->compute)
-      throw Error("the raster backend does not draw the depth, normal and id layers yet; draw them with the compute "
-                  "backend (RendererOptions::backend = Backend::Compute)",
-                  Error::Kind::Unsupported);
-    return impl_->compute->readLayers();
+    return impl_->compute ? impl_->compute->readLayers() : impl_->raster->readLayers();
   });
 }
 
