@@ -227,7 +227,7 @@ TEST(Bricks, AnOrthographicCamerasParallelRaysMeetTheBricksInItsOrder) {
   for (int count : {2, 3, 5}) {
     const auto centres = randomCentres(300, unsigned(30 + count), {2, 1.5, 1});
     const BrickSplit split = splitBricks(centres, count);
-    std::mt19937 rng(unsigned(count));
+    std::mt19937 rng{unsigned(count)};
     std::normal_distribution<double> g;
     bool perspectiveRuleWrong = false;
     for (int c = 0; c < 40; ++c) {
