@@ -168,7 +168,7 @@ FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings) {
 FrameStats ComputeSplatRenderer::prepare(const RenderSettings& settings, const HostView& view) {
   return guarded("prepare", [&] {
     const HostCamera host = hostCamera(view);
-    hostDepth_ = glm::dvec2(host.depthScale, host.depthOffset);
+    hostDepth_ = glm::dvec3(host.depthScale, host.depthOffset, host.camera.projection == Projection::Orthographic);
     const FrameCamera camera{host.camera, host.image};
     return prepareFrame(settings, &camera);
   });

@@ -197,7 +197,9 @@ class ComputeSplatRenderer {
   std::map<PipelineKey, UniquePipeline> tilePipelines_;
   std::vector<FrameSlot> slots_;
   std::uint32_t frame_ = 0;
-  std::optional<glm::dvec2> hostDepth_;  // the last prepare()'s host depth (depthScale, depthOffset), if a host's view
+  // The last prepare()'s host depth, if a host's view: (depthScale, depthOffset, 1 for an
+  // orthographic projection, whose depth is affine in d, else 0).
+  std::optional<glm::dvec3> hostDepth_;
   std::unique_ptr<LayerDepthPass> depthPass_;  // made at the first recordLayerDepth
   bool frameBegun_ = false;
   bool explicitFrames_ = false;  // the host calls beginFrame

@@ -144,7 +144,7 @@ FrameStats ComputeSplatRenderer::prepare(const Scene& scene, const RenderSetting
 FrameStats ComputeSplatRenderer::prepare(Scene& scene, const RenderSettings& settings, const HostView& view) {
   return guarded("prepare", [&] {
     const HostCamera host = hostCamera(view);
-    hostDepth_ = glm::dvec2(host.depthScale, host.depthOffset);
+    hostDepth_ = glm::dvec3(host.depthScale, host.depthOffset, host.camera.projection == Projection::Orthographic);
     scene.camera = host.camera;
     scene.image = host.image;
     adopt(scene);
@@ -160,7 +160,7 @@ void ComputeSplatRenderer::recordLayerDepth(VkCommandBuffer cmd, VkImageView dep
                   "(prepare(settings, hostView)), recorded first");
     if (!depthPass_) depthPass_ = std::make_unique<LayerDepthPass>(ctx_, std::uint32_t(slots_.size()));
     const LayerBuffer layers{slot.buffers[PSPLAT_CBINDING_LAYERS].buffer.get(), 1u, 0u, slot.extent};
-    depthPass_->record(cmd, frame_, layers, hostDepth_->x, hostDepth_->y, depth, depthFormat);
+    depthPass_->record(cmd, frame_, layers, *hostDepth_, depth, depthFormat);
   });
 }
 

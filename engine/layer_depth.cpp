@@ -51,8 +51,8 @@ LayerDepthPass::LayerDepthPass(Context& ctx, std::uint32_t slots) : ctx_(ctx) {
   frag_ = createShaderModule(ctx_, psplat_layer_depth_frag_spv, sizeof(psplat_layer_depth_frag_spv));
 }
 
-void LayerDepthPass::record(VkCommandBuffer cmd, std::uint32_t slot, const LayerBuffer& layers, double depthScale,
-                            double depthOffset, VkImageView depth, VkFormat depthFormat) {
+void LayerDepthPass::record(VkCommandBuffer cmd, std::uint32_t slot, const LayerBuffer& layers, const glm::dvec3& host,
+                            VkImageView depth, VkFormat depthFormat) {
   if (depth == VK_NULL_HANDLE) throw Error("recordLayerDepth was given a null depth view");
   if (!isDepthFormat(depthFormat))
     throw Error("recordLayerDepth was given " + formatName(depthFormat) +
@@ -107,9 +107,12 @@ void LayerDepthPass::record(VkCommandBuffer cmd, std::uint32_t slot, const Layer
   vk.CmdSetScissor(cmd, 0, 1, &scissor);
   vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, it->second.get());
   vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0, nullptr);
-  // A conventional projection's depth grows with Z (depthOffset < 0) toward 1 at the far plane;
-  // reverse-Z's shrinks toward 0.
-  const Push push{{float(depthScale), float(depthOffset), depthOffset < 0.0 ? 1.0f : 0.0f, 0.0f},
+  // A conventional projection's depth grows with Z toward 1 at the far plane (a perspective's
+  // depthOffset < 0, an orthographic's > 0); reverse-Z's shrinks toward 0.
+  const double depthScale = host.x, depthOffset = host.y;
+  const bool orthographic = host.z != 0.0;
+  const bool grows = orthographic ? depthOffset > 0.0 : depthOffset < 0.0;
+  const Push push{{float(depthScale), float(depthOffset), grows ? 1.0f : 0.0f, orthographic ? 1.0f : 0.0f},
                   {layers.extent.width, layers.format, layers.stateWord, 0u}};
   vk.CmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
   vk.CmdDraw(cmd, 3, 1, 0, 0);

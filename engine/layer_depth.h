@@ -10,6 +10,8 @@
 #include <map>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include <vulkan/vulkan.h>
 
 #include "engine/context.h"
@@ -31,7 +33,9 @@ class LayerDepthPass {
   // Outside any rendering, after the frame's layers were recorded: `depth`, a view of a depth
   // image of `depthFormat` and the layers' extent, in DEPTH_ATTACHMENT_OPTIMAL (or
   // DEPTH_STENCIL_ATTACHMENT_OPTIMAL with stencil, which is kept), before and after.
-  void record(VkCommandBuffer cmd, std::uint32_t slot, const LayerBuffer& layers, double depthScale, double depthOffset,
+  // `host`: the host's depthScale, depthOffset and 1 for an orthographic projection (z affine in
+  // the depth), else 0.
+  void record(VkCommandBuffer cmd, std::uint32_t slot, const LayerBuffer& layers, const glm::dvec3& host,
               VkImageView depth, VkFormat depthFormat);
 
  private:

@@ -208,7 +208,9 @@ FrameStats SplatRenderer::prepareFrame(const RenderSettings& settings, const Hos
     throw Error("the image size is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                 "; both sides must be at least one pixel");
   settings_ = settings;
-  hostDepth_ = host ? std::optional<glm::dvec2>(glm::dvec2(host->depthScale, host->depthOffset)) : std::nullopt;
+  hostDepth_ = host ? std::optional<glm::dvec3>(glm::dvec3(host->depthScale, host->depthOffset,
+                                                         host->camera.projection == Projection::Orthographic))
+                   : std::nullopt;
   // An unchanged frame (FrameKey: camera, image, settings and the scene's revision) keeps its
   // order: no cull, projection or sort.
   const std::array<std::uint64_t, 4> words = settingsWords(settings);

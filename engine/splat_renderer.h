@@ -214,7 +214,9 @@ class SplatRenderer {
   // The layers pass, made at the first prepare() with RenderSettings::layers; its pipelines, one per run.
   std::unique_ptr<RasterLayers> layers_;
   std::vector<VkPipeline> layerPipelines_;
-  std::optional<glm::dvec2> hostDepth_;  // the last prepare()'s host depth (depthScale, depthOffset), if a host's view
+  // The last prepare()'s host depth, if a host's view: (depthScale, depthOffset, 1 for an
+  // orthographic projection, whose depth is affine in d, else 0).
+  std::optional<glm::dvec3> hostDepth_;
   std::unique_ptr<LayerDepthPass> depthPass_;
 };
 

@@ -211,7 +211,7 @@ void SplatRenderer::recordLayerDepth(VkCommandBuffer cmd, VkImageView depth, VkF
       throw Error("recordLayerDepth needs a frame prepared with RenderSettings::layers and the host's view "
                   "(prepare(settings, hostView)), recorded first");
     if (!depthPass_) depthPass_ = std::make_unique<LayerDepthPass>(ctx_, std::uint32_t(slots_.size()));
-    depthPass_->record(cmd, frame_, layers_->buffer(frame_), hostDepth_->x, hostDepth_->y, depth, depthFormat);
+    depthPass_->record(cmd, frame_, layers_->buffer(frame_), *hostDepth_, depth, depthFormat);
   });
 }
 

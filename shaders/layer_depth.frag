@@ -4,7 +4,8 @@
 // the buffer its backend keeps them in.
 layout(std430, set = 0, binding = 0) readonly buffer Layers { uint words[]; };
 layout(push_constant) uniform Push {
-  vec4 depth;   // x, y: the host's z = x + y / Z; z: the far plane's value, where nothing is drawn
+  vec4 depth;   // x, y: the host's z = x + y / Z (w = 1, orthographic: x + y Z); z: the far plane's
+                // value, where nothing is drawn
   uvec4 shape;  // x: width; y: 0 the raster backend's (RGBA32F sums, then RGBA32UI states from
                 // word z), 1 the compute backend's (PSPLAT_LAYER_WORDS words a pixel, Z first)
 } push;
@@ -18,5 +19,7 @@ void main() {
   } else {
     z = uintBitsToFloat(words[8u * p]);
   }
-  gl_FragDepth = z > 0.0 ? push.depth.x + push.depth.y / z : push.depth.z;
+  gl_FragDepth = !(z > 0.0)          ? push.depth.z
+                 : push.depth.w != 0.0 ? push.depth.x + push.depth.y * z
+                                       : push.depth.x + push.depth.y / z;
 }

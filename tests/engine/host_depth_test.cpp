@@ -1,7 +1,8 @@
 // The expected depth written into a host's depth attachment (recordLayerDepth,
-// engine/layer_depth.h), on both backends, for a conventional and a reverse-Z projection: at
+// engine/layer_depth.h), on both backends, for conventional and reverse-Z projections,
+// perspective and orthographic: at
 // the centre pixel of a single opaque splat on the host's view axis, the host depth image holds
-// the host projection of the expected depth, a + b / Z, to float32 precision (and Z is the
+// the host projection of the expected depth, a + b / Z (orthographic a + b Z), to float32 precision (and Z is the
 // splat's depth); every pixel with a splat holds that of its own Z; every empty pixel holds the
 // far plane's value, 1 or 0. Validation layer on.
 #include <cstring>
@@ -95,10 +96,24 @@ class HostDepth : public RenderTest {
   void check(Renderer& renderer, const char* name) {
     const glm::dmat4 conventional = hostProjection(60.0, kExtent, 0.5, 50.0);
     const glm::dmat4 reverse = hostProjection(60.0, kExtent, 50.0, 0.5);  // z = 1 at the near plane
-    for (const auto& [projection, far] : {std::pair{conventional, 1.0f}, std::pair{reverse, 0.0f}}) {
-      SCOPED_TRACE(std::string(name) + (far == 1.0f ? ", conventional" : ", reverse-Z"));
+    // Orthographic, 9 x 9 world units (m = 1 px a unit: the splat 4 px wide), Vulkan's y down: z = a + b Z.
+    const glm::dmat4 flipY = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, -1.0, 1.0));
+    const glm::dmat4 ortho = flipY * glm::orthoRH_ZO(-4.5, 4.5, -4.5, 4.5, 0.5, 50.0);
+    const glm::dmat4 orthoReverse = flipY * glm::orthoRH_ZO(-4.5, 4.5, -4.5, 4.5, 50.0, 0.5);
+    const struct {
+      const char* what;
+      glm::dmat4 projection;
+      float far;
+    } cases[] = {{"conventional", conventional, 1.0f},
+                 {"reverse-Z", reverse, 0.0f},
+                 {"orthographic", ortho, 1.0f},
+                 {"orthographic reverse-Z", orthoReverse, 0.0f}};
+    for (const auto& [what, projection, far] : cases) {
+      SCOPED_TRACE(std::string(name) + ", " + what);
       const HostView host{kView, projection, kExtent};
       const HostCamera camera = hostCamera(host);
+      const bool orthographic = camera.camera.projection == Projection::Orthographic;
+      ASSERT_EQ(orthographic, std::string(what).rfind("orthographic", 0) == 0);
       const DepthFrame f = drawDepth(renderer, axisSplat(), host);
       const std::size_t centre = 4 * kExtent.width + 4;
       ASSERT_EQ(f.layers.id[centre], 0u);
@@ -112,8 +127,13 @@ class HostDepth : public RenderTest {
         }
         ++lit;
         // The host's projection of the expected depth, in float32 (one rounding of each step).
-        const double expected = camera.depthScale + camera.depthOffset / double(f.layers.depth[p]);
+        const double z = double(f.layers.depth[p]);
+        const double expected = orthographic ? camera.depthScale + camera.depthOffset * z
+                                             : camera.depthScale + camera.depthOffset / z;
         EXPECT_NEAR(f.depth[p], expected, 4e-7) << p;
+        // The host's own matrix at the point on its view axis at that depth: the same value.
+        const glm::dvec4 clip = projection * glm::dvec4(0.0, 0.0, -z, 1.0);
+        EXPECT_NEAR(f.depth[p], clip.z / clip.w, 4e-7) << p;
       }
       EXPECT_GT(lit, 4u);
       EXPECT_GT(empty, 4u);
