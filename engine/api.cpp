@@ -46,7 +46,7 @@ DeviceRequirements deviceRequirements() {
   r.features.largePoints = VK_TRUE;
   r.vulkan13.dynamicRendering = VK_TRUE;
   r.vulkan13.synchronization2 = VK_TRUE;
-  r.optionalDeviceExtensions = {VK_EXT_MEMORY_BUDGET_EXTENSION_NAME};
+  r.optionalDeviceExtensions = {VK_EXT_MEMORY_BUDGET_EXTENSION_NAME, VK_EXT_RASTERIZATION_ORDER_ATTACHMENT_ACCESS_EXTENSION_NAME};
   r.minPushConstantsSize = sizeof(gpu::FrameParams);
   return r;
 }
@@ -133,6 +133,7 @@ HostDevice Engine::handles() const {
   h.allocator = ctx.allocator();
   h.allocationCallbacks = ctx.allocationCallbacks();
   h.memoryBudgetEnabled = ctx.memoryBudget();
+  h.rasterOrderAttachmentsEnabled = ctx.rasterOrderAttachments();
   return h;
 }
 

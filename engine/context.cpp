@@ -350,6 +350,7 @@ std::unique_ptr<Context> Context::wrap(const HostDevice& host) try {
   ctx->queueFamily_ = host.queueFamily;
   ctx->allocationCallbacks_ = host.allocationCallbacks;
   ctx->memoryBudget_ = host.memoryBudgetEnabled;
+  ctx->rasterOrderAttachments_ = host.rasterOrderAttachmentsEnabled;
   ctx->loadDevice(host.allocator);
   ctx->queue_ = host.queue;
   return ctx;

@@ -89,7 +89,8 @@ class Context {
   // ContextOptions::pipelineStatistics was asked for and the device has both features.
   bool pipelineStatistics() const { return pipelineStatistics_; }
   // VK_EXT_rasterization_order_attachment_access with its colour feature is enabled (a context
-  // psplat made, on a device that has it): the raster backend can draw the layers.
+  // psplat made, on a device that has it, or a host's that says so in
+  // HostDevice::rasterOrderAttachmentsEnabled): the raster backend can draw the layers.
   bool rasterOrderAttachments() const { return rasterOrderAttachments_; }
   // What psplat's owned objects are destroyed through (vk_object.h).
   operator DeviceRef() const { return {device_, &vk_, allocationCallbacks_}; }

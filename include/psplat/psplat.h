@@ -99,7 +99,9 @@ struct DeviceRequirements {
   VkPhysicalDeviceFeatures features{};
   VkPhysicalDeviceVulkan13Features vulkan13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   std::vector<const char*> requiredDeviceExtensions;  // none today
-  // Used where the host enables them (HostDevice says which): VK_EXT_memory_budget.
+  // Used where the host enables them (HostDevice says which): VK_EXT_memory_budget, and
+  // VK_EXT_rasterization_order_attachment_access with its colour feature (the raster backend's
+  // layers).
   std::vector<const char*> optionalDeviceExtensions;
   std::uint32_t minPushConstantsSize = 0;  // bytes of push constants the pipelines use
   float minPointSizeMax = 1.0f;            // pointSizeRange[1] at least this (wider splats go as quads)
@@ -132,6 +134,11 @@ struct HostDevice {
   VmaAllocator allocator = nullptr;  // the host's VMA allocator; null: psplat makes its own
   const VkAllocationCallbacks* allocationCallbacks = nullptr;  // host memory for Vulkan objects
   bool memoryBudgetEnabled = false;  // the host enabled VK_EXT_memory_budget on `device`
+  // The host enabled VK_EXT_rasterization_order_attachment_access on `device` with its
+  // rasterizationOrderColorAttachmentAccess feature: the raster backend can then draw the depth,
+  // normal and id layers (RenderSettings::layers); without it they are refused, and the compute
+  // backend draws them.
+  bool rasterOrderAttachmentsEnabled = false;
 };
 
 // psplat's own instance and device (headless programs, tests, the viewer): the system loader

@@ -2,9 +2,11 @@
 // compute_layers_test.cpp checks against closed forms and the reference: the same Z and N within
 // 1e-4 and the same id on hand-built scenes and random ellipsoids, in each composite; its colour
 // bit for bit the same with layers on; a host's own rendering (recordDraws, then recordLayers
-// after it) gets the same layers as record(). Validation layer on.
+// after it) gets the same layers as record(), and a host's device gets them when it says it
+// enabled the extension they need. Validation layer on.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "core/layers.h"
@@ -12,6 +14,7 @@
 #include "engine/splat_renderer.h"
 #include "engine_fixture.h"
 #include "tests/common/axis_scenes.h"
+#include "tests/common/error_of.h"
 #include "tests/common/random_scenes.h"
 
 using namespace psplat;
@@ -133,6 +136,48 @@ TEST_F(RasterLayers, ARecordDrawsHostCallsRecordLayersAfterItsRenderingAndGetsTh
   EXPECT_EQ(own.normal, viaRecord.layers.normal);
   EXPECT_EQ(own.id, viaRecord.layers.id);
   EXPECT_GT(std::count_if(own.id.begin(), own.id.end(), [](std::uint32_t id) { return id != kNoSplat; }), 100);
+}
+
+}  // namespace
+
+namespace {
+
+// A host's device (Context::wrap) gets the raster backend's layers when HostDevice says it
+// enabled the rasterization-order extension, the same as psplat's own context draws; when it
+// does not say so they are refused with a sentence naming the extension and the way out.
+TEST_F(RasterLayers, AHostsDeviceDrawsThemWhenItSaysItEnabledRasterizationOrderAccess) {
+  Context& shared = sharedContext();
+  ASSERT_TRUE(shared.rasterOrderAttachments()) << "lavapipe has the extension; psplat's context enables it";
+  const Scene scene = axis({test::axisSplat(10.0, 1.0f)});
+  const RenderResult own = draw(scene, Backend::Raster, Composite::Over);
+  for (bool enabled : {true, false}) {
+    psplat::HostDevice host;
+    host.getInstanceProcAddr = shared.vk().GetInstanceProcAddr;
+    host.instance = shared.instance();
+    host.physicalDevice = shared.physicalDevice();
+    host.device = shared.device();
+    host.queue = shared.queue();
+    host.queueFamily = shared.queueFamily();
+    host.rasterOrderAttachmentsEnabled = enabled;
+    const std::unique_ptr<Context> wrapped = Context::wrap(host);
+    EXPECT_EQ(wrapped->rasterOrderAttachments(), enabled);
+    HeadlessTarget target(*wrapped, TargetFormat::Rgba32f, {scene.image.width, scene.image.height});
+    SplatRenderer renderer(*wrapped, vkFormat(TargetFormat::Rgba32f));
+    RenderSettings settings = resolveSettings(scene, RenderOptions{});
+    settings.layers = true;
+    renderer.setScene(scene);
+    if (!enabled) {
+      EXPECT_TRUE(throwsOneSentence([&] { renderer.prepare(settings); target.draw(renderer); },
+                                    "VK_EXT_rasterization_order_attachment_access"));
+      continue;
+    }
+    renderer.prepare(settings);
+    target.draw(renderer);
+    const PixelLayers layers = renderer.readLayers();
+    EXPECT_EQ(layers.depth, own.layers.depth);
+    EXPECT_EQ(layers.id, own.layers.id);
+    EXPECT_EQ(layers.id[kCentre], 0u);
+  }
 }
 
 }  // namespace
