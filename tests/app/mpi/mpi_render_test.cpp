@@ -67,7 +67,8 @@ double maxDifference(const std::string& a, const std::string& b) {
 // lies midway between two layers, 3 from the nearest centre, and none cuts a kernel. (A count
 // that ends inside a layer puts the face through that layer's centres: 125 splats in 3 bricks
 // differ by 1e-4.)
-std::string separatedScene(const std::string& path, const std::string& composite = "over") {
+std::string separatedScene(const std::string& path, const std::string& composite = "over",
+                           const std::string& projection = "perspective") {
   nlohmann::json splats = nlohmann::json::array();
   for (int x = 0; x < 6; ++x)
     for (int y = 0; y < 6; ++y)
@@ -78,7 +79,10 @@ std::string separatedScene(const std::string& path, const std::string& composite
   const nlohmann::json scene = {
       {"image", {{"width", 96}, {"height", 80}}},
       {"kernel", {{"type", "gaussian"}, {"radius", 2.0}}},
-      {"camera", {{"eye", {-9.0, 34.0, -30.0}}, {"target", {15.0, 15.0, 15.0}}, {"fov_y_deg", 55.0}}},
+      {"camera", projection == "orthographic"
+                     ? nlohmann::json{{"eye", {15.0, 40.0, 15.0}}, {"target", {15.3, 39.0, 15.2}},
+                                      {"projection", "orthographic"}, {"ortho_height", 60.0}}
+                     : nlohmann::json{{"eye", {-9.0, 34.0, -30.0}}, {"target", {15.0, 15.0, 15.0}}, {"fov_y_deg", 55.0}}},
       {"render", {{"composite", composite}}},
       {"splats", splats}};
   std::ofstream(path) << scene.dump();
@@ -118,13 +122,23 @@ TEST_F(MpiRender, OutsideMpirunItIsOneRank) {
   EXPECT_EQ(maxDifference(out, single(scene, "s.exr")), 0.0);
 }
 
-TEST_F(MpiRender, TwoAndThreeRanksMatchWhereNoBrickFaceCutsASplat) {
+TEST_F(MpiRender, TwoToFourRanksMatchWhereNoBrickFaceCutsASplat) {
   const std::string scene = separatedScene(path("grid.json"));
   const std::string reference = single(scene, "s.exr");
-  for (int ranks : {2, 3}) {
+  for (int ranks : {2, 3, 4}) {
     const double d = maxDifference(distributed(ranks, scene, "d" + std::to_string(ranks) + ".exr"), reference);
     EXPECT_LE(d, kCompositeBound) << ranks << " ranks";
     std::printf("separated grid, %d ranks: largest difference %.3g\n", ranks, d);
+  }
+  // Orthographic, looking down on the grid from just above it, the eye over the middle: the
+  // bricks' order follows the view direction (core/bricks.h); the eye's side of the cuts at a
+  // third of the grid would put the far brick first for the rays that start beyond them.
+  const std::string ortho = separatedScene(path("ortho.json"), "over", "orthographic");
+  const std::string orthoReference = single(ortho, "o.exr");
+  for (int ranks : {2, 3}) {
+    const double d = maxDifference(distributed(ranks, ortho, "o" + std::to_string(ranks) + ".exr"), orthoReference);
+    EXPECT_LE(d, kCompositeBound) << ranks << " ranks, orthographic";
+    std::printf("separated grid, orthographic, %d ranks: largest difference %.3g\n", ranks, d);
   }
   // The checkerboard in two bricks: the cut runs across the sheet toward the horizon, beside the
   // splats rather than between near and far ones.
