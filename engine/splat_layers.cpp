@@ -5,6 +5,7 @@
 
 #include "core/compute_shared.h"
 #include "core/layers.h"
+#include "engine/device_memory.h"
 #include "engine/vk_check.h"
 #include "model/error.h"
 #include "splat_layers_frag_spv.h"
@@ -113,10 +114,27 @@ RasterLayers::RasterLayers(Context& ctx, VkDescriptorSetLayout frameSet, std::ui
   frag_ = createShaderModule(ctx_, psplat_splat_layers_frag_spv, sizeof(psplat_splat_layers_frag_spv));
 }
 
+// What the layers pass holds once every frame slot has drawn a frame of `count` splats at
+// `extent` (16 bytes a splat, 64 a pixel, per slot): a frame the device cannot hold is refused
+// before anything grows, as the scene's own buffers are (device_memory.h).
+void RasterLayers::requireMemory(std::size_t count, VkExtent2D extent) const {
+  const std::uint64_t slots = slots_.size(), pixels = std::uint64_t(extent.width) * extent.height;
+  const std::vector<BufferNeed> needs = {
+      {"layer set-up buffers", slots * count * sizeof(glm::vec4), MemoryUse::HostWrite},
+      {"depth, normal and id images", slots * 2 * kTexel * pixels, MemoryUse::DeviceOnly},
+      {"their read-back buffers", slots * 2 * kTexel * pixels, MemoryUse::Readback}};
+  MemoryRefusal refusal;
+  refusal.what = "the raster backend's layers pass";  // its bytes are mostly the pixels': no figure a splat
+  refusal.advice = "draw the layers at a smaller image size, with the compute backend, or not at all";
+  requireDeviceMemory(ctx_, needs, refusal);
+}
+
 void RasterLayers::prepare(std::uint32_t index, const Scene& scene, const View& view, VkExtent2D extent) {
   Slot& slot = slots_[index];
-  slot.recorded = false;
   const std::size_t count = std::max<std::size_t>(scene.splats.size(), 1);
+  if (count > slot.splatCapacity || slot.extent.width != extent.width || slot.extent.height != extent.height)
+    requireMemory(std::max(count, slot.splatCapacity), extent);
+  slot.recorded = false;
   bool dirty = false;
   if (count > slot.splatCapacity) {
     slot.splats = Buffer{};

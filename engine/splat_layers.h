@@ -64,6 +64,7 @@ class RasterLayers {
     bool recorded = false;
   };
   void writeSet(Slot& slot);
+  void requireMemory(std::size_t count, VkExtent2D extent) const;
 
   Context& ctx_;
   UniqueDescriptorSetLayout setLayout_;

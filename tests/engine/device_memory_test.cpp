@@ -158,7 +158,7 @@ TEST_F(RenderTest, TheComputeBackendRefusesAFrameTheDeviceCannotHoldBeforeAnyBuf
     {
       DeviceMemoryLimit limit(ctx, 2000000);
       const Allocations held = allocations(ctx);
-      refused = renderer.prepare(settings);
+      refused = renderer.prepare(settings).status();
       EXPECT_EQ(allocations(ctx), held) << "nothing allocated";
     }
     ASSERT_FALSE(refused.ok());
@@ -213,6 +213,39 @@ TEST(ComputeBinLimits, AFrameBeyondWhatTheBinsCanNameIsUnsupportedWithItsCounts)
               "image, or with the raster backend (RenderSettings::backend = Backend::Raster), which has no such "
               "limit");
   }
+}
+
+}  // namespace
+}  // namespace psplat::test
+
+namespace psplat::test {
+namespace {
+
+// The raster backend's layers pass (64 bytes a pixel, 16 a splat, per frame slot; one slot here) is sized at
+// the first frame that asks for layers: one the device cannot hold is refused there, in one
+// sentence, before anything grows, and the renderer goes on drawing frames without layers.
+TEST_F(RenderTest, TheRasterBackendRefusesLayersTheDeviceCannotHoldBeforeTheyGrow) {
+  Context& ctx = sharedContext();
+  Engine engine = borrowEngine(ctx);
+  const Scene scene = makeBenchScene(200, 4.0, {512, 512}, 3);
+  Renderer renderer = orThrow(Renderer::create(engine, optionsFor(Backend::Raster)));
+  ASSERT_TRUE(renderer.setScene(scene).ok());
+  RenderSettings settings;
+  const ImageData before = drawFrame(ctx, renderer, scene, settings);
+  settings.layers = true;
+  Status refused;
+  {
+    DeviceMemoryLimit limit(ctx, 8000000);  // the scene's 200 splats fit; 512 x 512 x 64 bytes do not
+    const Allocations held = allocations(ctx);
+    refused = renderer.prepare(settings).status();
+    EXPECT_EQ(allocations(ctx), held) << "nothing allocated";
+  }
+  EXPECT_EQ(refused.code(), StatusCode::OutOfDeviceMemory) << refused.message();
+  expectContains(refused.message(), "the raster backend's layers pass needs 16.8 MB of device memory (depth, normal and id images 8.4 MB, "
+                                     "their read-back buffers 8.4 MB)");
+  expectContains(refused.message(), "draw the layers at a smaller image size, with the compute backend, or not at all");
+  settings.layers = false;
+  EXPECT_EQ(drawFrame(ctx, renderer, scene, settings).rgba, before.rgba);
 }
 
 }  // namespace
