@@ -6,13 +6,16 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
+#include <type_traits>
 #include <string>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "engine_fixture.h"
 #include "engine/commands.h"
 #include "engine/compute_renderer.h"
 #include "engine/context.h"
@@ -154,5 +157,21 @@ class HostTarget : public HostSubmission {
     });
   }
 };
+
+// The host's frame drawn by `Renderer` (either backend) through prepare(scene, settings, host)
+// into an rgba32f target of its own, read back as floats.
+template <class Renderer>
+std::vector<float> drawHostFrame(Scene& scene, RenderSettings settings, const HostView& host) {
+  Context& ctx = sharedContext();
+  Renderer renderer(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
+  HostTarget frame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, host.extent);
+  if constexpr (std::is_same_v<Renderer, ComputeSplatRenderer>) settings.backend = Backend::Compute;
+  renderer.prepare(scene, settings, host);
+  frame.submit(renderer);
+  const std::vector<std::uint8_t> bytes = frame.wait();
+  std::vector<float> out(bytes.size() / 4);
+  std::memcpy(out.data(), bytes.data(), out.size() * 4);
+  return out;
+}
 
 }  // namespace psplat::test

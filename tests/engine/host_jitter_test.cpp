@@ -46,24 +46,6 @@ std::vector<Projection> projections() {
           {"asymmetric vr frustum jittered 0.5, -0.5", jittered(vrFrustum(), {0.5, -0.5})}};
 }
 
-std::vector<float> floats(const std::vector<std::uint8_t>& rgba32f) {
-  std::vector<float> out(rgba32f.size() / 4);
-  std::memcpy(out.data(), rgba32f.data(), out.size() * 4);
-  return out;
-}
-
-// The host's frame drawn by `Renderer` (either backend) into an rgba32f target.
-template <class Renderer>
-std::vector<float> drawHostFrame(Scene& scene, RenderSettings settings, const HostView& host) {
-  Context& ctx = sharedContext();
-  Renderer renderer(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
-  HostTarget frame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, host.extent);
-  if constexpr (std::is_same_v<Renderer, ComputeSplatRenderer>) settings.backend = Backend::Compute;
-  renderer.prepare(scene, settings, host);
-  frame.submit(renderer);
-  return floats(frame.wait());
-}
-
 double maxAbsDifference(const std::vector<float>& image, const std::vector<double>& reference) {
   EXPECT_EQ(image.size(), reference.size());
   double worst = 0.0;

@@ -97,21 +97,6 @@ TEST_F(RenderTest, AnOrthographicViewDrawsTheReferencesImageWithBothBackends) {
   EXPECT_GT(maxAbsDifference(renderImage(pinhole, o).rgba, ref::renderGroundTruth(scene, options).rgba), 0.1);
 }
 
-// The host's frame drawn by `Renderer` (either backend) into an rgba32f target.
-template <class Renderer>
-std::vector<float> drawHostFrame(Scene& scene, RenderSettings settings, const HostView& host) {
-  Context& ctx = sharedContext();
-  Renderer renderer(ctx, RendererOptions{VK_FORMAT_R32G32B32A32_SFLOAT});
-  HostTarget frame(ctx, VK_FORMAT_R32G32B32A32_SFLOAT, host.extent);
-  if constexpr (std::is_same_v<Renderer, ComputeSplatRenderer>) settings.backend = Backend::Compute;
-  renderer.prepare(scene, settings, host);
-  frame.submit(renderer);
-  const std::vector<std::uint8_t> bytes = frame.wait();
-  std::vector<float> out(bytes.size() / 4);
-  std::memcpy(out.data(), bytes.data(), out.size() * 4);
-  return out;
-}
-
 template <class Renderer>
 void expectTheHostsOrthographicViewToDrawTheReferencesImage() {
   const VkExtent2D extent{64, 48};
