@@ -10,6 +10,7 @@
 #include "core/footprint.h"
 #include "core/primitive.h"
 #include "reference/ground_truth.h"
+#include "tests/common/one_splat.h"
 #include "reference/line_integral.h"
 #include "model/ellipsoid.h"
 #include "model/error.h"
@@ -27,21 +28,7 @@ TEST(LineIntegral, ClosedFormsMatchTheEnginesQuadratureAndClosedForm) {
 }
 
 Scene oneSplat(KernelType kernel, glm::dvec3 position, double radius) {
-  Scene scene;
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.up = {0, -1, 0};
-  scene.camera.fovYDeg = 90.0;  // f = 32 at 64 rows
-  scene.camera.nearDepth = 0.01;
-  scene.image = {64, 64};
-  scene.kernel = {kernel, radius};
-  scene.composite = Composite::Xray;
-  Splat s;
-  s.position = position;
-  s.alpha = 0.6f;
-  s.color = {1.0f, 0.5f, 0.25f};
-  scene.splats = {s};
-  return scene;
+  return test::oneSplatScene(kernel, position, radius);
 }
 
 TEST(GroundTruth, OnePixelCentreSampleIsTheKernelsLineIntegralAlongThatRay) {

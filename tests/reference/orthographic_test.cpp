@@ -8,28 +8,18 @@
 
 #include "core/footprint.h"
 #include "reference/ground_truth.h"
+#include "tests/common/one_splat.h"
 
 namespace psplat::ref {
 namespace {
 
 constexpr double kM = 16.0;  // 64 rows over 4 world units: pixels a world unit
 
+// test::oneSplatScene through an orthographic camera of kM pixels a world unit.
 Scene orthoSplat(KernelType kernel, glm::dvec3 position, double radius) {
-  Scene scene;
-  scene.camera.eye = {0, 0, 0};
-  scene.camera.target = {0, 0, 1};
-  scene.camera.up = {0, -1, 0};
+  Scene scene = test::oneSplatScene(kernel, position, radius);
   scene.camera.projection = Projection::Orthographic;
   scene.camera.orthoHeight = 64.0 / kM;
-  scene.camera.nearDepth = 0.01;
-  scene.image = {64, 64};
-  scene.kernel = {kernel, radius};
-  scene.composite = Composite::Xray;
-  Splat s;
-  s.position = position;
-  s.alpha = 0.6f;
-  s.color = {1.0f, 0.5f, 0.25f};
-  scene.splats = {s};
   return scene;
 }
 
