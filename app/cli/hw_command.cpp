@@ -364,9 +364,7 @@ int runHw(int argc, char** argv) {
     if (!f.scene.output.empty() &&
         (f.scene.output.size() < 5 || f.scene.output.compare(f.scene.output.size() - 4, 4, ".exr") != 0))
       throw Error(f.scene.output + ": the error image is OpenEXR; give it a .exr name");
-    if (!f.scene.stats.empty() &&
-        (f.scene.stats.size() < 5 || f.scene.stats.compare(f.scene.stats.size() - 5, 5, ".json") != 0))
-      throw Error(f.scene.stats + ": the stats file is JSON; give it a .json name");
+    checkStatsPath(f.scene.stats);
     checkCounterFiles(f.counters);
     hw::SplatUnitConfig config;
     if (!f.accum.empty()) {

@@ -98,9 +98,7 @@ int runRender(int argc, char** argv) {
   try {
     if (cameraPath.empty()) checkImagePath(flags.output);
     else checkFramePattern(flags.output);
-    if (!flags.stats.empty() &&
-        (flags.stats.size() < 5 || flags.stats.compare(flags.stats.size() - 5, 5, ".json") != 0))
-      throw Error(flags.stats + ": the stats file is JSON; give it a .json name");
+    checkStatsPath(flags.stats);
     LayerSet layers;
     if (layersGiven) layers = parseLayers(layerList, "--layers");
     checkLayersPath(flags.output, layers);

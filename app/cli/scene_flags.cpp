@@ -8,6 +8,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "model/error.h"
 #include "scenes/scene_loader.h"
 
 namespace psplat::cli {
@@ -134,6 +135,11 @@ void addOutputFlag(CLI::App& app, std::string& output, const OutputHelp& help) {
 
 void addStatsFlag(CLI::App& app, std::string& stats) {
   addValueOption(app, "--stats", "FILE.json", "write statistics as JSON", [&stats](const std::string& v) { stats = v; });
+}
+
+void checkStatsPath(const std::string& stats) {
+  if (!stats.empty() && (stats.size() < 5 || stats.compare(stats.size() - 5, 5, ".json") != 0))
+    throw Error(stats + ": the stats file is JSON; give it a .json name");
 }
 
 void addAAFlag(CLI::App& app, std::optional<AAMode>& aa, const std::string& defaultText) { kAA.add(app, aa, defaultText); }

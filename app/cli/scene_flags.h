@@ -49,6 +49,8 @@ void addSceneOverrideFlags(CLI::App& app, SceneFlags& flags, const std::string& 
 void addSceneArgument(CLI::App& app, std::string& scene);
 void addOutputFlag(CLI::App& app, std::string& output, const OutputHelp& help);
 void addStatsFlag(CLI::App& app, std::string& stats);
+// Throws Error when --stats names a file that is not .json (before any work is done).
+void checkStatsPath(const std::string& stats);
 void addAAFlag(CLI::App& app, std::optional<AAMode>& aa, const std::string& defaultText);
 void addAAFlag(CLI::App& app, std::vector<AAMode>& list, const std::string& defaultText);  // a comma list
 void addFootprintFlag(CLI::App& app, std::optional<FootprintMode>& footprint, const std::string& defaultText);

@@ -159,9 +159,7 @@ int runDistributedRender(int argc, char** argv) {
   std::size_t totalSplats = 0;
   if (const int code = phase(world, [&] {
         checkImagePath(flags.output);
-        if (!flags.stats.empty() &&
-            (flags.stats.size() < 5 || flags.stats.compare(flags.stats.size() - 5, 5, ".json") != 0))
-          throw Error(flags.stats + ": the stats file is JSON; give it a .json name");
+        cli::checkStatsPath(flags.stats);
         const Scene scene = loadSceneWithFlags(flags);
         totalSplats = scene.splats.size();
         const BrickSplit split = splitBricks(scene.splats, world.size);

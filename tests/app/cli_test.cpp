@@ -64,6 +64,19 @@ TEST_F(CliTest, OrthoHeightDrawsAnOrthographicViewAndRefusesAFieldOfViewBeside) 
             std::string::npos) << bad.output;
 }
 
+// A --stats file that is not .json is refused before anything is drawn, by render and hw alike,
+// and no image is written.
+TEST_F(CliTest, AStatsFileThatIsNotJsonIsRefusedBeforeAnythingIsDrawn) {
+  const std::string scene = write("one.json", kOneSplat);
+  for (const std::string command : {"render " + scene + " -o " + path("r.png"), "hw " + scene + " --accum unorm8"}) {
+    const Outcome r = run(command + " --stats " + path("s.txt"));
+    EXPECT_EQ(r.exitCode, 1) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find(path("s.txt") + ": the stats file is JSON; give it a .json name"), std::string::npos)
+        << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(path("r.png")));
+}
+
 using psplat::test::PngImage;
 using psplat::test::readPng;
 
